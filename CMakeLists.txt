@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(lwm VERSION 0.1.0 LANGUAGES CXX)
+
+# One build: the engine library, the plugins (tasks and stages), the CLI, tests and benchmarks.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # no -DNDEBUG: invariant asserts stay on
+option(LWM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(LWM_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lwm/plugins)  # <exe>/../lib/lwm/plugins
+set(LWM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lwm/test-plugins)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # Boost.DLL is header-only; no Boost::dll target on Debian 12
+find_package(tinyxml2 REQUIRED)
+find_package(fcl REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double precision
+find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
+
+# Every target that sees Boost.DLL types must agree on the filesystem flavour (plugin-architecture.md 3.2).
+add_compile_definitions(BOOST_DLL_USE_STD_FS)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Data folders, compiled in as defaults; LWM_ASSETS / --assets override them.
+set(LWM_ASSET_DIR ${CMAKE_SOURCE_DIR}/assets)
+set(LWM_CONFIG_DIR ${CMAKE_SOURCE_DIR}/config)
+
+# lwm_add_plugin(<target> KIND <kind> NAME <name> SOURCES ... [LIBS ...] [TEST_ONLY] [FLAGS ...])
+# Builds one plugin library into the plugin folder (or the test-plugin folder), hidden visibility.
+function(lwm_add_plugin target)
+  cmake_parse_arguments(P "TEST_ONLY" "KIND;NAME" "SOURCES;LIBS;FLAGS" ${ARGN})
+  add_library(${target} MODULE ${P_SOURCES})
+  target_link_libraries(${target} PRIVATE lwm_engine ${P_LIBS})
+  set_target_properties(${target} PROPERTIES
+    PREFIX "" OUTPUT_NAME "lwm_${P_KIND}_${P_NAME}"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(P_TEST_ONLY)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWM_TEST_PLUGIN_DIR})
+  else()
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWM_PLUGIN_DIR})
+    set_property(GLOBAL APPEND PROPERTY LWM_PLUGINS ${target})
+  endif()
+  if(P_FLAGS)
+    target_compile_options(${target} PRIVATE ${P_FLAGS})
+  endif()
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(plugins)
+add_subdirectory(tasks)
+add_subdirectory(tools)
+if(LWM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,13 @@
+# The host engine: one shared library that the CLI and every plugin link against. It holds the
+# key functions of the plugin interfaces, so RTTI is shared across libraries.
+file(GLOB LWM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(lwm_engine SHARED ${LWM_ENGINE_SOURCES})
+target_include_directories(lwm_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(lwm_engine
+  PUBLIC Eigen3::Eigen Boost::headers ${CMAKE_DL_LIBS} Threads::Threads
+  PRIVATE tinyxml2::tinyxml2 PkgConfig::URDFDOM PkgConfig::BULLET fcl PkgConfig::CCD
+          nlohmann_json::nlohmann_json)
+target_compile_definitions(lwm_engine PRIVATE
+  LWM_VERSION="${PROJECT_VERSION}"
+  LWM_DEFAULT_ASSET_DIR="${LWM_ASSET_DIR}")

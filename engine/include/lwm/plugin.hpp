@@ -1,0 +1,95 @@
+#pragma once
+// The plugin ABI. Every plugin library (task family or pipeline stage) is built in-tree with the
+// same toolchain and exports, in this order of use by the host:
+//   1. `lwm_plugin_abi`       extern "C" const int, checked before anything else is touched;
+//   2. `lwm_plugin_manifest`  extern "C" function returning a POD Manifest (kind, name, version,
+//                             declared parameters), checked for size;
+//   3. `lwm_create`           the factory, a BOOST_DLL_ALIAS imported with import_alias.
+// Use LWM_PLUGIN(...) in exactly one source file of the plugin to define all three.
+#include <boost/config.hpp>
+#include <boost/dll/alias.hpp>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lwm {
+
+/// Bump when any header in engine/include/lwm changes layout or virtual-function order.
+constexpr int kPluginAbi = 1;
+
+/// Plugin kinds: one task-family kind and one kind per pipeline stage slot.
+/// Strings used in manifests: "family", "world_model", "codespace", "upsample", "action",
+/// "feedback", "replan", "learner".
+extern "C" {
+struct ParamSpec {
+  const char* name;
+  const char* type;           ///< "int", "double", "bool" or "string"
+  const char* default_value;  ///< as text, parsed by the host according to `type`
+  const char* doc;            ///< one line
+};
+struct Manifest {
+  int abi;
+  unsigned size;  ///< sizeof(Manifest) as the plugin saw it
+  const char* kind;
+  const char* name;
+  const char* version;
+  const char* doc;
+  const ParamSpec* params;
+  int param_count;
+};
+}
+
+/// Parameter values after validation against the manifest: every declared key is present (the
+/// default when not set), no undeclared key is, and every value parses as its declared type.
+class Params {
+ public:
+  Params() = default;
+  explicit Params(std::map<std::string, std::string> values) : values_(std::move(values)) {}
+  const std::map<std::string, std::string>& values() const { return values_; }
+  bool has(const std::string& key) const { return values_.count(key) != 0; }
+  /// Typed accessors; they throw lwm::Error naming the key when it is absent or malformed.
+  std::string str(const std::string& key) const;
+  double num(const std::string& key) const;
+  long integer(const std::string& key) const;
+  bool flag(const std::string& key) const;
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+/// What the host tells every plugin it creates.
+struct HostContext {
+  std::filesystem::path assets;  ///< root of assets/ (robots, scenes, programs, prompts)
+};
+
+/// Base of every plugin product. Its key function lives in the engine library, so RTTI and
+/// dynamic_cast to the stage interfaces work across libraries.
+class Plugin {
+ public:
+  virtual ~Plugin();
+};
+
+using Factory = Plugin*(const Params&, const HostContext&);
+
+}  // namespace lwm
+
+// Defines the ABI integer, the manifest and the factory of a plugin whose product is CLASS, which
+// must have a constructor CLASS(const lwm::Params&, const lwm::HostContext&). The trailing
+// arguments are ParamSpec initialisers: {"name", "type", "default", "doc"}.
+#define LWM_PLUGIN(CLASS, KIND, NAME, VERSION, DOC, ...)                                      \
+  extern "C" BOOST_SYMBOL_EXPORT const int lwm_plugin_abi = ::lwm::kPluginAbi;               \
+  namespace {                                                                                \
+  const ::lwm::ParamSpec lwm_param_specs_[] = {__VA_ARGS__ __VA_OPT__(, ){nullptr, nullptr,  \
+                                                                          nullptr, nullptr}}; \
+  const ::lwm::Manifest lwm_manifest_ = {                                                    \
+      ::lwm::kPluginAbi, sizeof(::lwm::Manifest), KIND, NAME, VERSION, DOC, lwm_param_specs_, \
+      static_cast<int>(sizeof(lwm_param_specs_) / sizeof(lwm_param_specs_[0])) - 1};         \
+  ::lwm::Plugin* lwm_create_(const ::lwm::Params& p, const ::lwm::HostContext& h) {          \
+    return new CLASS(p, h);                                                                  \
+  }                                                                                          \
+  }                                                                                          \
+  extern "C" BOOST_SYMBOL_EXPORT const ::lwm::Manifest* lwm_plugin_manifest() {              \
+    return &lwm_manifest_;                                                                   \
+  }                                                                                          \
+  BOOST_DLL_ALIAS(lwm_create_, lwm_create)

@@ -1,0 +1,88 @@
+#pragma once
+// One small interface per pipeline stage. Stages throw lwm::Error only while being created
+// (configure time); at run time they return results with a status and a text for feedback.
+#include <lwm/plugin.hpp>
+#include <lwm/state.hpp>
+#include <lwm/task.hpp>
+
+#include <memory>
+#include <string>
+
+namespace lwm {
+
+/// Code written by a world model for a code space.
+struct Program {
+  std::string language = "lua";
+  std::string source;
+  std::string origin;  ///< where it came from, e.g. "reference:metaworld/reach.lua"
+};
+
+/// What a world model is asked.
+struct ProgramRequest {
+  TaskSpec task;
+  State example;                 ///< one initial state, to show the model concrete numbers
+  const Program* previous = nullptr;  ///< set when replanning
+  std::string feedback;          ///< why the previous program failed (empty on the first call)
+};
+
+struct WorldModelReply {
+  bool ok = false;
+  Program program;
+  std::string error;  ///< why no program came back (ok == false)
+  int llm_calls = 0;
+  int cache_hits = 0;
+};
+
+/// Slot "world_model": writes a program for a task.
+class WorldModel : public Plugin {
+ public:
+  ~WorldModel() override;
+  virtual WorldModelReply propose(const ProgramRequest& request) = 0;
+  /// How results label the source of programs, e.g. "reference (offline stand-in for the LLM)".
+  virtual std::string label() const = 0;
+};
+
+/// Result of calling a compiled program on one episode's initial state.
+struct CallResult {
+  bool ok = false;
+  Trajectory waypoints;
+  std::string feedback;  ///< on failure: a sentence for the world model
+};
+
+/// A compiled program. Calls are cheap (microseconds); not thread-safe.
+class TrajectoryFn {
+ public:
+  virtual ~TrajectoryFn();
+  /// Calls generate_trajectory(init_obj, goal, init_ee, init_gripper) and validates the result.
+  virtual CallResult call(const State& initial) = 0;
+};
+
+struct CompileResult {
+  std::shared_ptr<TrajectoryFn> fn;  ///< null on failure
+  std::string feedback;              ///< on failure: a sentence for the world model
+  bool ok() const { return fn != nullptr; }
+};
+
+/// Slot "codespace": turns program text into a callable trajectory function, sandboxed.
+class CodeSpace : public Plugin {
+ public:
+  ~CodeSpace() override;
+  /// `task` gives the bounds that returned waypoints are validated against.
+  virtual CompileResult compile(const Program& program, const TaskSpec& task) = 0;
+};
+
+/// Slot "upsample": densifies waypoints into sub-states.
+class Upsampler : public Plugin {
+ public:
+  ~Upsampler() override;
+  virtual Trajectory upsample(const Trajectory& waypoints) const = 0;
+};
+
+/// Slot "action": turns (current state, next sub-state) into an action of the task's space.
+class ActionPlanner : public Plugin {
+ public:
+  ~ActionPlanner() override;
+  virtual Action plan(const ActionModel& model, const State& now, const Waypoint& target) const = 0;
+};
+
+}  // namespace lwm
