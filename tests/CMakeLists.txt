@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test-only plugins (broken on purpose) live in their own folder, outside the default search path.
+add_subdirectory(test_plugins)
+
+# Every tests/<area>/<name>_test.cpp is one test executable, linked against the engine. Tests find
+# the build's plugins, test plugins and assets through these definitions.
+file(GLOB LWM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
+foreach(src ${LWM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(area_dir ${src} DIRECTORY)
+  get_filename_component(area ${area_dir} NAME)
+  set(target ${area}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE lwm_engine GTest::gtest GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    LWM_TEST_PLUGIN_DIR="${LWM_TEST_PLUGIN_DIR}"
+    LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}"
+    LWM_ASSET_DIR="${LWM_ASSET_DIR}"
+    LWM_CONFIG_DIR="${LWM_CONFIG_DIR}"
+    LWM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    LWM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # Tests that load plugins need them built first.
+  get_property(all_plugins GLOBAL PROPERTY LWM_PLUGINS)
+  if(all_plugins)
+    add_dependencies(${target} ${all_plugins} lwm_test_plugins)
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
+endforeach()
