@@ -1,0 +1,83 @@
+#pragma once
+// The plugin host: discovers plugin libraries, checks their ABI and manifest, validates
+// parameters and creates products whose lifetime holds the library. Load from the main thread;
+// libraries stay loaded until the host and every product are gone.
+#include <lwm/error.hpp>
+#include <lwm/plugin.hpp>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lwm {
+
+struct ParamInfo {
+  std::string name, type, default_value, doc;
+};
+
+/// What a manifest declared, copied out of the library.
+struct PluginInfo {
+  std::string kind, name, version, doc;
+  std::filesystem::path path;
+  std::vector<ParamInfo> params;
+  std::string id() const { return kind + "/" + name; }
+};
+
+class PluginHost {
+ public:
+  /// Search order: `cli_paths` (--plugin-path), then LWM_PLUGIN_PATH (colon-separated), then
+  /// <folder of the executable>/../lib/lwm/plugins. Relative entries are made absolute.
+  static std::vector<std::filesystem::path> default_search_path(
+      const std::vector<std::string>& cli_paths = {});
+
+  /// Scans the folders (non-recursively) for lwm_*.so and reads their manifests. Libraries that
+  /// fail to load are kept as problems (see problems()), not thrown, so listing still works.
+  explicit PluginHost(std::vector<std::filesystem::path> search_path,
+                      HostContext context = default_context());
+  ~PluginHost();
+  PluginHost(const PluginHost&) = delete;
+  PluginHost& operator=(const PluginHost&) = delete;
+
+  static HostContext default_context();  ///< assets from LWM_ASSETS or the build's assets/
+
+  const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
+  const HostContext& context() const { return context_; }
+  /// Every plugin found, sorted by kind then name.
+  const std::vector<PluginInfo>& plugins() const { return plugins_; }
+  /// Libraries that were found but could not be used, with the full error text.
+  const std::vector<std::string>& problems() const { return problems_; }
+  std::vector<std::string> names(const std::string& kind) const;
+  /// Throws PluginLoadError (not found / duplicate / load failure), listing what exists.
+  const PluginInfo& find(const std::string& kind, const std::string& name) const;
+
+  /// Validates `values` against the manifest: unknown keys and malformed values throw lwm::Error
+  /// naming the key and the closest declared one. Returns every declared key with its value.
+  static Params validate(const PluginInfo& info, const std::map<std::string, std::string>& values);
+
+  /// Creates a product. Throws PluginLoadError when the library cannot be used, the factory
+  /// throws, or the product is not a T. The returned pointer keeps the library loaded.
+  template <class T>
+  std::shared_ptr<T> create(const std::string& kind, const std::string& name,
+                            const std::map<std::string, std::string>& values = {}) {
+    std::shared_ptr<Plugin> p = create_plugin(kind, name, values);
+    T* t = dynamic_cast<T*>(p.get());
+    if (t == nullptr) throw_wrong_interface(kind, name);
+    return std::shared_ptr<T>(p, t);
+  }
+  std::shared_ptr<Plugin> create_plugin(const std::string& kind, const std::string& name,
+                                        const std::map<std::string, std::string>& values);
+
+ private:
+  struct Library;
+  [[noreturn]] void throw_wrong_interface(const std::string& kind, const std::string& name) const;
+  std::vector<std::filesystem::path> search_path_;
+  HostContext context_;
+  std::vector<PluginInfo> plugins_;
+  std::vector<std::string> problems_;
+  std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> every path
+  std::map<std::string, std::shared_ptr<Library>> libraries_;             // path -> loaded
+};
+
+}  // namespace lwm
