@@ -22,6 +22,7 @@ struct PluginInfo {
   std::string kind, name, version, doc;
   std::filesystem::path path;
   std::vector<ParamInfo> params;
+  std::vector<std::filesystem::path> shadows;  ///< same id in later search folders, not used
   std::string id() const { return kind + "/" + name; }
 };
 
@@ -76,7 +77,7 @@ class PluginHost {
   HostContext context_;
   std::vector<PluginInfo> plugins_;
   std::vector<std::string> problems_;
-  std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> every path
+  std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> ambiguous paths
   std::map<std::string, std::shared_ptr<Library>> libraries_;             // path -> loaded
 };
 

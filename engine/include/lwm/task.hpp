@@ -40,8 +40,9 @@ struct StepResult {
 
 /// What an action planner may know of a task's controller: a one-step model from an action to the
 /// tool-centre-point position the controller will drive to, and its Jacobian. Implemented by each
-/// task for its own action space (end-effector deltas, OSC deltas, joint velocities). Valid until
-/// the next reset() or step() of the task that owns it.
+/// task for its own action space (end-effector deltas, OSC deltas, joint velocities). Every
+/// action channel is normalised to [-1, 1]. Valid until the next reset() or step() of the task
+/// that owns it.
 class ActionModel {
  public:
   virtual ~ActionModel();

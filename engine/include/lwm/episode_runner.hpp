@@ -1,0 +1,69 @@
+#pragma once
+// Algorithm 1 of the paper without learning (the "LWM" method): the world model writes one
+// program per task; every episode calls it on that episode's initial state, upsamples the
+// waypoints into sub-states, and the action planner turns each (state, next sub-state) pair into
+// an action. Every stage call is guarded: a throw or a bad result is recorded, never propagated.
+#include <lwm/pipeline.hpp>
+#include <lwm/stage.hpp>
+#include <lwm/task.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lwm {
+
+struct Stages {
+  std::shared_ptr<WorldModel> world_model;
+  std::shared_ptr<CodeSpace> codespace;
+  std::shared_ptr<Upsampler> upsample;
+  std::shared_ptr<ActionPlanner> action;
+};
+
+/// The program a world model wrote for the task, and how compiling it went.
+struct ProgramRecord {
+  bool ok = false;
+  std::string origin, source, world_model_label;
+  std::string error;  ///< world-model or compile failure, as feedback text
+  int llm_calls = 0, cache_hits = 0;
+};
+
+struct EpisodeRecord {
+  int index = 0;
+  std::uint64_t seed = 0;
+  /// "success", "failure" (horizon reached or the task ended without success),
+  /// "program_error" (the program failed on this initial state), "physics_fault",
+  /// "stage_error" (a stage threw).
+  std::string status;
+  bool success = false;
+  int length = 0;
+  double ret = 0.0;
+  int waypoints = 0, substates = 0;
+  std::string feedback;        ///< why it failed, when it did
+  std::vector<Vec3> planned;   ///< the upsampled end-effector path (sub-states)
+  std::vector<Vec3> executed;  ///< tool-centre-point positions, one per step, from the reset on
+  Vec3 goal = Vec3::Zero();
+  double wall_s = 0.0;         ///< not deterministic; excluded when comparing runs
+};
+
+/// Episode seeds derive from the run seed and the episode index (splitmix64).
+std::uint64_t episode_seed(std::uint64_t run_seed, int index);
+
+class EpisodeRunner {
+ public:
+  EpisodeRunner(Task& task, Stages stages, RunConfig run);
+  /// Asks the world model for the task's program and compiles it. Once per task.
+  const ProgramRecord& prepare();
+  /// Runs one episode with the compiled program (prepare() first).
+  EpisodeRecord run_episode(int index);
+
+ private:
+  Task& task_;
+  Stages stages_;
+  RunConfig run_;
+  ProgramRecord program_;
+  std::shared_ptr<TrajectoryFn> fn_;
+};
+
+}  // namespace lwm

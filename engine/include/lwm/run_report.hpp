@@ -1,0 +1,38 @@
+#pragma once
+// One unit's result: what ran (effective config, plugin versions, seeds) and what happened
+// (program, per-episode records). Written as one JSON file, atomically.
+#include <lwm/episode_runner.hpp>
+#include <lwm/plugin_host.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lwm {
+
+struct RunReport {
+  TaskSpec task;
+  std::string pipeline_name, pipeline_file;
+  std::string effective_pipeline;  ///< effective_pipeline_xml()
+  RunConfig run;
+  std::vector<std::pair<std::string, PluginInfo>> plugins;  ///< (slot or "family", plugin)
+  ProgramRecord program;
+  std::vector<EpisodeRecord> episodes;
+  std::string started_at;  ///< ISO 8601, not deterministic
+  double wall_s = 0.0;     ///< not deterministic
+};
+
+struct RunSummary {
+  int episodes = 0, successes = 0, physics_faults = 0, program_errors = 0;
+  double success_rate = 0.0, mean_length = 0.0, mean_return = 0.0, wall_s = 0.0;
+};
+
+RunSummary summarize(const RunReport& report);
+/// A fixed-width table for the terminal (and Markdown-compatible).
+std::string summary_table(const RunReport& report);
+/// Writes `file` through a temporary file and a rename, so a reader never sees half a file.
+void write_result_file(const std::filesystem::path& file, const RunReport& report);
+/// Writes text to `file` atomically (temporary file + rename).
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace lwm

@@ -1,0 +1,142 @@
+#include <lwm/run_report.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace lwm {
+
+RunSummary summarize(const RunReport& r) {
+  RunSummary s;
+  s.episodes = static_cast<int>(r.episodes.size());
+  for (const auto& e : r.episodes) {
+    s.successes += e.success ? 1 : 0;
+    s.physics_faults += e.status == "physics_fault" ? 1 : 0;
+    s.program_errors += e.status == "program_error" ? 1 : 0;
+    s.mean_length += e.length;
+    s.mean_return += e.ret;
+  }
+  if (s.episodes > 0) {
+    s.success_rate = static_cast<double>(s.successes) / s.episodes;
+    s.mean_length /= s.episodes;
+    s.mean_return /= s.episodes;
+  }
+  s.wall_s = r.wall_s;
+  return s;
+}
+
+std::string summary_table(const RunReport& r) {
+  RunSummary s = summarize(r);
+  std::ostringstream o;
+  o << std::fixed;
+  o << "| task | pipeline | episodes | success | mean length | mean return | wall time |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  o << "| " << r.task.full_name() << " | " << r.pipeline_name << " | " << s.episodes << " | "
+    << std::setprecision(1) << 100.0 * s.success_rate << "% (" << s.successes << "/" << s.episodes
+    << ") | " << std::setprecision(1) << s.mean_length << " | " << std::setprecision(2)
+    << s.mean_return << " | " << std::setprecision(2) << s.wall_s << " s |\n";
+  if (s.physics_faults + s.program_errors > 0)
+    o << "(" << s.program_errors << " program errors, " << s.physics_faults << " physics faults)\n";
+  return o.str();
+}
+
+namespace {
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json path(const std::vector<Vec3>& p) {
+  json a = json::array();
+  for (const auto& v : p) a.push_back(vec(v));
+  return a;
+}
+
+json plugin_json(const PluginInfo& p) {
+  return {{"kind", p.kind}, {"name", p.name}, {"version", p.version}, {"path", p.path.string()}};
+}
+
+}  // namespace
+
+void write_file_atomically(const fs::path& file, const std::string& text) {
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  fs::path tmp = file;
+  tmp += ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw Error("writing " + tmp.string() + " failed");
+  }
+  fs::rename(tmp, file);
+}
+
+void write_result_file(const fs::path& file, const RunReport& r) {
+  RunSummary s = summarize(r);
+  json j;
+  j["format"] = "lwm-result-1";
+  j["lwm_version"] = LWM_VERSION;
+  j["unit"] = {{"task", r.task.full_name()}, {"pipeline", r.pipeline_name}, {"seed", r.run.seed}};
+  j["pipeline_file"] = r.pipeline_file;
+  j["effective_pipeline"] = r.effective_pipeline;
+  j["run"] = {{"episodes", r.run.episodes},
+              {"seed", r.run.seed},
+              {"budget", r.run.budget},
+              {"terminate_on_success", r.run.terminate_on_success},
+              {"advance_tolerance", r.run.advance_tolerance},
+              {"substate_steps", r.run.substate_steps}};
+  json plugins = json::array();
+  for (const auto& [slot, p] : r.plugins) {
+    json pj = plugin_json(p);
+    pj["slot"] = slot;
+    plugins.push_back(pj);
+  }
+  j["plugins"] = plugins;
+  j["task"] = {{"family", r.task.family},
+               {"name", r.task.name},
+               {"horizon", r.task.horizon},
+               {"control_dt", r.task.control_dt},
+               {"workspace", {vec(r.task.workspace.lo), vec(r.task.workspace.hi)}}};
+  j["program"] = {{"ok", r.program.ok},
+                  {"world_model", r.program.world_model_label},
+                  {"origin", r.program.origin},
+                  {"source", r.program.source},
+                  {"error", r.program.error},
+                  {"llm_calls", r.program.llm_calls},
+                  {"cache_hits", r.program.cache_hits}};
+  json eps = json::array();
+  for (const auto& e : r.episodes) {
+    eps.push_back({{"index", e.index},
+                   {"seed", e.seed},
+                   {"status", e.status},
+                   {"success", e.success},
+                   {"length", e.length},
+                   {"return", e.ret},
+                   {"waypoints", e.waypoints},
+                   {"substates", e.substates},
+                   {"feedback", e.feedback},
+                   {"goal", vec(e.goal)},
+                   {"planned", path(e.planned)},
+                   {"executed", path(e.executed)},
+                   {"wall_s", e.wall_s}});
+  }
+  j["episodes"] = eps;
+  j["summary"] = {{"episodes", s.episodes},
+                  {"successes", s.successes},
+                  {"success_rate", s.success_rate},
+                  {"mean_length", s.mean_length},
+                  {"mean_return", s.mean_return},
+                  {"physics_faults", s.physics_faults},
+                  {"program_errors", s.program_errors}};
+  j["started_at"] = r.started_at;
+  j["wall_s"] = r.wall_s;
+  write_file_atomically(file, j.dump(1) + "\n");
+}
+
+}  // namespace lwm

@@ -1,0 +1,64 @@
+#include <lwm/unit.hpp>
+
+#include <chrono>
+#include <ctime>
+
+namespace lwm {
+
+namespace {
+
+std::string now_iso8601() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+RunReport run_unit(PluginHost& host, const PipelineConfig& config,
+                   const std::function<void(const EpisodeRecord&)>& on_episode) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunReport report;
+  report.started_at = now_iso8601();
+  report.pipeline_name = config.name;
+  report.pipeline_file = config.file;
+  report.run = config.run_config;
+  report.effective_pipeline = effective_pipeline_xml(config, host);
+
+  const std::string& full = config.task.value;
+  if (full.empty()) throw Error("no task given: use --task family/name or <task name=...> in the pipeline");
+  const std::string family_name = full.substr(0, full.find('/'));
+  const std::string task_name = full.substr(full.find('/') + 1);
+  std::map<std::string, std::string> options;
+  for (const auto& [k, s] : config.task_options) options[k] = s.value;
+
+  // Declared before the task: the task's code lives in the family's library.
+  auto family = host.create<TaskFamily>("family", family_name, options);
+  std::unique_ptr<Task> task = family->make_task(task_name);
+  report.task = task->spec();
+  report.plugins.emplace_back("family", host.find("family", family_name));
+
+  Stages stages;
+  auto make = [&](const std::string& slot, auto& out) {
+    using T = typename std::decay_t<decltype(out)>::element_type;
+    const StageConfig& st = config.stages.at(slot);
+    out = host.create<T>(slot, st.plugin, config.values(slot));
+    report.plugins.emplace_back(slot, host.find(slot, st.plugin));
+  };
+  make("world_model", stages.world_model);
+  make("codespace", stages.codespace);
+  make("upsample", stages.upsample);
+  make("action", stages.action);
+
+  EpisodeRunner runner(*task, stages, config.run_config);
+  report.program = runner.prepare();
+  for (int e = 0; e < config.run_config.episodes; ++e) {
+    report.episodes.push_back(runner.run_episode(e));
+    if (on_episode) on_episode(report.episodes.back());
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace lwm

@@ -1,0 +1,1 @@
+lwm_add_plugin(lwm_world_model_reference KIND world_model NAME reference SOURCES reference_world_model.cpp)

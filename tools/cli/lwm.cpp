@@ -1,0 +1,167 @@
+// The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed).
+#include <lwm/pipeline.hpp>
+#include <lwm/plugin_host.hpp>
+#include <lwm/run_report.hpp>
+#include <lwm/task.hpp>
+#include <lwm/unit.hpp>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path config_dir() {
+  if (const char* env = std::getenv("LWM_CONFIG"); env != nullptr && *env != '\0') return env;
+  fs::path installed = boost::dll::program_location().parent_path() / ".." / "share" / "lwm" / "config";
+  return fs::exists(installed) ? fs::weakly_canonical(installed) : fs::path(LWM_DEFAULT_CONFIG_DIR);
+}
+
+/// A pipeline argument is a file path, or the name of a file in <config>/pipelines/.
+fs::path resolve_pipeline(const std::string& arg) {
+  fs::path p(arg);
+  if (fs::exists(p)) return p;
+  fs::path named = config_dir() / "pipelines" / (arg + ".xml");
+  if (p.extension().empty() && fs::exists(named)) return named;
+  std::string known;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(config_dir() / "pipelines", ec))
+    if (e.path().extension() == ".xml") known += " " + e.path().stem().string();
+  throw lwm::Error("pipeline '" + arg + "' is neither a file nor a name in " +
+                   (config_dir() / "pipelines").string() + " (known:" + known + ")");
+}
+
+int list_plugins(lwm::PluginHost& host, bool verbose) {
+  if (verbose) {
+    std::cout << "plugin search path (in order):\n";
+    for (const auto& p : host.search_path())
+      std::cout << "  " << p.string() << (fs::is_directory(p) ? "" : "   (missing)") << "\n";
+    std::cout << "assets: " << host.context().assets.string() << "\n\n";
+  }
+  std::string kind;
+  for (const auto& p : host.plugins()) {
+    if (p.kind != kind) {
+      kind = p.kind;
+      std::cout << kind << ":\n";
+    }
+    std::cout << "  " << p.name << " " << p.version << "  " << p.path.string() << "\n";
+    if (!p.doc.empty()) std::cout << "      " << p.doc << "\n";
+    for (const auto& q : p.params)
+      std::cout << "      " << q.name << " (" << q.type << ", default \"" << q.default_value
+                << "\"): " << q.doc << "\n";
+    if (verbose)
+      for (const auto& s : p.shadows) std::cout << "      shadows " << s.string() << "\n";
+  }
+  if (!host.problems().empty()) {
+    std::cout << "\nlibraries that could not be used:\n";
+    for (const auto& pr : host.problems()) std::cout << "  " << pr << "\n";
+  }
+  return 0;
+}
+
+int list_tasks(lwm::PluginHost& host) {
+  for (const auto& family : host.names("family")) {
+    auto f = host.create<lwm::TaskFamily>("family", family);
+    for (const auto& t : f->task_names()) std::cout << family << "/" << t << "\n";
+  }
+  return 0;
+}
+
+struct RunArgs {
+  std::string task, pipeline = "lwm", out;
+  int episodes = 0;
+  long long seed = -1;
+  std::vector<std::string> stages, sets;
+  bool quiet = false;
+};
+
+int run(lwm::PluginHost& host, const RunArgs& a) {
+  lwm::PipelineConfig config = lwm::load_pipeline(resolve_pipeline(a.pipeline));
+  std::vector<std::string> sets = a.sets;
+  if (!a.task.empty()) sets.push_back("task.name=" + a.task);
+  if (a.episodes > 0) sets.push_back("run.episodes=" + std::to_string(a.episodes));
+  if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
+  lwm::apply_overrides(config, a.stages, sets);
+  lwm::validate_pipeline(config, host);
+  if (config.task.value.empty()) throw lwm::Error("no task: give --task family/name");
+
+  std::string task_dir = config.task.value;
+  std::replace(task_dir.begin(), task_dir.end(), '/', '-');
+  fs::path out = a.out.empty() ? fs::path("results") / task_dir /
+                                     (config.name + "-s" + std::to_string(config.run_config.seed))
+                               : fs::path(a.out);
+  fs::create_directories(out);
+  lwm::write_file_atomically(out / "pipeline.xml", lwm::effective_pipeline_xml(config, host));
+
+  const bool tty = ::isatty(STDOUT_FILENO) != 0;
+  auto on_episode = [&](const lwm::EpisodeRecord& e) {
+    if (a.quiet) return;
+    std::printf("episode %3d  seed %20llu  %-13s  length %3d  return %8.2f  %6.3f s%s%s\n", e.index,
+                static_cast<unsigned long long>(e.seed), e.status.c_str(), e.length, e.ret, e.wall_s,
+                e.feedback.empty() || e.success ? "" : "  ", e.success ? "" : e.feedback.c_str());
+    if (tty) std::fflush(stdout);
+  };
+  lwm::RunReport report = lwm::run_unit(host, config, on_episode);
+  if (!report.program.ok) std::printf("program: %s\n", report.program.error.c_str());
+  std::printf("\nworld model: %s\n\n%s", report.program.world_model_label.c_str(),
+              lwm::summary_table(report).c_str());
+  lwm::write_result_file(out / "result.json", report);
+  std::printf("\nresult: %s\neffective pipeline: %s\n", (out / "result.json").c_str(),
+              (out / "pipeline.xml").c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lwm: LLM-driven world model sandbox (LWM-DPO) - plugins, tasks, runs"};
+  app.require_subcommand(1);
+  std::vector<std::string> plugin_paths;
+  std::string assets;
+  app.add_option("--plugin-path", plugin_paths,
+                 "folder searched for plugins before LWM_PLUGIN_PATH and the build's own folder")
+      ->take_all();
+  app.add_option("--assets", assets, "assets folder (default: LWM_ASSETS or the build's assets/)");
+
+  auto* plugins = app.add_subcommand("plugins", "list every plugin: kind, name, version, path, parameters");
+  bool verbose = false;
+  plugins->add_flag("--verbose,-v", verbose, "also print the search path and libraries that failed");
+
+  app.add_subcommand("tasks", "list every task of every family");
+
+  auto* run_cmd = app.add_subcommand("run", "run one unit: a task with a pipeline and a seed");
+  RunArgs ra;
+  run_cmd->add_option("--task", ra.task, "family/task, e.g. metaworld/reach");
+  run_cmd->add_option("--pipeline", ra.pipeline, "pipeline file, or a name in config/pipelines/")
+      ->capture_default_str();
+  run_cmd->add_option("--episodes", ra.episodes, "episodes (overrides <run episodes>)");
+  run_cmd->add_option("--seed", ra.seed, "run seed (overrides <run seed>)");
+  run_cmd->add_option("--out", ra.out, "result folder (default results/<family>-<task>/<pipeline>-s<seed>)");
+  run_cmd->add_option("--stage", ra.stages, "SLOT=PLUGIN: put another plugin in a stage slot");
+  run_cmd->add_option("--set", ra.sets, "SLOT.PARAM=VALUE: set a parameter (SLOT may be run or task)");
+  run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    lwm::HostContext ctx = lwm::PluginHost::default_context();
+    if (!assets.empty()) ctx.assets = fs::absolute(assets);
+    lwm::PluginHost host(lwm::PluginHost::default_search_path(plugin_paths), ctx);
+    if (plugins->parsed()) return list_plugins(host, verbose);
+    if (app.got_subcommand("tasks")) return list_tasks(host);
+    if (run_cmd->parsed()) return run(host, ra);
+  } catch (const lwm::Error& e) {
+    std::fprintf(stderr, "lwm: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lwm: unexpected error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
