@@ -1,0 +1,161 @@
+// Pipeline files: parsing, overrides, validation against real manifests, effective config.
+#include <lwm/pipeline.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  fs::path dir = fs::temp_directory_path() / ("lwm-pipeline-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char* kGood = R"(<?xml version="1.0"?>
+<pipeline name="t">
+  <run episodes="3" seed="7"/>
+  <world_model plugin="reference"/>
+  <codespace plugin="lua"/>
+  <upsample plugin="linear" max_step="0.02"/>
+  <action plugin="newton"/>
+</pipeline>
+)";
+
+lwm::PluginHost& host() {
+  static lwm::PluginHost h({LWM_PLUGIN_DIR});
+  return h;
+}
+
+std::string replace(std::string s, const std::string& a, const std::string& b) {
+  s.replace(s.find(a), a.size(), b);
+  return s;
+}
+
+/// Loads and validates; returns the ConfigError (file, line, key, text) or fails.
+lwm::ConfigError config_error(const std::string& text, const std::vector<std::string>& stage = {},
+                              const std::vector<std::string>& set = {}) {
+  fs::path p = write_temp("p.xml", text);
+  try {
+    auto c = lwm::load_pipeline(p);
+    lwm::apply_overrides(c, stage, set);
+    lwm::validate_pipeline(c, host());
+  } catch (const lwm::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return lwm::ConfigError("", 0, "", "");
+}
+
+bool has_lua() {
+  auto names = host().names("codespace");
+  return std::find(names.begin(), names.end(), "lua") != names.end();
+}
+
+}  // namespace
+
+TEST(Pipeline, ParsesSlotsParametersAndRun) {
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  EXPECT_EQ(c.name, "t");
+  EXPECT_EQ(c.stages.at("upsample").plugin, "linear");
+  EXPECT_EQ(c.stages.at("upsample").params.at("max_step").value, "0.02");
+  EXPECT_EQ(c.stages.at("upsample").params.at("max_step").line, 6);
+  EXPECT_EQ(c.run.at("episodes").value, "3");
+}
+
+TEST(Pipeline, MisspeltPluginNamesFileLineAndClosest) {
+  auto e = config_error(replace(kGood, "\"newton\"", "\"newtno\""));
+  EXPECT_NE(e.file.find("p.xml"), std::string::npos);
+  EXPECT_EQ(e.line, 7);
+  EXPECT_EQ(e.key, "action.plugin");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'newton'?"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("p.xml:7: action.plugin"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, UnknownParameterKeyNamesFileLineAndClosest) {
+  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
+  auto e = config_error(replace(kGood, "max_step=", "max_stpe="));
+  EXPECT_EQ(e.line, 6);
+  EXPECT_EQ(e.key, "upsample.max_stpe");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'max_step'"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, BadParameterValueIsRejected) {
+  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
+  auto e = config_error(replace(kGood, "max_step=\"0.02\"", "max_step=\"fast\""));
+  EXPECT_EQ(e.key, "upsample.max_step");
+  EXPECT_NE(std::string(e.what()).find("not a number"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, UnknownSlotElementSuggestsSlot) {
+  auto e = config_error(replace(kGood, "<upsample plugin=\"linear\" max_step=\"0.02\"/>",
+                                "<upsampel plugin=\"linear\"/>"));
+  EXPECT_EQ(e.line, 6);
+  EXPECT_EQ(e.key, "upsampel");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'upsample'"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, UnknownRunKeyIsAnError) {
+  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
+  auto e = config_error(replace(kGood, "episodes=", "episdoes="));
+  EXPECT_EQ(e.key, "run.episdoes");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_NE(std::string(e.what()).find("did you mean 'episodes'"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, XmlSyntaxErrorNamesLine) {
+  auto e = config_error("<pipeline>\n  <run episodes=\"3\">\n</pipeline>\n");
+  EXPECT_EQ(e.key, "xml");
+  EXPECT_GT(e.line, 0);
+}
+
+TEST(Pipeline, MissingRequiredSlot) {
+  auto e = config_error(replace(kGood, "<action plugin=\"newton\"/>", ""));
+  EXPECT_EQ(e.key, "action");
+}
+
+TEST(Pipeline, CommandLineOverrides) {
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  lwm::apply_overrides(c, {"upsample=linear"}, {"upsample.max_step=0.005", "run.episodes=9", "task.name=metaworld/reach"});
+  EXPECT_EQ(c.stages.at("upsample").params.at("max_step").value, "0.005");
+  EXPECT_EQ(c.stages.at("upsample").params.at("max_step").origin, "--set");
+  EXPECT_EQ(c.run.at("episodes").value, "9");
+  EXPECT_EQ(c.task.value, "metaworld/reach");
+  // Replacing a stage's plugin drops the parameters that belonged to the old one.
+  lwm::apply_overrides(c, {"action=other"}, {});
+  EXPECT_EQ(c.stages.at("action").plugin, "other");
+  EXPECT_TRUE(c.stages.at("action").params.empty());
+}
+
+TEST(Pipeline, MalformedOverridesAreErrors) {
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  EXPECT_THROW(lwm::apply_overrides(c, {"action"}, {}), lwm::ConfigError);
+  EXPECT_THROW(lwm::apply_overrides(c, {"acton=newton"}, {}), lwm::ConfigError);
+  EXPECT_THROW(lwm::apply_overrides(c, {}, {"max_step=3"}), lwm::ConfigError);
+  EXPECT_THROW(lwm::apply_overrides(c, {}, {"feedback.x=3"}), lwm::ConfigError);
+  auto e = config_error(kGood, {}, {"upsample.max_stp=0.1"});
+  EXPECT_EQ(e.file, "--set");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'max_step'"), std::string::npos) << e.what();
+}
+
+TEST(Pipeline, EffectiveConfigHasDefaultsAndLoadsAgain) {
+  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  lwm::apply_overrides(c, {}, {"run.seed=11"});
+  lwm::validate_pipeline(c, host());
+  EXPECT_EQ(c.run_config.seed, 11u);
+  EXPECT_EQ(c.run_config.episodes, 3);
+  std::string xml = lwm::effective_pipeline_xml(c, host());
+  EXPECT_NE(xml.find("iterations=\"4\""), std::string::npos) << xml;  // a default, written out
+  auto again = lwm::load_pipeline(write_temp("effective.xml", xml));
+  lwm::validate_pipeline(again, host());
+  EXPECT_EQ(again.run_config.seed, 11u);
+  EXPECT_EQ(lwm::effective_pipeline_xml(again, host()).substr(xml.find("<run")),
+            xml.substr(xml.find("<run")));
+}

@@ -1,0 +1,169 @@
+// The plugin host against real libraries, including ones that are broken on purpose
+// (tests/test_plugins/). Error tests assert on the text a user would read.
+#include <lwm/plugin_host.hpp>
+#include <lwm/stage.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using lwm::PluginHost;
+using lwm::PluginLoadError;
+
+namespace {
+
+PluginHost test_host() { return PluginHost({LWM_TEST_PLUGIN_DIR}); }
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+bool mapped(const std::string& needle) {
+  std::ifstream maps("/proc/self/maps");
+  std::stringstream s;
+  s << maps.rdbuf();
+  return s.str().find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(PluginHost, FindsGoodPluginWithManifest) {
+  PluginHost host = test_host();
+  const lwm::PluginInfo& info = host.find("world_model", "good");
+  EXPECT_EQ(info.version, "2.3.4");
+  ASSERT_EQ(info.params.size(), 4u);
+  EXPECT_EQ(info.params[1].name, "count");
+  EXPECT_EQ(info.params[1].type, "int");
+  EXPECT_EQ(info.params[1].default_value, "3");
+  EXPECT_TRUE(fs::path(info.path).is_absolute());
+}
+
+TEST(PluginHost, CreatesProductWithValidatedParameters) {
+  PluginHost host = test_host();
+  auto wm = host.create<lwm::WorldModel>("world_model", "good", {{"greeting", "hi"}, {"count", "7"}});
+  EXPECT_EQ(wm->label(), "test:good:hi:7");
+  auto defaults = host.create<lwm::WorldModel>("world_model", "good");
+  EXPECT_EQ(defaults->label(), "test:good:hello:3");
+}
+
+TEST(PluginHost, UnknownParameterNamesClosestDeclaredKey) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.create<lwm::WorldModel>("world_model", "good", {{"cuont", "1"}}); });
+  EXPECT_NE(msg.find("has no parameter 'cuont'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'count'"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, MalformedValuesAreRejectedByType) {
+  PluginHost host = test_host();
+  EXPECT_NE(error_of([&] { host.create<lwm::WorldModel>("world_model", "good", {{"count", "3.5"}}); })
+                .find("is not an integer"), std::string::npos);
+  EXPECT_NE(error_of([&] { host.create<lwm::WorldModel>("world_model", "good", {{"ratio", "nan"}}); })
+                .find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of([&] { host.create<lwm::WorldModel>("world_model", "good", {{"enabled", "maybe"}}); })
+                .find("not a boolean"), std::string::npos);
+}
+
+TEST(PluginHost, MissingPluginListsSearchPathAvailableAndClosest) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("world_model", "godo"); });
+  EXPECT_NE(msg.find("no world_model plugin named 'godo'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(LWM_TEST_PLUGIN_DIR), std::string::npos) << msg;
+  EXPECT_NE(msg.find("available:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'good'?"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, UnknownKindIsAnError) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("wordl_model", "good"); });
+  EXPECT_NE(msg.find("unknown plugin kind 'wordl_model'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'world_model'"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, WrongAbiIsRefusedBeforeUse) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("world_model", "wrong_abi"); });
+  EXPECT_NE(msg.find("built against plugin ABI 999, this host is ABI 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lwm_world_model_wrong_abi.so"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, UnresolvedSymbolFailsAtLoadUnderRtldNow) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("world_model", "unresolved"); });
+  EXPECT_NE(msg.find("undefined symbol"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lwm_test_function_that_does_not_exist"), std::string::npos) << msg;
+  // Listing still works: the broken library is a problem, not a crash.
+  bool listed = false;
+  for (const auto& p : host.problems()) listed |= p.find("lwm_world_model_unresolved.so") != std::string::npos;
+  EXPECT_TRUE(listed);
+}
+
+TEST(PluginHost, DuplicateNameInOneFolderIsAmbiguous) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("world_model", "duplicate"); });
+  EXPECT_NE(msg.find("two libraries in one folder declare the same plugin"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lwm_world_model_duplicate.so"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("lwm_world_model_duplicate_copy.so"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, EarlierFolderShadowsLaterOne) {
+  fs::path copy = fs::temp_directory_path() / ("lwm-shadow-" + std::to_string(::getpid()));
+  fs::create_directories(copy);
+  fs::copy_file(fs::path(LWM_TEST_PLUGIN_DIR) / "lwm_world_model_good.so", copy / "lwm_world_model_good.so",
+                fs::copy_options::overwrite_existing);
+  {
+    PluginHost host({copy, LWM_TEST_PLUGIN_DIR});
+    const lwm::PluginInfo& info = host.find("world_model", "good");
+    EXPECT_EQ(info.path.parent_path(), fs::weakly_canonical(copy));
+    ASSERT_EQ(info.shadows.size(), 1u);
+  }
+  fs::remove_all(copy);
+}
+
+TEST(PluginHost, ThrowingFactoryBecomesLoadErrorWithItsMessage) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.create<lwm::WorldModel>("world_model", "throwing"); });
+  EXPECT_NE(msg.find("its factory failed"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("deliberate failure in the constructor"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, WrongInterfaceIsRefused) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.create<lwm::CodeSpace>("world_model", "good"); });
+  EXPECT_NE(msg.find("does not implement"), std::string::npos) << msg;
+}
+
+TEST(PluginHost, ProductsOutliveTheHostAndHoldTheirLibrary) {
+  std::shared_ptr<lwm::WorldModel> wm;
+  {
+    PluginHost host = test_host();
+    wm = host.create<lwm::WorldModel>("world_model", "outlive");
+  }
+  // The host (and every handle it had) is gone; the product still runs code of its library.
+  lwm::ProgramRequest req;
+  EXPECT_EQ(wm->propose(req).program.source, "-- from outlive: still here");
+  EXPECT_TRUE(mapped("lwm_world_model_outlive.so"));
+  wm.reset();
+  // Built with -fno-gnu-unique, the library really goes away with its last product: this is
+  // what would have crashed had the product not held it.
+  EXPECT_FALSE(mapped("lwm_world_model_outlive.so"));
+}
+
+TEST(PluginHost, SearchPathOrderIsCliThenEnvThenBesideExecutable) {
+  ::setenv("LWM_PLUGIN_PATH", "/tmp/lwm-env-a:/tmp/lwm-env-b", 1);
+  auto path = PluginHost::default_search_path({"/tmp/lwm-cli"});
+  ::unsetenv("LWM_PLUGIN_PATH");
+  ASSERT_EQ(path.size(), 4u);
+  EXPECT_EQ(path[0], fs::path("/tmp/lwm-cli"));
+  EXPECT_EQ(path[1], fs::path("/tmp/lwm-env-a"));
+  EXPECT_EQ(path[2], fs::path("/tmp/lwm-env-b"));
+  EXPECT_EQ(path[3].filename(), "plugins");
+  EXPECT_EQ(path[3].parent_path().filename(), "lwm");
+}
