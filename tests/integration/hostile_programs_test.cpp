@@ -1,0 +1,74 @@
+// Programs that misbehave on some initial states: each such episode ends with a clear error in
+// under 2 seconds, and the run goes on to the next episode.
+#include <lwm/plugin_host.hpp>
+#include <lwm/unit.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A reach program that behaves on goals with x <= 0 and misbehaves (with `bad`) otherwise.
+std::string program(const std::string& bad) {
+  return "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
+         "  if goal[1] > 0 then\n" + bad + "\n  end\n"
+         "  return { { {init_ee[1], init_ee[2], init_ee[3]}, init_obj, goal, 0 },\n"
+         "           { {goal[1], goal[2], goal[3]}, init_obj, goal, 0 } }\n"
+         "end\n";
+}
+
+struct Outcome {
+  int good = 0, bad = 0, success = 0;
+  double worst_bad_s = 0;
+  std::string feedback;
+};
+
+Outcome run_with(const std::string& bad) {
+  fs::path dir = fs::temp_directory_path() / ("lwm-hostile-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "metaworld");
+  std::ofstream(dir / "metaworld" / "reach.lua") << program(bad);
+  lwm::PluginHost host({LWM_PLUGIN_DIR});
+  lwm::PipelineConfig c = lwm::load_pipeline(fs::path(LWM_CONFIG_DIR) / "pipelines" / "lwm.xml");
+  lwm::apply_overrides(c, {}, {"task.name=metaworld/reach", "run.episodes=8", "run.seed=3",
+                               "world_model.programs=" + dir.string()});
+  lwm::validate_pipeline(c, host);
+  lwm::RunReport r = lwm::run_unit(host, c);
+  Outcome o;
+  for (const auto& e : r.episodes) {
+    if (e.goal.x() > 0) {
+      ++o.bad;
+      EXPECT_EQ(e.status, "program_error") << e.feedback;
+      o.worst_bad_s = std::max(o.worst_bad_s, e.wall_s);
+      o.feedback = e.feedback;
+    } else {
+      ++o.good;
+      o.success += e.success ? 1 : 0;
+    }
+  }
+  fs::remove_all(dir);
+  return o;
+}
+
+void expect_contained(const Outcome& o, const std::string& text) {
+  EXPECT_GT(o.bad, 0);
+  EXPECT_GT(o.good, 0);
+  EXPECT_EQ(o.success, o.good) << "the well-behaved episodes after a bad one must still run";
+  EXPECT_LT(o.worst_bad_s, 2.0);
+  EXPECT_NE(o.feedback.find(text), std::string::npos) << o.feedback;
+}
+
+}  // namespace
+
+TEST(HostilePrograms, EndlessLoop) { expect_contained(run_with("while true do end"), "time"); }
+TEST(HostilePrograms, UnboundedAllocation) {
+  expect_contained(run_with("local t = {} local s = 'x' while true do s = s .. s t[#t+1] = s end"), "memory");
+}
+TEST(HostilePrograms, OsExecute) { expect_contained(run_with("os.execute('touch /tmp/lwm-pwned')"), "os"); }
+TEST(HostilePrograms, IoOpen) { expect_contained(run_with("io.open('/etc/passwd')"), "io"); }
+TEST(HostilePrograms, LoadBytecode) {
+  expect_contained(run_with("local f = load(string.char(27) .. 'Lua') f()"), "load");
+}
