@@ -50,6 +50,11 @@ struct Sandbox::Context {
   // Memory accounting (bytes currently allocated by this state).
   std::size_t used = 0;
   std::size_t peak = 0;
+  struct {
+    bool pending;
+    void* ptr;
+    std::size_t osize, nsize;
+  } refused = {false, nullptr, 0, 0};  // the last request refused, to recognise Lua's retry
   // Run state.
   bool armed = false;
   bool headroom = false;  // set by the message handler so it can build its text
@@ -94,8 +99,13 @@ void* sandbox_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
     const bool lenient = c->headroom || c->tripped != Limit::none;
     const std::size_t cap = c->config.memory_bytes + (lenient ? kHeadroom : 0);
     if (c->used - old + nsize > cap) {
-      if (c->armed && c->tripped == Limit::none) c->tripped = Limit::memory;
-      return nullptr;  // Lua collects garbage, retries once, then raises a memory error
+      // Lua answers a refusal with an emergency collection and one retry of the same request;
+      // only when that fails too is the program really over the cap (and Lua raises).
+      const bool retry = c->refused.pending && c->refused.ptr == ptr &&
+                         c->refused.osize == osize && c->refused.nsize == nsize;
+      c->refused = {true, ptr, osize, nsize};
+      if (retry && c->armed && c->tripped == Limit::none) c->tripped = Limit::memory;
+      return nullptr;
     }
     // Instructions that handle megabytes (concatenation, string.rep, table growth) can be slow
     // enough that the hook comes late; their big allocations are a second place to look.
@@ -108,6 +118,7 @@ void* sandbox_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
   if (p == nullptr) return nsize <= old ? ptr : nullptr;  // a shrink must never fail
   c->used = c->used - old + nsize;
   if (c->used > c->peak) c->peak = c->used;
+  if (nsize > old) c->refused.pending = false;
   return p;
 }
 
