@@ -187,6 +187,15 @@ TEST(CodespaceLua, SyntaxErrorNamesTheLine) {
   EXPECT_HAS(fb, "program:3: unexpected symbol near 'return'");
 }
 
+TEST(CodespaceLua, MarkdownFencesGetAHint) {
+  EXPECT_HAS(compile_error(std::string("```lua\n") + kGood + "```\n"), "markdown fences");
+}
+
+TEST(CodespaceLua, CallFeedbackNamesTheArguments) {
+  EXPECT_HAS(call_error(sometimes("error('no')"), state(0.2)),
+             "(called as generate_trajectory({0.1, 0.7, 0.06}, {0.2, 0.8, 0.2}, {0, 0.6, 0.2}, 0))");
+}
+
 TEST(CodespaceLua, RuntimeErrorAtTopLevel) {
   const std::string fb = compile_error("local a = nil\nlocal b = a.field\n");
   EXPECT_HAS(fb, "top-level code raised an error");
@@ -205,7 +214,7 @@ end
 )");
   EXPECT_HAS(fb, "generate_trajectory raised an error: program:3: attempt to perform arithmetic on a nil value (field 'z')");
   EXPECT_HAS(fb, "at program:3 in function 'lift'");
-  EXPECT_HAS(fb, "at program:6 in ");
+  EXPECT_HAS(fb, "at program:6 in function 'generate_trajectory'");
 }
 
 TEST(CodespaceLua, ErrorWithNonStringValue) {
@@ -327,7 +336,7 @@ end
 TEST(CodespaceLua, EndlessLoopHitsInstructionBudget) {
   Contained c = contain("while true do end");
   EXPECT_HAS(c.feedback, "generate_trajectory was stopped: instruction budget exceeded");
-  EXPECT_HAS(c.feedback, "at program:3 in ");
+  EXPECT_HAS(c.feedback, "at program:3 in function 'generate_trajectory'");
   EXPECT_LT(c.seconds, 2.0);
   EXPECT_TRUE(c.good_after);
 }

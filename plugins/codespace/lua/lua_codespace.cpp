@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -34,6 +35,20 @@ std::string with_log(std::string text, const std::string& log) {
   return text;
 }
 
+std::string vec_text(const Vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "{%.4g, %.4g, %.4g}", v.x(), v.y(), v.z());
+  return buf;
+}
+
+/// The arguments of a failed call, so the world model can tell which situations break it.
+std::string arguments_text(const State& s) {
+  char g[32];
+  std::snprintf(g, sizeof g, "%.4g", s.gripper);
+  return "\n(called as generate_trajectory(" + vec_text(s.obj) + ", " + vec_text(s.goal) + ", " +
+         vec_text(s.ee) + ", " + g + "))";
+}
+
 struct Settings {
   SandboxConfig sandbox;
   std::size_t max_waypoints = 1000;
@@ -54,14 +69,14 @@ class LuaTrajectoryFn final : public TrajectoryFn {
         const char* what = run.kind == RunOutcome::Kind::limit
                                ? "generate_trajectory was stopped: "
                                : "generate_trajectory raised an error: ";
-        result.feedback = with_log(what + run.message, sandbox_->log());
+        result.feedback = with_log(what + run.message + arguments_text(initial), sandbox_->log());
         return result;
       }
       TrajectoryReading reading =
           read_trajectory(sandbox_->state(), sandbox_->result_index(), rules_);
       sandbox_->release_results();
       if (!reading.ok()) {
-        result.feedback = with_log(reading.feedback(), sandbox_->log());
+        result.feedback = with_log(reading.feedback() + arguments_text(initial), sandbox_->log());
         return result;
       }
       result.ok = true;
@@ -149,6 +164,8 @@ class LuaCodeSpace final : public CodeSpace {
         break;
       case RunOutcome::Kind::syntax:
         result.feedback = "the program does not compile: " + run.message;
+        if (program.source.find("```") != std::string::npos)
+          result.feedback += " (the text contains ``` markdown fences: send only the Lua code)";
         return result;
       case RunOutcome::Kind::runtime:
         result.feedback = with_log(

@@ -73,6 +73,8 @@ struct Sandbox::Context {
   const State* call_state = nullptr;
   const char* bind_name = nullptr;
   int bind_type = LUA_TNONE;
+  std::string entry_name;  // the bound function, named in tracebacks (Lua cannot name a
+  int entry_line = -1;     // function called from C)
 };
 
 namespace {
@@ -184,9 +186,9 @@ int message_handler(lua_State* L) {
     if (std::strcmp(ar.what, "main") == 0) {
       std::snprintf(line, sizeof line, "\n  at %s:%d in the top-level code", ar.short_src,
                     ar.currentline);
-    } else if (ar.name != nullptr) {
+    } else if (ar.name != nullptr || ar.linedefined == c->entry_line) {
       std::snprintf(line, sizeof line, "\n  at %s:%d in function '%s'", ar.short_src,
-                    ar.currentline, ar.name);
+                    ar.currentline, ar.name != nullptr ? ar.name : c->entry_name.c_str());
     } else {
       std::snprintf(line, sizeof line, "\n  at %s:%d in the function defined at line %d",
                     ar.short_src, ar.currentline, ar.linedefined);
@@ -437,6 +439,10 @@ int bind_trampoline(lua_State* L) {
   lua_pushstring(L, c->bind_name);
   c->bind_type = lua_rawget(L, -2);
   if (c->bind_type == LUA_TFUNCTION) {
+    lua_Debug ar;
+    lua_pushvalue(L, -1);
+    lua_getinfo(L, ">S", &ar);
+    c->entry_line = ar.linedefined;
     if (c->fn_ref != LUA_NOREF) luaL_unref(L, LUA_REGISTRYINDEX, c->fn_ref);
     c->fn_ref = luaL_ref(L, LUA_REGISTRYINDEX);
   }
@@ -614,6 +620,7 @@ std::string Sandbox::bind_function(const std::string& name) {
   Context* c = ctx_.get();
   c->bind_name = name.c_str();
   c->bind_type = LUA_TNONE;
+  c->entry_name = name;
   arm();
   lua_pushcfunction(L_, bind_trampoline);
   lua_pushlightuserdata(L_, c);
