@@ -50,6 +50,10 @@ struct Joint {
   double friction = 0.0;    ///< joint friction force/torque
   double max_velocity = 0.0;  ///< 0: none
   double max_effort = 0.0;    ///< 0: none
+  /// URDF <mimic>: this joint should follow multiplier * q(mimic) + offset. Informational: the
+  /// physics keeps the joint independent; controllers drive both.
+  std::string mimic;
+  double mimic_multiplier = 1.0, mimic_offset = 0.0;
 };
 
 /// A named point on a body (e.g. a handle, a goal marker, the tool centre point).
@@ -75,6 +79,9 @@ struct RobotRef {
   std::string name;               ///< e.g. "arm"
   std::filesystem::path urdf;     ///< resolved against the assets folder
   Pose base;                      ///< base link pose in the world
+  /// The URDF links as bodies, filled by load_scene: links[0] is the base link (parent "", fixed
+  /// to the world, pose = base), parents before children. Link names are scene-wide names.
+  std::vector<Body> links;
 };
 
 struct SceneDesc {
@@ -83,13 +90,18 @@ struct SceneDesc {
   Vec3 gravity{0.0, 0.0, -9.81};
   std::vector<Body> bodies;       ///< parents before children
   std::vector<RobotRef> robots;
+  /// A body or robot link by name; nullptr when there is none.
   const Body* find(const std::string& body) const;
 };
 
 /// Reads a scene XML file. Throws lwm::ConfigError naming the file, line and element/attribute.
 SceneDesc load_scene(const std::filesystem::path& file, const std::filesystem::path& assets);
 
-/// Reads a URDF robot into bodies (links) with hinge/slide/fixed joints, the base link first.
+/// Reads a URDF robot into bodies (links) with hinge/slide/fixed joints, the base link first,
+/// parents before children. Only primitive collision shapes (box, sphere, cylinder); a cylinder
+/// <collision name="capsule..."> becomes a capsule of that radius and straight length, and a
+/// link's <contact><lateral_friction value=".."/></contact> (the PyBullet convention) sets the
+/// friction of its shapes. Throws lwm::ConfigError naming the file, line and element.
 std::vector<Body> load_urdf(const std::filesystem::path& file);
 
 }  // namespace lwm

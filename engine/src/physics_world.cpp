@@ -1,0 +1,789 @@
+// PhysicsWorld: a SceneDesc turned into a Bullet btMultiBodyDynamicsWorld (double precision).
+//
+// Topology, decided once in the constructor:
+//  - bodies hanging by fixed joints are lumped into the nearest moving ancestor (a "node");
+//  - a tree fixed to the world with no moving joint becomes static collision objects;
+//  - a tree fixed to the world with hinge/slide joints becomes one fixed-base btMultiBody whose
+//    links are its moving nodes;
+//  - a free root becomes a btRigidBody.
+// Bullet objects are rebuilt from that plan by reset(), so no solver or contact cache survives an
+// episode. Each Bullet frame is the node's centre of mass on its principal axes; poses of scene
+// bodies are that frame times a fixed offset.
+#include <lwm/error.hpp>
+#include <lwm/physics.hpp>
+
+#include "mass_properties.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace lwm {
+
+namespace {
+
+btVector3 bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+btTransform bt(const Eigen::Isometry3d& t) {
+  return btTransform(bt(Eigen::Quaterniond(t.linear()).normalized()), bt(Vec3(t.translation())));
+}
+Eigen::Isometry3d eig(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = eig(t.getOrigin());
+  return out;
+}
+Pose to_pose(const Eigen::Isometry3d& t) {
+  Pose p;
+  p.pos = t.translation();
+  p.rot = Eigen::Quaterniond(t.linear()).normalized();
+  return p;
+}
+Eigen::Isometry3d frame(const Vec3& pos, const Eigen::Quaterniond& rot) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = rot.toRotationMatrix();
+  t.translation() = pos;
+  return t;
+}
+
+// Per collision object: the friction of each compound child, and which body/shape it came from.
+struct ColliderInfo {
+  std::vector<double> friction;
+  std::vector<int> body, shape;
+  int pick(int index) const {
+    return (index >= 0 && index < static_cast<int>(friction.size())) ? index : 0;
+  }
+};
+
+// Contact friction is the larger of the two shapes' frictions (as in MuJoCo, which Meta-World
+// numbers assume), per compound child; Bullet's default would multiply them per object.
+bool combine_friction(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
+                      const btCollisionObjectWrapper* w1, int, int index1) {
+  auto friction = [](const btCollisionObjectWrapper* w, int index) {
+    const auto* info = static_cast<const ColliderInfo*>(w->getCollisionObject()->getUserPointer());
+    if (info == nullptr || info->friction.empty()) return w->getCollisionObject()->getFriction();
+    return info->friction[info->pick(index)];
+  };
+  cp.m_combinedFriction = std::max(friction(w0, index0), friction(w1, index1));
+  cp.m_combinedRestitution = 0;
+  return true;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  // ---- the plan (fixed for the life of the world)
+  enum class Kind { fixed, rigid, base, link };
+  struct Node {
+    Kind kind = Kind::fixed;
+    int body = -1;                 // the node's own body
+    std::vector<int> members;      // bodies lumped here, own body first
+    std::vector<Eigen::Isometry3d> member_pose;  // node body frame -> member body frame
+    int parent = -1;               // parent node (links)
+    int tree = -1, link = -1;      // multibody and link index (-1: base)
+    double mass = 0.0;
+    Vec3 moments = Vec3::Zero();
+    Eigen::Isometry3d body_from_frame = Eigen::Isometry3d::Identity();  // Bullet frame in body
+    Eigen::Isometry3d world = Eigen::Isometry3d::Identity();  // initial world pose of the body
+    ColliderInfo collider;
+  };
+  struct Place {
+    int node = -1;
+    Eigen::Isometry3d frame_from_body = Eigen::Isometry3d::Identity();
+  };
+  struct JointRef {
+    int body = -1, node = -1;
+  };
+  struct Tree {
+    int base = -1;             // node
+    std::vector<int> links;    // nodes, link index order
+  };
+
+  SceneDesc scene;
+  PhysicsOptions opt;
+  std::vector<const Body*> bodies;
+  std::map<std::string, int> body_ids, joint_ids, site_ids;
+  std::vector<std::pair<int, Vec3>> sites;
+  std::vector<Node> nodes;
+  std::vector<Place> places;
+  std::vector<JointRef> joints;
+  std::vector<Tree> trees;
+  std::vector<int> rigid_nodes;  // nodes of kind rigid, in order
+
+  // ---- runtime (rebuilt by reset)
+  struct Bullet {
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    btMultiBodyConstraintSolver solver;
+    btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    std::vector<std::unique_ptr<btCollisionShape>> shapes;
+    std::vector<std::unique_ptr<btRigidBody>> rigid;              // statics and free bodies
+    std::vector<std::unique_ptr<btMultiBody>> multibodies;
+    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+    std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+    std::vector<btRigidBody*> node_rigid;                         // per node (rigid kind)
+    std::vector<btMultiBodyJointMotor*> servo;                    // per joint
+    btAlignedObjectArray<btQuaternion> scratch_q;
+    btAlignedObjectArray<btVector3> scratch_v, scratch_v2;
+    btAlignedObjectArray<btScalar> scratch_r;
+    ~Bullet() {
+      for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+      for (auto& c : colliders) world.removeCollisionObject(c.get());
+      for (auto& m : multibodies) world.removeMultiBody(m.get());
+      for (auto& r : rigid) world.removeRigidBody(r.get());
+    }
+  };
+  std::unique_ptr<Bullet> b;
+  std::vector<double> torque, inv_mass;  // per joint
+  double time = 0.0;
+  long steps = 0;
+  bool healthy = true;
+  std::string fault;
+
+  Impl(const SceneDesc& s, const PhysicsOptions& o) : scene(s), opt(o) {
+    if (!(opt.dt > 0)) throw Error("physics: dt must be > 0");
+    plan();
+    rebuild();
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error("physics: scene '" + scene.name + "': " + what);
+  }
+
+  // ------------------------------------------------------------------ plan
+  void plan() {
+    for (const Body& x : scene.bodies) bodies.push_back(&x);
+    for (const RobotRef& r : scene.robots)
+      for (const Body& x : r.links) bodies.push_back(&x);
+    const int n = static_cast<int>(bodies.size());
+    std::vector<int> parent(n, -1), node_of(n, -1);
+    for (int i = 0; i < n; ++i) {
+      const Body& x = *bodies[i];
+      if (!body_ids.emplace(x.name, i).second) fail("duplicate body name '" + x.name + "'");
+      if (!x.parent.empty()) {
+        auto it = body_ids.find(x.parent);
+        if (it == body_ids.end())
+          fail("body '" + x.name + "': parent '" + x.parent + "' is not declared before it");
+        parent[i] = it->second;
+      }
+      for (const Site& s : x.sites) {
+        if (!site_ids.emplace(s.name, static_cast<int>(sites.size())).second)
+          fail("duplicate site name '" + s.name + "'");
+        sites.emplace_back(i, s.pos);
+      }
+    }
+
+    // Nodes: roots, moving bodies and free bodies start one; fixed children join their parent's.
+    places.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const Body& x = *bodies[i];
+      const bool moving = x.joint.type == Joint::Type::hinge || x.joint.type == Joint::Type::slide;
+      if (x.joint.type == Joint::Type::free && parent[i] >= 0)
+        fail("body '" + x.name + "': a free joint only hangs from the world");
+      if (parent[i] < 0 || moving) {
+        Node nd;
+        nd.body = i;
+        nd.members = {i};
+        nd.member_pose = {Eigen::Isometry3d::Identity()};
+        nd.kind = parent[i] < 0 ? (x.joint.type == Joint::Type::free ? Kind::rigid : Kind::fixed)
+                                : Kind::link;
+        nd.parent = parent[i] < 0 ? -1 : node_of[parent[i]];
+        nd.world = parent[i] < 0 ? x.pose.iso()
+                                 : nodes[node_of[parent[i]]].world *
+                                       nodes[node_of[parent[i]]].member_pose[0] *
+                                       pose_in_node(parent[i], node_of) * x.pose.iso();
+        node_of[i] = static_cast<int>(nodes.size());
+        nodes.push_back(nd);
+        if (moving) {
+          if (x.mass <= 0) fail("body '" + x.name + "' moves and needs a mass > 0");
+          joint_ids.emplace(x.joint.name, static_cast<int>(joints.size()));
+          joints.push_back({i, node_of[i]});
+        }
+      } else {
+        const int nd = node_of[parent[i]];
+        node_of[i] = nd;
+        nodes[nd].members.push_back(i);
+        nodes[nd].member_pose.push_back(pose_in_node(parent[i], node_of) * x.pose.iso());
+      }
+    }
+    if (joint_ids.size() != joints.size()) fail("two joints share a name");
+
+    // Trees: a fixed root with moving descendants is a multibody base.
+    std::vector<int> root_of(nodes.size(), -1);
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      root_of[k] = nodes[k].parent < 0 ? static_cast<int>(k) : root_of[nodes[k].parent];
+    std::map<int, int> tree_of_root;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      Node& nd = nodes[k];
+      if (nd.kind != Kind::link) continue;
+      Node& root = nodes[root_of[k]];
+      if (root.kind == Kind::rigid)
+        fail("body '" + bodies[nd.body]->name + "' hangs by a joint from free body '" +
+             bodies[root.body]->name + "' (not supported: give the free body a fixed root)");
+      auto [it, fresh] = tree_of_root.emplace(root_of[k], static_cast<int>(trees.size()));
+      if (fresh) {
+        trees.push_back({root_of[k], {}});
+        root.kind = Kind::base;
+        root.tree = it->second;
+      }
+      nd.tree = it->second;
+      nd.link = static_cast<int>(trees[it->second].links.size());
+      trees[it->second].links.push_back(static_cast<int>(k));
+    }
+
+    for (std::size_t k = 0; k < nodes.size(); ++k) finish_node(static_cast<int>(k));
+    for (int i = 0; i < n; ++i) {
+      const Node& nd = nodes[node_of[i]];
+      places[i].node = node_of[i];
+      const auto it = std::find(nd.members.begin(), nd.members.end(), i);
+      places[i].frame_from_body =
+          nd.body_from_frame.inverse() * nd.member_pose[it - nd.members.begin()];
+    }
+    torque.assign(joints.size(), 0.0);
+    inv_mass.assign(joints.size(), 0.0);
+  }
+
+  // Pose of body i in the frame of its node's own body.
+  Eigen::Isometry3d pose_in_node(int i, const std::vector<int>& node_of) const {
+    const Node& nd = nodes[node_of[i]];
+    const auto it = std::find(nd.members.begin(), nd.members.end(), i);
+    return nd.member_pose[it - nd.members.begin()];
+  }
+
+  // Mass properties, the Bullet frame and the collision children of a node.
+  void finish_node(int k) {
+    Node& nd = nodes[k];
+    MassProps sum;
+    for (std::size_t m = 0; m < nd.members.size(); ++m)
+      sum = combined(sum, transformed(body_mass_props(*bodies[nd.members[m]]), nd.member_pose[m]));
+    nd.mass = sum.mass;
+    if (nd.kind == Kind::rigid || nd.kind == Kind::link) {
+      if (sum.mass <= 0) fail("body '" + bodies[nd.body]->name + "' has no mass");
+      Eigen::Quaterniond rot;
+      principal_axes(sum.inertia, nd.moments, rot);
+      // Featherstone needs positive moments; a point mass gets a tiny sphere's.
+      nd.moments = nd.moments.cwiseMax(1e-9 + 1e-6 * sum.mass);
+      nd.body_from_frame = frame(sum.com, rot);
+    } else {
+      nd.moments = Vec3::Zero();
+      nd.body_from_frame = Eigen::Isometry3d::Identity();  // fixed: frame = body frame
+    }
+    for (std::size_t m = 0; m < nd.members.size(); ++m) {
+      const Body& x = *bodies[nd.members[m]];
+      for (std::size_t s = 0; s < x.shapes.size(); ++s) {
+        if (!x.shapes[s].collide) continue;
+        nd.collider.friction.push_back(x.shapes[s].friction);
+        nd.collider.body.push_back(nd.members[m]);
+        nd.collider.shape.push_back(static_cast<int>(s));
+      }
+    }
+  }
+
+  // ------------------------------------------------------------------ build
+  std::unique_ptr<btCollisionShape> make_shape(const Shape& s) const {
+    std::unique_ptr<btCollisionShape> out;
+    switch (s.type) {
+      case Shape::Type::box: out = std::make_unique<btBoxShape>(bt(s.size)); break;
+      case Shape::Type::sphere: out = std::make_unique<btSphereShape>(s.size.x()); break;
+      case Shape::Type::cylinder:
+        out = std::make_unique<btCylinderShapeZ>(btVector3(s.size.x(), s.size.x(), s.size.y()));
+        break;
+      case Shape::Type::capsule:
+        out = std::make_unique<btCapsuleShapeZ>(s.size.x(), 2 * s.size.y());
+        break;
+    }
+    if (s.type == Shape::Type::box || s.type == Shape::Type::cylinder) {
+      // Bullet's default margin (4 cm) is larger than small objects; boxes and cylinders keep
+      // their outer size when the margin changes.
+      const double smallest = s.type == Shape::Type::box ? s.size.minCoeff()
+                                                         : std::min(s.size.x(), s.size.y());
+      out->setMargin(std::min(opt.collision_margin, 0.25 * smallest));
+    }
+    return out;
+  }
+
+  // The collision shape of a node in its Bullet frame; nullptr when it has no colliding shape.
+  btCollisionShape* node_shape(int k) {
+    const Node& nd = nodes[k];
+    struct Child {
+      const Shape* shape;
+      Eigen::Isometry3d pose;
+    };
+    std::vector<Child> children;
+    for (std::size_t c = 0; c < nd.collider.body.size(); ++c) {
+      const int body = nd.collider.body[c];
+      const Shape& s = bodies[body]->shapes[nd.collider.shape[c]];
+      children.push_back({&s, places[body].frame_from_body * s.pose.iso()});
+    }
+    if (children.empty()) return nullptr;
+    if (children.size() == 1 && children[0].pose.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
+      b->shapes.push_back(make_shape(*children[0].shape));
+      return b->shapes.back().get();
+    }
+    auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(children.size()));
+    for (const Child& c : children) {
+      b->shapes.push_back(make_shape(*c.shape));
+      compound->addChildShape(bt(c.pose), b->shapes.back().get());
+    }
+    b->shapes.push_back(std::move(compound));
+    return b->shapes.back().get();
+  }
+
+  void set_collider(btCollisionObject* col, int k) {
+    const Node& nd = nodes[k];
+    col->setUserPointer(const_cast<ColliderInfo*>(&nd.collider));
+    col->setUserIndex(k);
+    col->setFriction(nd.collider.friction.empty() ? 1.0 : nd.collider.friction[0]);
+    col->setRestitution(0);
+    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  }
+
+  void rebuild() {
+    b.reset();
+    b = std::make_unique<Bullet>();
+    gContactAddedCallback = combine_friction;
+    b->world.setGravity(bt(scene.gravity));
+    btContactSolverInfo& info = b->world.getSolverInfo();
+    info.m_numIterations = opt.solver_iterations;
+    info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // determinism
+    // One solver group for everything: constraints on links without a collider would otherwise
+    // fall outside every island and never be solved.
+    b->world.getSimulationIslandManager()->setSplitIslands(false);
+    b->node_rigid.assign(nodes.size(), nullptr);
+    b->servo.assign(joints.size(), nullptr);
+
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const Node& nd = nodes[k];
+      if (nd.kind == Kind::fixed) {
+        // One static object per shape: no compound needed, exact per-shape friction.
+        const Eigen::Isometry3d world = nd.world;
+        for (std::size_t c = 0; c < nd.collider.body.size(); ++c) {
+          const int body = nd.collider.body[c];
+          const Shape& s = bodies[body]->shapes[nd.collider.shape[c]];
+          b->shapes.push_back(make_shape(s));
+          btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, b->shapes.back().get());
+          auto rb = std::make_unique<btRigidBody>(ci);
+          rb->setWorldTransform(bt(world * places[body].frame_from_body * s.pose.iso()));
+          set_collider(rb.get(), static_cast<int>(k));
+          rb->setUserPointer(nullptr);  // single shape: its own friction
+          rb->setFriction(s.friction);
+          rb->setUserIndex2(static_cast<int>(c));
+          b->world.addRigidBody(rb.get());
+          b->rigid.push_back(std::move(rb));
+        }
+      } else if (nd.kind == Kind::rigid) {
+        btCollisionShape* shape = node_shape(static_cast<int>(k));
+        if (shape == nullptr) {
+          b->shapes.push_back(std::make_unique<btCompoundShape>());
+          shape = b->shapes.back().get();
+        }
+        btRigidBody::btRigidBodyConstructionInfo ci(nd.mass, nullptr, shape, bt(nd.moments));
+        auto rb = std::make_unique<btRigidBody>(ci);
+        rb->setWorldTransform(bt(nd.world * nd.body_from_frame));
+        rb->setActivationState(DISABLE_DEACTIVATION);
+        rb->setDamping(0, 0);
+        rb->setSleepingThresholds(0, 0);
+        set_collider(rb.get(), static_cast<int>(k));
+        b->world.addRigidBody(rb.get());
+        b->node_rigid[k] = rb.get();
+        b->rigid.push_back(std::move(rb));
+      }
+    }
+    for (std::size_t t = 0; t < trees.size(); ++t) build_tree(static_cast<int>(t));
+    for (std::size_t j = 0; j < joints.size(); ++j) build_joint(static_cast<int>(j));
+
+    std::fill(torque.begin(), torque.end(), 0.0);
+    std::fill(inv_mass.begin(), inv_mass.end(), 0.0);
+    time = 0.0;
+    steps = 0;
+    healthy = true;
+    fault.clear();
+  }
+
+  void build_tree(int t) {
+    const Tree& tr = trees[t];
+    const Node& base = nodes[tr.base];
+    auto mb = std::make_unique<btMultiBody>(static_cast<int>(tr.links.size()), 0.0,
+                                            btVector3(0, 0, 0), true, false);
+    mb->setBaseWorldTransform(bt(base.world));
+    for (std::size_t i = 0; i < tr.links.size(); ++i) {
+      const Node& nd = nodes[tr.links[i]];
+      const Node& par = nodes[nd.parent];
+      const Body& x = *bodies[nd.body];
+      // Joint pivot = origin of the link's body; all vectors below go into Bullet frames.
+      const Eigen::Isometry3d parent_from_body =
+          par.member_pose[std::find(par.members.begin(), par.members.end(),
+                                    parent_body(nd.body)) - par.members.begin()] *
+          x.pose.iso();
+      const Eigen::Matrix3d qp = par.body_from_frame.linear(), qi = nd.body_from_frame.linear();
+      const Vec3 cp = par.body_from_frame.translation(), ci = nd.body_from_frame.translation();
+      const Eigen::Matrix3d rot_parent_to_this = qi.transpose() * parent_from_body.linear().transpose() * qp;
+      const Vec3 parent_com_to_pivot = qp.transpose() * (parent_from_body.translation() - cp);
+      const Vec3 pivot_to_com = qi.transpose() * ci;
+      const Vec3 axis = qi.transpose() * x.joint.axis.normalized();
+      const int parent_link = par.kind == Kind::base ? -1 : par.link;
+      const btQuaternion q = bt(Eigen::Quaterniond(rot_parent_to_this).normalized());
+      if (x.joint.type == Joint::Type::hinge)
+        mb->setupRevolute(static_cast<int>(i), nd.mass, bt(nd.moments), parent_link, q, bt(axis),
+                          bt(parent_com_to_pivot), bt(pivot_to_com), true);
+      else
+        mb->setupPrismatic(static_cast<int>(i), nd.mass, bt(nd.moments), parent_link, q, bt(axis),
+                           bt(parent_com_to_pivot), bt(pivot_to_com), true);
+    }
+    mb->finalizeMultiDof();
+    mb->setLinearDamping(0);
+    mb->setAngularDamping(0);
+    mb->setHasSelfCollision(false);  // robots: no self contact (as Meta-World's mocap arm)
+    mb->setMaxCoordinateVelocity(1e4);  // let runaways show instead of being hidden by a clamp
+    mb->setCanSleep(false);
+    b->world.addMultiBody(mb.get());
+
+    if (btCollisionShape* shape = node_shape(tr.base)) {
+      auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), -1);
+      col->setCollisionShape(shape);
+      col->setWorldTransform(bt(base.world));
+      col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      set_collider(col.get(), tr.base);
+      b->world.addCollisionObject(col.get(), btBroadphaseProxy::StaticFilter,
+                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      mb->setBaseCollider(col.get());
+      b->colliders.push_back(std::move(col));
+    }
+    for (std::size_t i = 0; i < tr.links.size(); ++i) {
+      btCollisionShape* shape = node_shape(tr.links[i]);
+      if (shape == nullptr) continue;
+      auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), static_cast<int>(i));
+      col->setCollisionShape(shape);
+      set_collider(col.get(), tr.links[i]);
+      col->setActivationState(DISABLE_DEACTIVATION);
+      b->world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
+                                  btBroadphaseProxy::AllFilter);
+      mb->getLink(static_cast<int>(i)).m_collider = col.get();
+      b->colliders.push_back(std::move(col));
+    }
+    mb->forwardKinematics(b->scratch_q, b->scratch_v);
+    mb->updateCollisionObjectWorldTransforms(b->scratch_q, b->scratch_v);
+    b->multibodies.push_back(std::move(mb));
+  }
+
+  int parent_body(int body) const { return body_ids.at(bodies[body]->parent); }
+
+  void build_joint(int j) {
+    const Node& nd = nodes[joints[j].node];
+    btMultiBody* mb = b->multibodies[nd.tree].get();
+    const Joint& jt = bodies[joints[j].body]->joint;
+    if (jt.limited) {
+      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, nd.link, jt.lower, jt.upper);
+      b->world.addMultiBodyConstraint(c.get());
+      b->constraints.push_back(std::move(c));
+    }
+    if (jt.friction > 0) {  // dry friction: a velocity motor towards 0 with bounded force
+      auto c = std::make_unique<btMultiBodyJointMotor>(mb, nd.link, 0.0, jt.friction * opt.dt);
+      b->world.addMultiBodyConstraint(c.get());
+      b->constraints.push_back(std::move(c));
+    }
+    auto servo = std::make_unique<btMultiBodyJointMotor>(mb, nd.link, 0.0, 0.0);  // off
+    b->servo[j] = servo.get();
+    b->world.addMultiBodyConstraint(servo.get());
+    b->constraints.push_back(std::move(servo));
+  }
+
+  // ------------------------------------------------------------------ step
+  btMultiBody* mb_of(int j) const { return b->multibodies[nodes[joints[j].node].tree].get(); }
+  int link_of(int j) const { return nodes[joints[j].node].link; }
+
+  void apply_joint_forces() {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const Joint& jt = bodies[joints[j].body]->joint;
+      double tau = torque[j];
+      if (jt.damping > 0 || jt.stiffness > 0) {
+        // Spring and damper, implicit in the joint's own velocity so that stiff or heavily
+        // damped fixtures stay stable at any step size.
+        btMultiBody* mb = mb_of(static_cast<int>(j));
+        const int l = link_of(static_cast<int>(j));
+        const double q = mb->getJointPos(l), v = mb->getJointVel(l), h = opt.dt;
+        const double c = jt.damping + jt.stiffness * h;
+        tau += -(c * v + jt.stiffness * (q - jt.spring_ref)) / (1.0 + c * h * inv_mass[j]);
+      }
+      if (tau != 0.0) mb_of(static_cast<int>(j))->addJointTorque(link_of(static_cast<int>(j)), tau);
+    }
+  }
+
+  // Diagonal of the inverse joint-space mass matrix, for the implicit springs and dampers.
+  void update_inverse_mass() {
+    std::vector<btScalar> force, out;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const Joint& jt = bodies[joints[j].body]->joint;
+      if (jt.damping <= 0 && jt.stiffness <= 0) continue;
+      btMultiBody* mb = mb_of(static_cast<int>(j));
+      const int l = link_of(static_cast<int>(j));
+      const int dofs = 6 + mb->getNumDofs();
+      force.assign(dofs, 0.0);
+      out.assign(dofs, 0.0);
+      const int dof = 6 + mb->getLink(l).m_dofOffset;
+      force[dof] = 1.0;
+      mb->calcAccelerationDeltasMultiDof(force.data(), out.data(), b->scratch_r, b->scratch_v2);
+      inv_mass[j] = std::isfinite(out[dof]) ? std::max(0.0, static_cast<double>(out[dof])) : 0.0;
+    }
+  }
+
+  void step() {
+    if (!healthy) return;
+    apply_joint_forces();
+    b->world.stepSimulation(opt.dt, 0, opt.dt);
+    for (auto& mb : b->multibodies) mb->forwardKinematics(b->scratch_q, b->scratch_v);
+    time += opt.dt;
+    ++steps;
+    check_health();
+    if (healthy) update_inverse_mass();
+  }
+
+  void check_health() {
+    std::ostringstream why;
+    for (std::size_t j = 0; j < joints.size() && healthy; ++j) {
+      const double q = mb_of(static_cast<int>(j))->getJointPos(link_of(static_cast<int>(j)));
+      const double v = mb_of(static_cast<int>(j))->getJointVel(link_of(static_cast<int>(j)));
+      const bool slide = bodies[joints[j].body]->joint.type == Joint::Type::slide;
+      const double limit = slide ? opt.max_linear_speed : opt.max_angular_speed;
+      if (!std::isfinite(q) || !std::isfinite(v) || std::abs(v) > limit) {
+        why << "joint '" << bodies[joints[j].body]->joint.name << "' q=" << q << " v=" << v;
+        healthy = false;
+      }
+    }
+    for (std::size_t k = 0; k < nodes.size() && healthy; ++k) {
+      const btRigidBody* rb = b->node_rigid[k];
+      if (rb == nullptr) continue;
+      const Vec3 p = eig(rb->getWorldTransform().getOrigin());
+      const Vec3 v = eig(rb->getLinearVelocity()), w = eig(rb->getAngularVelocity());
+      if (!p.allFinite() || !v.allFinite() || !w.allFinite() || v.norm() > opt.max_linear_speed ||
+          w.norm() > opt.max_angular_speed) {
+        why << "body '" << bodies[nodes[k].body]->name << "' speed " << v.norm() << " m/s, "
+            << w.norm() << " rad/s";
+        healthy = false;
+      }
+    }
+    if (!healthy) {
+      std::ostringstream m;
+      m << "physics blew up at t=" << time << " s (step " << steps << "): " << why.str();
+      fault = m.str();
+    }
+  }
+
+  // ------------------------------------------------------------------ queries
+  Eigen::Isometry3d frame_world(int k) const {
+    const Node& nd = nodes[k];
+    switch (nd.kind) {
+      case Kind::fixed: return nd.world;
+      case Kind::rigid: return eig(b->node_rigid[k]->getWorldTransform());
+      case Kind::base: return eig(b->multibodies[nd.tree]->getBaseWorldTransform());
+      case Kind::link: return eig(b->multibodies[nd.tree]->getLink(nd.link).m_cachedWorldTransform);
+    }
+    return Eigen::Isometry3d::Identity();
+  }
+
+  // Linear and angular velocity of a node's Bullet frame origin, world.
+  void frame_velocity(int k, Vec3& v, Vec3& w) const {
+    const Node& nd = nodes[k];
+    v.setZero();
+    w.setZero();
+    if (nd.kind == Kind::rigid) {
+      v = eig(b->node_rigid[k]->getLinearVelocity());
+      w = eig(b->node_rigid[k]->getAngularVelocity());
+    } else if (nd.kind == Kind::link) {
+      const btMultiBody* mb = b->multibodies[nd.tree].get();
+      std::vector<btVector3> om(mb->getNumLinks() + 1), ve(mb->getNumLinks() + 1);
+      mb->compTreeLinkVelocities(om.data(), ve.data());  // in each link's own frame
+      const Eigen::Matrix3d r = frame_world(k).linear();
+      v = r * eig(ve[nd.link + 1]);
+      w = r * eig(om[nd.link + 1]);
+    }
+  }
+
+  void check_body(int id) const {
+    if (id < 0 || id >= static_cast<int>(bodies.size()))
+      throw Error("physics: no body with id " + std::to_string(id));
+  }
+  void check_joint(int id) const {
+    if (id < 0 || id >= static_cast<int>(joints.size()))
+      throw Error("physics: no joint with id " + std::to_string(id));
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const SceneDesc& scene, const PhysicsOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::reset() { impl_->rebuild(); }
+void PhysicsWorld::step() { impl_->step(); }
+void PhysicsWorld::step(int n) {
+  for (int i = 0; i < n; ++i) impl_->step();
+}
+double PhysicsWorld::time() const { return impl_->time; }
+long PhysicsWorld::step_count() const { return impl_->steps; }
+bool PhysicsWorld::healthy() const { return impl_->healthy; }
+const std::string& PhysicsWorld::fault() const { return impl_->fault; }
+const SceneDesc& PhysicsWorld::scene() const { return impl_->scene; }
+const PhysicsOptions& PhysicsWorld::options() const { return impl_->opt; }
+
+int PhysicsWorld::body_count() const { return static_cast<int>(impl_->bodies.size()); }
+int PhysicsWorld::body_id(const std::string& name) const {
+  auto it = impl_->body_ids.find(name);
+  return it == impl_->body_ids.end() ? -1 : it->second;
+}
+const std::string& PhysicsWorld::body_name(int id) const { return body(id).name; }
+const Body& PhysicsWorld::body(int id) const {
+  impl_->check_body(id);
+  return *impl_->bodies[id];
+}
+
+Pose PhysicsWorld::body_pose(int id) const {
+  impl_->check_body(id);
+  const Impl::Place& p = impl_->places[id];
+  return to_pose(impl_->frame_world(p.node) * p.frame_from_body);
+}
+
+Vec3 PhysicsWorld::body_linear_velocity(int id) const {
+  impl_->check_body(id);
+  const Impl::Place& p = impl_->places[id];
+  Vec3 v, w;
+  impl_->frame_velocity(p.node, v, w);
+  const Eigen::Isometry3d f = impl_->frame_world(p.node);
+  const Vec3 offset = f.linear() * p.frame_from_body.translation();
+  return v + w.cross(offset);
+}
+
+Vec3 PhysicsWorld::body_angular_velocity(int id) const {
+  impl_->check_body(id);
+  Vec3 v, w;
+  impl_->frame_velocity(impl_->places[id].node, v, w);
+  return w;
+}
+
+void PhysicsWorld::set_body_pose(int id, const Pose& pose, const Vec3& linear, const Vec3& angular) {
+  impl_->check_body(id);
+  const Impl::Place& p = impl_->places[id];
+  btRigidBody* rb = impl_->b->node_rigid[p.node];
+  if (rb == nullptr || impl_->nodes[p.node].body != id)
+    throw Error("physics: body '" + body_name(id) + "' is not a free body");
+  const Eigen::Isometry3d f = pose.iso() * p.frame_from_body.inverse();
+  rb->setWorldTransform(bt(f));
+  rb->setInterpolationWorldTransform(bt(f));
+  // `linear` is the velocity of the body origin; Bullet wants the centre of mass's.
+  const Vec3 com_offset = f.translation() - pose.pos;
+  rb->setLinearVelocity(bt(Vec3(linear + angular.cross(com_offset))));
+  rb->setAngularVelocity(bt(angular));
+  rb->setInterpolationLinearVelocity(rb->getLinearVelocity());
+  rb->setInterpolationAngularVelocity(rb->getAngularVelocity());
+  rb->clearForces();
+  impl_->b->world.updateSingleAabb(rb);
+}
+
+int PhysicsWorld::site_id(const std::string& name) const {
+  auto it = impl_->site_ids.find(name);
+  return it == impl_->site_ids.end() ? -1 : it->second;
+}
+
+Vec3 PhysicsWorld::site_position(int id) const {
+  if (id < 0 || id >= static_cast<int>(impl_->sites.size()))
+    throw Error("physics: no site with id " + std::to_string(id));
+  const auto& [body, pos] = impl_->sites[id];
+  return body_pose(body).iso() * pos;
+}
+
+int PhysicsWorld::joint_count() const { return static_cast<int>(impl_->joints.size()); }
+int PhysicsWorld::joint_id(const std::string& name) const {
+  auto it = impl_->joint_ids.find(name);
+  return it == impl_->joint_ids.end() ? -1 : it->second;
+}
+const Joint& PhysicsWorld::joint(int id) const {
+  impl_->check_joint(id);
+  return impl_->bodies[impl_->joints[id].body]->joint;
+}
+double PhysicsWorld::joint_position(int id) const {
+  impl_->check_joint(id);
+  return impl_->mb_of(id)->getJointPos(impl_->link_of(id));
+}
+double PhysicsWorld::joint_velocity(int id) const {
+  impl_->check_joint(id);
+  return impl_->mb_of(id)->getJointVel(impl_->link_of(id));
+}
+
+void PhysicsWorld::set_joint_state(int id, double position, double velocity) {
+  impl_->check_joint(id);
+  btMultiBody* mb = impl_->mb_of(id);
+  mb->setJointPos(impl_->link_of(id), position);
+  mb->setJointVel(impl_->link_of(id), velocity);
+  mb->forwardKinematics(impl_->b->scratch_q, impl_->b->scratch_v);
+  mb->updateCollisionObjectWorldTransforms(impl_->b->scratch_q, impl_->b->scratch_v);
+  for (int i = 0; i < mb->getNumLinks(); ++i)
+    if (mb->getLink(i).m_collider) impl_->b->world.updateSingleAabb(mb->getLink(i).m_collider);
+}
+
+void PhysicsWorld::set_joint_servo(int id, double position, double velocity, double max_force,
+                                   double gain) {
+  impl_->check_joint(id);
+  btMultiBodyJointMotor* m = impl_->b->servo[id];
+  m->setPositionTarget(position, std::clamp(gain, 0.0, 1.0));
+  m->setVelocityTarget(velocity, 1.0);
+  m->setMaxAppliedImpulse(std::max(0.0, max_force) * impl_->opt.dt);
+}
+
+void PhysicsWorld::clear_joint_servo(int id) {
+  impl_->check_joint(id);
+  impl_->b->servo[id]->setMaxAppliedImpulse(0.0);
+}
+
+void PhysicsWorld::set_joint_torque(int id, double torque) {
+  impl_->check_joint(id);
+  impl_->torque[id] = torque;
+}
+
+std::vector<Contact> PhysicsWorld::contacts() const {
+  std::vector<Contact> out;
+  btCollisionDispatcher& d = impl_->b->dispatcher;
+  auto which = [&](const btCollisionObject* o, int index, int& body, int& shape) {
+    const int k = o->getUserIndex();
+    const ColliderInfo& ci = impl_->nodes[k].collider;
+    const int c = o->getUserPointer() == nullptr ? o->getUserIndex2() : ci.pick(index);
+    body = ci.body.empty() ? impl_->nodes[k].body : ci.body[c];
+    shape = ci.shape.empty() ? -1 : ci.shape[c];
+  };
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    for (int i = 0; i < pm->getNumContacts(); ++i) {
+      const btManifoldPoint& p = pm->getContactPoint(i);
+      Contact c;
+      which(pm->getBody0(), p.m_index0, c.body_a, c.shape_a);
+      which(pm->getBody1(), p.m_index1, c.body_b, c.shape_b);
+      c.point = eig(p.getPositionWorldOnB());
+      c.normal = eig(p.m_normalWorldOnB);
+      c.distance = p.getDistance();
+      c.impulse = p.getAppliedImpulse();
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+bool PhysicsWorld::in_contact(int body_a, int body_b, double margin) const {
+  for (const Contact& c : contacts())
+    if (c.distance < margin &&
+        ((c.body_a == body_a && c.body_b == body_b) || (c.body_a == body_b && c.body_b == body_a)))
+      return true;
+  return false;
+}
+
+}  // namespace lwm
