@@ -247,10 +247,9 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
   run->SetAttribute("seed", std::to_string(r.seed).c_str());
   run->SetAttribute("budget", std::to_string(r.budget).c_str());
   run->SetAttribute("terminate_on_success", r.terminate_on_success ? "true" : "false");
-  std::ostringstream tol;
-  tol.precision(17);
-  tol << r.advance_tolerance;
-  run->SetAttribute("advance_tolerance", tol.str().c_str());
+  char tol[32];
+  *std::to_chars(tol, tol + sizeof tol - 1, r.advance_tolerance).ptr = '\0';  // shortest exact form
+  run->SetAttribute("advance_tolerance", tol);
   run->SetAttribute("substate_steps", r.substate_steps);
   root->InsertEndChild(run);
   for (const auto& slot : stage_slots()) {

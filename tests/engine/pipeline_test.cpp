@@ -53,11 +53,6 @@ lwm::ConfigError config_error(const std::string& text, const std::vector<std::st
   return lwm::ConfigError("", 0, "", "");
 }
 
-bool has_lua() {
-  auto names = host().names("codespace");
-  return std::find(names.begin(), names.end(), "lua") != names.end();
-}
-
 }  // namespace
 
 TEST(Pipeline, ParsesSlotsParametersAndRun) {
@@ -79,7 +74,6 @@ TEST(Pipeline, MisspeltPluginNamesFileLineAndClosest) {
 }
 
 TEST(Pipeline, UnknownParameterKeyNamesFileLineAndClosest) {
-  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
   auto e = config_error(replace(kGood, "max_step=", "max_stpe="));
   EXPECT_EQ(e.line, 6);
   EXPECT_EQ(e.key, "upsample.max_stpe");
@@ -87,7 +81,6 @@ TEST(Pipeline, UnknownParameterKeyNamesFileLineAndClosest) {
 }
 
 TEST(Pipeline, BadParameterValueIsRejected) {
-  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
   auto e = config_error(replace(kGood, "max_step=\"0.02\"", "max_step=\"fast\""));
   EXPECT_EQ(e.key, "upsample.max_step");
   EXPECT_NE(std::string(e.what()).find("not a number"), std::string::npos) << e.what();
@@ -102,7 +95,6 @@ TEST(Pipeline, UnknownSlotElementSuggestsSlot) {
 }
 
 TEST(Pipeline, UnknownRunKeyIsAnError) {
-  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
   auto e = config_error(replace(kGood, "episodes=", "episdoes="));
   EXPECT_EQ(e.key, "run.episdoes");
   EXPECT_EQ(e.line, 3);
@@ -145,7 +137,6 @@ TEST(Pipeline, MalformedOverridesAreErrors) {
 }
 
 TEST(Pipeline, EffectiveConfigHasDefaultsAndLoadsAgain) {
-  if (!has_lua()) GTEST_SKIP() << "codespace/lua not built";
   auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
   lwm::apply_overrides(c, {}, {"run.seed=11"});
   lwm::validate_pipeline(c, host());
@@ -156,6 +147,6 @@ TEST(Pipeline, EffectiveConfigHasDefaultsAndLoadsAgain) {
   auto again = lwm::load_pipeline(write_temp("effective.xml", xml));
   lwm::validate_pipeline(again, host());
   EXPECT_EQ(again.run_config.seed, 11u);
-  EXPECT_EQ(lwm::effective_pipeline_xml(again, host()).substr(xml.find("<run")),
-            xml.substr(xml.find("<run")));
+  const std::string xml2 = lwm::effective_pipeline_xml(again, host());
+  EXPECT_EQ(xml2.substr(xml2.find("<run")), xml.substr(xml.find("<run")));
 }
