@@ -20,6 +20,8 @@ struct TaskSpec {
   std::string description_detailed;  ///< adds the geometry that matters
   std::string state_space;           ///< the state variables and their ranges, for prompts
   Box workspace;                     ///< where the end effector may be commanded to go
+  double object_floor_z = 0.0;       ///< objects never go below this height (the table surface,
+                                     ///< or the bottom of a hole the task uses)
   int horizon = 0;                   ///< steps per episode (truncation)
   double control_dt = 0.0;           ///< simulated seconds per step
   Eigen::VectorXd obs_low, obs_high;       ///< declared observation bounds
