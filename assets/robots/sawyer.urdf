@@ -183,12 +183,12 @@
   </joint>
   <link name="rightclaw">
     <inertial>
-      <origin xyz="0 0 0.025"/>
+      <origin xyz="0 0 0.015"/>
       <mass value="0.05"/>
       <inertia ixx="1.0833e-05" ixy="0.0000e+00" ixz="0.0000e+00" iyy="1.2083e-05" iyz="0.0000e+00" izz="2.0833e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0 0 0.025"/>
+      <origin xyz="0 0 0.015"/>
       <geometry><box size="0.02 0.01 0.05"/></geometry>
     </collision>
     <contact><lateral_friction value="1"/></contact>
@@ -203,12 +203,12 @@
   </joint>
   <link name="rightpad">
     <inertial>
-      <origin xyz="0 0.007 0.045"/>
+      <origin xyz="0 0.007 0.025"/>
       <mass value="0.01"/>
       <inertia ixx="7.6333e-07" ixy="0.0000e+00" ixz="0.0000e+00" iyy="1.0833e-06" iyz="0.0000e+00" izz="3.4667e-07"/>
     </inertial>
     <collision>
-      <origin xyz="0 0.007 0.045"/>
+      <origin xyz="0 0.007 0.025"/>
       <geometry><box size="0.02 0.004 0.03"/></geometry>
     </collision>
     <contact><lateral_friction value="2"/></contact>
@@ -220,12 +220,12 @@
   </joint>
   <link name="leftclaw">
     <inertial>
-      <origin xyz="0 0 0.025"/>
+      <origin xyz="0 0 0.015"/>
       <mass value="0.05"/>
       <inertia ixx="1.0833e-05" ixy="0.0000e+00" ixz="0.0000e+00" iyy="1.2083e-05" iyz="0.0000e+00" izz="2.0833e-06"/>
     </inertial>
     <collision>
-      <origin xyz="0 0 0.025"/>
+      <origin xyz="0 0 0.015"/>
       <geometry><box size="0.02 0.01 0.05"/></geometry>
     </collision>
     <contact><lateral_friction value="1"/></contact>
@@ -240,12 +240,12 @@
   </joint>
   <link name="leftpad">
     <inertial>
-      <origin xyz="0 -0.007 0.045"/>
+      <origin xyz="0 -0.007 0.025"/>
       <mass value="0.01"/>
       <inertia ixx="7.6333e-07" ixy="0.0000e+00" ixz="0.0000e+00" iyy="1.0833e-06" iyz="0.0000e+00" izz="3.4667e-07"/>
     </inertial>
     <collision>
-      <origin xyz="0 -0.007 0.045"/>
+      <origin xyz="0 -0.007 0.025"/>
       <geometry><box size="0.02 0.004 0.03"/></geometry>
     </collision>
     <contact><lateral_friction value="2"/></contact>
@@ -259,6 +259,6 @@
   <joint name="tcp" type="fixed">
     <parent link="hand"/>
     <child link="tcp"/>
-    <origin xyz="0 0 0.045" rpy="0 0 0"/>
+    <origin xyz="0 0 0.025" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -359,9 +359,6 @@ struct PhysicsWorld::Impl {
     btContactSolverInfo& info = b->world.getSolverInfo();
     info.m_numIterations = opt.solver_iterations;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // determinism
-    // One solver group for everything: constraints on links without a collider would otherwise
-    // fall outside every island and never be solved.
-    b->world.getSimulationIslandManager()->setSplitIslands(false);
     b->node_rigid.assign(nodes.size(), nullptr);
     b->servo.assign(joints.size(), nullptr);
 
@@ -464,13 +461,19 @@ struct PhysicsWorld::Impl {
     }
     for (std::size_t i = 0; i < tr.links.size(); ++i) {
       btCollisionShape* shape = node_shape(tr.links[i]);
-      if (shape == nullptr) continue;
+      // Bullet solves a link's motors and limits in the island of the link's collider, so a link
+      // without shapes gets a collider that touches nothing (filter 0).
+      const bool touches = shape != nullptr;
+      if (!touches) {
+        b->shapes.push_back(std::make_unique<btSphereShape>(1e-3));
+        shape = b->shapes.back().get();
+      }
       auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), static_cast<int>(i));
       col->setCollisionShape(shape);
       set_collider(col.get(), tr.links[i]);
       col->setActivationState(DISABLE_DEACTIVATION);
-      b->world.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter,
-                                  btBroadphaseProxy::AllFilter);
+      b->world.addCollisionObject(col.get(), touches ? int(btBroadphaseProxy::DefaultFilter) : 0,
+                                  touches ? int(btBroadphaseProxy::AllFilter) : 0);
       mb->getLink(static_cast<int>(i)).m_collider = col.get();
       b->colliders.push_back(std::move(col));
     }
