@@ -1,0 +1,20 @@
+#include "reward_shaping.hpp"
+
+#include <cmath>
+
+namespace lwm::metaworld {
+
+double tolerance(double x, double lower, double upper, double margin, double value_at_margin) {
+  if (x >= lower && x <= upper) return 1.0;
+  if (margin <= 0) return 0.0;
+  const double d = (x < lower ? lower - x : x - upper) / margin;
+  const double scale = std::sqrt(1.0 / value_at_margin - 1.0);
+  return 1.0 / ((d * scale) * (d * scale) + 1.0);
+}
+
+double hamacher_product(double a, double b) {
+  const double denominator = a + b - a * b;
+  return denominator > 0 ? a * b / denominator : 0.0;
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,232 @@
+#include "sawyer_xyz_task.hpp"
+
+#include <lwm/error.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace lwm::metaworld {
+
+namespace {
+
+// The gripper points down with the claws opening along world y, as Meta-World's mocap quat
+// (1, 0, 1, 0) holds it: hand z (approach) = -world z, hand y = world y.
+Eigen::Matrix3d gripper_down() { return Vec3(-1.0, 1.0, -1.0).asDiagonal(); }
+
+// An elbow-up posture near the hand's start; IK refines it into the rest posture.
+Eigen::VectorXd sawyer_seed() {
+  Eigen::VectorXd q(7);
+  q << 1.57, -1.0, 0.0, 1.5, 0.0, 1.0, 0.0;
+  return q;
+}
+
+// Observation bounds of Meta-World's _HAND_SPACE; objects get finite bounds around the table
+// (Meta-World leaves them infinite) so that learners can normalise.
+const Vec3 kHandObsLow(-0.525, 0.348, -0.0525), kHandObsHigh(0.525, 1.025, 0.7);
+const Vec3 kObjObsLow(-1.0, -0.5, -0.5), kObjObsHigh(1.0, 1.5, 1.5);
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << (std::abs(v) < 1e-9 ? 0.0 : v);
+  return s.str();
+}
+
+std::string fmt(const Vec3& v) { return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")"; }
+
+}  // namespace
+
+SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
+    : family_(family), config_(std::move(config)) {
+  scene_ = load_scene(family_.assets / config_.scene, family_.assets);
+  if (scene_.robots.empty())
+    throw Error("metaworld/" + config_.name + ": scene '" + config_.scene + "' has no robot");
+  const RobotRef& robot = scene_.robots.front();
+  PhysicsOptions physics;
+  physics.dt = kTimestep;
+  world_ = std::make_unique<PhysicsWorld>(scene_, physics);
+
+  ArmSpec arm = arm_spec(robot, "hand", "tcp");
+  // Meta-World's hand is a mocap body; servos with three times the Sawyer's rated torques keep
+  // the hand within a few millimetres of a target that moves 1 cm per step.
+  arm.force_scale = 3.0;
+  arm.finger_force = 40.0;
+  arm.rest = sawyer_seed();
+  {
+    Arm probe(*world_, robot.links, arm);
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.linear() = gripper_down();
+    start.translation() = config_.hand_init;
+    IkOptions ik;
+    ik.max_iterations = 300;
+    ik.rest_gain = 0.0;
+    const IkResult r = solve_ik(probe.chain(), start, sawyer_seed(), ik);
+    if (!r.converged)
+      throw Error("metaworld/" + config_.name + ": the arm cannot reach hand_init " +
+                  fmt(config_.hand_init));
+    q_init_ = r.q;
+  }
+  arm.rest = q_init_;
+  arm_ = std::make_unique<Arm>(*world_, robot.links, arm);
+
+  EndEffectorDeltaController::Config c;
+  c.scale = kActionScale;
+  c.box = config_.hand_box;
+  c.rotation = gripper_down();
+  c.substeps = kFrameSkip;
+  c.ik.max_iterations = 10;
+  c.ik.position_tolerance = 1e-5;
+  c.ik.orientation_tolerance = 1e-4;
+  controller_ = std::make_unique<EndEffectorDeltaController>(*arm_, c);
+
+  object_ = world_->body_id(config_.object);
+  right_claw_ = world_->body_id("rightclaw");
+  left_claw_ = world_->body_id("leftclaw");
+  if (object_ < 0 || right_claw_ < 0 || left_claw_ < 0)
+    throw Error("metaworld/" + config_.name + ": scene lacks body '" + config_.object +
+                "' or the claws");
+
+  spec_.family = "metaworld";
+  spec_.name = config_.name;
+  spec_.description = config_.description;
+  spec_.description_detailed = config_.description_detailed;
+  const Vec3 offset = controller_->tcp_offset_world();
+  spec_.workspace = {config_.hand_box.lo + offset, config_.hand_box.hi + offset};
+  spec_.object_floor_z = 0.0;
+  spec_.horizon = kHorizon;
+  spec_.control_dt = kFrameSkip * kTimestep;
+  spec_.action_low = -Eigen::VectorXd::Ones(4);
+  spec_.action_high = Eigen::VectorXd::Ones(4);
+  Eigen::VectorXd lo(18), hi(18);
+  lo << kHandObsLow, -1.0, kObjObsLow, -Eigen::VectorXd::Ones(4), kObjObsLow,
+      -Eigen::VectorXd::Ones(4);
+  hi << kHandObsHigh, 1.0, kObjObsHigh, Eigen::VectorXd::Ones(4), kObjObsHigh,
+      Eigen::VectorXd::Ones(4);
+  spec_.obs_low.resize(39);
+  spec_.obs_high.resize(39);
+  const Vec3 goal_lo = family_.partially_observable ? Vec3::Zero() : config_.goal_space.lo;
+  const Vec3 goal_hi = family_.partially_observable ? Vec3::Zero() : config_.goal_space.hi;
+  spec_.obs_low << lo, lo, goal_lo;
+  spec_.obs_high << hi, hi, goal_hi;
+  previous_ = Eigen::VectorXd::Zero(18);
+  last_obs_ = Eigen::VectorXd::Zero(39);
+}
+
+SawyerXyzTask::~SawyerXyzTask() = default;
+
+void SawyerXyzTask::describe(const std::string& task_text, const std::string& task_geometry) {
+  const Box& w = spec_.workspace;
+  spec_.description = task_text;
+  spec_.state_space =
+      "All positions are (x, y, z) in metres in the world frame: x to the robot's right, y "
+      "forward away from the robot, z up; the table surface is z = 0.\n"
+      "- ee: the gripper's tool centre point (between the finger pads). The controller keeps it "
+      "in x [" + fmt(w.lo.x()) + ", " + fmt(w.hi.x()) + "], y [" + fmt(w.lo.y()) + ", " +
+      fmt(w.hi.y()) + "], z [" + fmt(w.lo.z()) + ", " + fmt(w.hi.z()) + "] and moves it at "
+      "most " + fmt(kActionScale) + " m per axis per control step (" +
+      fmt(1.0 / spec_.control_dt) + " steps per second, " + std::to_string(kHorizon) +
+      " steps per episode).\n"
+      "- obj: the centre of the task object.\n"
+      "- goal: the target position.\n"
+      "- gripper: closure in [0, 1]; 0 fully open (claws 0.1 m apart), 1 closed.";
+  spec_.description_detailed =
+      task_text + "\n" + task_geometry +
+      "\nScene: a table whose surface is z = 0, spanning x [-0.7, 0.7], y [0.2, 1.0], with "
+      "0.12 m high retaining walls along its edges. A Sawyer-like 7-joint arm stands on a riser "
+      "at (0, 0.25, 0.15), reaching forward (+y); its two-claw gripper points straight down and "
+      "its claws close along y. The hand starts at " + fmt(config_.hand_init) +
+      ", so ee starts near " + fmt(Vec3(config_.hand_init + controller_->tcp_offset_world())) +
+      ".";
+}
+
+Vec3 SawyerXyzTask::uniform(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 bits
+    out[i] = lo[i] + u * (hi[i] - lo[i]);
+  }
+  return out;
+}
+
+Vec3 SawyerXyzTask::object_position() const { return world_->body_pose(object_).pos; }
+
+Eigen::Quaterniond SawyerXyzTask::object_orientation() const {
+  return world_->body_pose(object_).rot;
+}
+
+Eigen::VectorXd SawyerXyzTask::reset(std::uint64_t seed) {
+  world_->reset();
+  arm_->place(q_init_, 0.0);
+  controller_->reset();
+  std::mt19937_64 rng(seed);
+  reset_model(rng);
+  // Meta-World's _reset_hand: hold the hand target at hand_init, gripper open, for 50 steps.
+  for (int i = 0; i < kSettleIterations; ++i) {
+    controller_->set_target(config_.hand_init, -1.0);
+    for (int k = 0; k < kFrameSkip; ++k) {
+      controller_->substep(k);
+      world_->step();
+    }
+  }
+  init_tcp_ = tcp();
+  steps_ = 0;
+  previous_ = current_obs_part();
+  last_obs_ = observation();
+  return last_obs_;
+}
+
+StepResult SawyerXyzTask::step(const Action& action) {
+  if (action.size() != 4)
+    throw Error("metaworld/" + config_.name + ": actions have 4 values, got " +
+                std::to_string(action.size()));
+  Action a = action;
+  for (int i = 0; i < 4; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
+  controller_->apply(a);
+  for (int k = 0; k < kFrameSkip; ++k) {
+    controller_->substep(k);
+    world_->step();
+  }
+  ++steps_;
+  StepResult r;
+  r.truncated = steps_ >= kHorizon;
+  if (!world_->healthy()) {
+    r.physics_fault = true;
+    r.obs = last_obs_;  // the world holds NaNs or runaway values; keep the last good frame
+    return r;
+  }
+  r.obs = observation();
+  last_obs_ = r.obs;
+  evaluate(a, r);
+  r.info["ik_error"] = controller_->last_ik().position_error;
+  return r;
+}
+
+State SawyerXyzTask::state() const {
+  State s;
+  s.ee = tcp();
+  s.obj = object_position();
+  s.goal = goal_;
+  s.gripper = arm_->closure();
+  return s;
+}
+
+Eigen::VectorXd SawyerXyzTask::current_obs_part() const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(18);
+  f.head<3>() = hand();
+  const double apart = (world_->body_pose(right_claw_).pos - world_->body_pose(left_claw_).pos).norm();
+  f[3] = std::clamp(apart / 0.1, 0.0, 1.0);
+  f.segment<3>(4) = object_position();
+  const Eigen::Quaterniond q = object_orientation();
+  f.segment<4>(7) << q.x(), q.y(), q.z(), q.w();  // scipy order, xyzw
+  return f;  // 11..17: no second object
+}
+
+Eigen::VectorXd SawyerXyzTask::observation() {
+  const Eigen::VectorXd now = current_obs_part();
+  Eigen::VectorXd obs(39);
+  obs << now, previous_, (family_.partially_observable ? Vec3::Zero() : goal_);
+  previous_ = now;
+  return obs.cwiseMax(spec_.obs_low).cwiseMin(spec_.obs_high);
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,92 @@
+#pragma once
+// The part every Meta-World task shares (task-suites.md A.1-A.2): the Sawyer-like arm with its
+// two-claw hand driven by end-effector deltas, the table, the 50-iteration hand settling on
+// reset, the 39-D observation, the horizon. A task adds its scene file, how it samples objects
+// and goal, and its reward and success rule.
+#include <lwm/controllers.hpp>
+#include <lwm/physics.hpp>
+#include <lwm/task.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace lwm::metaworld {
+
+/// Family-wide options (from the family plugin's Params).
+struct FamilyOptions {
+  std::filesystem::path assets;
+  bool partially_observable = false;  ///< zero the goal in observations (Meta-World ML mode)
+};
+
+/// What differs between tasks in the shared part.
+struct TaskConfig {
+  std::string name;                     ///< e.g. "reach"
+  std::string scene;                    ///< relative to the assets folder
+  Vec3 hand_init{0.0, 0.6, 0.2};        ///< hand_init_pos
+  Box hand_box{{-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};  ///< mocap box for the hand
+  Box goal_space;                       ///< declared goal bounds (observation)
+  std::string object = "puck";          ///< body reported as obs object 1 and State::obj
+  std::string description, description_detailed;
+};
+
+class SawyerXyzTask : public Task {
+ public:
+  static constexpr int kHorizon = 500;
+  static constexpr int kFrameSkip = 5;
+  static constexpr double kTimestep = 0.0025;
+  static constexpr double kActionScale = 0.01;
+  static constexpr int kSettleIterations = 50;
+
+  SawyerXyzTask(const FamilyOptions& family, TaskConfig config);
+  ~SawyerXyzTask() override;
+
+  const TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t seed) override;
+  StepResult step(const Action& a) override;
+  State state() const override;
+  const ActionModel& action_model() const override { return *controller_; }
+
+ protected:
+  /// Places objects and sets goal_ for a new episode; the hand settles afterwards.
+  virtual void reset_model(std::mt19937_64& rng) = 0;
+  /// Reward (Meta-World's 0-10 scale), success and diagnostics after a step.
+  virtual void evaluate(const Action& a, StepResult& r) = 0;
+  /// Observation object 1 (default: the pose of config.object).
+  virtual Vec3 object_position() const;
+  virtual Eigen::Quaterniond object_orientation() const;
+
+  PhysicsWorld& world() { return *world_; }
+  const PhysicsWorld& world() const { return *world_; }
+  const TaskConfig& config() const { return config_; }
+  Vec3 tcp() const { return arm_->tcp_position(); }
+  Vec3 hand() const { return arm_->hand_position(); }
+  Vec3 init_tcp() const { return init_tcp_; }
+  /// Uniform in [lo, hi] per axis, from the episode's generator, identical on every platform.
+  static Vec3 uniform(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi);
+  /// Sets the state space text and the detailed description's shared geometry.
+  void describe(const std::string& task_text, const std::string& task_geometry);
+
+  Vec3 goal_ = Vec3::Zero();
+
+ private:
+  Eigen::VectorXd current_obs_part() const;  ///< the 18 values of one frame
+  Eigen::VectorXd observation();
+
+  FamilyOptions family_;
+  TaskConfig config_;
+  TaskSpec spec_;
+  SceneDesc scene_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<EndEffectorDeltaController> controller_;
+  Eigen::VectorXd q_init_;
+  Eigen::VectorXd previous_, last_obs_;
+  Vec3 init_tcp_ = Vec3::Zero();
+  int steps_ = 0;
+  int object_ = -1, right_claw_ = -1, left_claw_ = -1;
+};
+
+}  // namespace lwm::metaworld
