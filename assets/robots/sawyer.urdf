@@ -55,7 +55,7 @@
   <joint name="right_j1" type="revolute">
     <parent link="right_l0"/>
     <child link="right_l1"/>
-    <origin xyz="0.081 0.05 0.237" rpy="-1.5707963268 1.5707963268 0"/>
+    <origin xyz="0.081 0.05 0.237" rpy="-1.5707963267948966 1.5707963267948966 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.8095" upper="2.2736" effort="80" velocity="1.328"/>
     <dynamics damping="0.5" friction="0"/>
@@ -74,7 +74,7 @@
   <joint name="right_j2" type="revolute">
     <parent link="right_l1"/>
     <child link="right_l2"/>
-    <origin xyz="0 -0.14 0.1425" rpy="1.5707963268 0 0"/>
+    <origin xyz="0 -0.14 0.1425" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.0426" upper="3.0426" effort="40" velocity="1.957"/>
     <dynamics damping="0.5" friction="0"/>
@@ -93,7 +93,7 @@
   <joint name="right_j3" type="revolute">
     <parent link="right_l2"/>
     <child link="right_l3"/>
-    <origin xyz="0 -0.042 0.26" rpy="-1.5707963268 0 0"/>
+    <origin xyz="0 -0.042 0.26" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.0439" upper="3.0439" effort="40" velocity="1.957"/>
     <dynamics damping="0.5" friction="0"/>
@@ -112,7 +112,7 @@
   <joint name="right_j4" type="revolute">
     <parent link="right_l3"/>
     <child link="right_l4"/>
-    <origin xyz="0 -0.125 -0.1265" rpy="1.5707963268 0 0"/>
+    <origin xyz="0 -0.125 -0.1265" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.9761" upper="2.9761" effort="9" velocity="3.485"/>
     <dynamics damping="0.5" friction="0"/>
@@ -131,7 +131,7 @@
   <joint name="right_j5" type="revolute">
     <parent link="right_l4"/>
     <child link="right_l5"/>
-    <origin xyz="0 0.031 0.275" rpy="-1.5707963268 0 0"/>
+    <origin xyz="0 0.031 0.275" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.9761" upper="2.9761" effort="9" velocity="3.485"/>
     <dynamics damping="0.5" friction="0"/>
@@ -150,7 +150,7 @@
   <joint name="right_j6" type="revolute">
     <parent link="right_l5"/>
     <child link="right_l6"/>
-    <origin xyz="0 -0.11 0.1053" rpy="-1.5707963268 -0.17453 3.14159265359"/>
+    <origin xyz="0 -0.11 0.1053" rpy="-1.5707963267948966 -0.17453 3.141592653589793"/>
     <axis xyz="0 0 1"/>
     <limit lower="-4.7124" upper="4.7124" effort="9" velocity="4.545"/>
     <dynamics damping="0.5" friction="0"/>
@@ -159,7 +159,7 @@
   <joint name="right_hand" type="fixed">
     <parent link="right_l6"/>
     <child link="right_hand"/>
-    <origin xyz="0 0 0.0245" rpy="0 0 1.5707963268"/>
+    <origin xyz="0 0 0.0245" rpy="0 0 1.5707963267948966"/>
   </joint>
   <link name="hand">
     <inertial>

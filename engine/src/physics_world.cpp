@@ -139,6 +139,7 @@ struct PhysicsWorld::Impl {
     btAlignedObjectArray<btQuaternion> scratch_q;
     btAlignedObjectArray<btVector3> scratch_v, scratch_v2;
     btAlignedObjectArray<btScalar> scratch_r;
+    btAlignedObjectArray<btMatrix3x3> scratch_m;
     ~Bullet() {
       for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
       for (auto& c : colliders) world.removeCollisionObject(c.get());
@@ -148,7 +149,6 @@ struct PhysicsWorld::Impl {
   };
   std::unique_ptr<Bullet> b;
   std::vector<double> torque, inv_mass;  // per joint
-  double time = 0.0;
   long steps = 0;
   bool healthy = true;
   std::string fault;
@@ -403,9 +403,8 @@ struct PhysicsWorld::Impl {
     for (std::size_t j = 0; j < joints.size(); ++j) build_joint(static_cast<int>(j));
 
     std::fill(torque.begin(), torque.end(), 0.0);
-    std::fill(inv_mass.begin(), inv_mass.end(), 0.0);
-    time = 0.0;
     steps = 0;
+    for (auto& mb : b->multibodies) refresh_dynamics(mb.get());
     healthy = true;
     fault.clear();
   }
@@ -525,6 +524,14 @@ struct PhysicsWorld::Impl {
     }
   }
 
+  // After a teleport (or a rebuild) Bullet's articulated-body cache is stale; a zero-length pass
+  // of the articulated-body algorithm refreshes it without touching velocities.
+  void refresh_dynamics(btMultiBody* mb) {
+    mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, b->scratch_r, b->scratch_v2,
+                                                             b->scratch_m, false, false, false);
+    update_inverse_mass();
+  }
+
   // Diagonal of the inverse joint-space mass matrix, for the implicit springs and dampers.
   void update_inverse_mass() {
     std::vector<btScalar> force, out;
@@ -548,7 +555,6 @@ struct PhysicsWorld::Impl {
     apply_joint_forces();
     b->world.stepSimulation(opt.dt, 0, opt.dt);
     for (auto& mb : b->multibodies) mb->forwardKinematics(b->scratch_q, b->scratch_v);
-    time += opt.dt;
     ++steps;
     check_health();
     if (healthy) update_inverse_mass();
@@ -580,7 +586,7 @@ struct PhysicsWorld::Impl {
     }
     if (!healthy) {
       std::ostringstream m;
-      m << "physics blew up at t=" << time << " s (step " << steps << "): " << why.str();
+      m << "physics blew up at t=" << steps * opt.dt << " s (step " << steps << "): " << why.str();
       fault = m.str();
     }
   }
@@ -634,7 +640,7 @@ void PhysicsWorld::step() { impl_->step(); }
 void PhysicsWorld::step(int n) {
   for (int i = 0; i < n; ++i) impl_->step();
 }
-double PhysicsWorld::time() const { return impl_->time; }
+double PhysicsWorld::time() const { return impl_->steps * impl_->opt.dt; }
 long PhysicsWorld::step_count() const { return impl_->steps; }
 bool PhysicsWorld::healthy() const { return impl_->healthy; }
 const std::string& PhysicsWorld::fault() const { return impl_->fault; }
@@ -733,6 +739,7 @@ void PhysicsWorld::set_joint_state(int id, double position, double velocity) {
   mb->updateCollisionObjectWorldTransforms(impl_->b->scratch_q, impl_->b->scratch_v);
   for (int i = 0; i < mb->getNumLinks(); ++i)
     if (mb->getLink(i).m_collider) impl_->b->world.updateSingleAabb(mb->getLink(i).m_collider);
+  impl_->refresh_dynamics(mb);
 }
 
 void PhysicsWorld::set_joint_servo(int id, double position, double velocity, double max_force,
