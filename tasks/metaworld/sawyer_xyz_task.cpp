@@ -47,9 +47,10 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   world_ = std::make_unique<PhysicsWorld>(scene_, physics);
 
   ArmSpec arm = arm_spec(robot, "hand", "tcp");
-  // Meta-World's hand is a mocap body; servos with three times the Sawyer's rated torques keep
-  // the hand within a few millimetres of a target that moves 1 cm per step.
-  arm.force_scale = 3.0;
+  // Meta-World's hand is a mocap body, not torque-limited; servos with five times the Sawyer's
+  // rated torques keep the hand within 6 mm of a target that moves 1 cm per axis per step, even
+  // through sudden reversals (1-3 mm on smooth paths).
+  arm.force_scale = 5.0;
   arm.finger_force = 40.0;
   arm.rest = sawyer_seed();
   {
