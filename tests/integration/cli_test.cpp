@@ -111,9 +111,10 @@ TEST(Cli, SameSeedGivesIdenticalResultFiles) {
   EXPECT_NE(jc["episodes"][0]["goal"], read_json(a / "result.json")["episodes"][0]["goal"]);
   // The effective, merged config is written next to the result and loads again.
   EXPECT_TRUE(fs::exists(a / "pipeline.xml"));
-  Cmd again = lwm("run --pipeline " + (a / "pipeline.xml").string() + " --out " + temp_dir("d").string());
+  fs::path d = temp_dir("d");
+  Cmd again = lwm("run --pipeline " + (a / "pipeline.xml").string() + " --out " + d.string());
   ASSERT_EQ(again.rc, 0) << again.out;
-  json jd = read_json(temp_dir("d").parent_path() / "d" / "result.json");
+  json jd = read_json(d / "result.json");
   strip_times(jd);
   EXPECT_EQ(jd["episodes"].dump(), ja["episodes"].dump());
 }

@@ -63,12 +63,13 @@ void expect_contained(const Outcome& o, const std::string& text) {
 
 }  // namespace
 
-TEST(HostilePrograms, EndlessLoop) { expect_contained(run_with("while true do end"), "time"); }
+TEST(HostilePrograms, EndlessLoop) { expect_contained(run_with("while true do end"), "instruction budget exceeded"); }
 TEST(HostilePrograms, UnboundedAllocation) {
-  expect_contained(run_with("local t = {} local s = 'x' while true do s = s .. s t[#t+1] = s end"), "memory");
+  expect_contained(run_with("local t = {} local s = 'x' while true do s = s .. s t[#t+1] = s end"),
+                   "memory limit exceeded");
 }
-TEST(HostilePrograms, OsExecute) { expect_contained(run_with("os.execute('touch /tmp/lwm-pwned')"), "os"); }
-TEST(HostilePrograms, IoOpen) { expect_contained(run_with("io.open('/etc/passwd')"), "io"); }
+TEST(HostilePrograms, OsExecute) { expect_contained(run_with("os.execute('touch /tmp/lwm-pwned')"), "'os' is not available"); }
+TEST(HostilePrograms, IoOpen) { expect_contained(run_with("io.open('/etc/passwd')"), "'io' is not available"); }
 TEST(HostilePrograms, LoadBytecode) {
-  expect_contained(run_with("local f = load(string.char(27) .. 'Lua') f()"), "load");
+  expect_contained(run_with("local f = load(string.char(27) .. 'Lua') f()"), "'load' is not available");
 }
