@@ -364,6 +364,61 @@ TEST(CodespaceLua, PcallCannotSwallowALimit) {
   EXPECT_TRUE(m.good_after);
 }
 
+// Lua runs a message handler, and the __close handlers of a dying coroutine, with hooks still
+// disabled when the error came from the limit hook; none of these may escape the limits.
+TEST(CodespaceLua, HandlersAndClosersCannotEscapeALimit) {
+  const std::string closer =
+      "local looping = setmetatable({}, {__close = function() while true do end end})\n";
+  const char* cases[] = {
+      "xpcall(function() while true do end end, function(m) while true do end end)",
+      "coroutine.wrap(function() local c <close> = looping while true do end end)()",
+      "coroutine.wrap(function() local c <close> = looping\n"
+      "  table.sort({3, 2, 1}, function(a, b) while true do end end) end)()",
+      "local co = coroutine.create(function() local c <close> = looping while true do end end)\n"
+      "  coroutine.resume(co) coroutine.close(co) while true do end",
+      "local ok = pcall(function() local c <close> = looping while true do end end) while true do end",
+  };
+  for (const char* bad : cases) {
+    Contained c = contain(closer + bad);
+    EXPECT_HAS(c.feedback, "instruction budget exceeded");
+    EXPECT_LT(c.seconds, 2.0) << bad;
+    EXPECT_TRUE(c.good_after) << bad;
+  }
+  // A coroutine killed in one call and closed in the next still runs no unlimited code.
+  auto fn = compiled("local looping = setmetatable({}, {__close = function() while true do end end})\n"
+                     "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
+                     "  if not dead then dead = coroutine.create(function() local c <close> = looping "
+                     "while true do end end) coroutine.resume(dead) end\n"
+                     "  local ok, err = coroutine.close(dead)\n"
+                     "  return { {init_ee, init_obj, goal, ok and 1 or 0} }\n"
+                     "end\n");
+  ASSERT_TRUE(fn);
+  EXPECT_FALSE(fn->call(state()).ok);
+  const auto t0 = Clock::now();
+  lwm::CallResult second = fn->call(state());
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  ASSERT_TRUE(second.ok) << second.feedback;
+  EXPECT_EQ(second.waypoints[0].gripper, 0.0);  // close reported the coroutine's error
+  // Ordinary uses still behave as in Lua.
+  lwm::CallResult normal = compiled(R"(
+function generate_trajectory(init_obj, goal, init_ee, init_gripper)
+  local gen = coroutine.wrap(function() for i = 1, 3 do coroutine.yield(i) end end)
+  local a, b, c = gen(), gen(), gen()
+  local ok, msg = xpcall(function() error('boom') end, function(m) return 'handled: ' .. m end)
+  assert(not ok and msg:sub(1, 9) == 'handled: ', msg)
+  local co = coroutine.create(function() coroutine.yield() end)
+  coroutine.resume(co)
+  assert(coroutine.close(co))
+  return { {{a * 0.1, 0.6, 0.2}, init_obj, goal, (b + c) / 5} }
+end
+)")->call(state());
+  ASSERT_TRUE(normal.ok) << normal.feedback;
+  EXPECT_DOUBLE_EQ(normal.waypoints[0].ee.x(), 0.1);
+  EXPECT_DOUBLE_EQ(normal.waypoints[0].gripper, 1.0);
+  EXPECT_HAS(call_error(sometimes("coroutine.wrap(function() error('inner') end)()"), state(0.2)),
+             "program:3: inner");
+}
+
 TEST(CodespaceLua, EndlessLoopInsideACoroutine) {
   Contained c = contain("coroutine.wrap(function() while true do end end)()");
   EXPECT_HAS(c.feedback, "instruction budget exceeded");

@@ -23,7 +23,7 @@ constexpr auto kSlowPeriod = std::chrono::milliseconds(2);
 constexpr std::size_t kHeadroom = 1u << 20;        // for error messages once a limit is hit
 constexpr std::size_t kClockCheckBytes = 256u << 10;  // large allocations also check the clock
 constexpr lua_Integer kMaxRepeat = lua_Integer{1} << 24;  // string.rep and table.move/insert loops
-constexpr lua_Integer kMaxSort = lua_Integer{1} << 20;    // table.sort without a Lua comparator
+constexpr lua_Integer kMaxSort = lua_Integer{1} << 17;    // table.sort runs in C: ~0.1 s at most
 constexpr int kMaxTracebackFrames = 8;
 
 // Globals that LLM-written code commonly reaches for and that this sandbox withholds; reading
@@ -32,12 +32,11 @@ const char* const kDenied[] = {"io",      "os",       "debug",   "load",   "load
                                "dofile",  "loadfile", "require", "package", "collectgarbage",
                                "module",  "setfenv",  "getfenv", "newproxy", "jit", "ffi"};
 
-// Safe functions of the base library copied into the environment (print and setmetatable are
-// wrapped separately).
+// Safe functions of the base library copied into the environment (print, setmetatable and xpcall
+// are wrapped separately).
 const char* const kBaseAllowed[] = {"assert",   "error",  "ipairs",       "pairs",    "next",
                                     "select",   "tonumber", "tostring",   "type",     "pcall",
-                                    "xpcall",   "rawequal", "rawget",     "rawset",   "rawlen",
-                                    "getmetatable"};
+                                    "rawequal", "rawget",   "rawset",     "rawlen",   "getmetatable"};
 
 // Pattern matching runs as one C call that no hook can interrupt, and crafted patterns take
 // exponential time, so these are replaced by functions that explain why they are missing.
@@ -68,6 +67,7 @@ struct Sandbox::Context {
   std::string scratch;
   std::string messages[5];  // indexed by Limit
   // Registry references and call arguments.
+  lua_State* main = nullptr;  // the main thread (coroutines are other lua_States)
   int randomseed_ref = LUA_NOREF;
   int fn_ref = LUA_NOREF;
   const State* call_state = nullptr;
@@ -150,6 +150,7 @@ void count_hook(lua_State* L, lua_Debug*) {
   // Once a limit is hit, every instruction raises again, so a pcall in the program cannot
   // swallow the error and carry on.
   lua_sethook(L, count_hook, LUA_MASKCOUNT, 1);
+  if (L != c->main) lua_sethook(c->main, count_hook, LUA_MASKCOUNT, 1);  // stop the resumer too
   const std::string& m = c->messages[static_cast<int>(c->tripped)];
   lua_pushlstring(L, m.data(), m.size());
   lua_error(L);
@@ -260,10 +261,8 @@ int withheld_string_function(lua_State* L) {
                     lua_tostring(L, lua_upvalueindex(1)));
 }
 
-int safe_randomseed(lua_State* L) {
-  if (lua_isnoneornil(L, 1))
-    return luaL_error(L, "math.randomseed needs an explicit seed in this sandbox (runs must be "
-                         "reproducible)");
+// Calls the wrapped library function (upvalue 1) with all arguments.
+int forward(lua_State* L) {
   const int n = lua_gettop(L);
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
@@ -271,8 +270,87 @@ int safe_randomseed(lua_State* L) {
   return lua_gettop(L);
 }
 
-// Calls the wrapped library function (upvalue 1) with all arguments.
-int forward(lua_State* L) {
+// Hooks are disabled while a hook runs, and an error raised by the count hook leaves them
+// disabled until a pcall boundary restores them. Lua code that Lua would run at that moment (a
+// message handler, or the __close handlers of a coroutine killed by the hook) would run with no
+// limits at all, so none may run once a limit is hit:
+//  - xpcall's handler is guarded: after a limit it returns the error unchanged;
+//  - coroutine.wrap and coroutine.close never run the __close handlers of a coroutine that died
+//    with an error (the library versions do, through lua_resetthread).
+int guarded_handler(lua_State* L) {
+  if (context_of(L)->tripped != Limit::none) return 1;
+  const int n = lua_gettop(L);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, n, 1);
+  return 1;
+}
+
+int return_all(lua_State* L, int, lua_KContext) { return lua_gettop(L); }
+
+int safe_xpcall(lua_State* L) {
+  luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_pushvalue(L, 2);
+  lua_pushcclosure(L, guarded_handler, 1);
+  lua_replace(L, 2);
+  const int n = lua_gettop(L);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_callk(L, n, LUA_MULTRET, 0, return_all);  // xpcall may yield inside a coroutine
+  return lua_gettop(L);
+}
+
+// The function returned by coroutine.wrap: upvalue 1 is the coroutine, 2 coroutine.resume.
+int wrapped_coroutine(lua_State* L) {
+  const int n = lua_gettop(L);
+  lua_pushvalue(L, lua_upvalueindex(2));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_rotate(L, 1, 2);
+  lua_call(L, n + 1, LUA_MULTRET);
+  if (lua_toboolean(L, 1)) {
+    lua_remove(L, 1);
+    return lua_gettop(L);
+  }
+  lua_settop(L, 2);
+  if (lua_type(L, 2) == LUA_TSTRING) {  // add the caller's position, as the library does
+    luaL_where(L, 1);
+    lua_insert(L, 2);
+    lua_concat(L, 2);
+  }
+  return lua_error(L);
+}
+
+int safe_wrap(lua_State* L) {  // upvalue 1: coroutine.create, 2: coroutine.resume
+  luaL_checktype(L, 1, LUA_TFUNCTION);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_pushvalue(L, 1);
+  lua_call(L, 1, 1);
+  lua_pushvalue(L, lua_upvalueindex(2));
+  lua_pushcclosure(L, wrapped_coroutine, 2);
+  return 1;
+}
+
+int safe_close(lua_State* L) {
+  lua_State* co = lua_tothread(L, 1);
+  luaL_argexpected(L, co != nullptr, 1, "coroutine");
+  const int status = lua_status(co);
+  if (status != LUA_OK && status != LUA_YIELD) {  // died with an error: report it, run nothing
+    lua_pushboolean(L, 0);
+    if (lua_checkstack(co, 1) != 0 && lua_gettop(co) > 0) {
+      lua_pushvalue(co, -1);
+      lua_xmove(co, L, 1);
+    } else {
+      lua_pushliteral(L, "coroutine died with an error");
+    }
+    return 2;
+  }
+  return forward(L);
+}
+
+int safe_randomseed(lua_State* L) {
+  if (lua_isnoneornil(L, 1))
+    return luaL_error(L, "math.randomseed needs an explicit seed in this sandbox (runs must be "
+                         "reproducible)");
   const int n = lua_gettop(L);
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
@@ -343,6 +421,9 @@ int open_environment(lua_State* L) {
   lua_getfield(L, base, "setmetatable");
   lua_pushcclosure(L, safe_setmetatable, 1);
   lua_setfield(L, env, "setmetatable");
+  lua_getfield(L, base, "xpcall");
+  lua_pushcclosure(L, safe_xpcall, 1);
+  lua_setfield(L, env, "xpcall");
   lua_pushlightuserdata(L, c);
   lua_pushcclosure(L, capture_print, 1);
   lua_setfield(L, env, "print");
@@ -388,7 +469,12 @@ int open_environment(lua_State* L) {
   lua_setfield(L, env, "unpack");  // Lua 5.1 spelling, common in generated code
 
   open_library(L, env, LUA_UTF8LIBNAME, luaopen_utf8);
-  open_library(L, env, LUA_COLIBNAME, luaopen_coroutine);
+  const int co = open_library(L, env, LUA_COLIBNAME, luaopen_coroutine);
+  lua_getfield(L, co, "create");
+  lua_getfield(L, co, "resume");
+  lua_pushcclosure(L, safe_wrap, 2);
+  lua_setfield(L, co, "wrap");
+  wrap_field(L, co, "close", safe_close);
 
   // Reading a withheld global raises an explanatory error; the metatable is protected.
   lua_createtable(L, 0, 2);
@@ -511,6 +597,7 @@ std::unique_ptr<Sandbox> Sandbox::open(const SandboxConfig& config, std::string*
     return nullptr;
   }
   lua_State* L = sb->L_;
+  c->main = L;
   lua_atpanic(L, on_panic);
   lua_pushcfunction(L, message_handler);  // light C function: no allocation
   sb->base_top_ = lua_gettop(L);
@@ -566,8 +653,17 @@ RunOutcome Sandbox::protected_run(int nargs, int nresults, RunOutcome::Kind erro
   Context* c = ctx_.get();
   const int status = lua_pcall(L_, nargs, nresults, base_top_);
   RunOutcome out;
-  if (status == LUA_OK) {
+  if (status == LUA_OK && c->tripped == Limit::none) {
     disarm(false);
+    return out;
+  }
+  if (status == LUA_OK) {
+    // A limit was hit (e.g. inside a coroutine) and the program still returned: that is a
+    // failure all the same.
+    out.kind = RunOutcome::Kind::limit;
+    out.limit = c->tripped;
+    out.message = c->messages[static_cast<int>(c->tripped)];
+    disarm(true);
     return out;
   }
   Limit limit = c->tripped;
