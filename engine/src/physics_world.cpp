@@ -81,6 +81,28 @@ bool combine_friction(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, i
   return true;
 }
 
+// A joint limit whose rows exist only near the limit. Bullet's version adds two solver rows per
+// limited joint every step, which for a 7-joint arm costs more than its motors.
+class NearJointLimit final : public btMultiBodyJointLimitConstraint {
+ public:
+  NearJointLimit(btMultiBody* mb, int link, double lower, double upper)
+      : btMultiBodyJointLimitConstraint(mb, link, lower, upper), lower_(lower), upper_(upper) {}
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const double q = m_bodyA->getJointPos(m_linkA), v = m_bodyA->getJointVel(m_linkA);
+    // Far means not reachable within a step even if the solver doubles the speed or adds a
+    // large kick (kMargin covers a servo at full force on a light link).
+    const double reach = 2.0 * std::abs(v) * info.m_timeStep + kMargin;
+    if (q - lower_ > reach && upper_ - q > reach) return;
+    btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
+  }
+
+ private:
+  static constexpr double kMargin = 0.05;  // rad or m
+  double lower_, upper_;
+};
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
@@ -148,6 +170,7 @@ struct PhysicsWorld::Impl {
     }
   };
   std::unique_ptr<Bullet> b;
+  static constexpr long kInverseMassRefresh = 8;
   std::vector<double> torque, inv_mass;  // per joint
   long steps = 0;
   bool healthy = true;
@@ -488,7 +511,7 @@ struct PhysicsWorld::Impl {
     btMultiBody* mb = b->multibodies[nd.tree].get();
     const Joint& jt = bodies[joints[j].body]->joint;
     if (jt.limited) {
-      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, nd.link, jt.lower, jt.upper);
+      auto c = std::make_unique<NearJointLimit>(mb, nd.link, jt.lower, jt.upper);
       b->world.addMultiBodyConstraint(c.get());
       b->constraints.push_back(std::move(c));
     }
@@ -557,7 +580,9 @@ struct PhysicsWorld::Impl {
     for (auto& mb : b->multibodies) mb->forwardKinematics(b->scratch_q, b->scratch_v);
     ++steps;
     check_health();
-    if (healthy) update_inverse_mass();
+    // The effective inertia changes with the posture, slowly: refreshing it every few steps
+    // keeps the implicit springs stable at a fraction of the cost.
+    if (healthy && steps % kInverseMassRefresh == 0) update_inverse_mass();
   }
 
   void check_health() {

@@ -2,9 +2,11 @@
 file(GLOB LWM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(LWM_BENCH_SOURCES)
   add_executable(lwm_bench ${LWM_BENCH_SOURCES})
-  # The bench times the family plugin (loaded with dlopen, as the runner does) against a bare
-  # Bullet world, so it needs Bullet directly.
-  target_link_libraries(lwm_bench PRIVATE lwm_engine PkgConfig::BULLET ${CMAKE_DL_LIBS})
+  target_link_libraries(lwm_bench PRIVATE lwm_engine ${CMAKE_DL_LIBS})
   target_compile_definitions(lwm_bench PRIVATE
     LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}" LWM_ASSET_DIR="${LWM_ASSET_DIR}")
+  # The bench loads the family plugin; build it first.
+  if(TARGET lwm_family_metaworld)
+    add_dependencies(lwm_bench lwm_family_metaworld)
+  endif()
 endif()

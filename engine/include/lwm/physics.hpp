@@ -14,7 +14,7 @@ namespace lwm {
 
 struct PhysicsOptions {
   double dt = 0.0025;            ///< seconds per step
-  int solver_iterations = 20;    ///< sequential-impulse iterations per step
+  int solver_iterations = 10;    ///< sequential-impulse iterations per step
   double max_linear_speed = 50;  ///< m/s; faster (or NaN) marks the world unhealthy
   double max_angular_speed = 500;  ///< rad/s, likewise
   double collision_margin = 0.001;  ///< convex margin of boxes and cylinders (m)
