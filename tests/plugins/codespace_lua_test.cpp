@@ -169,6 +169,41 @@ end
              "math.randomseed needs an explicit seed in this sandbox");
 }
 
+// Lua's string hash is seeded per state, so its own pairs() order differs between runs; the
+// sandbox's pairs() visits keys in a canonical order, identical in every state.
+TEST(CodespaceLua, PairsOrderIsReproducible) {
+  const char* src = R"(
+function generate_trajectory(init_obj, goal, init_ee, init_gripper)
+  local t = {zeta = 1, [2] = 'two', alpha = 2, [true] = 0, beta = 3, [-1.5] = 'x', [10] = 'ten'}
+  for i = 1, 30 do t['key' .. i] = i end
+  local order = {}
+  for k, v in pairs(t) do
+    order[#order + 1] = tostring(k)
+    t.beta = nil  -- removing keys during a traversal is allowed
+  end
+  print(table.concat(order, ' '))
+  error('done')
+end
+)";
+  auto a = compiled(src), b = compiled(src);
+  ASSERT_TRUE(a && b);
+  const std::string fa = a->call(state()).feedback, fb = b->call(state()).feedback;
+  EXPECT_EQ(fa, fb);
+  EXPECT_HAS(fa, "The program printed:\n-1.5 2 10 alpha key1 key10 key11 ");
+  EXPECT_HAS(fa, " key9 zeta true\n");
+  EXPECT_EQ(fa.find("beta"), std::string::npos) << fa;
+  // __pairs is still honoured.
+  auto c = compiled(R"(
+function generate_trajectory(init_obj, goal, init_ee, init_gripper)
+  local proxy = setmetatable({}, {__pairs = function(t) return function(_, k) if not k then return 1, 0.5 end end, t, nil end})
+  for k, v in pairs(proxy) do return { {init_ee, init_obj, goal, v} } end
+end
+)");
+  lwm::CallResult r = c->call(state());
+  ASSERT_TRUE(r.ok) << r.feedback;
+  EXPECT_EQ(r.waypoints[0].gripper, 0.5);
+}
+
 TEST(CodespaceLua, CompiledProgramOutlivesItsCodeSpace) {
   std::shared_ptr<lwm::TrajectoryFn> fn;
   {

@@ -32,11 +32,11 @@ const char* const kDenied[] = {"io",      "os",       "debug",   "load",   "load
                                "dofile",  "loadfile", "require", "package", "collectgarbage",
                                "module",  "setfenv",  "getfenv", "newproxy", "jit", "ffi"};
 
-// Safe functions of the base library copied into the environment (print, setmetatable and xpcall
-// are wrapped separately).
-const char* const kBaseAllowed[] = {"assert",   "error",  "ipairs",       "pairs",    "next",
-                                    "select",   "tonumber", "tostring",   "type",     "pcall",
-                                    "rawequal", "rawget",   "rawset",     "rawlen",   "getmetatable"};
+// Safe functions of the base library copied into the environment (print, pairs, setmetatable and
+// xpcall are replaced separately).
+const char* const kBaseAllowed[] = {"assert",   "error",    "ipairs",   "next",     "select",
+                                    "tonumber", "tostring", "type",     "pcall",    "rawequal",
+                                    "rawget",   "rawset",   "rawlen",   "getmetatable"};
 
 // Pattern matching runs as one C call that no hook can interrupt, and crafted patterns take
 // exponential time, so these are replaced by functions that explain why they are missing.
@@ -347,6 +347,100 @@ int safe_close(lua_State* L) {
   return forward(L);
 }
 
+// --- deterministic pairs ---
+// Lua seeds its string hash from the clock and addresses, so the order in which pairs() visits
+// string keys changes from run to run, and so would a program's output. This pairs() visits keys
+// in a canonical order instead: numbers ascending, then strings bytewise, then booleans, then
+// anything else (by address, which is not reproducible). Keys removed during the traversal are
+// skipped; `next` keeps Lua's own order.
+
+int type_rank(int type) {
+  switch (type) {
+    case LUA_TNUMBER: return 0;
+    case LUA_TSTRING: return 1;
+    case LUA_TBOOLEAN: return 2;
+    default: return 3;
+  }
+}
+
+int canonical_less(lua_State* L) {
+  const int ta = lua_type(L, 1), tb = lua_type(L, 2);
+  bool less = false;
+  if (type_rank(ta) != type_rank(tb)) {
+    less = type_rank(ta) < type_rank(tb);
+  } else if (ta == LUA_TNUMBER) {
+    less = lua_compare(L, 1, 2, LUA_OPLT) != 0;  // numbers: exact, no metamethods
+  } else if (ta == LUA_TSTRING) {
+    std::size_t na = 0, nb = 0;
+    const char* a = lua_tolstring(L, 1, &na);
+    const char* b = lua_tolstring(L, 2, &nb);
+    const int c = std::memcmp(a, b, na < nb ? na : nb);  // not strcoll: locale-independent
+    less = c < 0 || (c == 0 && na < nb);
+  } else if (ta == LUA_TBOOLEAN) {
+    less = !lua_toboolean(L, 1) && lua_toboolean(L, 2);
+  } else {
+    less = lua_topointer(L, 1) < lua_topointer(L, 2);
+  }
+  lua_pushboolean(L, less);
+  return 1;
+}
+
+// Iterator: upvalue 1 the table, 2 its sorted keys, 3 the position reached.
+int sorted_next(lua_State* L) {
+  lua_Integer i = lua_tointeger(L, lua_upvalueindex(3));
+  for (;;) {
+    ++i;
+    if (lua_rawgeti(L, lua_upvalueindex(2), i) == LUA_TNIL) break;
+    lua_pushvalue(L, -1);
+    if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL) {
+      lua_pushinteger(L, i);
+      lua_replace(L, lua_upvalueindex(3));
+      return 2;  // key, value
+    }
+    lua_pop(L, 2);
+  }
+  lua_pushinteger(L, i - 1);
+  lua_replace(L, lua_upvalueindex(3));
+  return 1;  // nil: the end
+}
+
+// Upvalues: 1 the library's table.sort, 2 canonical_less, 3 the library's next.
+int deterministic_pairs(lua_State* L) {
+  if (luaL_getmetafield(L, 1, "__pairs") != LUA_TNIL) {
+    lua_pushvalue(L, 1);
+    lua_call(L, 1, 3);
+    return 3;
+  }
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_settop(L, 1);
+  lua_newtable(L);
+  lua_Integer n = 0;
+  lua_pushnil(L);
+  while (lua_next(L, 1) != 0) {
+    lua_pop(L, 1);
+    if (n >= kMaxSort) {  // too many keys to sort within the limits: Lua's own order
+      lua_settop(L, 1);
+      lua_pushvalue(L, lua_upvalueindex(3));
+      lua_insert(L, 1);
+      lua_pushnil(L);
+      return 3;
+    }
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, 2, ++n);
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_pushvalue(L, 2);
+  lua_pushvalue(L, lua_upvalueindex(2));
+  lua_call(L, 2, 0);
+  lua_pushvalue(L, 1);
+  lua_pushvalue(L, 2);
+  lua_pushinteger(L, 0);
+  lua_pushcclosure(L, sorted_next, 3);
+  lua_pushvalue(L, 1);
+  lua_pushnil(L);
+  return 3;
+}
+
 int safe_randomseed(lua_State* L) {
   if (lua_isnoneornil(L, 1))
     return luaL_error(L, "math.randomseed needs an explicit seed in this sandbox (runs must be "
@@ -461,6 +555,11 @@ int open_environment(lua_State* L) {
   lua_pop(L, 1);
 
   const int table = open_library(L, env, LUA_TABLIBNAME, luaopen_table);
+  lua_getfield(L, table, "sort");
+  lua_pushcfunction(L, canonical_less);
+  lua_getfield(L, base, "next");
+  lua_pushcclosure(L, deterministic_pairs, 3);
+  lua_setfield(L, env, "pairs");
   wrap_field(L, table, "move", safe_move);
   wrap_field(L, table, "insert", safe_insert);
   wrap_field(L, table, "remove", safe_remove);
