@@ -89,6 +89,8 @@ Context* context_of(lua_State* L) {
 
 // --- limits -----------------------------------------------------------------------------------
 
+void count_hook(lua_State* L, lua_Debug*);
+
 void* sandbox_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
   auto* c = static_cast<Context*>(ud);
   const std::size_t old = ptr != nullptr ? osize : 0;  // with ptr == NULL, osize is a type tag
@@ -98,6 +100,16 @@ void* sandbox_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
     return nullptr;
   }
   if (nsize > old) {
+    // Instructions that handle megabytes (concatenation, string.rep, table growth) can be slow
+    // enough that the hook comes late; their big allocations are a second place to look, and
+    // once any limit is hit they are refused, so such a loop cannot go on until the next hook.
+    if (c->armed && !c->headroom && nsize - old >= kClockCheckBytes) {
+      if (c->tripped == Limit::none && Clock::now() >= c->deadline) {
+        c->tripped = Limit::time;
+        lua_sethook(c->main, count_hook, LUA_MASKCOUNT, 1);  // signal-safe, so safe here
+      }
+      if (c->tripped != Limit::none) return nullptr;
+    }
     const bool lenient = c->headroom || c->tripped != Limit::none;
     const std::size_t cap = c->config.memory_bytes + (lenient ? kHeadroom : 0);
     if (c->used - old + nsize > cap) {
@@ -107,12 +119,6 @@ void* sandbox_alloc(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
                          c->refused.osize == osize && c->refused.nsize == nsize;
       c->refused = {true, ptr, osize, nsize};
       if (retry && c->armed && c->tripped == Limit::none) c->tripped = Limit::memory;
-      return nullptr;
-    }
-    // Instructions that handle megabytes (concatenation, string.rep, table growth) can be slow
-    // enough that the hook comes late; their big allocations are a second place to look.
-    if (c->armed && nsize - old >= kClockCheckBytes && !lenient && Clock::now() >= c->deadline) {
-      c->tripped = Limit::time;
       return nullptr;
     }
   }
