@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 namespace lwm {
@@ -142,7 +143,6 @@ struct PhysicsWorld::Impl {
   std::vector<Place> places;
   std::vector<JointRef> joints;
   std::vector<Tree> trees;
-  std::vector<int> rigid_nodes;  // nodes of kind rigid, in order
 
   // ---- runtime (rebuilt by reset)
   struct Bullet {
@@ -377,7 +377,8 @@ struct PhysicsWorld::Impl {
   void rebuild() {
     b.reset();
     b = std::make_unique<Bullet>();
-    gContactAddedCallback = combine_friction;
+    static std::once_flag once;  // a Bullet global, shared by every world in the process
+    std::call_once(once, [] { gContactAddedCallback = combine_friction; });
     b->world.setGravity(bt(scene.gravity));
     btContactSolverInfo& info = b->world.getSolverInfo();
     info.m_numIterations = opt.solver_iterations;
