@@ -27,10 +27,28 @@ using tinyxml2::XMLElement;
 
 class SceneReader {
  public:
-  SceneReader(std::filesystem::path file, std::filesystem::path assets)
-      : file_(std::move(file)), assets_(std::move(assets)) {}
+  explicit SceneReader(std::filesystem::path assets) : assets_(std::move(assets)) {}
 
-  SceneDesc read() {
+  SceneDesc read(const std::filesystem::path& file) {
+    SceneDesc scene;
+    scene.source = file;
+    std::vector<std::filesystem::path> stack;
+    read_file(file, scene, stack);
+    link_parents(scene);
+    return scene;
+  }
+
+ private:
+  struct Where {
+    std::filesystem::path file;
+    int line = 0;
+  };
+
+  // Reads one file into `scene`; <include> recurses with the included file as file_.
+  void read_file(const std::filesystem::path& file, SceneDesc& scene,
+                 std::vector<std::filesystem::path>& stack) {
+    const std::filesystem::path outer = file_;
+    file_ = file;
     tinyxml2::XMLDocument doc;
     if (!std::filesystem::exists(file_))
       throw ConfigError(file_.string(), 0, "scene", "file does not exist");
@@ -41,10 +59,11 @@ class SceneReader {
     if (root == nullptr || std::string(root->Name()) != "scene")
       fail(root, "scene", "the root element must be <scene>");
     check_attributes(root, {"name", "gravity"});
-    SceneDesc scene;
-    scene.source = file_;
-    scene.name = text(root, "name", file_.stem().string());
-    if (root->Attribute("gravity")) scene.gravity = vec3(root, "gravity");
+    if (stack.empty()) {  // name and gravity come from the top file only
+      scene.name = text(root, "name", file_.stem().string());
+      if (root->Attribute("gravity")) scene.gravity = vec3(root, "gravity");
+    }
+    stack.push_back(std::filesystem::weakly_canonical(file_));
 
     for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string tag = e->Name();
@@ -52,15 +71,26 @@ class SceneReader {
         read_body(e, "", scene);
       } else if (tag == "robot") {
         scene.robots.push_back(read_robot(e));
+        robot_where_.push_back({file_, e->GetLineNum()});
+      } else if (tag == "include") {
+        check_attributes(e, {"file"});
+        const std::filesystem::path rel = required(e, "file");
+        const std::filesystem::path inc = rel.is_absolute() ? rel : file_.parent_path() / rel;
+        if (!std::filesystem::exists(inc))
+          fail(e, "include.file", "'" + inc.string() + "' does not exist");
+        for (const auto& open : stack)
+          if (open == std::filesystem::weakly_canonical(inc))
+            fail(e, "include.file", "'" + inc.string() + "' includes itself");
+        read_file(inc, scene, stack);
       } else {
-        fail(e, "<" + tag + ">", "unknown element in <scene>; expected <body> or <robot>");
+        fail(e, "<" + tag + ">",
+             "unknown element in <scene>; expected <body>, <robot> or <include>");
       }
     }
-    link_parents(scene);
-    return scene;
+    stack.pop_back();
+    file_ = outer;
   }
 
- private:
   [[noreturn]] void fail(const XMLElement* e, const std::string& key,
                          const std::string& problem) const {
     throw ConfigError(file_.string(), e ? e->GetLineNum() : 0, key, problem);
@@ -185,7 +215,7 @@ class SceneReader {
     }
     if (e->Attribute("com")) b.inertial.pos = vec3(e, "com");
     b.joint.name = b.name;
-    lines_[b.name] = e->GetLineNum();
+    const Where where{file_, e->GetLineNum()};
 
     int joints = 0;
     std::vector<const XMLElement*> nested;
@@ -216,6 +246,7 @@ class SceneReader {
       fail(e, "joint.type", "a free joint only hangs from the world (body has parent '" +
                                 b.parent + "')");
     scene.bodies.push_back(std::move(b));
+    body_where_.push_back(where);
     const std::string name = scene.bodies.back().name;
     for (const XMLElement* c : nested) read_body(c, name, scene);
   }
@@ -294,7 +325,6 @@ class SceneReader {
     check_attributes(e, {"name", "urdf", "pos", "quat", "euler"});
     RobotRef r;
     r.name = required(e, "name");
-    robot_lines_[r.name] = e->GetLineNum();
     const std::filesystem::path rel = required(e, "urdf");
     r.urdf = rel.is_absolute() ? rel : assets_ / rel;
     if (!std::filesystem::exists(r.urdf))
@@ -311,39 +341,48 @@ class SceneReader {
   // Names unique across bodies and robot links; parents exist and come first.
   void link_parents(const SceneDesc& scene) const {
     std::set<std::string> seen;
-    for (const Body& b : scene.bodies) {
-      int line = lines_.at(b.name);
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+      const Body& b = scene.bodies[i];
+      const Where& at = body_where_[i];
       if (seen.count(b.name))
-        throw ConfigError(file_.string(), line, "body.name", "duplicate body name '" + b.name + "'");
+        throw ConfigError(at.file.string(), at.line, "body.name",
+                          "duplicate body name '" + b.name + "'");
       if (!b.parent.empty() && !seen.count(b.parent)) {
         bool later = false;
         for (const Body& o : scene.bodies) later = later || o.name == b.parent;
-        throw ConfigError(file_.string(), line, "body.parent",
+        throw ConfigError(at.file.string(), at.line, "body.parent",
                           later ? "parent '" + b.parent + "' must be declared before '" +
                                       b.name + "'"
                                 : "no body named '" + b.parent + "'");
       }
       seen.insert(b.name);
     }
-    for (const RobotRef& r : scene.robots)
+    std::set<std::string> robots;
+    for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+      const RobotRef& r = scene.robots[i];
+      const Where& at = robot_where_[i];
+      if (!robots.insert(r.name).second)
+        throw ConfigError(at.file.string(), at.line, "robot.name",
+                          "duplicate robot name '" + r.name + "'");
       for (const Body& l : r.links) {
         if (seen.count(l.name))
-          throw ConfigError(file_.string(), robot_lines_.at(r.name), "robot.urdf",
+          throw ConfigError(at.file.string(), at.line, "robot.urdf",
                             "link '" + l.name + "' of robot '" + r.name +
                                 "' has the name of another body in the scene");
         seen.insert(l.name);
       }
+    }
   }
 
   std::filesystem::path file_, assets_;
-  std::map<std::string, int> lines_;        // body name -> line, for errors found after parsing
-  std::map<std::string, int> robot_lines_;  // robot name -> line
+  std::vector<Where> body_where_;   // per scene body, for errors found after parsing
+  std::vector<Where> robot_where_;  // per robot
 };
 
 }  // namespace
 
 SceneDesc load_scene(const std::filesystem::path& file, const std::filesystem::path& assets) {
-  return SceneReader(file, assets).read();
+  return SceneReader(assets).read(file);
 }
 
 }  // namespace lwm

@@ -169,6 +169,48 @@ TEST(SceneLoader, ErrorsNameFileLineAndKey) {
   }
 }
 
+TEST(SceneLoader, IncludesAndTheirErrors) {
+  // Shared parts come from included files, relative to the including file.
+  const fs::path dir = write("parts.xml", R"(<scene name="parts">
+  <body name="table"><geom type="box" size="1 1 0.01"/></body>
+</scene>)").parent_path();
+  std::ofstream(dir / "top.xml") << "<scene name=\"top\">\n  <include file=\"parts.xml\"/>\n"
+                                    "  <body name=\"cup\" parent=\"table\" pos=\"0 0 0.1\"/>\n</scene>";
+  const lwm::SceneDesc s = lwm::load_scene(dir / "top.xml", kAssets);
+  EXPECT_EQ(s.name, "top") << "name and gravity come from the top file";
+  ASSERT_EQ(s.bodies.size(), 2u);
+  EXPECT_EQ(s.bodies[0].name, "table");
+  EXPECT_EQ(s.bodies[1].parent, "table");
+
+  // An error inside an included file names that file and its line.
+  std::ofstream(dir / "broken.xml") << "<scene>\n\n  <body name=\"x\" mas=\"1\"/>\n</scene>";
+  std::ofstream(dir / "uses.xml") << "<scene><include file=\"broken.xml\"/></scene>";
+  try {
+    lwm::load_scene(dir / "uses.xml", kAssets);
+    FAIL();
+  } catch (const lwm::ConfigError& e) {
+    EXPECT_EQ(fs::path(e.file).filename(), "broken.xml");
+    EXPECT_EQ(e.line, 3);
+    EXPECT_EQ(e.key, "body.mas");
+  }
+  std::ofstream(dir / "loop.xml") << "<scene>\n<include file=\"loop.xml\"/>\n</scene>";
+  try {
+    lwm::load_scene(dir / "loop.xml", kAssets);
+    FAIL();
+  } catch (const lwm::ConfigError& e) {
+    EXPECT_EQ(e.key, "include.file");
+    EXPECT_EQ(e.line, 2);
+  }
+  std::ofstream(dir / "twice.xml") << "<scene>\n<include file=\"parts.xml\"/>\n<include file=\"parts.xml\"/>\n</scene>";
+  try {
+    lwm::load_scene(dir / "twice.xml", kAssets);
+    FAIL();
+  } catch (const lwm::ConfigError& e) {
+    EXPECT_EQ(e.key, "body.name") << "a part included twice duplicates its bodies";
+    EXPECT_EQ(fs::path(e.file).filename(), "parts.xml");
+  }
+}
+
 TEST(UrdfLoader, ReadsTheSawyer) {
   const auto links = lwm::load_urdf(kAssets / "robots/sawyer.urdf");
   ASSERT_FALSE(links.empty());
