@@ -2,6 +2,7 @@
 
 #include <lwm/error.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>

@@ -92,7 +92,9 @@ int main(int argc, char** argv) {
     std::printf("metaworld/reach, %d episodes x %d steps, %d substeps of 2.5 ms per step\n",
                 episodes, horizon, substeps);
     std::printf("  task (plugin: IK + servos + obs + reward): %8.0f env steps/s\n", task_rate);
-    std::printf("  bare Bullet world, same scene and substeps: %8.0f env steps/s\n", bare_rate);
+    std::printf("  bare Bullet world, same scene and substeps,\n"
+                "    arm held by its servos, nothing else:      %8.0f env steps/s\n",
+                bare_rate);
     std::printf("  ratio task / bare:                          %8.3f\n", task_rate / bare_rate);
     std::printf("  reset (rebuild + 50 settling steps):        %8.2f ms each\n",
                 1e3 * reset_time / episodes);
