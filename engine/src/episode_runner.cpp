@@ -54,13 +54,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-EpisodeRecord EpisodeRunner::run_episode(int index) {
+EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions) {
   const auto t0 = std::chrono::steady_clock::now();
   EpisodeRecord rec;
   rec.index = index;
   rec.seed = episode_seed(run_.seed, index);
   try {
-    task_.reset(rec.seed);
+    Eigen::VectorXd obs = task_.reset(rec.seed);
     State s = task_.state();
     rec.goal = s.goal;
     rec.executed.push_back(s.ee);
@@ -97,6 +97,11 @@ EpisodeRecord EpisodeRunner::run_episode(int index) {
       const ActionModel& model = task_.action_model();
       Action a = stages_.action->plan(model, s, target);
       StepResult r = task_.step(a);
+      if (transitions != nullptr)
+        transitions->push_back({obs, a, r.obs, r.reward,
+                                r.terminated || r.physics_fault || (r.success && run_.terminate_on_success),
+                                r.truncated || t + 1 == horizon, r.success});
+      obs = r.obs;
       ++rec.length;
       rec.ret += r.reward;
       s = task_.state();

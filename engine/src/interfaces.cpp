@@ -20,6 +20,7 @@ TrajectoryFn::~TrajectoryFn() = default;
 CodeSpace::~CodeSpace() = default;
 Upsampler::~Upsampler() = default;
 ActionPlanner::~ActionPlanner() = default;
+Learner::~Learner() = default;
 
 std::string Params::str(const std::string& key) const {
   auto it = values_.find(key);

@@ -157,10 +157,14 @@ T parse_run_number(const std::string& key, const Setting& s) {
 
 void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
   const std::string file = c.file.empty() ? "<pipeline>" : c.file;
-  for (const auto& slot : required_stage_slots())
-    if (!c.stages.count(slot))
-      throw ConfigError(file, 0, slot, "the pipeline has no <" + slot + "> stage; every pipeline needs "
-                                       "world_model, codespace, upsample and action");
+  // The planner's four slots come together; a pipeline has the planner, a learner, or both.
+  const bool any_planner = std::any_of(required_stage_slots().begin(), required_stage_slots().end(),
+                                       [&](const std::string& s) { return c.stages.count(s) != 0; });
+  if (any_planner || !c.stages.count("learner"))
+    for (const auto& slot : required_stage_slots())
+      if (!c.stages.count(slot))
+        throw ConfigError(file, 0, slot, "the pipeline has no <" + slot + "> stage; the planner needs "
+                                         "world_model, codespace, upsample and action (or use a learner alone)");
   for (auto& [slot, st] : c.stages) {
     const std::string origin = st.where.origin.empty() ? file : st.where.origin;
     std::vector<std::string> names = host.names(slot);

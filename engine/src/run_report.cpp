@@ -127,6 +127,18 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                    {"wall_s", e.wall_s}});
   }
   j["episodes"] = eps;
+  if (r.learning) {
+    const LearnResult& l = *r.learning;
+    json curve = json::array();
+    for (const auto& c : l.curve)
+      curve.push_back({{"env_steps", c.env_steps},
+                       {"success_rate", c.success_rate},
+                       {"mean_return", c.mean_return},
+                       {"mean_length", c.mean_length}});
+    j["learning"] = {{"ok", l.ok},           {"error", l.error},     {"env_steps", l.env_steps},
+                     {"updates", l.updates}, {"curve", curve},       {"policy_file", l.policy_file.string()},
+                     {"stats", l.stats}};
+  }
   j["summary"] = {{"episodes", s.episodes},
                   {"successes", s.successes},
                   {"success_rate", s.success_rate},

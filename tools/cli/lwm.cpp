@@ -108,10 +108,14 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
                 e.feedback.empty() || e.success ? "" : "  ", e.success ? "" : e.feedback.c_str());
     if (tty) std::fflush(stdout);
   };
-  lwm::RunReport report = lwm::run_unit(host, config, on_episode);
+  lwm::UnitOptions options;
+  options.out_dir = out;
+  options.on_episode = on_episode;
+  lwm::RunReport report = lwm::run_unit(host, config, options);
   if (!report.program.ok) std::printf("program: %s\n", report.program.error.c_str());
-  std::printf("\nworld model: %s\n\n%s", report.program.world_model_label.c_str(),
-              lwm::summary_table(report).c_str());
+  if (!report.episodes.empty())
+    std::printf("\nworld model: %s\n", report.program.world_model_label.c_str());
+  std::printf("\n%s", lwm::summary_table(report).c_str());
   lwm::write_result_file(out / "result.json", report);
   std::printf("\nresult: %s\neffective pipeline: %s\n", (out / "result.json").c_str(),
               (out / "pipeline.xml").c_str());

@@ -55,8 +55,9 @@ class EpisodeRunner {
   EpisodeRunner(Task& task, Stages stages, RunConfig run);
   /// Asks the world model for the task's program and compiles it. Once per task.
   const ProgramRecord& prepare();
-  /// Runs one episode with the compiled program (prepare() first).
-  EpisodeRecord run_episode(int index);
+  /// Runs one episode with the compiled program (prepare() first). With `transitions`, also
+  /// records every step for the replay buffers.
+  EpisodeRecord run_episode(int index, EpisodeTransitions* transitions = nullptr);
 
  private:
   Task& task_;

@@ -22,7 +22,8 @@
 
 namespace lwm {
 
-/// Stage slots in pipeline order. The first four are required to run.
+/// Stage slots in pipeline order. The first four (the planner) come together; a pipeline has
+/// the planner, a learner, or both.
 const std::vector<std::string>& stage_slots();
 const std::vector<std::string>& required_stage_slots();
 

@@ -5,6 +5,7 @@
 #include <lwm/plugin_host.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct RunReport {
   RunConfig run;
   std::vector<std::pair<std::string, PluginInfo>> plugins;  ///< (slot or "family", plugin)
   ProgramRecord program;
-  std::vector<EpisodeRecord> episodes;
+  std::vector<EpisodeRecord> episodes;  ///< planner episodes
+  std::optional<LearnResult> learning;  ///< when the pipeline has a learner
   std::string started_at;  ///< ISO 8601, not deterministic
   double wall_s = 0.0;     ///< not deterministic
 };

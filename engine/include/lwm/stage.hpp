@@ -5,8 +5,13 @@
 #include <lwm/state.hpp>
 #include <lwm/task.hpp>
 
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lwm {
 
@@ -83,6 +88,51 @@ class ActionPlanner : public Plugin {
  public:
   ~ActionPlanner() override;
   virtual Action plan(const ActionModel& model, const State& now, const Waypoint& target) const = 0;
+};
+
+/// One environment transition, as the replay buffers hold it.
+struct Transition {
+  Eigen::VectorXd obs, action, next_obs;
+  double reward = 0.0;
+  bool terminated = false;  ///< the task itself ended: no bootstrapping from next_obs
+  bool truncated = false;   ///< the horizon cut the episode: bootstrap through it
+  bool success = false;     ///< the task's success rule held after this step
+};
+using EpisodeTransitions = std::vector<Transition>;
+
+/// One evaluation of the deterministic policy.
+struct LearningCurvePoint {
+  long env_steps = 0;  ///< environment steps used so far, demonstrations included
+  double success_rate = 0.0, mean_return = 0.0, mean_length = 0.0;
+};
+
+struct LearnRequest {
+  Task* task = nullptr;  ///< to interact with and to evaluate on
+  /// The planner's executed episodes (the paper's D_p); empty for learning from scratch.
+  std::vector<EpisodeTransitions> demonstrations;
+  long budget = 0;             ///< environment steps in all, demonstrations included
+  long used = 0;               ///< steps the demonstrations used
+  std::uint64_t seed = 0;
+  std::filesystem::path checkpoint_dir;  ///< empty: no checkpoints
+  bool resume = false;                   ///< continue from the newest checkpoint in checkpoint_dir
+  /// Called now and then (steps done, of budget) for progress display; may be empty.
+  std::function<void(long steps, long budget, const std::string& status)> progress;
+};
+
+struct LearnResult {
+  bool ok = false;
+  std::string error;
+  std::vector<LearningCurvePoint> curve;
+  long env_steps = 0, updates = 0;
+  std::filesystem::path policy_file;        ///< the exported actor (loadable by Python PyTorch)
+  std::map<std::string, double> stats;      ///< final losses, entropy coefficient, ...
+};
+
+/// Slot "learner": trains a policy from demonstrations and its own interaction.
+class Learner : public Plugin {
+ public:
+  ~Learner() override;
+  virtual LearnResult learn(const LearnRequest& request) = 0;
 };
 
 }  // namespace lwm

@@ -4,14 +4,22 @@
 #include <lwm/plugin_host.hpp>
 #include <lwm/run_report.hpp>
 
+#include <filesystem>
 #include <functional>
 
 namespace lwm {
 
-/// Creates the task and every stage named by a validated config, prepares the program and runs
-/// the configured episodes. Plugin or task creation problems throw (configure time); everything
-/// after that is recorded in the report. `on_episode` is called after each episode.
-RunReport run_unit(PluginHost& host, const PipelineConfig& config,
-                   const std::function<void(const EpisodeRecord&)>& on_episode = {});
+struct UnitOptions {
+  std::filesystem::path out_dir;  ///< where checkpoints go (out_dir/checkpoints); empty: none
+  bool resume = false;            ///< continue a learner from its newest checkpoint
+  std::function<void(const EpisodeRecord&)> on_episode;  ///< after each planner episode
+  std::function<void(long steps, long budget, const std::string& status)> on_progress;  ///< learner
+};
+
+/// Creates the task and every stage named by a validated config and runs it: the planner
+/// episodes (world model, code space, upsampler, action planner: the LWM method) when the
+/// pipeline has them, then the learner on their transitions when it has one. Plugin or task
+/// creation problems throw (configure time); everything after that is recorded in the report.
+RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOptions& options = {});
 
 }  // namespace lwm
