@@ -104,7 +104,11 @@ std::string fill(const std::string& text, const std::map<std::string, std::strin
 std::string num(double v, const char* format = "%.4f") {
   char buf[48];
   std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+  std::string out = buf;
+  // "-0.0000" (a tiny negative number) reads as a sign error; print it as 0.
+  if (out.size() > 1 && out[0] == '-' && out.find_first_not_of("0.", 1) == std::string::npos)
+    out.erase(0, 1);
+  return out;
 }
 
 std::string vec(const Vec3& v) {
@@ -212,7 +216,9 @@ std::vector<Message> Prompts::first_turn(const TaskSpec& task, const State& exam
   std::string shots;
   for (const FewShot& f : examples) {
     if (!shots.empty()) shots += "\n\n";
-    shots += fill(few_shot_, {{"example_task", f.task}, {"example_program", f.source}});
+    std::string program = f.source;
+    while (!program.empty() && (program.back() == '\n' || program.back() == ' ')) program.pop_back();
+    shots += fill(few_shot_, {{"example_task", f.task}, {"example_program", program}});
   }
   v["few_shot"] = shots;
   return {{"system", fill(system_, v)}, {"user", fill(task_, v)}};
