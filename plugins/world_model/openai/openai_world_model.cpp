@@ -217,7 +217,7 @@ class OpenAiWorldModel final : public WorldModel {
       std::string last_user;
       for (const Message& m : messages)
         if (m.role == "user") last_user = m.content;
-      reply.error = "world_model/openai: replay-only cache miss: no exchange " + key + " in " +
+      reply.error = "replay-only cache miss: no exchange " + key + " in " +
                     s_.cache_dir.string() + " for model '" + s_.model + "' at " +
                     displayable(s_.base_url) + "; the last user message begins \"" +
                     first_words(last_user, 12) +
@@ -241,14 +241,14 @@ class OpenAiWorldModel final : public WorldModel {
 
     const ChatAnswer answer = parse_chat_answer(response);
     if (!answer.ok) {
-      reply.error = "world_model/openai: " + answer.error;
+      reply.error = answer.error;
       return reply;
     }
     const Extracted program = s_.prompt == PromptVariant::direct
                                   ? extract_direct(answer.content, answer.finish_reason)
                                   : extract_program(answer.content, answer.finish_reason);
     if (!program.ok) {
-      reply.error = "world_model/openai: " + program.error;
+      reply.error = program.error;
       return reply;
     }
     reply.ok = true;
@@ -275,7 +275,7 @@ class OpenAiWorldModel final : public WorldModel {
       ++*calls;
       if (r.transport_ok && r.status == 200) {
         if (!json::accept(r.body)) {
-          *error = "world_model/openai: " + where + ": " + parse_chat_answer(r.body).error;
+          *error = where + ": " + parse_chat_answer(r.body).error;
           return false;
         }
         *response = r.body;
@@ -284,7 +284,7 @@ class OpenAiWorldModel final : public WorldModel {
       const Verdict v = classify_failure(r);
       const int attempts = attempt + 1;
       if (!v.retry || attempt >= s_.retry.max_retries) {
-        *error = "world_model/openai: " + where + " failed" +
+        *error = where + " failed" +
                  (attempts > 1 ? " after " + std::to_string(attempts) + " attempts" : "") + ": " +
                  v.why;
         if (!v.retry && attempt == 0 && (r.status == 401 || r.status == 403))
