@@ -1,7 +1,8 @@
 add_executable(lwm lwm.cpp)
 target_link_libraries(lwm PRIVATE lwm_engine)
 target_include_directories(lwm PRIVATE /usr/include)  # CLI11 is header-only
-target_compile_definitions(lwm PRIVATE LWM_DEFAULT_CONFIG_DIR="${LWM_CONFIG_DIR}")
+target_compile_definitions(lwm PRIVATE LWM_DEFAULT_CONFIG_DIR="${LWM_CONFIG_DIR}"
+                                      LWM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 # `lwm` is useless without its plugins: build them with it.
 get_property(all_plugins GLOBAL PROPERTY LWM_PLUGINS)
 add_dependencies(lwm ${all_plugins})

@@ -1,4 +1,5 @@
 // The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed).
+#include <lwm/batch.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/run_report.hpp>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -24,18 +26,19 @@ fs::path config_dir() {
   return fs::exists(installed) ? fs::weakly_canonical(installed) : fs::path(LWM_DEFAULT_CONFIG_DIR);
 }
 
-/// A pipeline argument is a file path, or the name of a file in <config>/pipelines/.
-fs::path resolve_pipeline(const std::string& arg) {
+/// A pipeline or experiment argument is a file path, or the name of a file in
+/// <config>/<folder>/ ("pipelines" or "experiments").
+fs::path resolve_config(const std::string& arg, const std::string& folder) {
   fs::path p(arg);
   if (fs::exists(p)) return p;
-  fs::path named = config_dir() / "pipelines" / (arg + ".xml");
+  fs::path named = config_dir() / folder / (arg + ".xml");
   if (p.extension().empty() && fs::exists(named)) return named;
   std::string known;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(config_dir() / "pipelines", ec))
+  for (const auto& e : fs::directory_iterator(config_dir() / folder, ec))
     if (e.path().extension() == ".xml") known += " " + e.path().stem().string();
-  throw lwm::Error("pipeline '" + arg + "' is neither a file nor a name in " +
-                   (config_dir() / "pipelines").string() + " (known:" + known + ")");
+  throw lwm::Error("'" + arg + "' is neither a file nor a name in " + (config_dir() / folder).string() +
+                   " (known:" + known + ")");
 }
 
 int list_plugins(lwm::PluginHost& host, bool verbose) {
@@ -83,7 +86,7 @@ struct RunArgs {
 };
 
 int run(lwm::PluginHost& host, const RunArgs& a) {
-  lwm::PipelineConfig config = lwm::load_pipeline(resolve_pipeline(a.pipeline));
+  lwm::PipelineConfig config = lwm::load_pipeline(resolve_config(a.pipeline, "pipelines"));
   std::vector<std::string> sets = a.sets;
   if (!a.task.empty()) sets.push_back("task.name=" + a.task);
   if (a.episodes > 0) sets.push_back("run.episodes=" + std::to_string(a.episodes));
@@ -122,6 +125,62 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   return 0;
 }
 
+struct BatchArgs {
+  std::string experiment, out, shard;
+  int jobs = 0;
+  bool list = false;
+};
+
+int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::string>& plugin_paths,
+          const std::string& assets) {
+  lwm::Experiment e = lwm::load_experiment(resolve_config(a.experiment, "experiments"));
+  std::vector<lwm::Unit> units = lwm::expand_units(e, host);
+  const std::size_t all = units.size();
+  if (!a.shard.empty()) {
+    auto [k, n] = lwm::parse_shard(a.shard);
+    units = lwm::shard_units(units, k, n);
+  }
+  lwm::BatchOptions o;
+  o.out = a.out.empty() ? fs::path("results") / "batch" / e.name : fs::path(a.out);
+  o.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  o.lwm = boost::dll::program_location();
+  for (const auto& p : plugin_paths) o.plugin_paths.push_back(fs::absolute(p).string());
+  if (!assets.empty()) o.assets = fs::absolute(assets).string();
+  o.tty = ::isatty(STDERR_FILENO) != 0;
+  if (a.list) {
+    for (const auto& u : units)
+      std::printf("%4d  %-40s %-12s seed %-4llu %s%s\n", u.index, u.task.c_str(), u.pipeline.c_str(),
+                  static_cast<unsigned long long>(u.seed), (o.out / u.folder()).c_str(),
+                  lwm::unit_complete(o.out / u.folder()) ? "  (complete)" : "");
+    return 0;
+  }
+  std::printf("batch %s: %zu units (of %zu), %d jobs, results in %s\n", e.name.c_str(), units.size(), all,
+              o.jobs, o.out.c_str());
+  std::fflush(stdout);
+  auto outcomes = lwm::run_batch(e, units, o);
+  int bad = 0;
+  for (const auto& u : outcomes)
+    if (u.status != "done" && u.status != "skipped") {
+      ++bad;
+      std::printf("unit %s %s seed %llu: %s: %s\n", u.unit.task.c_str(), u.unit.pipeline.c_str(),
+                  static_cast<unsigned long long>(u.unit.seed), u.status.c_str(),
+                  u.detail.substr(0, u.detail.find('\n')).c_str());
+    }
+  std::printf("%s", lwm::write_report(o.out, lwm::collect_report(o.out)).c_str());
+  std::printf("report: %s\n", (o.out / "report.md").c_str());
+  return bad == 0 ? 0 : 3;  // 3: the batch finished, some units did not
+}
+
+int report(const std::string& folder, bool figures) {
+  std::printf("%s", lwm::write_report(folder, lwm::collect_report(folder)).c_str());
+  std::printf("report: %s, %s\n", (fs::path(folder) / "report.md").c_str(),
+              (fs::path(folder) / "report.csv").c_str());
+  std::fflush(stdout);
+  if (!figures) return 0;
+  const std::string cmd = "/usr/bin/python3 '" + std::string(LWM_TOOLS_DIR) + "/plot/plot_report.py' '" + folder + "'";
+  return std::system(cmd.c_str()) == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +211,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", ra.sets, "SLOT.PARAM=VALUE: set a parameter (SLOT may be run or task)");
   run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines");
 
+  auto* batch_cmd = app.add_subcommand("batch", "run an experiment: tasks x pipelines x seeds, in worker processes");
+  BatchArgs ba;
+  batch_cmd->add_option("experiment", ba.experiment, "experiment file, or a name in config/experiments/")->required();
+  batch_cmd->add_option("--out", ba.out, "batch folder (default results/batch/<experiment>)");
+  batch_cmd->add_option("--jobs,-j", ba.jobs, "worker processes at once (default: the number of cores)");
+  batch_cmd->add_option("--shard", ba.shard, "K/N: run only the units i with i mod N == K (job arrays)");
+  batch_cmd->add_flag("--list", ba.list, "list the units (and which are complete), run nothing");
+
+  auto* report_cmd = app.add_subcommand("report", "tables (Markdown, CSV) and figures from a batch folder");
+  std::string report_dir;
+  bool no_figures = false;
+  report_cmd->add_option("folder", report_dir, "batch folder")->required();
+  report_cmd->add_flag("--no-figures", no_figures, "tables only");
+
   CLI11_PARSE(app, argc, argv);
   try {
     lwm::HostContext ctx = lwm::PluginHost::default_context();
@@ -160,6 +233,8 @@ int main(int argc, char** argv) {
     if (plugins->parsed()) return list_plugins(host, verbose);
     if (app.got_subcommand("tasks")) return list_tasks(host);
     if (run_cmd->parsed()) return run(host, ra);
+    if (batch_cmd->parsed()) return batch(host, ba, plugin_paths, assets);
+    if (report_cmd->parsed()) return report(report_dir, !no_figures);
   } catch (const lwm::Error& e) {
     std::fprintf(stderr, "lwm: error: %s\n", e.what());
     return 1;

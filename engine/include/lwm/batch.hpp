@@ -1,0 +1,99 @@
+#pragma once
+// Batches: an experiment file names tasks (names or patterns), pipelines and seeds; each
+// (task, pipeline, seed) is a unit with its own folder and result file. Units run as separate
+// worker processes (`lwm run`), so a crash inside a plugin costs one unit, never the batch.
+//
+//   <experiment name="quick">
+//     <task name="metaworld/reach"/>           repeatable; "family/*" or "*/*" patterns allowed
+//     <pipeline name="lwm"/>                   repeatable; a name in config/pipelines/ or a path
+//     <seeds first="0" count="3"/>             or <seeds list="0 4 7"/>
+//     <set key="run.episodes" value="10"/>     repeatable; --set overrides for every unit
+//     <limits unit_timeout_s="3600"/>          optional
+//   </experiment>
+#include <lwm/plugin_host.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lwm {
+
+struct Experiment {
+  std::string name;
+  std::string file;
+  std::vector<std::string> tasks;      ///< patterns as written
+  std::vector<std::string> pipelines;  ///< names or paths as written
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> sets;       ///< "SLOT.PARAM=VALUE"
+  double unit_timeout_s = 0;           ///< 0: none
+};
+
+struct Unit {
+  int index = 0;  ///< position in the full, unsharded list
+  std::string task, pipeline;
+  std::uint64_t seed = 0;
+  /// Folder of the unit below the batch folder: <family>-<task>/<pipeline>/seed-<seed>.
+  std::filesystem::path folder() const;
+};
+
+/// Reads an experiment file; errors name the file, line and key (ConfigError).
+Experiment load_experiment(const std::filesystem::path& file);
+
+/// Expands task patterns against the host's families ("metaworld/*" = every metaworld task) and
+/// returns every unit in a fixed order: tasks, then pipelines, then seeds.
+std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host);
+
+/// The units of shard k of n: unit i belongs to shard i mod n. "K/N" is parsed by parse_shard.
+std::vector<Unit> shard_units(const std::vector<Unit>& units, int k, int n);
+/// Parses "K/N" with 0 <= K < N; throws lwm::Error otherwise.
+std::pair<int, int> parse_shard(const std::string& text);
+
+/// True when the unit folder holds a complete result file (written atomically by `lwm run`).
+bool unit_complete(const std::filesystem::path& unit_folder);
+
+/// How a batch runs its units.
+struct BatchOptions {
+  std::filesystem::path out;                ///< batch folder; units go below it
+  int jobs = 1;                             ///< worker processes at once
+  std::filesystem::path lwm;                ///< the `lwm` executable the workers run
+  std::vector<std::string> plugin_paths;    ///< passed on as --plugin-path
+  std::string assets;                       ///< passed on as --assets when set
+  bool tty = false;                         ///< progress bar (else plain periodic lines)
+};
+
+/// What happened to one unit: "done", "skipped" (complete before), "failed" (non-zero exit),
+/// "crashed" (killed by a signal), "timed_out".
+struct UnitOutcome {
+  Unit unit;
+  std::string status;
+  std::string detail;  ///< exit code or signal, and the tail of the unit's stderr
+  double wall_s = 0;
+};
+
+/// Runs the units not yet complete, `jobs` at a time, each as `lwm run ... --out <unit folder>`.
+/// A failed, crashed or timed-out unit gets a status.json with the tail of its stderr; the batch
+/// goes on. Workers die with the batch (PR_SET_PDEATHSIG), so an interrupted batch loses at most
+/// the units in flight; a rerun skips the complete ones.
+std::vector<UnitOutcome> run_batch(const Experiment& experiment, const std::vector<Unit>& units,
+                                   const BatchOptions& options);
+
+/// One row of a batch report: a (task, pipeline) pair over its seeds.
+struct ReportRow {
+  std::string task, pipeline;
+  int units = 0, failed_units = 0;  ///< seeds with a result; seeds that failed or crashed
+  double success_mean = 0, success_std = 0;  ///< over seeds (sample std; 0 for one seed)
+  double length_mean = 0, length_std = 0;
+  double return_mean = 0, return_std = 0;
+  long llm_calls = 0, cache_hits = 0, replans = 0;
+  double wall_s = 0;  ///< summed over units
+};
+
+/// Reads every unit below a batch folder (result.json, or status.json for units that failed),
+/// shards included, and aggregates them per (task, pipeline). A unit with a learner reports its
+/// final evaluation; a planner-only unit its episodes.
+std::vector<ReportRow> collect_report(const std::filesystem::path& batch_folder);
+/// Writes report.md and report.csv into the folder; returns the Markdown.
+std::string write_report(const std::filesystem::path& batch_folder, const std::vector<ReportRow>& rows);
+
+}  // namespace lwm

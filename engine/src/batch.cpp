@@ -1,0 +1,169 @@
+#include <lwm/batch.hpp>
+
+#include <lwm/task.hpp>
+
+#include <nlohmann/json.hpp>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace lwm {
+
+fs::path Unit::folder() const {
+  std::string t = task;
+  std::replace(t.begin(), t.end(), '/', '-');
+  std::string p = fs::path(pipeline).stem().string();
+  return fs::path(t) / p / ("seed-" + std::to_string(seed));
+}
+
+namespace {
+
+std::uint64_t parse_seed(const std::string& file, int line, const std::string& key, const std::string& v) {
+  std::uint64_t out = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (ec != std::errc() || p != v.data() + v.size())
+    throw ConfigError(file, line, key, "'" + v + "' is not a non-negative integer");
+  return out;
+}
+
+const char* attr(const tinyxml2::XMLElement* e, const char* name) {
+  const char* v = e->Attribute(name);
+  return v != nullptr ? v : "";
+}
+
+}  // namespace
+
+Experiment load_experiment(const fs::path& file) {
+  const std::string path = file.string();
+  if (!fs::exists(file)) throw ConfigError(path, 0, "file", "does not exist");
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw ConfigError(path, doc.ErrorLineNum(), "xml", doc.ErrorStr() ? doc.ErrorStr() : "unreadable");
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "experiment")
+    throw ConfigError(path, root ? root->GetLineNum() : 0, root ? root->Name() : "root",
+                      "the root element must be <experiment>");
+  Experiment e;
+  e.file = path;
+  e.name = root->Attribute("name") ? root->Attribute("name") : file.stem().string();
+  const std::vector<std::string> elements = {"task", "pipeline", "seeds", "set", "limits", "doc"};
+  for (const auto* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
+    const std::string tag = el->Name();
+    const int line = el->GetLineNum();
+    if (tag == "doc") continue;
+    if (tag == "task") {
+      if (!*attr(el, "name")) throw ConfigError(path, line, "task.name", "<task> needs name=\"family/task\"");
+      e.tasks.push_back(attr(el, "name"));
+    } else if (tag == "pipeline") {
+      if (!*attr(el, "name")) throw ConfigError(path, line, "pipeline.name", "<pipeline> needs name=\"...\"");
+      e.pipelines.push_back(attr(el, "name"));
+    } else if (tag == "seeds") {
+      if (*attr(el, "list")) {
+        std::istringstream in(attr(el, "list"));
+        for (std::string s; in >> s;) e.seeds.push_back(parse_seed(path, line, "seeds.list", s));
+      } else {
+        const std::uint64_t first = parse_seed(path, line, "seeds.first", *attr(el, "first") ? attr(el, "first") : "0");
+        const std::uint64_t count = parse_seed(path, line, "seeds.count", attr(el, "count"));
+        for (std::uint64_t i = 0; i < count; ++i) e.seeds.push_back(first + i);
+      }
+    } else if (tag == "set") {
+      if (!*attr(el, "key")) throw ConfigError(path, line, "set.key", "<set> needs key=\"SLOT.PARAM\" and value");
+      e.sets.push_back(std::string(attr(el, "key")) + "=" + attr(el, "value"));
+    } else if (tag == "limits") {
+      try {
+        e.unit_timeout_s = std::stod(attr(el, "unit_timeout_s"));
+      } catch (const std::exception&) {
+        throw ConfigError(path, line, "limits.unit_timeout_s", "expected seconds");
+      }
+    } else {
+      std::string hint = closest_name(tag, elements);
+      throw ConfigError(path, line, tag, "unknown element" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+  }
+  if (e.tasks.empty()) throw ConfigError(path, 0, "task", "an experiment needs at least one <task>");
+  if (e.pipelines.empty()) throw ConfigError(path, 0, "pipeline", "an experiment needs at least one <pipeline>");
+  if (e.seeds.empty()) e.seeds.push_back(0);
+  return e;
+}
+
+std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
+  std::vector<std::string> all;  // every "family/task" the build has
+  for (const auto& family : host.names("family")) {
+    auto f = const_cast<PluginHost&>(host).create<TaskFamily>("family", family);
+    for (const auto& t : f->task_names()) all.push_back(family + "/" + t);
+  }
+  std::vector<std::string> tasks;
+  auto matches = [](const std::string& pattern, const std::string& name) {
+    auto split = [](const std::string& s) {
+      auto k = s.find('/');
+      return std::pair{s.substr(0, k), k == std::string::npos ? std::string() : s.substr(k + 1)};
+    };
+    auto [pf, pt] = split(pattern);
+    auto [nf, nt] = split(name);
+    return (pf == "*" || pf == nf) && (pt == "*" || pt == nt);
+  };
+  for (const auto& pattern : e.tasks) {
+    bool matched = false;
+    for (const auto& name : all) {
+      if (!matches(pattern, name)) continue;
+      matched = true;
+      if (std::find(tasks.begin(), tasks.end(), name) == tasks.end()) tasks.push_back(name);
+    }
+    if (!matched) {
+      std::string hint = closest_name(pattern, all);
+      throw Error(e.file + ": task pattern '" + pattern + "' matches no task" +
+                  (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+    }
+  }
+  std::vector<Unit> units;
+  for (const auto& t : tasks)
+    for (const auto& p : e.pipelines)
+      for (auto s : e.seeds) {
+        Unit u;
+        u.index = static_cast<int>(units.size());
+        u.task = t;
+        u.pipeline = p;
+        u.seed = s;
+        units.push_back(u);
+      }
+  return units;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int k = -1, n = 0;
+  auto slash = text.find('/');
+  auto num = [](const std::string& s, int& out) {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && p == s.data() + s.size();
+  };
+  if (slash == std::string::npos || !num(text.substr(0, slash), k) || !num(text.substr(slash + 1), n) ||
+      n < 1 || k < 0 || k >= n)
+    throw Error("--shard '" + text + "': expected K/N with 0 <= K < N, e.g. 0/4");
+  return {k, n};
+}
+
+std::vector<Unit> shard_units(const std::vector<Unit>& units, int k, int n) {
+  std::vector<Unit> out;
+  for (const auto& u : units)
+    if (u.index % n == k) out.push_back(u);
+  return out;
+}
+
+bool unit_complete(const fs::path& folder) {
+  std::ifstream in(folder / "result.json");
+  if (!in) return false;
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    return j.value("format", "") == "lwm-result-1" && j.contains("summary");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace lwm

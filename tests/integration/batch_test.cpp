@@ -1,0 +1,172 @@
+// `lwm batch` as a job runner: crash isolation, resumption after SIGKILL, and sharding, each
+// compared against an unbroken, unsharded run of the same experiment.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("lwm-batch-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int lwm(const std::string& args, const fs::path& log) {
+  std::string cmd = std::string(LWM_BIN_DIR) + "/lwm " + args + " > " + log.string() + " 2>&1";
+  int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void strip_times(json& j) {
+  if (j.is_object()) {
+    j.erase("wall_s");
+    j.erase("started_at");
+    for (auto& [k, v] : j.items()) strip_times(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) strip_times(v);
+  }
+}
+
+/// Every unit's result below a batch folder, keyed by its folder, without timestamps and times.
+std::map<std::string, std::string> results(const fs::path& batch) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(batch))
+    if (e.path().filename() == "result.json") {
+      json j = json::parse(read(e.path()));
+      strip_times(j);
+      j.erase("effective_pipeline");  // names the pipeline file's folder
+      j.erase("pipeline_file");
+      out[fs::relative(e.path().parent_path(), batch).string()] = j.dump();
+    }
+  return out;
+}
+
+fs::path experiment(const fs::path& dir, int seeds, int episodes, const std::string& extra = "") {
+  fs::path p = dir / "exp.xml";
+  std::ofstream(p) << "<experiment name=\"t\">\n  <task name=\"metaworld/reach\"/>\n  <pipeline name=\"lwm\"/>\n" << extra
+                   << "  <seeds first=\"0\" count=\"" << seeds << "\"/>\n  <set key=\"run.episodes\" value=\""
+                   << episodes << "\"/>\n</experiment>\n";
+  return p;
+}
+
+}  // namespace
+
+TEST(Batch, CrashingUnitIsRecordedAndTheOthersFinish) {
+  fs::path dir = scratch("crash");
+  std::ofstream(dir / "crash.xml") << "<pipeline name=\"crash\">\n  <world_model plugin=\"crashing\"/>\n"
+                                      "  <codespace plugin=\"lua\"/>\n  <upsample plugin=\"linear\"/>\n"
+                                      "  <action plugin=\"newton\"/>\n</pipeline>\n";
+  fs::path exp = experiment(dir, 2, 2, "  <pipeline name=\"crash.xml\"/>\n");
+  int rc = lwm("--plugin-path " LWM_PLUGIN_DIR " --plugin-path " LWM_TEST_PLUGIN_DIR " batch " + exp.string() +
+                   " -j 2 --out " + (dir / "out").string(), dir / "log");
+  EXPECT_EQ(rc, 3) << read(dir / "log");  // finished, but not every unit succeeded
+  json st = json::parse(read(dir / "out/metaworld-reach/crash/seed-0/status.json"));
+  EXPECT_EQ(st["status"], "crashed");
+  EXPECT_NE(st["detail"].get<std::string>().find("signal 11"), std::string::npos) << st.dump();
+  EXPECT_FALSE(fs::exists(dir / "out/metaworld-reach/crash/seed-0/result.json"));
+  EXPECT_TRUE(fs::exists(dir / "out/metaworld-reach/lwm/seed-0/result.json"));
+  EXPECT_TRUE(fs::exists(dir / "out/metaworld-reach/lwm/seed-1/result.json"));
+  std::string report = read(dir / "out/report.md");
+  EXPECT_NE(report.find("| metaworld/reach | crash | 0 (+2 failed)"), std::string::npos) << report;
+}
+
+TEST(Batch, SigkillMidwayThenRerunRedoesNothingAndMatchesAnUnbrokenRun) {
+  fs::path dir = scratch("kill");
+  fs::path exp = experiment(dir, 6, 12);
+  fs::path out = dir / "out";
+  // Start the batch, kill it hard once two units are complete.
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    std::string o = out.string(), e = exp.string();
+    ::execl(LWM_BIN_DIR "/lwm", "lwm", "batch", e.c_str(), "-j", "1", "--out", o.c_str(), (char*)nullptr);
+    ::_exit(127);
+  }
+  auto complete = [&] {
+    int n = 0;
+    if (fs::exists(out))
+      for (const auto& e : fs::recursive_directory_iterator(out)) n += e.path().filename() == "result.json";
+    return n;
+  };
+  for (int i = 0; i < 600 && complete() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a worker would still be writing now
+  const int before = complete();
+  ASSERT_GE(before, 2);
+  ASSERT_LT(before, 6) << "the batch finished before it could be killed; make units longer";
+  std::map<std::string, fs::file_time_type> stamps;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.path().filename() == "result.json") stamps[e.path().string()] = fs::last_write_time(e.path());
+  EXPECT_EQ(complete(), before) << "a worker outlived its batch";
+
+  ASSERT_EQ(lwm("batch " + exp.string() + " -j 2 --out " + out.string(), dir / "log2"), 0) << read(dir / "log2");
+  for (const auto& [file, t] : stamps) EXPECT_EQ(fs::last_write_time(file), t) << file << " was redone";
+  ASSERT_EQ(lwm("batch " + exp.string() + " -j 2 --out " + (dir / "unbroken").string(), dir / "log3"), 0);
+  auto resumed = results(out), unbroken = results(dir / "unbroken");
+  EXPECT_EQ(resumed.size(), 6u);
+  EXPECT_EQ(resumed, unbroken);
+}
+
+TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
+  fs::path dir = scratch("shard");
+  fs::path exp = experiment(dir, 5, 3);
+  ASSERT_EQ(lwm("batch " + exp.string() + " --shard 0/2 --out " + (dir / "sharded").string(), dir / "a"), 0);
+  auto first = results(dir / "sharded");
+  EXPECT_EQ(first.size(), 3u);  // units 0, 2, 4
+  ASSERT_EQ(lwm("batch " + exp.string() + " --shard 1/2 --out " + (dir / "sharded").string(), dir / "b"), 0);
+  ASSERT_EQ(lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
+  EXPECT_EQ(results(dir / "sharded"), results(dir / "whole"));
+  EXPECT_EQ(read(dir / "sharded/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"),
+            read(dir / "whole/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"));
+}
+
+TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
+  fs::path dir = scratch("pattern");
+  std::ofstream(dir / "p.xml") << "<experiment>\n  <task name=\"*/*\"/>\n  <task name=\"metaworld/reach\"/>\n"
+                                  "  <pipeline name=\"lwm\"/>\n  <seeds list=\"3 9\"/>\n</experiment>\n";
+  ASSERT_EQ(lwm("batch " + (dir / "p.xml").string() + " --list --out " + (dir / "out").string(), dir / "log"), 0);
+  std::string list = read(dir / "log");
+  EXPECT_NE(list.find("metaworld/reach"), std::string::npos) << list;
+  EXPECT_NE(list.find("seed 9"), std::string::npos) << list;
+  // Matched by both patterns, listed once per seed; nothing ran.
+  std::size_t n = 0;
+  for (auto at = list.find("metaworld/reach "); at != std::string::npos; at = list.find("metaworld/reach ", at + 1)) ++n;
+  EXPECT_EQ(n, 2u) << list;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Batch, BadShardAndUnknownTaskPatternAreClearErrors) {
+  fs::path dir = scratch("bad");
+  fs::path exp = experiment(dir, 1, 1);
+  EXPECT_NE(lwm("batch " + exp.string() + " --shard 2/2", dir / "log"), 0);
+  EXPECT_NE(read(dir / "log").find("expected K/N with 0 <= K < N"), std::string::npos) << read(dir / "log");
+  std::ofstream(dir / "bad.xml") << "<experiment>\n  <task name=\"metaworld/reahc\"/>\n  <pipeline name=\"lwm\"/>\n</experiment>\n";
+  EXPECT_NE(lwm("batch " + (dir / "bad.xml").string(), dir / "log2"), 0);
+  EXPECT_NE(read(dir / "log2").find("did you mean 'metaworld/reach'"), std::string::npos) << read(dir / "log2");
+  std::ofstream(dir / "bad2.xml") << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <pipelin name=\"lwm\"/>\n</experiment>\n";
+  EXPECT_NE(lwm("batch " + (dir / "bad2.xml").string(), dir / "log3"), 0);
+  EXPECT_NE(read(dir / "log3").find("bad2.xml:3: pipelin: unknown element; did you mean 'pipeline'?"), std::string::npos)
+      << read(dir / "log3");
+}

@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Figures for a batch folder written by `lwm batch` / `lwm report`:
+success per task and pipeline grouped by family (the paper's Fig. 3), and, where units have a
+learner, learning curves with a band over seeds (Fig. 6b)."""
+import csv
+import glob
+import json
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def success_figure(folder, rows):
+    tasks = sorted({r["task"] for r in rows}, key=lambda t: (t.split("/")[0], t))
+    pipelines = sorted({r["pipeline"] for r in rows})
+    by = {(r["task"], r["pipeline"]): r for r in rows}
+    width = 0.8 / max(1, len(pipelines))
+    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(tasks) * max(1, len(pipelines)) + 2), 4.5))
+    for k, p in enumerate(pipelines):
+        xs, ys, es = [], [], []
+        for i, t in enumerate(tasks):
+            r = by.get((t, p))
+            if r is None:
+                continue
+            xs.append(i + (k - (len(pipelines) - 1) / 2) * width)
+            ys.append(100 * float(r["success_mean"]))
+            es.append(100 * float(r["success_std"]))
+        ax.bar(xs, ys, width, yerr=es, capsize=2, label=p)
+    families = [t.split("/")[0] for t in tasks]
+    for i in range(1, len(tasks)):
+        if families[i] != families[i - 1]:
+            ax.axvline(i - 0.5, color="k", lw=0.6)
+    ax.set_xticks(range(len(tasks)))
+    ax.set_xticklabels([t.split("/")[1] for t in tasks], rotation=45, ha="right")
+    ax.set_ylabel("success (%), mean ± std over seeds")
+    ax.set_ylim(0, 105)
+    ax.set_title("success per task and pipeline (families separated by lines)")
+    ax.legend()
+    fig.tight_layout()
+    out = os.path.join(folder, "success.png")
+    fig.savefig(out, dpi=110)
+    print("figure:", out)
+
+
+def curves_figure(folder):
+    curves = defaultdict(list)  # (task, pipeline) -> [[(steps, success)]]
+    for path in glob.glob(os.path.join(folder, "**", "result.json"), recursive=True):
+        with open(path) as f:
+            r = json.load(f)
+        learning = r.get("learning")
+        if learning and learning.get("curve"):
+            key = (r["unit"]["task"], r["unit"]["pipeline"])
+            curves[key].append([(c["env_steps"], c["success_rate"]) for c in learning["curve"]])
+    if not curves:
+        return
+    tasks = sorted({t for t, _ in curves})
+    fig, axes = plt.subplots(1, len(tasks), figsize=(4.5 * len(tasks), 3.8), squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        for (t, p), runs in sorted(curves.items()):
+            if t != task:
+                continue
+            n = min(len(c) for c in runs)
+            steps = [runs[0][i][0] for i in range(n)]
+            vals = [[c[i][1] * 100 for c in runs] for i in range(n)]
+            mean = [sum(v) / len(v) for v in vals]
+            lo = [min(v) for v in vals]
+            hi = [max(v) for v in vals]
+            ax.plot(steps, mean, label=p)
+            ax.fill_between(steps, lo, hi, alpha=0.2)
+        ax.set_title(task)
+        ax.set_xlabel("environment steps")
+        ax.set_ylabel("success (%)")
+        ax.set_ylim(0, 105)
+        ax.legend()
+    fig.tight_layout()
+    out = os.path.join(folder, "curves.png")
+    fig.savefig(out, dpi=110)
+    print("figure:", out)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_report.py BATCH_FOLDER")
+    folder = sys.argv[1]
+    with open(os.path.join(folder, "report.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if rows:
+        success_figure(folder, rows)
+    curves_figure(folder)
+
+
+if __name__ == "__main__":
+    main()
