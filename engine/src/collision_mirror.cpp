@@ -129,7 +129,7 @@ struct CollideQuery {
   const std::vector<char>* query;    // bodies on the query side (swept geometry is always)
   const std::vector<char>* allowed;  // bodies whose contacts are ignored
   fcl::CollisionRequestd request;
-  std::vector<Contact>* out;
+  std::vector<CollisionContact>* out;
   bool stop_at_first = false;
   bool found = false;
 };
@@ -152,7 +152,7 @@ bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
   q.found = true;
   for (std::size_t i = 0; i < result.numContacts(); ++i) {
     const fcl::Contactd& c = result.getContact(i);
-    Contact k;
+    CollisionContact k;
     k.body_a = a.body < 0 ? kSweptBody : q.impl->bodies[a.body].name;
     k.body_b = q.impl->bodies[b.body].name;
     k.shape_a = a.shape;
@@ -165,9 +165,9 @@ bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
   return q.stop_at_first;
 }
 
-void keep_deepest(std::vector<Contact>& contacts, int max_contacts) {
+void keep_deepest(std::vector<CollisionContact>& contacts, int max_contacts) {
   std::stable_sort(contacts.begin(), contacts.end(),
-                   [](const Contact& x, const Contact& y) { return x.depth > y.depth; });
+                   [](const CollisionContact& x, const CollisionContact& y) { return x.depth > y.depth; });
   if (max_contacts >= 0 && contacts.size() > static_cast<std::size_t>(max_contacts))
     contacts.resize(static_cast<std::size_t>(max_contacts));
 }
@@ -320,13 +320,13 @@ Eigen::Isometry3d CollisionMirror::body_pose(const std::string& body) const {
   return impl_->bodies[impl_->body_index(body)].pose;
 }
 
-std::vector<Contact> CollisionMirror::collide(const std::vector<std::string>& bodies,
+std::vector<CollisionContact> CollisionMirror::collide(const std::vector<std::string>& bodies,
                                               const std::vector<std::string>& allowed,
                                               int max_contacts) const {
   const Impl& m = *impl_;
   const std::vector<char> query = m.mask(bodies, true);
   const std::vector<char> allow = m.mask(allowed, false);
-  std::vector<Contact> out;
+  std::vector<CollisionContact> out;
   if (max_contacts == 0) return out;
   CollideQuery q{&m, &query, &allow,
                  fcl::CollisionRequestd(static_cast<std::size_t>(std::max(max_contacts, 1)), true),
@@ -349,7 +349,7 @@ bool CollisionMirror::in_collision(const std::vector<std::string>& bodies,
   const Impl& m = *impl_;
   const std::vector<char> query = m.mask(bodies, true);
   const std::vector<char> allow = m.mask(allowed, false);
-  std::vector<Contact> out;
+  std::vector<CollisionContact> out;
   CollideQuery q{&m, &query, &allow, fcl::CollisionRequestd(1, false), &out};
   q.stop_at_first = true;
   for (std::size_t bi = 0; bi < m.bodies.size() && !q.found; ++bi) {
@@ -393,7 +393,7 @@ SweepHit CollisionMirror::sweep(const std::vector<Shape>& shapes,
 
   const std::vector<char> none(m.bodies.size(), 0);
   const std::vector<char> allow = m.mask(allowed, false);
-  std::vector<Contact> contacts;
+  std::vector<CollisionContact> contacts;
   CollideQuery q{&m, &none, &allow,
                  fcl::CollisionRequestd(static_cast<std::size_t>(std::max(options.max_contacts, 1)),
                                         true),
@@ -415,7 +415,7 @@ SweepHit CollisionMirror::sweep(const std::vector<Shape>& shapes,
     hit.index = index;
     hit.fraction = fraction;
     hit.pose = pose;
-    for (const Contact& c : contacts) hit.bodies.push_back(c.body_b);
+    for (const CollisionContact& c : contacts) hit.bodies.push_back(c.body_b);
     std::sort(hit.bodies.begin(), hit.bodies.end());
     hit.bodies.erase(std::unique(hit.bodies.begin(), hit.bodies.end()), hit.bodies.end());
     keep_deepest(contacts, options.max_contacts);

@@ -21,6 +21,8 @@ CodeSpace::~CodeSpace() = default;
 Upsampler::~Upsampler() = default;
 ActionPlanner::~ActionPlanner() = default;
 Learner::~Learner() = default;
+FeedbackMonitor::~FeedbackMonitor() = default;
+Replanner::~Replanner() = default;
 
 std::string Params::str(const std::string& key) const {
   auto it = values_.find(key);

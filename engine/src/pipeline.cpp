@@ -25,7 +25,7 @@ namespace {
 
 const std::vector<std::string> kRunKeys = {"episodes",          "seed",          "budget",
                                            "terminate_on_success", "advance_tolerance",
-                                           "substate_steps"};
+                                           "substate_steps",   "max_replans"};
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   std::string c = closest_name(word, candidates);
@@ -210,6 +210,7 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     else if (key == "seed") r.seed = parse_run_number<std::uint64_t>(key, s);
     else if (key == "budget") r.budget = parse_run_number<long>(key, s);
     else if (key == "substate_steps") r.substate_steps = parse_run_number<int>(key, s);
+    else if (key == "max_replans") r.max_replans = parse_run_number<int>(key, s);
     else if (key == "advance_tolerance") {
       try {
         std::size_t used = 0;
@@ -226,6 +227,15 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
   }
   if (r.episodes < 1) throw ConfigError(file, 0, "run.episodes", "must be at least 1");
   if (r.substate_steps < 1) throw ConfigError(file, 0, "run.substate_steps", "must be at least 1");
+  if (r.max_replans < 0) throw ConfigError(file, 0, "run.max_replans", "must be at least 0");
+  auto where = [&](const std::string& slot) -> const Setting& { return c.stages.at(slot).where; };
+  if (c.stages.count("replan") && !c.stages.count("feedback"))
+    throw ConfigError(where("replan").origin.empty() ? file : where("replan").origin, where("replan").line,
+                      "replan", "a <replan> stage acts on feedback: the pipeline needs a <feedback> stage too");
+  if (c.stages.count("feedback") && !c.stages.count("world_model"))
+    throw ConfigError(where("feedback").origin.empty() ? file : where("feedback").origin,
+                      where("feedback").line, "feedback",
+                      "a <feedback> stage watches the planner's episodes: the pipeline needs the planner");
   c.run_config = r;
 }
 
@@ -255,6 +265,7 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
   *std::to_chars(tol, tol + sizeof tol - 1, r.advance_tolerance).ptr = '\0';  // shortest exact form
   run->SetAttribute("advance_tolerance", tol);
   run->SetAttribute("substate_steps", r.substate_steps);
+  run->SetAttribute("max_replans", r.max_replans);
   root->InsertEndChild(run);
   for (const auto& slot : stage_slots()) {
     auto it = c.stages.find(slot);

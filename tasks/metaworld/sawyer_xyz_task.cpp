@@ -95,6 +95,9 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   const Vec3 offset = controller_->tcp_offset_world();
   spec_.workspace = {config_.hand_box.lo + offset, config_.hand_box.hi + offset};
   spec_.object_floor_z = 0.0;
+  // What feedback sweeps along planned paths (everything below the wrist), and what it may touch.
+  spec_.gripper_bodies = {"hand", "rightclaw", "rightpad", "leftclaw", "leftpad"};
+  spec_.allowed_contacts = {config_.object};
   spec_.horizon = kHorizon;
   spec_.control_dt = kFrameSkip * kTimestep;
   spec_.action_low = -Eigen::VectorXd::Ones(4);

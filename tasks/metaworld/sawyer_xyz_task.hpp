@@ -48,6 +48,7 @@ class SawyerXyzTask : public Task {
   StepResult step(const Action& a) override;
   State state() const override;
   const ActionModel& action_model() const override { return *controller_; }
+  const PhysicsWorld* physics() const override { return world_.get(); }
 
  protected:
   /// Places objects and sets goal_ for a new episode; the hand settles afterwards.
@@ -68,6 +69,9 @@ class SawyerXyzTask : public Task {
   static Vec3 uniform(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi);
   /// Sets the state space text and the detailed description's shared geometry.
   void describe(const std::string& task_text, const std::string& task_geometry);
+  /// Adds a scene body the gripper is meant to touch (TaskSpec::allowed_contacts), e.g. the
+  /// fixture the task operates; the task object is allowed already.
+  void allow_contact(const std::string& body) { spec_.allowed_contacts.push_back(body); }
 
   Vec3 goal_ = Vec3::Zero();
 

@@ -84,7 +84,7 @@ TEST(CollisionMirror, MirrorsBodiesAndRobotLinks) {
 TEST(CollisionMirror, BoxSphereContactDepth) {
   lwm::CollisionMirror m(scene());
   m.set_body_pose("ball", at(Vec3(0.1, 0.2, 0.03)));  // radius 0.05, table top at 0: 2 cm deep
-  std::vector<lwm::Contact> c = m.collide({"ball"});
+  std::vector<lwm::CollisionContact> c = m.collide({"ball"});
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].body_a, "ball");
   EXPECT_EQ(c[0].body_b, "table");
@@ -126,7 +126,7 @@ TEST(CollisionMirror, MovedBodyIsSeen) {
   EXPECT_TRUE(m.collide({"arm_link1"}).empty());
   // Drive the link into the wall (a dynamic body against the static world) ...
   m.set_body_pose("arm_link1", at(Vec3(0.5, 0.0, 0.3)));
-  std::vector<lwm::Contact> c = m.collide({"arm_link1"});
+  std::vector<lwm::CollisionContact> c = m.collide({"arm_link1"});
   ASSERT_FALSE(c.empty());
   EXPECT_EQ(c[0].body_b, "wall");
   // ... then the ball onto the link (two moving bodies), then everything apart again.
@@ -147,10 +147,10 @@ TEST(CollisionMirror, MovedBodyIsSeen) {
 TEST(CollisionMirror, AllowedListSuppressesAContact) {
   lwm::CollisionMirror m(scene());
   m.set_body_pose("ball", at(Vec3(0.46, 0.0, 0.03)));  // in the table and touching the wall
-  std::vector<lwm::Contact> both = m.collide({"ball"});
+  std::vector<lwm::CollisionContact> both = m.collide({"ball"});
   ASSERT_EQ(both.size(), 2u);
   EXPECT_GE(both[0].depth, both[1].depth);  // deepest first
-  std::vector<lwm::Contact> c = m.collide({"ball"}, {"table"});
+  std::vector<lwm::CollisionContact> c = m.collide({"ball"}, {"table"});
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].body_b, "wall");
   EXPECT_NEAR(c[0].depth, 0.46 + 0.05 - 0.49, 1e-6);

@@ -16,8 +16,9 @@
 
 namespace lwm {
 
-/// One contact between a shape of `body_a` and a shape of `body_b`.
-struct Contact {
+/// One contact between a shape of `body_a` and a shape of `body_b`. (Not lwm::Contact, the
+/// physics' contact point of physics.hpp: both headers may be included together.)
+struct CollisionContact {
   std::string body_a, body_b;
   std::string shape_a, shape_b;  ///< Shape::name (may be empty)
   Vec3 point = Vec3::Zero();     ///< world frame
@@ -40,7 +41,7 @@ struct SweepHit {
   double fraction = 1.0;  ///< where on the segment (index-1 → index) the first contact was: (0, 1]
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< the colliding pose
   std::vector<std::string> bodies;  ///< scene bodies hit there, sorted, unique
-  std::vector<Contact> contacts;    ///< body_a is "<swept>", body_b the scene body
+  std::vector<CollisionContact> contacts;  ///< body_a is "<swept>", body_b the scene body
 };
 
 struct SweepOptions {
@@ -76,7 +77,7 @@ class CollisionMirror {
   /// Contacts of the bodies in `bodies` with every other body, except those named in `allowed`
   /// (unknown allowed names are ignored). Pairs inside `bodies` are not checked. At most
   /// `max_contacts` contacts in total, deepest first. Throws lwm::Error for an unknown body.
-  std::vector<Contact> collide(const std::vector<std::string>& bodies,
+  std::vector<CollisionContact> collide(const std::vector<std::string>& bodies,
                                const std::vector<std::string>& allowed = {},
                                int max_contacts = 16) const;
   bool in_collision(const std::vector<std::string>& bodies,

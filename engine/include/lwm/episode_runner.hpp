@@ -19,6 +19,8 @@ struct Stages {
   std::shared_ptr<CodeSpace> codespace;
   std::shared_ptr<Upsampler> upsample;
   std::shared_ptr<ActionPlanner> action;
+  std::shared_ptr<FeedbackMonitor> feedback;  ///< optional: without it, no checks and no replans
+  std::shared_ptr<Replanner> replan;          ///< optional: used only with a feedback stage
 };
 
 /// The program a world model wrote for the task, and how compiling it went.
@@ -27,6 +29,18 @@ struct ProgramRecord {
   std::string origin, source, world_model_label;
   std::string error;  ///< world-model or compile failure, as feedback text
   int llm_calls = 0, cache_hits = 0;
+};
+
+/// One piece of feedback in an episode and what the replanner made of it.
+struct FeedbackRecord {
+  Feedback feedback;
+  bool replanned = false;  ///< the replanner was called (a replanner exists, replans were left)
+  bool replan_ok = false;  ///< it returned new waypoints, which the episode then followed
+  std::string note;        ///< the replanner's note
+  int waypoints = 0;       ///< how many new waypoints
+  std::vector<Vec3> plan;  ///< the new upsampled end-effector path
+  std::string program_origin;  ///< set when a new program replaced the old one
+  double replan_s = 0.0;   ///< not deterministic
 };
 
 struct EpisodeRecord {
@@ -41,10 +55,15 @@ struct EpisodeRecord {
   double ret = 0.0;
   int waypoints = 0, substates = 0;
   std::string feedback;        ///< why it failed, when it did
-  std::vector<Vec3> planned;   ///< the upsampled end-effector path (sub-states)
+  std::vector<Vec3> planned;   ///< the program's upsampled end-effector path (replans: records)
   std::vector<Vec3> executed;  ///< tool-centre-point positions, one per step, from the reset on
   Vec3 goal = Vec3::Zero();
+  std::vector<FeedbackRecord> feedback_records;  ///< in order; at most kMaxFeedbackRecords
+  int feedback_count = 0;      ///< feedback seen, recorded or not
+  int replans = 0, replans_ok = 0;  ///< replanner calls, and those that returned a new plan
+  int llm_calls = 0, cache_hits = 0;  ///< of the replanner (the first program's are in ProgramRecord)
   double wall_s = 0.0;         ///< not deterministic; excluded when comparing runs
+  static constexpr int kMaxFeedbackRecords = 32;
 };
 
 /// Episode seeds derive from the run seed and the episode index (splitmix64).
@@ -64,6 +83,7 @@ class EpisodeRunner {
   Stages stages_;
   RunConfig run_;
   ProgramRecord program_;
+  Program current_;  ///< the program fn_ was compiled from (a replanner may replace both)
   std::shared_ptr<TrajectoryFn> fn_;
 };
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -133,6 +134,65 @@ class Learner : public Plugin {
  public:
   ~Learner() override;
   virtual LearnResult learn(const LearnRequest& request) = 0;
+};
+
+/// What the feedback stage saw go wrong, or about to go wrong.
+struct Feedback {
+  /// "collision" (the planned path runs the gripper into the scene), "stall" (the tool centre
+  /// point stopped following the plan), "jam" (a large contact force on the robot), "lost_object"
+  /// (a held object left the gripper), "program" (the program failed on this state).
+  std::string kind;
+  int step = -1;      ///< episode step it was seen at; -1 before execution
+  int waypoint = -1;  ///< index (into the current waypoints) of the waypoint being headed for
+  std::vector<std::string> bodies;        ///< scene bodies involved, sorted
+  std::map<std::string, double> numbers;  ///< measurements, e.g. "distance", "force", "depth"
+  std::string text;   ///< one sentence for the LLM
+};
+
+/// Slot "feedback": watches a plan before and during execution. Not thread-safe; one episode at a
+/// time. Returns feedback, or nothing when all is well.
+class FeedbackMonitor : public Plugin {
+ public:
+  ~FeedbackMonitor() override;
+  /// After the task's reset, before the first check_plan.
+  virtual void begin_episode(const Task& task) = 0;
+  /// Before executing `substates` (the upsampled plan, from the current state on); called again
+  /// for every replanned path. waypoint_of_substate[i] is the waypoint sub-state i heads for.
+  virtual std::optional<Feedback> check_plan(const Task& task, const Trajectory& substates,
+                                             const std::vector<int>& waypoint_of_substate) = 0;
+  /// After every step: `result` of task.step, the commanded sub-state `target` (index `substate`
+  /// of the last checked plan), `step` the episode step.
+  virtual std::optional<Feedback> watch(const Task& task, const StepResult& result,
+                                        const Waypoint& target, int step, int substate) = 0;
+};
+
+/// What a replanner is asked: fix the rest of the plan from the current state.
+struct ReplanRequest {
+  const Task& task;
+  State now;                     ///< the task's state now
+  const Trajectory& waypoints;   ///< the current waypoints (empty when the program itself failed)
+  int at_waypoint;               ///< the waypoint the robot is heading for
+  const Feedback& feedback;
+  WorldModel* world_model;       ///< may be null
+  CodeSpace* codespace;          ///< may be null
+  const Program* program;        ///< the program that produced `waypoints`; may be null
+};
+
+struct ReplanResult {
+  bool ok = false;
+  Trajectory waypoints;  ///< the new remaining waypoints, starting at `now`
+  /// Set when a new program replaced the old one: later episodes use it.
+  std::shared_ptr<TrajectoryFn> fn;
+  Program program;       ///< the new program (with fn)
+  std::string note;      ///< what was done, or why nothing could be
+  int llm_calls = 0, cache_hits = 0;
+};
+
+/// Slot "replan": repairs a plan after feedback. Returns ok == false rather than throwing.
+class Replanner : public Plugin {
+ public:
+  ~Replanner() override;
+  virtual ReplanResult replan(const ReplanRequest& request) = 0;
 };
 
 }  // namespace lwm

@@ -12,6 +12,8 @@
 
 namespace lwm {
 
+class PhysicsWorld;  // physics.hpp
+
 /// Static facts about a task: what prompts, programs, planners and runners need to know.
 struct TaskSpec {
   std::string family;                ///< e.g. "metaworld"
@@ -26,6 +28,12 @@ struct TaskSpec {
   double control_dt = 0.0;           ///< simulated seconds per step
   Eigen::VectorXd obs_low, obs_high;       ///< declared observation bounds
   Eigen::VectorXd action_low, action_high; ///< action box
+  /// Robot links that move rigidly with the end effector (hand, claws, pads): the geometry the
+  /// feedback stage sweeps along a planned path and OMPL plans for. Empty: none to check.
+  std::vector<std::string> gripper_bodies;
+  /// Scene bodies the gripper is meant to touch (the object it grasps, the fixture it operates):
+  /// contacts with them are not collisions.
+  std::vector<std::string> allowed_contacts;
   std::string full_name() const { return family + "/" + name; }
 };
 
@@ -70,6 +78,9 @@ class Task {
   /// The current program-level state (ee = tool centre point).
   virtual State state() const = 0;
   virtual const ActionModel& action_model() const = 0;
+  /// The physics world the task runs in, read by feedback (scene geometry, body poses, contacts);
+  /// nullptr when the task has none. Valid for the task's lifetime; never step it from outside.
+  virtual const PhysicsWorld* physics() const { return nullptr; }
 };
 
 /// A family of tasks in one shared library.
