@@ -351,6 +351,22 @@ TEST(WorldModelOpenai, ServerErrorTwiceThenSuccess) {
   EXPECT_EQ(r.program.source, kProgram);
 }
 
+TEST(WorldModelOpenai, BackOffDoublesFromTheBaseDelayUpToTheCap) {
+  FakeChatServer server;
+  for (int i = 0; i < 3; ++i)
+    server.push({500, FakeChatServer::error("boom", "server_error", ""), {}, 0.0, {}});
+  server.push(FakeChatServer::ok(fenced(kProgram)));
+  const auto t0 = Clock::now();
+  lwm::WorldModelReply r =
+      model(server, {{"retry_base_s", "0.2"}, {"retry_max_s", "0.4"}})->propose(request());
+  const double took = seconds_since(t0);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.llm_calls, 4);
+  // 0.2, 0.4 and 0.4 (capped) s, each shortened by a jitter of at most 25 %: 0.75 .. 1.0 s.
+  EXPECT_GE(took, 0.75);
+  EXPECT_LT(took, 2.0);
+}
+
 TEST(WorldModelOpenai, PersistentServerErrorStopsAfterMaxRetries) {
   FakeChatServer server;
   for (int i = 0; i < 5; ++i)

@@ -27,7 +27,7 @@ std::string status_name(long status) {
     case 502: return "bad gateway";
     case 503: return "service unavailable";
     case 504: return "gateway timeout";
-    default: return status >= 500 ? "server error" : "client error";
+    default: return status >= 500 ? "server error" : status >= 400 ? "client error" : "unexpected status";
   }
 }
 
@@ -94,7 +94,7 @@ std::optional<double> server_retry_delay(const HttpResponse& response, double ca
 Verdict classify_failure(const HttpResponse& r) {
   Verdict v;
   if (!r.transport_ok) {
-    v.retry = true;
+    v.retry = !r.too_large;
     v.why = r.timed_out ? "timed out: " + r.transport_error : "transport error: " + r.transport_error;
     return v;
   }

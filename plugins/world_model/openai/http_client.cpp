@@ -122,6 +122,7 @@ HttpResponse http_post(const HttpRequest& request) {
   const CURLcode rc = curl_easy_perform(c);
   if (rc != CURLE_OK) {
     response.timed_out = rc == CURLE_OPERATION_TIMEDOUT;
+    response.too_large = sink.overflow;
     if (sink.overflow)
       response.transport_error = "the reply is larger than " +
                                  std::to_string(request.max_body_bytes >> 20) + " MiB";

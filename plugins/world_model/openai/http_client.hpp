@@ -19,6 +19,7 @@ struct HttpRequest {
 struct HttpResponse {
   bool transport_ok = false;  ///< a complete HTTP response arrived (any status)
   bool timed_out = false;     ///< the transport failure was a timeout
+  bool too_large = false;     ///< the body exceeded max_body_bytes (retrying will not help)
   std::string transport_error;  ///< libcurl's explanation when !transport_ok
   long status = 0;
   std::map<std::string, std::string> headers;  ///< names in lower case; the last value wins
