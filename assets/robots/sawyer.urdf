@@ -237,6 +237,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="0.04" effort="100" velocity="0.5"/>
     <dynamics damping="1.0" friction="0"/>
+    <mimic joint="r_close" multiplier="1" offset="0"/>
   </joint>
   <link name="leftpad">
     <inertial>

@@ -14,6 +14,8 @@ namespace {
 using Factory = std::unique_ptr<Task> (*)(const FamilyOptions&);
 const std::pair<const char*, Factory> kTasks[] = {
     {"reach", &make_reach},
+    {"pick-place", &make_pick_place},
+    {"pick-place-wall", &make_pick_place_wall},
 };
 
 class MetaWorldFamily final : public TaskFamily {

@@ -45,6 +45,9 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   const RobotRef& robot = scene_.robots.front();
   PhysicsOptions physics;
   physics.dt = kTimestep;
+  // The claws move as one (sawyer.urdf: l_close mimics r_close), as a real parallel gripper's
+  // do; two independent force-limited claws let a squeezed object drift sideways in the hand.
+  physics.enforce_mimic = true;
   world_ = std::make_unique<PhysicsWorld>(scene_, physics);
 
   ArmSpec arm = arm_spec(robot, "hand", "tcp");
@@ -52,7 +55,10 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // rated torques keep the hand within 6 mm of a target that moves 1 cm per axis per step, even
   // through sudden reversals (1-3 mm on smooth paths).
   arm.force_scale = 5.0;
-  arm.finger_force = 40.0;
+  // Grasps hold by pad friction (2, as in Meta-World) alone. 100 N per claw holds the 0.75 kg
+  // puck within 3 mm through 1 cm-per-step carries (40 N let it slip up to 1.6 cm); Meta-World's
+  // kp=400 position actuators squeeze with several hundred newtons.
+  arm.finger_force = 100.0;
   arm.rest = sawyer_seed();
   {
     Arm probe(*world_, robot.links, arm);

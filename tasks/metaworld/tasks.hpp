@@ -7,5 +7,7 @@
 namespace lwm::metaworld {
 
 std::unique_ptr<Task> make_reach(const FamilyOptions& family);
+std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
+std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

@@ -231,3 +231,29 @@ TEST(PhysicsWorld, UnsupportedTopologyIsAnError) {
     </body></scene>)")),
                lwm::Error);
 }
+
+TEST(PhysicsWorld, MimicJointFollowsItsLeaderOnlyWhenEnforced) {
+  // The Sawyer's left claw mimics the right one (sawyer.urdf); only the right one is driven.
+  const char* text = R"(<scene name="mimic" gravity="0 0 0">
+    <robot name="sawyer" urdf="robots/sawyer.urdf"/>
+  </scene>)";
+  for (const bool enforce : {false, true}) {
+    SCOPED_TRACE(enforce ? "enforced" : "recorded only");
+    lwm::PhysicsOptions options;
+    options.enforce_mimic = enforce;
+    lwm::PhysicsWorld w(scene(text), options);
+    const int right = w.joint_id("r_close"), left = w.joint_id("l_close");
+    ASSERT_GE(right, 0);
+    ASSERT_GE(left, 0);
+    for (int j = 0; j < w.joint_count(); ++j)  // the arm holds still
+      if (j != right && j != left) w.set_joint_servo(j, w.joint_position(j), 0.0, 1000.0);
+    w.set_joint_servo(right, 0.03, 0.0, 20.0);
+    w.step(400);
+    ASSERT_TRUE(w.healthy()) << w.fault();
+    EXPECT_NEAR(w.joint_position(right), 0.03, 1e-3);
+    if (enforce)
+      EXPECT_NEAR(w.joint_position(left), w.joint_position(right), 1e-4) << "the claws move as one";
+    else
+      EXPECT_LT(w.joint_position(left), 0.01) << "an undriven claw is left behind";
+  }
+}

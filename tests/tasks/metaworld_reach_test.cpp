@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace {
 
 lwm::PluginHost& host() {
@@ -187,7 +189,8 @@ TEST(MetaWorldReach, ScriptedStraightLineSucceedsOnNearlyEverySeed) {
 
 TEST(MetaWorldReach, UnknownTaskNamesTheKnownOnes) {
   auto fam = host().create<lwm::TaskFamily>("family", "metaworld");
-  EXPECT_EQ(fam->task_names(), std::vector<std::string>{"reach"});
+  const std::vector<std::string> names = fam->task_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "reach"), names.end());
   try {
     fam->make_task("reech");
     FAIL();

@@ -18,6 +18,9 @@ struct PhysicsOptions {
   double max_linear_speed = 50;  ///< m/s; faster (or NaN) marks the world unhealthy
   double max_angular_speed = 500;  ///< rad/s, likewise
   double collision_margin = 0.001;  ///< convex margin of boxes and cylinders (m)
+  /// URDF <mimic> joints follow their leader (q = multiplier * q_leader + offset) through a
+  /// constraint instead of being merely recorded; both must be in the same articulation.
+  bool enforce_mimic = false;
 };
 
 /// A contact point of the last step, between two scene bodies.

@@ -1,0 +1,82 @@
+// pick-place (sawyer_pick_place_v3, task-suites.md A.3): grasp the puck on the table and bring it
+// within 7 cm of a goal point in the air. The grasp holds by pad friction alone.
+#include "reward_shaping.hpp"
+#include "sawyer_grasp_task.hpp"
+#include "tasks.hpp"
+
+namespace lwm::metaworld {
+
+namespace {
+
+class PickPlaceTask final : public SawyerGraspTask {
+ public:
+  explicit PickPlaceTask(const FamilyOptions& family) : SawyerGraspTask(family, make_config()) {
+    describe(
+        "Pick and place: grasp the puck standing on the table, lift it and carry it to the goal "
+        "position in the air, and hold it there.",
+        "Success: the puck's centre is within 0.07 m of the goal. The puck is a cylinder of "
+        "radius 0.02 m and height 0.04 m (centre 0.02 m above the table, 0.75 kg), drawn with "
+        "x in [-0.1, 0.1], y in [0.6, 0.7]; the goal with x in [-0.1, 0.1], y in [0.8, 0.9], "
+        "z in [0.05, 0.3], at least 0.15 m from the puck in x-y. The claws close along y and "
+        "hold by friction: close them with the pads around the puck's middle (ee about 0.005 m "
+        "above the puck's centre) and let the grip settle before lifting.");
+  }
+
+ private:
+  static TaskConfig make_config() {
+    TaskConfig c;
+    c.name = "pick-place";
+    c.scene = "scenes/metaworld/pick-place.xml";
+    c.goal_space = {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}};
+    c.object = "puck";
+    return c;
+  }
+
+  void reset_model(std::mt19937_64& rng) override {
+    Vec3 obj, goal;
+    do {
+      obj = uniform(rng, {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02});
+      goal = uniform(rng, config().goal_space.lo, config().goal_space.hi);
+    } while ((obj - goal).head<2>().norm() < 0.15);
+    place_free("puck", obj);
+    obj_init_ = obj;
+    goal_ = goal;
+  }
+
+  void evaluate(const Action& a, StepResult& r) override {
+    const Vec3 obj = object_position();
+    const double to_goal = (obj - goal_).norm();
+    const double tcp_to_obj = (obj - tcp()).norm();
+    const double in_place = tolerance(to_goal, 0.0, kTargetRadius, (obj_init_ - goal_).norm());
+    CagingParams cp;
+    cp.obj_radius = 0.015;
+    cp.pad_success_thresh = 0.05;
+    cp.object_reach_radius = 0.01;
+    cp.xz_thresh = 0.005;
+    cp.high_density = true;
+    const double grasp = gripper_caging_reward(a, obj, obj_init_, cp);
+    double reward = hamacher_product(grasp, in_place);
+    const bool lifted = obj.z() - 0.01 > obj_init_.z();
+    if (tcp_to_obj < 0.02 && r.obs[3] > 0 && lifted) reward += 1.0 + 5.0 * in_place;
+    if (to_goal < kTargetRadius) reward = 10.0;
+    r.reward = reward;
+    r.success = to_goal <= kSuccessRadius;
+    r.info["success"] = r.success ? 1.0 : 0.0;
+    r.info["obj_to_target"] = to_goal;
+    r.info["tcp_to_obj"] = tcp_to_obj;
+    r.info["grasp_reward"] = grasp;
+    r.info["in_place_reward"] = in_place;
+    r.info["grasped"] = pads_touch(world().body_id("puck")) ? 1.0 : 0.0;
+  }
+
+  static constexpr double kTargetRadius = 0.05, kSuccessRadius = 0.07;
+  Vec3 obj_init_ = Vec3::Zero();
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_pick_place(const FamilyOptions& family) {
+  return std::make_unique<PickPlaceTask>(family);
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,44 @@
+#pragma once
+// What the grasping tasks share (pick-place, basketball, bin-picking, ...): where the finger pads
+// are, whether both touch an object, Meta-World's gripper-caging reward (task-suites.md A.4), and
+// placing free bodies on reset. Grasps hold by friction between the pads and the object.
+#include "sawyer_xyz_task.hpp"
+
+#include <string>
+
+namespace lwm::metaworld {
+
+/// Parameters of Meta-World's _gripper_caging_reward.
+struct CagingParams {
+  double obj_radius = 0.015;          ///< pads this close in y count as caging
+  double pad_success_thresh = 0.05;   ///< ... up to this far
+  double object_reach_radius = 0.01;  ///< medium density: reach bound
+  double xz_thresh = 0.005;           ///< tcp-object x-z distance that counts as caged
+  double desired_gripper_effort = 1.0;
+  bool high_density = false;
+  bool medium_density = false;
+};
+
+class SawyerGraspTask : public SawyerXyzTask {
+ public:
+  SawyerGraspTask(const FamilyOptions& family, TaskConfig config);
+
+ protected:
+  /// Centre of the left (0) or right (1) finger pad's box, world.
+  Vec3 pad_center(int side) const;
+  /// Both pads touch scene body `body` (contacts of the last physics step).
+  bool pads_touch(int body) const;
+  /// Meta-World's caging-and-gripping term in [0, 1]; `obj_init` is the object's initial
+  /// position, action[3] the grip effort.
+  double gripper_caging_reward(const Action& a, const Vec3& obj, const Vec3& obj_init,
+                               const CagingParams& p) const;
+  /// Teleports free body `name` to `pos` (upright unless `rot` is given), at rest.
+  void place_free(const std::string& name, const Vec3& pos,
+                  const Eigen::Quaterniond& rot = Eigen::Quaterniond::Identity());
+
+ private:
+  int pad_[2] = {-1, -1};
+  Vec3 pad_offset_[2];
+};
+
+}  // namespace lwm::metaworld
