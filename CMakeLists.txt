@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # no -DNDEBUG: invariant asserts stay on
 option(LWM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LWM_WITH_MPI "Build `lwm batch --mpi` when MPI (OpenMPI) is found" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -30,6 +31,14 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)  # double precision
 find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
+set(LWM_HAVE_MPI OFF)
+if(LWM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(LWM_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "lwm batch --mpi: ${LWM_HAVE_MPI}")
 
 # Every target that sees Boost.DLL types must agree on the filesystem flavour (plugin-architecture.md 3.2).
 add_compile_definitions(BOOST_DLL_USE_STD_FS)

@@ -7,6 +7,11 @@ add_subdirectory(test_plugins)
 # Every tests/<area>/<name>_test.cpp is one test executable, linked against the engine. Tests find
 # the build's plugins, test plugins and assets through these definitions.
 file(GLOB LWM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
+# Tests under learning/ need libtorch, through lwm_sac_core (plugins/learner/sac_dpo); without it
+# they are not built.
+if(NOT TARGET lwm_sac_core)
+  list(FILTER LWM_TEST_SOURCES EXCLUDE REGEX "/learning/[^/]*_test\\.cpp$")
+endif()
 foreach(src ${LWM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(area_dir ${src} DIRECTORY)
@@ -16,6 +21,9 @@ foreach(src ${LWM_TEST_SOURCES})
   target_link_libraries(${target} PRIVATE lwm_engine GTest::gtest GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
+  if(area STREQUAL "learning")
+    target_link_libraries(${target} PRIVATE lwm_sac_core)
+  endif()
   target_compile_definitions(${target} PRIVATE
     LWM_TEST_PLUGIN_DIR="${LWM_TEST_PLUGIN_DIR}"
     LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}"
@@ -23,6 +31,9 @@ foreach(src ${LWM_TEST_SOURCES})
     LWM_CONFIG_DIR="${LWM_CONFIG_DIR}"
     LWM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     LWM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(LWM_HAVE_MPI)
+    target_compile_definitions(${target} PRIVATE LWM_HAVE_MPI=1)
+  endif()
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   # Tests that load plugins need them built first.
   get_property(all_plugins GLOBAL PROPERTY LWM_PLUGINS)

@@ -87,8 +87,20 @@ HostContext PluginHost::default_context() {
   return c;
 }
 
+/// The kind a plugin file name announces (lwm_<kind>_<name>.so, as lwm_add_plugin names it), or
+/// "" when it announces none of the known kinds.
+std::string kind_of_file(const fs::path& file) {
+  const std::string f = file.filename().string();
+  std::string best;
+  for (const auto& k : kKinds)
+    if (f.rfind("lwm_" + k + "_", 0) == 0 && k.size() > best.size()) best = k;
+  return best;
+}
+
 PluginHost::PluginHost(std::vector<fs::path> search_path, HostContext context)
     : search_path_(std::move(search_path)), context_(std::move(context)) {
+  // Only list the files here: libraries are opened per kind, when a kind is first asked for, so
+  // that e.g. `lwm run` of a pipeline without a learner never maps libtorch.
   for (const auto& dir : search_path_) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -99,86 +111,109 @@ PluginHost::PluginHost(std::vector<fs::path> search_path, HostContext context)
         files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());  // a fixed order, whatever the file system returns
-    for (const auto& file : files) {
-      auto library = std::make_shared<Library>();
-      try {
-        // RTLD_NOW: an unresolved symbol fails here, not later when first called.
-        library->lib.load(file, dll::load_mode::rtld_now | dll::load_mode::rtld_local);
-      } catch (const std::exception& e) {
-        problems_.push_back(file.string() + ": cannot be loaded: " + e.what());
-        continue;
-      }
-      if (!library->lib.has("lwm_plugin_abi") || !library->lib.has("lwm_plugin_manifest")) {
-        problems_.push_back(file.string() +
-                            ": not an lwm plugin (lwm_plugin_abi or lwm_plugin_manifest missing)");
-        continue;
-      }
-      const int abi = library->lib.get<const int>("lwm_plugin_abi");
-      if (abi != kPluginAbi) {
-        problems_.push_back(file.string() + ": built against plugin ABI " + std::to_string(abi) +
-                            ", this host is ABI " + std::to_string(kPluginAbi) +
-                            "; rebuild the plugin with this tree");
-        continue;
-      }
-      const Manifest* m = library->lib.get<const Manifest*()>("lwm_plugin_manifest")();
-      if (m == nullptr || m->size != sizeof(Manifest) || m->abi != kPluginAbi) {
-        problems_.push_back(file.string() + ": manifest does not match this host's layout");
-        continue;
-      }
-      PluginInfo info{checked(m->kind), checked(m->name), checked(m->version), checked(m->doc),
-                      file, {}, {}};
-      for (int i = 0; i < m->param_count; ++i) {
-        const ParamSpec& s = m->params[i];
-        info.params.push_back({checked(s.name), checked(s.type), checked(s.default_value),
-                               checked(s.doc)});
-      }
-      if (std::find(kKinds.begin(), kKinds.end(), info.kind) == kKinds.end()) {
-        problems_.push_back(file.string() + ": unknown plugin kind '" + info.kind + "'");
-        continue;
-      }
-      bool bad_param = false;
-      for (const auto& p : info.params) {
-        std::string why = value_problem(p, p.default_value);
-        if (!why.empty()) {
-          problems_.push_back(file.string() + ": parameter '" + p.name + "' default " + why);
-          bad_param = true;
-        }
-      }
-      if (bad_param) continue;
-      const std::string id = info.id();
-      std::vector<fs::path>& providers = duplicates_[id];
-      providers.push_back(file);
-      if (providers.size() > 1) continue;  // an earlier folder (or file) already provides it
-      library->info = info;
-      libraries_[file.string()] = library;
-      plugins_.push_back(std::move(info));
-    }
+    for (const auto& f : files) candidates_.push_back({f, kind_of_file(f)});
   }
-  // Keep only real ambiguities, the same id twice within one folder. Across folders the earlier
-  // folder wins, as search order says; `lwm plugins --verbose` shows what it shadows.
-  for (auto it = duplicates_.begin(); it != duplicates_.end();) {
-    std::set<fs::path> folders;
-    bool same_folder = false;
-    for (const auto& p : it->second) same_folder |= !folders.insert(p.parent_path()).second;
-    if (same_folder) {
-      ++it;
-      continue;
-    }
-    for (auto& info : plugins_)
-      if (info.id() == it->first) info.shadows.assign(it->second.begin() + 1, it->second.end());
-    it = duplicates_.erase(it);
-  }
-  std::sort(plugins_.begin(), plugins_.end(), [](const PluginInfo& a, const PluginInfo& b) {
-    return std::tie(a.kind, a.name) < std::tie(b.kind, b.name);
-  });
 }
 
 PluginHost::~PluginHost() = default;
 
+void PluginHost::load_kind(const std::string& kind) const {
+  if (!loaded_kinds_.insert(kind).second) return;
+  std::set<std::string> ids;  // ids of this kind seen in this pass
+  for (const auto& [file, file_kind] : candidates_) {
+    if (file_kind != kind) continue;
+    auto library = std::make_shared<Library>();
+    try {
+      // RTLD_NOW: an unresolved symbol fails here, not later when first called.
+      library->lib.load(file, dll::load_mode::rtld_now | dll::load_mode::rtld_local);
+    } catch (const std::exception& e) {
+      problems_.push_back(file.string() + ": cannot be loaded: " + e.what());
+      continue;
+    }
+    if (!library->lib.has("lwm_plugin_abi") || !library->lib.has("lwm_plugin_manifest")) {
+      problems_.push_back(file.string() + ": not an lwm plugin (lwm_plugin_abi or lwm_plugin_manifest missing)");
+      continue;
+    }
+    const int abi = library->lib.get<const int>("lwm_plugin_abi");
+    if (abi != kPluginAbi) {
+      problems_.push_back(file.string() + ": built against plugin ABI " + std::to_string(abi) +
+                          ", this host is ABI " + std::to_string(kPluginAbi) + "; rebuild the plugin with this tree");
+      continue;
+    }
+    const Manifest* m = library->lib.get<const Manifest*()>("lwm_plugin_manifest")();
+    if (m == nullptr || m->size != sizeof(Manifest) || m->abi != kPluginAbi) {
+      problems_.push_back(file.string() + ": manifest does not match this host's layout");
+      continue;
+    }
+    PluginInfo info{checked(m->kind), checked(m->name), checked(m->version), checked(m->doc), file, {}, {}};
+    for (int i = 0; i < m->param_count; ++i) {
+      const ParamSpec& s = m->params[i];
+      info.params.push_back({checked(s.name), checked(s.type), checked(s.default_value), checked(s.doc)});
+    }
+    if (info.kind != kind) {
+      problems_.push_back(file.string() + ": declares kind '" + info.kind + "' but its file name says '" + kind +
+                          "' (name plugin files lwm_<kind>_<name>.so; lwm_add_plugin does)");
+      continue;
+    }
+    bool bad_param = false;
+    for (const auto& p : info.params) {
+      std::string why = value_problem(p, p.default_value);
+      if (!why.empty()) {
+        problems_.push_back(file.string() + ": parameter '" + p.name + "' default " + why);
+        bad_param = true;
+      }
+    }
+    if (bad_param) continue;
+    const std::string id = info.id();
+    ids.insert(id);
+    std::vector<fs::path>& providers = duplicates_[id];
+    providers.push_back(file);
+    if (providers.size() > 1) continue;  // an earlier folder (or file) already provides it
+    library->info = info;
+    libraries_[file.string()] = library;
+    store_.push_back(std::move(info));
+  }
+  // Keep only real ambiguities, the same id twice within one folder. Across folders the earlier
+  // folder wins, as search order says; `lwm plugins --verbose` shows what it shadows.
+  for (const auto& id : ids) {
+    auto it = duplicates_.find(id);
+    std::set<fs::path> folders;
+    bool same_folder = false;
+    for (const auto& p : it->second) same_folder |= !folders.insert(p.parent_path()).second;
+    if (same_folder) continue;
+    for (auto& info : store_)
+      if (info.id() == id) info.shadows.assign(it->second.begin() + 1, it->second.end());
+    duplicates_.erase(it);
+  }
+}
+
+void PluginHost::load_all() const {
+  for (const auto& k : kKinds) load_kind(k);
+  for (const auto& [file, file_kind] : candidates_)
+    if (file_kind.empty() && unnamed_reported_.insert(file.string()).second)
+      problems_.push_back(file.string() + ": its file name names no plugin kind (expected lwm_<kind>_<name>.so)");
+}
+
+const std::vector<PluginInfo>& PluginHost::plugins() const {
+  load_all();
+  listing_.assign(store_.begin(), store_.end());
+  std::sort(listing_.begin(), listing_.end(), [](const PluginInfo& a, const PluginInfo& b) {
+    return std::tie(a.kind, a.name) < std::tie(b.kind, b.name);
+  });
+  return listing_;
+}
+
+const std::vector<std::string>& PluginHost::problems() const {
+  load_all();
+  return problems_;
+}
+
 std::vector<std::string> PluginHost::names(const std::string& kind) const {
+  load_kind(kind);
   std::vector<std::string> out;
-  for (const auto& p : plugins_)
+  for (const auto& p : store_)
     if (p.kind == kind) out.push_back(p.name);
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -192,12 +227,13 @@ const PluginInfo& PluginHost::find(const std::string& kind, const std::string& n
     d.closest = closest_name(kind, kKinds);
     throw PluginLoadError(d);
   }
+  load_kind(kind);
   if (auto dup = duplicates_.find(d.requested); dup != duplicates_.end()) {
     d.reason = "two libraries in one folder declare the same plugin:";
     for (const auto& p : dup->second) d.reason += "\n    " + p.string();
     throw PluginLoadError(d);
   }
-  for (const auto& p : plugins_)
+  for (const auto& p : store_)
     if (p.kind == kind && p.name == name) return p;
   d.available = names(kind);
   d.closest = closest_name(name, d.available);

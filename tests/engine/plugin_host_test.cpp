@@ -90,7 +90,8 @@ TEST(PluginHost, UnknownKindIsAnError) {
 TEST(PluginHost, WrongAbiIsRefusedBeforeUse) {
   PluginHost host = test_host();
   std::string msg = error_of([&] { host.find("world_model", "wrong_abi"); });
-  EXPECT_NE(msg.find("built against plugin ABI 999, this host is ABI 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("built against plugin ABI 999, this host is ABI " + std::to_string(lwm::kPluginAbi)),
+            std::string::npos) << msg;
   EXPECT_NE(msg.find("lwm_world_model_wrong_abi.so"), std::string::npos) << msg;
 }
 
@@ -154,6 +155,16 @@ TEST(PluginHost, ProductsOutliveTheHostAndHoldTheirLibrary) {
   // Built with -fno-gnu-unique, the library really goes away with its last product: this is
   // what would have crashed had the product not held it.
   EXPECT_FALSE(mapped("lwm_world_model_outlive.so"));
+}
+
+TEST(PluginHost, OpensOnlyTheKindsAskedFor) {
+  // Asking for an upsampler must not map the task families (nor libtorch with a learner).
+  PluginHost host({LWM_PLUGIN_DIR});
+  EXPECT_NO_THROW(host.find("upsample", "linear"));
+  EXPECT_TRUE(mapped("lwm_upsample_linear.so"));
+  EXPECT_FALSE(mapped("lwm_family_metaworld.so"));
+  EXPECT_FALSE(host.names("family").empty());
+  EXPECT_TRUE(mapped("lwm_family_metaworld.so"));
 }
 
 TEST(PluginHost, SearchPathOrderIsCliThenEnvThenBesideExecutable) {

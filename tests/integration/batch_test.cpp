@@ -142,6 +142,24 @@ TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
             read(dir / "whole/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"));
 }
 
+TEST(Batch, MpiRanksTogetherEqualTheUnshardedBatch) {
+#ifndef LWM_HAVE_MPI
+  GTEST_SKIP() << "built without MPI";
+#else
+  fs::path dir = scratch("mpi");
+  fs::path exp = experiment(dir, 5, 3);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  std::string cmd = "mpirun -np 2 --oversubscribe " LWM_BIN_DIR "/lwm batch " + exp.string() + " --mpi --out " +
+                    (dir / "mpi").string() + " > " + (dir / "log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "log");
+  EXPECT_NE(read(dir / "log").find("rank 1 of 2"), std::string::npos) << read(dir / "log");
+  ASSERT_EQ(lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
+  EXPECT_EQ(results(dir / "mpi"), results(dir / "whole"));
+  EXPECT_TRUE(fs::exists(dir / "mpi" / "report.md"));
+#endif
+}
+
 TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
   fs::path dir = scratch("pattern");
   std::ofstream(dir / "p.xml") << "<experiment>\n  <task name=\"*/*\"/>\n  <task name=\"metaworld/reach\"/>\n"

@@ -6,3 +6,7 @@ target_compile_definitions(lwm PRIVATE LWM_DEFAULT_CONFIG_DIR="${LWM_CONFIG_DIR}
 # `lwm` is useless without its plugins: build them with it.
 get_property(all_plugins GLOBAL PROPERTY LWM_PLUGINS)
 add_dependencies(lwm ${all_plugins})
+if(LWM_HAVE_MPI)
+  target_link_libraries(lwm PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(lwm PRIVATE LWM_HAVE_MPI=1)
+endif()

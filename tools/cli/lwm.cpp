@@ -7,13 +7,18 @@
 #include <lwm/unit.hpp>
 
 #include <boost/dll/runtime_symbol_info.hpp>
+#ifdef LWM_HAVE_MPI
+#include <mpi.h>
+#endif
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <thread>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -78,15 +83,64 @@ int list_tasks(lwm::PluginHost& host) {
 }
 
 struct RunArgs {
-  std::string task, pipeline = "lwm", out;
+  std::string task, pipeline = "lwm", out, resume;
   int episodes = 0;
   long long seed = -1;
   std::vector<std::string> stages, sets;
   bool quiet = false;
 };
 
+/// The learner's progress: a bar with ETA on a terminal, otherwise a plain line every 10 s.
+class ProgressDisplay {
+ public:
+  explicit ProgressDisplay(bool tty) : tty_(tty) {}
+  void operator()(long steps, long budget, const std::string& status) {
+    const auto now = std::chrono::steady_clock::now();
+    if (first_ < 0) {
+      first_ = steps;
+      t0_ = last_ = now;
+    }
+    const double elapsed = std::chrono::duration<double>(now - t0_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(steps - first_) / elapsed : 0.0;
+    std::string eta = "--";
+    if (rate > 0) {
+      const long s = static_cast<long>((budget - steps) / rate);
+      eta = s >= 3600 ? std::to_string(s / 3600) + "h" + std::to_string(s / 60 % 60) + "m"
+                      : std::to_string(s / 60) + "m" + std::to_string(s % 60) + "s";
+    }
+    const double frac = budget > 0 ? std::min(1.0, static_cast<double>(steps) / budget) : 1.0;
+    char head[96];
+    std::snprintf(head, sizeof head, "%ld/%ld steps %3.0f%%  ETA %s  ", steps, budget, 100 * frac, eta.c_str());
+    const bool done = steps >= budget;
+    if (tty_) {
+      winsize w{};
+      const int cols = ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 0 ? w.ws_col : 100;
+      const int width = 24;
+      std::string line = "[" + std::string(static_cast<std::size_t>(frac * width), '#') +
+                         std::string(width - static_cast<std::size_t>(frac * width), '.') + "] " + head + status;
+      if (static_cast<int>(line.size()) > cols - 1) line.resize(static_cast<std::size_t>(std::max(0, cols - 1)));
+      std::printf("\r%s\033[K%s", line.c_str(), done ? "\n" : "");
+      std::fflush(stdout);
+    } else if (done || steps == first_ || std::chrono::duration<double>(now - last_).count() >= 10.0) {
+      std::printf("learning %s%s\n", head, status.c_str());
+      std::fflush(stdout);
+      last_ = now;
+    }
+  }
+
+ private:
+  bool tty_;
+  long first_ = -1;
+  std::chrono::steady_clock::time_point t0_, last_;
+};
+
 int run(lwm::PluginHost& host, const RunArgs& a) {
-  lwm::PipelineConfig config = lwm::load_pipeline(resolve_config(a.pipeline, "pipelines"));
+  // --resume DIR: the run whose effective pipeline is DIR/pipeline.xml, continued in DIR.
+  if (!a.resume.empty() && (!a.task.empty() || a.pipeline != "lwm" || a.episodes > 0 || a.seed >= 0 ||
+                            !a.stages.empty() || !a.sets.empty() || !a.out.empty()))
+    throw lwm::Error("--resume DIR takes the whole configuration from DIR/pipeline.xml: give no other run options");
+  lwm::PipelineConfig config = lwm::load_pipeline(
+      a.resume.empty() ? resolve_config(a.pipeline, "pipelines") : fs::path(a.resume) / "pipeline.xml");
   std::vector<std::string> sets = a.sets;
   if (!a.task.empty()) sets.push_back("task.name=" + a.task);
   if (a.episodes > 0) sets.push_back("run.episodes=" + std::to_string(a.episodes));
@@ -97,9 +151,10 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
 
   std::string task_dir = config.task.value;
   std::replace(task_dir.begin(), task_dir.end(), '/', '-');
-  fs::path out = a.out.empty() ? fs::path("results") / task_dir /
-                                     (config.name + "-s" + std::to_string(config.run_config.seed))
-                               : fs::path(a.out);
+  fs::path out = !a.resume.empty() ? fs::path(a.resume)
+                 : a.out.empty()   ? fs::path("results") / task_dir /
+                                       (config.name + "-s" + std::to_string(config.run_config.seed))
+                                   : fs::path(a.out);
   fs::create_directories(out);
   lwm::write_file_atomically(out / "pipeline.xml", lwm::effective_pipeline_xml(config, host));
 
@@ -114,6 +169,9 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   lwm::UnitOptions options;
   options.out_dir = out;
   options.on_episode = on_episode;
+  options.resume = !a.resume.empty();
+  ProgressDisplay progress(tty);
+  if (!a.quiet) options.on_progress = std::ref(progress);
   lwm::RunReport report = lwm::run_unit(host, config, options);
   if (!report.program.ok) std::printf("program: %s\n", report.program.error.c_str());
   if (!report.episodes.empty())
@@ -128,21 +186,48 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
 struct BatchArgs {
   std::string experiment, out, shard;
   int jobs = 0;
-  bool list = false;
+  bool list = false, mpi = false;
 };
+
+/// With --mpi every rank runs one shard (its rank of the world size); rank 0 writes the report
+/// once all are done. Returns {rank, size}, {0, 1} without MPI.
+std::pair<int, int> mpi_start(bool use) {
+  if (!use) return {0, 1};
+#ifdef LWM_HAVE_MPI
+  MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return {rank, size};
+#else
+  throw lwm::Error("this lwm was built without MPI: install libopenmpi-dev (tools/install-deps) and rebuild");
+#endif
+}
+
+void mpi_finish(bool use) {
+#ifdef LWM_HAVE_MPI
+  if (use) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Finalize();
+  }
+#endif
+}
 
 int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::string>& plugin_paths,
           const std::string& assets) {
   lwm::Experiment e = lwm::load_experiment(resolve_config(a.experiment, "experiments"));
   std::vector<lwm::Unit> units = lwm::expand_units(e, host);
   const std::size_t all = units.size();
+  if (a.mpi && !a.shard.empty()) throw lwm::Error("--mpi and --shard exclude each other: MPI ranks are the shards");
   if (!a.shard.empty()) {
     auto [k, n] = lwm::parse_shard(a.shard);
     units = lwm::shard_units(units, k, n);
   }
+  auto [rank, ranks] = mpi_start(a.mpi && !a.list);
+  units = lwm::shard_units(units, rank, ranks);
   lwm::BatchOptions o;
   o.out = a.out.empty() ? fs::path("results") / "batch" / e.name : fs::path(a.out);
-  o.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
   o.lwm = boost::dll::program_location();
   for (const auto& p : plugin_paths) o.plugin_paths.push_back(fs::absolute(p).string());
   if (!assets.empty()) o.assets = fs::absolute(assets).string();
@@ -154,8 +239,9 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
                   lwm::unit_complete(o.out / u.folder()) ? "  (complete)" : "");
     return 0;
   }
-  std::printf("batch %s: %zu units (of %zu), %d jobs, results in %s\n", e.name.c_str(), units.size(), all,
-              o.jobs, o.out.c_str());
+  std::printf("batch %s: %zu units (of %zu), %d jobs%s, results in %s\n", e.name.c_str(), units.size(), all,
+              o.jobs, ranks > 1 ? (", rank " + std::to_string(rank) + " of " + std::to_string(ranks)).c_str() : "",
+              o.out.c_str());
   std::fflush(stdout);
   auto outcomes = lwm::run_batch(e, units, o);
   int bad = 0;
@@ -166,8 +252,11 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
                   static_cast<unsigned long long>(u.unit.seed), u.status.c_str(),
                   u.detail.substr(0, u.detail.find('\n')).c_str());
     }
-  std::printf("%s", lwm::write_report(o.out, lwm::collect_report(o.out)).c_str());
-  std::printf("report: %s\n", (o.out / "report.md").c_str());
+  mpi_finish(a.mpi);
+  if (rank == 0) {
+    std::printf("%s", lwm::write_report(o.out, lwm::collect_report(o.out)).c_str());
+    std::printf("report: %s\n", (o.out / "report.md").c_str());
+  }
   return bad == 0 ? 0 : 3;  // 3: the batch finished, some units did not
 }
 
@@ -209,7 +298,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", ra.out, "result folder (default results/<family>-<task>/<pipeline>-s<seed>)");
   run_cmd->add_option("--stage", ra.stages, "SLOT=PLUGIN: put another plugin in a stage slot");
   run_cmd->add_option("--set", ra.sets, "SLOT.PARAM=VALUE: set a parameter (SLOT may be run or task)");
-  run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines");
+  run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines and no learning progress");
+  run_cmd->add_option("--resume", ra.resume,
+                      "DIR: continue the run in DIR (its pipeline.xml) from the learner's last checkpoint");
 
   auto* batch_cmd = app.add_subcommand("batch", "run an experiment: tasks x pipelines x seeds, in worker processes");
   BatchArgs ba;
@@ -218,6 +309,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--jobs,-j", ba.jobs, "worker processes at once (default: the number of cores)");
   batch_cmd->add_option("--shard", ba.shard, "K/N: run only the units i with i mod N == K (job arrays)");
   batch_cmd->add_flag("--list", ba.list, "list the units (and which are complete), run nothing");
+  batch_cmd->add_flag("--mpi", ba.mpi, "under mpirun: every rank runs its share of the units");
 
   auto* report_cmd = app.add_subcommand("report", "tables (Markdown, CSV) and figures from a batch folder");
   std::string report_dir;

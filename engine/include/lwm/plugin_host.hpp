@@ -5,8 +5,10 @@
 #include <lwm/error.hpp>
 #include <lwm/plugin.hpp>
 
+#include <deque>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,8 +35,10 @@ class PluginHost {
   static std::vector<std::filesystem::path> default_search_path(
       const std::vector<std::string>& cli_paths = {});
 
-  /// Scans the folders (non-recursively) for lwm_*.so and reads their manifests. Libraries that
-  /// fail to load are kept as problems (see problems()), not thrown, so listing still works.
+  /// Lists lwm_*.so in the folders (non-recursively). Libraries are opened and their manifests
+  /// read per kind, when the kind is first asked for (file names say the kind:
+  /// lwm_<kind>_<name>.so). Libraries that fail to load are kept as problems, not thrown, so
+  /// listing still works. Not thread-safe: use from one thread.
   explicit PluginHost(std::vector<std::filesystem::path> search_path,
                       HostContext context = default_context());
   ~PluginHost();
@@ -45,10 +49,11 @@ class PluginHost {
 
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
   const HostContext& context() const { return context_; }
-  /// Every plugin found, sorted by kind then name.
-  const std::vector<PluginInfo>& plugins() const { return plugins_; }
-  /// Libraries that were found but could not be used, with the full error text.
-  const std::vector<std::string>& problems() const { return problems_; }
+  /// Every plugin found, sorted by kind then name (opens every library).
+  const std::vector<PluginInfo>& plugins() const;
+  /// Libraries that were found but could not be used, with the full error text (opens every
+  /// library).
+  const std::vector<std::string>& problems() const;
   std::vector<std::string> names(const std::string& kind) const;
   /// Throws PluginLoadError (not found / duplicate / load failure), listing what exists.
   const PluginInfo& find(const std::string& kind, const std::string& name) const;
@@ -75,10 +80,21 @@ class PluginHost {
   [[noreturn]] void throw_wrong_interface(const std::string& kind, const std::string& name) const;
   std::vector<std::filesystem::path> search_path_;
   HostContext context_;
-  std::vector<PluginInfo> plugins_;
-  std::vector<std::string> problems_;
-  std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> ambiguous paths
-  std::map<std::string, std::shared_ptr<Library>> libraries_;             // path -> loaded
+  void load_kind(const std::string& kind) const;
+  void load_all() const;
+  struct Candidate {
+    std::filesystem::path file;
+    std::string kind;  ///< from the file name; "" when it names none
+  };
+  std::vector<Candidate> candidates_;
+  // What has been opened so far: a cache filled on demand, hence mutable. store_ is a deque so
+  // that references handed out by find() stay valid as more kinds are loaded.
+  mutable std::set<std::string> loaded_kinds_, unnamed_reported_;
+  mutable std::deque<PluginInfo> store_;
+  mutable std::vector<PluginInfo> listing_;
+  mutable std::vector<std::string> problems_;
+  mutable std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> ambiguous
+  mutable std::map<std::string, std::shared_ptr<Library>> libraries_;             // path -> loaded
 };
 
 }  // namespace lwm
