@@ -222,6 +222,7 @@ struct PhysicsWorld::Impl {
     std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
     std::vector<btRigidBody*> node_rigid;                         // per node (rigid kind)
     std::vector<btMultiBodyJointMotor*> servo;                    // per joint
+    std::vector<Eigen::Isometry3d> fixed_world;  // per node: where a fixed root stands now
     btAlignedObjectArray<btQuaternion> scratch_q;
     btAlignedObjectArray<btVector3> scratch_v, scratch_v2;
     btAlignedObjectArray<btScalar> scratch_r;
@@ -449,6 +450,8 @@ struct PhysicsWorld::Impl {
     info.m_numIterations = opt.solver_iterations;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // determinism
     b->node_rigid.assign(nodes.size(), nullptr);
+    b->fixed_world.clear();
+    for (const Node& nd : nodes) b->fixed_world.push_back(nd.world);
     b->servo.assign(joints.size(), nullptr);
 
     for (std::size_t k = 0; k < nodes.size(); ++k) {
@@ -698,7 +701,7 @@ struct PhysicsWorld::Impl {
   Eigen::Isometry3d frame_world(int k) const {
     const Node& nd = nodes[k];
     switch (nd.kind) {
-      case Kind::fixed: return nd.world;
+      case Kind::fixed: return b->fixed_world[k];
       case Kind::rigid: return eig(b->node_rigid[k]->getWorldTransform());
       case Kind::base: return eig(b->multibodies[nd.tree]->getBaseWorldTransform());
       case Kind::link: return eig(b->multibodies[nd.tree]->getLink(nd.link).m_cachedWorldTransform);
@@ -722,6 +725,32 @@ struct PhysicsWorld::Impl {
       v = r * eig(ve[nd.link + 1]);
       w = r * eig(om[nd.link + 1]);
     }
+  }
+
+  // Re-places a tree fixed to the world (static shapes, or an articulation's base with its links
+  // following) until the next rebuild: fixtures drawn per episode, as Meta-World moves model.body_pos.
+  void move_fixed_root(int k, const Eigen::Isometry3d& world) {
+    const Node& nd = nodes[k];
+    if (nd.kind == Kind::fixed) {
+      b->fixed_world[k] = world;
+      for (auto& rb : b->rigid) {
+        if (rb->getUserIndex() != k || !rb->isStaticObject()) continue;
+        const int c = rb->getUserIndex2();
+        const int body = nd.collider.body[c];
+        const Shape& s = bodies[body]->shapes[nd.collider.shape[c]];
+        rb->setWorldTransform(bt(world * places[body].frame_from_body * s.pose.iso()));
+        b->world.updateSingleAabb(rb.get());
+      }
+      return;
+    }
+    btMultiBody* mb = b->multibodies[nd.tree].get();
+    mb->setBaseWorldTransform(bt(world));
+    mb->forwardKinematics(b->scratch_q, b->scratch_v);
+    mb->updateCollisionObjectWorldTransforms(b->scratch_q, b->scratch_v);
+    if (mb->getBaseCollider()) b->world.updateSingleAabb(mb->getBaseCollider());
+    for (int i = 0; i < mb->getNumLinks(); ++i)
+      if (mb->getLink(i).m_collider) b->world.updateSingleAabb(mb->getLink(i).m_collider);
+    refresh_dynamics(mb);
   }
 
   void check_body(int id) const {
@@ -788,8 +817,16 @@ void PhysicsWorld::set_body_pose(int id, const Pose& pose, const Vec3& linear, c
   impl_->check_body(id);
   const Impl::Place& p = impl_->places[id];
   btRigidBody* rb = impl_->b->node_rigid[p.node];
+  if (rb == nullptr && impl_->nodes[p.node].body == id && impl_->nodes[p.node].parent < 0 &&
+      (impl_->nodes[p.node].kind == Impl::Kind::fixed || impl_->nodes[p.node].kind == Impl::Kind::base)) {
+    if (!linear.isZero() || !angular.isZero())
+      throw Error("physics: body '" + body_name(id) + "' is fixed to the world; it cannot move");
+    impl_->move_fixed_root(p.node, pose.iso() * p.frame_from_body.inverse());
+    return;
+  }
   if (rb == nullptr || impl_->nodes[p.node].body != id)
-    throw Error("physics: body '" + body_name(id) + "' is not a free body");
+    throw Error("physics: body '" + body_name(id) +
+                "' is neither a free body nor the root of a fixed tree");
   const Eigen::Isometry3d f = pose.iso() * p.frame_from_body.inverse();
   rb->setWorldTransform(bt(f));
   rb->setInterpolationWorldTransform(bt(f));

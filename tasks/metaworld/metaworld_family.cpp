@@ -14,6 +14,16 @@ namespace {
 using Factory = std::unique_ptr<Task> (*)(const FamilyOptions&);
 const std::pair<const char*, Factory> kTasks[] = {
     {"reach", &make_reach},
+    {"push", &make_push},
+    {"push-wall", &make_push_wall},
+    {"reach-wall", &make_reach_wall},
+    {"button-press", &make_button_press},
+    {"button-press-topdown", &make_button_press_topdown},
+    {"button-press-topdown-wall", &make_button_press_topdown_wall},
+    {"button-press-wall", &make_button_press_wall},
+    {"door-open", &make_door_open},
+    {"door-lock", &make_door_lock},
+    {"drawer-open", &make_drawer_open},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
 };

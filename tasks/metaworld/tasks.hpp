@@ -7,6 +7,17 @@
 namespace lwm::metaworld {
 
 std::unique_ptr<Task> make_reach(const FamilyOptions& family);
+// Non-grasping tasks: pushing, reaching past walls, buttons, doors, drawers.
+std::unique_ptr<Task> make_push(const FamilyOptions& family);
+std::unique_ptr<Task> make_push_wall(const FamilyOptions& family);
+std::unique_ptr<Task> make_reach_wall(const FamilyOptions& family);
+std::unique_ptr<Task> make_button_press(const FamilyOptions& family);
+std::unique_ptr<Task> make_button_press_topdown(const FamilyOptions& family);
+std::unique_ptr<Task> make_button_press_topdown_wall(const FamilyOptions& family);
+std::unique_ptr<Task> make_button_press_wall(const FamilyOptions& family);
+std::unique_ptr<Task> make_door_open(const FamilyOptions& family);
+std::unique_ptr<Task> make_door_lock(const FamilyOptions& family);
+std::unique_ptr<Task> make_drawer_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 

@@ -65,7 +65,9 @@ class PhysicsWorld {
   Pose body_pose(int id) const;                ///< the body frame in the world
   Vec3 body_linear_velocity(int id) const;     ///< of the body frame origin, world
   Vec3 body_angular_velocity(int id) const;
-  /// Free bodies only (lwm::Error otherwise): teleport, with the given velocity.
+  /// Free bodies: teleport, with the given velocity. The root body of a tree fixed to the world
+  /// (static bodies, or an articulation's base with its links following) may also be re-placed,
+  /// at rest, until the next reset() (per-episode fixture placement). lwm::Error otherwise.
   void set_body_pose(int id, const Pose& pose, const Vec3& linear = Vec3::Zero(),
                      const Vec3& angular = Vec3::Zero());
 

@@ -1,0 +1,20 @@
+<!-- Meta-World door-lock (task-suites.md A.3): a locked safe door with a lock lever to turn down.
+     The door body (the safe's centre) is drawn within x [-0.1, 0.1], y [0.8, 0.85] at z 0.15; the
+     door itself does not move. The lever hangs on a pin 0.075 m in front of the door panel, at the
+     door body + (0, -0.185, -0.01) (low enough that the hand's start pose clears it); it points +x (0.12 m long, 0.03 m wide, 0.02 m thick) and turns
+     about the y axis, range 0..1.5708 rad (positive turns the tip down). Dry joint friction keeps it
+     where it is left. Site "lockStartLock" is the top front edge of the lever, 0.09 m from the
+     pin. -->
+<scene name="metaworld/door-lock">
+  <include file="sawyer_table.xml"/>
+  <body name="door" pos="0 0.85 0.15">
+    <geom name="safe" type="box" size="0.22 0.097 0.15" pos="0 0.009 0"/>
+    <geom name="panel" type="box" size="0.184 0.01 0.124" pos="0 -0.1 0"/>
+    <geom name="pin" type="cylinder" size="0.006 0.03" pos="0 -0.14 -0.01" euler="1.5707963 0 0"/>
+    <body name="lock_link" pos="0 -0.185 -0.01" mass="0.05">
+      <joint name="lock" type="hinge" axis="0 1 0" range="0 1.5708" damping="0.2" friction="0.05"/>
+      <geom name="lever" type="box" size="0.065 0.015 0.01" pos="0.055 0 0"/>
+      <site name="lockStartLock" pos="0.09 -0.015 0.01"/>
+    </body>
+  </body>
+</scene>

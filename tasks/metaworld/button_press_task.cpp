@@ -1,0 +1,148 @@
+// The button tasks (sawyer_button_press_v3, _topdown_v3, _topdown_wall_v3, _wall_v3;
+// task-suites.md A.3): press a spring-loaded button into its box. The button slides 0.06 m; the
+// task's object is the centre of the button's cap face, its goal the site "hole", where that face
+// sits when the button is fully pressed, and success is the face within a threshold of the hole
+// along the press axis.
+#include "reward_shaping.hpp"
+#include "sawyer_fixture_task.hpp"
+#include "tasks.hpp"
+
+#include <cmath>
+
+namespace lwm::metaworld {
+
+namespace {
+
+struct ButtonVariant {
+  const char* name;
+  const char* scene;
+  Vec3 box_lo, box_hi;  ///< where the box's centre is drawn
+  int axis;             ///< 1: the button faces -y and is pressed along +y; 2: faces up, pressed down
+  double threshold;     ///< success: |hole - face| along the axis at most this
+  const char* text;
+  const char* geometry;
+};
+
+const ButtonVariant kButtonPress{
+    "button-press", "scenes/metaworld/button-press.xml",
+    {-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115}, 1, 0.02,
+    "Button press: press the button on the front of the box, which faces the robot, into the box.",
+    "The box (0.24 m wide, 0.23 m tall, standing on the table) has its centre drawn with x in "
+    "[-0.1, 0.1], y in [0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the "
+    "centre of the button's cap face, 0.194 m in front of the box centre (-y) at the centre's "
+    "height; the cap is a disc of radius 0.043 m. The button slides into the box (+y) by up to "
+    "0.06 m; goal is where the cap face is when fully pressed (obj + (0, 0.06, 0) at the start). "
+    "Success: |goal y - obj y| <= 0.02, i.e. pressed by at least 0.04 m. Press with the closed "
+    "claws moving along +y, ee about 0.015 m above the cap's centre so that the palm clears the "
+    "cap's top."};
+
+const ButtonVariant kButtonPressWall{
+    "button-press-wall", "scenes/metaworld/button-press-wall.xml",
+    {-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115}, 1, 0.03,
+    "Button press with a wall: press the button on the front of the box, which faces the robot, "
+    "into the box; a low wall stands between the robot and the button.",
+    "A wall (a box) stands on the table spanning x [0, 0.2], y [0.59, 0.61], z [0, 0.15]. The "
+    "button box (0.24 m wide, 0.23 m tall) has its centre drawn with x in [-0.05, 0.05], y in "
+    "[0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the centre of the "
+    "button's cap face, 0.194 m in front of the box centre (-y) at the centre's height, so between "
+    "0.047 and 0.097 m behind the wall; the cap is a disc of radius 0.043 m. The button slides "
+    "into the box (+y) by up to 0.06 m; goal is where the cap face is when fully pressed (obj + "
+    "(0, 0.06, 0) at the start). Success: |goal y - obj y| <= 0.03, i.e. pressed by at least "
+    "0.03 m. Go over the wall, lower the closed claws into the gap between the wall and the cap "
+    "with ee about 0.015 m above the cap's centre (the palm then clears the wall and the cap), "
+    "and press along +y."};
+
+const ButtonVariant kButtonPressTopdown{
+    "button-press-topdown", "scenes/metaworld/button-press-topdown.xml",
+    {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
+    "Button press from the top: press the button on top of the box down into the box.",
+    "The box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
+    "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "
+    "face, 0.194 m above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The "
+    "button slides down by up to 0.06 m; goal is where the cap face is when fully pressed (obj - "
+    "(0, 0, 0.06) at the start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least "
+    "0.036 m. Press down with the closed claws centred over the cap."};
+
+const ButtonVariant kButtonPressTopdownWall{
+    "button-press-topdown-wall", "scenes/metaworld/button-press-topdown-wall.xml",
+    {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
+    "Button press from the top with a wall: press the button on top of the box down into the box; "
+    "a low wall stands in front of the box.",
+    "A wall (a box) stands on the table spanning x [0, 0.2], y [0.69, 0.71], z [0, 0.15]. The "
+    "button box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
+    "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "
+    "face, 0.194 m above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The "
+    "button slides down by up to 0.06 m; goal is where the cap face is when fully pressed (obj - "
+    "(0, 0, 0.06) at the start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least "
+    "0.036 m. Stay above the wall, then press down with the closed claws centred over the cap."
+   };
+
+class ButtonPressTask final : public SawyerFixtureTask {
+ public:
+  ButtonPressTask(const FamilyOptions& family, const ButtonVariant& v)
+      : SawyerFixtureTask(family, make_config(v), "box", "button", "button_face"), v_(v) {
+    hole_ = site("hole");
+    wall_ = world().body_id("wall");  // the wall variants only
+    describe(v.text, std::string(v.geometry) + kGripperShape);
+  }
+
+ private:
+  static TaskConfig make_config(const ButtonVariant& v) {
+    TaskConfig c;
+    c.name = v.name;
+    c.scene = v.scene;
+    c.hand_init = {0.0, 0.4, 0.2};
+    // Meta-World declares the hand box as these tasks' goal space.
+    c.goal_space = c.hand_box;
+    c.object = "button";
+    return c;
+  }
+
+  void reset_model(std::mt19937_64& rng) override {
+    place_fixture(uniform(rng, v_.box_lo, v_.box_hi));
+    goal_ = site_position(hole_);
+    to_target_init_ = std::abs(goal_[v_.axis] - object_position()[v_.axis]);
+  }
+
+  void evaluate(const Action&, StepResult& r) override {
+    // Meta-World's button reward: near the button (2, with the gripper term), then 8 for how far
+    // it is pressed while the hand is at it.
+    const Vec3 obj = object_position();
+    const double tcp_to_obj = (obj - tcp()).norm();
+    const double to_target = std::abs(goal_[v_.axis] - obj[v_.axis]);
+    const double near = tolerance(tcp_to_obj, 0.0, 0.05, (obj - init_tcp()).norm());
+    const double pressed = tolerance(to_target, 0.0, 0.005, to_target_init_);
+    double reward = 2.0 * hamacher_product(state().gripper, near);
+    if (tcp_to_obj <= 0.05) reward += 8.0 * pressed;
+    r.reward = reward;
+    r.success = to_target <= v_.threshold;
+    r.info["obj_to_target"] = to_target;
+    r.info["tcp_to_obj"] = tcp_to_obj;
+    r.info["button_q"] = joint_position();
+    r.info["near_object"] = tcp_to_obj <= 0.05 ? 1.0 : 0.0;
+    r.info["in_place_reward"] = pressed;
+    r.info["success"] = r.success ? 1.0 : 0.0;
+    if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
+  }
+
+  ButtonVariant v_;
+  int hole_ = -1, wall_ = -1;
+  double to_target_init_ = 0.06;
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_button_press(const FamilyOptions& family) {
+  return std::make_unique<ButtonPressTask>(family, kButtonPress);
+}
+std::unique_ptr<Task> make_button_press_wall(const FamilyOptions& family) {
+  return std::make_unique<ButtonPressTask>(family, kButtonPressWall);
+}
+std::unique_ptr<Task> make_button_press_topdown(const FamilyOptions& family) {
+  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdown);
+}
+std::unique_ptr<Task> make_button_press_topdown_wall(const FamilyOptions& family) {
+  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdownWall);
+}
+
+}  // namespace lwm::metaworld

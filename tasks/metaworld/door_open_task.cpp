@@ -1,0 +1,85 @@
+// door-open (sawyer_door_v3, task-suites.md A.3): swing a safe's door open by its handle until the
+// handle is near the target to the robot's left.
+#include "reward_shaping.hpp"
+#include "sawyer_fixture_task.hpp"
+#include "tasks.hpp"
+
+#include <cmath>
+
+namespace lwm::metaworld {
+
+namespace {
+
+class DoorOpenTask final : public SawyerFixtureTask {
+ public:
+  explicit DoorOpenTask(const FamilyOptions& family)
+      : SawyerFixtureTask(family, make_config(), "door", "door", "handle") {
+    door_link_ = world().body_id("door_link");
+    describe(
+        "Door open: pull the safe's door open by its handle, swinging it towards the robot and "
+        "to the left (-x) through about a quarter turn.",
+        std::string(
+            "The safe (0.44 m wide, 0.2 m deep, 0.3 m tall, standing on the table) has its centre "
+            "drawn with x in [0, 0.1], y in [0.85, 0.95], z = 0.15; goal = centre + (-0.3, -0.45, "
+            "0). The door hangs on a vertical hinge at centre + (-0.185, -0.1, 0), i.e. at "
+            "goal + (0.115, 0.35, 0); it opens by turning about that hinge with its free edge "
+            "(0.365 m from the hinge) moving towards -y, then -x (-2 rad at most). obj is the "
+            "handle, at hinge + (0.3, -0.08, 0) when closed: an L of a post 0.14 m out from the "
+            "panel (towards -y) and a horizontal bar (radius 0.012 m) along the panel at hinge + "
+            "(0.28 .. 0.36, -0.15, 0). Success: |obj x - goal x| <= 0.08, which needs the door "
+            "turned by about 1.45 rad or more. Hook the closed claws into the gap between the bar "
+            "and the panel, e.g. lower them from above to hinge + (0.33, -0.1, -0.005) (the palm "
+            "then passes over the bar), and move them along the circle about the hinge through "
+            "which that point turns as the door opens; keep 1-2 cm between the claws and the "
+            "panel.") + kGripperShape);
+  }
+
+ private:
+  static TaskConfig make_config() {
+    TaskConfig c;
+    c.name = "door-open";
+    c.scene = "scenes/metaworld/door-open.xml";
+    c.goal_space = {{-0.3, 0.4, 0.15}, {-0.2, 0.5, 0.15}};
+    c.object = "door_link";
+    return c;
+  }
+
+  void reset_model(std::mt19937_64& rng) override {
+    const Vec3 door = uniform(rng, {0.0, 0.85, 0.15}, {0.1, 0.95, 0.15});
+    place_fixture(door);
+    goal_ = door + Vec3(-0.3, -0.45, 0.0);
+    handle_init_ = object_position();
+  }
+
+  void evaluate(const Action&, StepResult& r) override {
+    // Meta-World's door reward in spirit: 2 for the closed claws in the gap between handle bar and
+    // panel, 8 for how far the handle has come towards the target in x; 10 on success.
+    const Vec3 handle = object_position();
+    const Vec3 hook = world().body_pose(door_link_).iso() * kHook;
+    const double tcp_to_hook = (tcp() - hook).norm();
+    const double ready = tolerance(tcp_to_hook, 0.0, 0.02, 0.5);
+    const double to_target = std::abs(handle.x() - goal_.x());
+    const double opened = tolerance(to_target, 0.0, kTargetRadius, std::abs(handle_init_.x() - goal_.x()));
+    r.success = to_target <= kTargetRadius;
+    r.reward = r.success ? 10.0 : 2.0 * hamacher_product(ready, state().gripper) + 8.0 * opened;
+    r.info["obj_to_target"] = to_target;
+    r.info["tcp_to_hook"] = tcp_to_hook;
+    r.info["door_angle"] = joint_position();
+    r.info["near_object"] = ready;
+    r.info["in_place_reward"] = opened;
+    r.info["success"] = r.success ? 1.0 : 0.0;
+  }
+
+  static constexpr double kTargetRadius = 0.08;
+  inline static const Vec3 kHook{0.33, -0.1, -0.005};  // in the door panel's frame (the hinge)
+  int door_link_ = -1;
+  Vec3 handle_init_ = Vec3::Zero();
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_door_open(const FamilyOptions& family) {
+  return std::make_unique<DoorOpenTask>(family);
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,115 @@
+// push and push-wall (sawyer_push_v3, sawyer_push_wall_v3; task-suites.md A.3): move the puck
+// over the table to a goal point on the table, in push-wall around a wall that stands between
+// them. Meta-World's scripted policies close the claws on the puck (grip 0.6) and slide it; so does
+// the reference program.
+#include "reward_shaping.hpp"
+#include "sawyer_fixture_task.hpp"
+#include "tasks.hpp"
+
+namespace lwm::metaworld {
+
+namespace {
+
+struct PushVariant {
+  const char* name;
+  const char* scene;
+  Vec3 obj_lo, obj_hi, goal_lo, goal_hi;
+  double target_radius;
+  const char* text;
+  const char* geometry;
+};
+
+const PushVariant kPush{
+    "push", "scenes/metaworld/push.xml",
+    {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}, {-0.1, 0.8, 0.02}, {0.1, 0.9, 0.02}, 0.05,
+    "Push: move the puck standing on the table to the goal position on the table.",
+    "Success: the puck's centre is within 0.05 m of the goal. The puck is a cylinder of radius "
+    "0.02 m and height 0.04 m (its centre 0.02 m above the table, 0.75 kg), drawn with x in "
+    "[-0.1, 0.1], y in [0.6, 0.7]; the goal (z = 0.02, the puck's centre height) with x in "
+    "[-0.1, 0.1], y in [0.8, 0.9], at least 0.15 m from the puck in x-y. The claws close along y; "
+    "closed around the puck with ee about 0.01 m above its centre they hold it while it slides. "
+    "The gripper's lowest point is 0.015 m below ee."};
+
+const PushVariant kPushWall{
+    "push-wall", "scenes/metaworld/push-wall.xml",
+    {-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}, {-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}, 0.07,
+    "Push with a wall: move the puck standing on the table to the goal position on the table; a "
+    "wall stands between them.",
+    "Success: the puck's centre is within 0.07 m of the goal. A wall (a box) stands on the table "
+    "spanning x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; keep the puck and the gripper clear of "
+    "it, e.g. pass it on the -x side. The puck is a cylinder of radius 0.02 m and height 0.04 m "
+    "(its centre 0.02 m above the table, 0.75 kg), drawn with x in [-0.05, 0.05], y in "
+    "[0.6, 0.65]; the goal (z = 0.02) with x in [-0.05, 0.05], y in [0.85, 0.9]. The claws close "
+    "along y; closed around the puck with ee about 0.01 m above its centre they hold it while it "
+    "slides. Around ee the gripper spans x +-0.025 m and y +-0.065 m (the palm, from 0.035 m "
+    "above ee up) and reaches 0.015 m below ee."};
+
+class PushTask final : public SawyerXyzTask {
+ public:
+  PushTask(const FamilyOptions& family, const PushVariant& v)
+      : SawyerXyzTask(family, make_config(v)), v_(v) {
+    describe(v.text, v.geometry);
+    wall_ = world().body_id("wall");  // push-wall only
+  }
+
+ private:
+  static TaskConfig make_config(const PushVariant& v) {
+    TaskConfig c;
+    c.name = v.name;
+    c.scene = v.scene;
+    c.goal_space = {v.goal_lo, v.goal_hi};
+    c.object = "puck";
+    return c;
+  }
+
+  void reset_model(std::mt19937_64& rng) override {
+    // Puck and goal are drawn together and redrawn while they are closer than 0.15 m in x-y.
+    Vec3 obj, goal;
+    do {
+      obj = uniform(rng, v_.obj_lo, v_.obj_hi);
+      goal = uniform(rng, v_.goal_lo, v_.goal_hi);
+    } while ((obj - goal).head<2>().norm() < 0.15);
+    Pose puck;
+    puck.pos = obj;
+    world().set_body_pose(world().body_id("puck"), puck);
+    obj_init_ = obj;
+    goal_ = goal;
+  }
+
+  void evaluate(const Action&, StepResult& r) override {
+    // Meta-World's push reward: being at the puck (2), then, with the hand at the puck, 1 + that
+    // again + 5 for the puck's closeness to the goal; 10 on success.
+    const Vec3 obj = object_position();
+    const double to_goal = (obj - goal_).norm();
+    const double tcp_to_obj = (tcp() - obj).norm();
+    const double at_obj = tolerance(tcp_to_obj, 0.0, 0.02, (init_tcp() - obj_init_).norm());
+    const double in_place =
+        tolerance(to_goal, 0.0, v_.target_radius, (obj_init_ - goal_).norm());
+    double reward = 2.0 * at_obj;
+    if (tcp_to_obj < 0.02) reward += 1.0 + reward + 5.0 * in_place;
+    r.success = to_goal <= v_.target_radius;
+    r.reward = r.success ? 10.0 : reward;
+    r.info["obj_to_target"] = to_goal;
+    r.info["tcp_to_obj"] = tcp_to_obj;
+    r.info["near_object"] = tcp_to_obj <= 0.05 ? 1.0 : 0.0;
+    r.info["in_place_reward"] = in_place;
+    r.info["success"] = r.success ? 1.0 : 0.0;
+    if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
+  }
+
+  PushVariant v_;
+  int wall_ = -1;
+  Vec3 obj_init_ = Vec3::Zero();
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_push(const FamilyOptions& family) {
+  return std::make_unique<PushTask>(family, kPush);
+}
+
+std::unique_ptr<Task> make_push_wall(const FamilyOptions& family) {
+  return std::make_unique<PushTask>(family, kPushWall);
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,71 @@
+// reach-wall (sawyer_reach_wall_v3, task-suites.md A.3): bring the tool centre point within 5 cm
+// of a goal in the air behind a wall; the puck on the table is only a distractor.
+#include "reward_shaping.hpp"
+#include "sawyer_fixture_task.hpp"
+#include "tasks.hpp"
+
+namespace lwm::metaworld {
+
+namespace {
+
+class ReachWallTask final : public SawyerXyzTask {
+ public:
+  explicit ReachWallTask(const FamilyOptions& family) : SawyerXyzTask(family, make_config()) {
+    describe(
+        "Reach with a wall: move the gripper's tool centre point (ee) to the goal position, a "
+        "point in the air behind a wall, without touching the wall, and keep it there. The puck "
+        "on the table plays no part; the gripper may stay open.",
+        "Success: the distance between ee and goal is at most 0.05 m. A wall (a box) stands on "
+        "the table spanning x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; the gripper reaches "
+        "0.015 m below ee, so cross the wall with ee above z = 0.15. The goal is drawn with x in "
+        "[-0.05, 0.05], y in [0.85, 0.9], z in [0.05, 0.3]; the puck (a cylinder of radius 0.03 m "
+        "and height 0.03 m standing on the table) with x in [-0.05, 0.05], y in [0.6, 0.65], at "
+        "least 0.15 m from the goal in x-y.");
+    wall_ = world().body_id("wall");
+  }
+
+ private:
+  static TaskConfig make_config() {
+    TaskConfig c;
+    c.name = "reach-wall";
+    c.scene = "scenes/metaworld/reach-wall.xml";
+    c.goal_space = {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}};
+    c.object = "puck";
+    return c;
+  }
+
+  void reset_model(std::mt19937_64& rng) override {
+    Vec3 obj, goal;
+    do {
+      obj = uniform(rng, {-0.05, 0.6, 0.015}, {0.05, 0.65, 0.015});
+      goal = uniform(rng, config().goal_space.lo, config().goal_space.hi);
+    } while ((obj - goal).head<2>().norm() < 0.15);
+    Pose puck;
+    puck.pos = obj;
+    world().set_body_pose(world().body_id("puck"), puck);
+    goal_ = goal;
+  }
+
+  void evaluate(const Action&, StepResult& r) override {
+    const double d = (tcp() - goal_).norm();
+    const double margin = (config().hand_init - goal_).norm();
+    const double in_place = tolerance(d, 0.0, kTargetRadius, margin);
+    r.reward = 10.0 * in_place;
+    r.success = d <= kTargetRadius;
+    r.info["tcp_to_goal"] = d;
+    r.info["in_place_reward"] = in_place;
+    r.info["success"] = r.success ? 1.0 : 0.0;
+    r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
+  }
+
+  static constexpr double kTargetRadius = 0.05;
+  int wall_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_reach_wall(const FamilyOptions& family) {
+  return std::make_unique<ReachWallTask>(family);
+}
+
+}  // namespace lwm::metaworld

@@ -1,0 +1,51 @@
+#include "sawyer_fixture_task.hpp"
+
+#include <lwm/error.hpp>
+
+namespace lwm::metaworld {
+
+bool robot_touches(const PhysicsWorld& world, int body) {
+  // Robot links come after the scene's own bodies (physics.hpp).
+  const int first_link = static_cast<int>(world.scene().bodies.size());
+  for (const Contact& c : world.contacts()) {
+    if (c.distance > 1e-4) continue;
+    if ((c.body_a == body && c.body_b >= first_link) || (c.body_b == body && c.body_a >= first_link))
+      return true;
+  }
+  return false;
+}
+
+SawyerFixtureTask::SawyerFixtureTask(const FamilyOptions& family, TaskConfig config,
+                                     const std::string& root, const std::string& joint,
+                                     const std::string& site_name)
+    : SawyerXyzTask(family, std::move(config)) {
+  root_ = world().body_id(root);
+  joint_ = world().joint_id(joint);
+  if (root_ < 0 || joint_ < 0)
+    throw Error("metaworld/" + this->config().name + ": scene '" + this->config().scene +
+                "' lacks body '" + root + "' or joint '" + joint + "'");
+  site_ = site(site_name);
+}
+
+int SawyerFixtureTask::site(const std::string& name) const {
+  const int id = world().site_id(name);
+  if (id < 0)
+    throw Error("metaworld/" + config().name + ": scene '" + config().scene + "' lacks site '" +
+                name + "'");
+  return id;
+}
+
+void SawyerFixtureTask::place_fixture(const Vec3& pos) {
+  Pose p;
+  p.pos = pos;
+  world().set_body_pose(root_, p);
+  world().set_joint_state(joint_, 0.0, 0.0);
+}
+
+Vec3 SawyerFixtureTask::fixture_position() const { return world().body_pose(root_).pos; }
+
+double SawyerFixtureTask::joint_position() const { return world().joint_position(joint_); }
+
+void SawyerFixtureTask::set_joint_position(double q) { world().set_joint_state(joint_, q, 0.0); }
+
+}  // namespace lwm::metaworld
