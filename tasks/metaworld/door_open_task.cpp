@@ -29,9 +29,8 @@ class DoorOpenTask final : public SawyerFixtureTask {
             "(0.28 .. 0.36, -0.15, 0). Success: |obj x - goal x| <= 0.08, which needs the door "
             "turned by about 1.45 rad or more. Hook the closed claws into the gap between the bar "
             "and the panel, e.g. lower them from above to hinge + (0.33, -0.1, -0.005) (the palm "
-            "then passes over the bar), and move them along the circle about the hinge through "
-            "which that point turns as the door opens; keep 1-2 cm between the claws and the "
-            "panel.") + kGripperShape);
+            "then passes over the bar and stays 2.5 cm off the panel), and move them along the "
+            "circle about the hinge on which that point turns as the door opens.") + kGripperShape);
   }
 
  private:

@@ -80,9 +80,47 @@ TEST(PhysicsWorld, TeleportingAFreeBodyAndRefusingOthers) {
   p.pos = lwm::Vec3(0.1, 0.7, 0.02);
   w.set_body_pose(w.body_id("puck"), p, lwm::Vec3(0, 0, 0));
   EXPECT_TRUE(w.body_pose(w.body_id("puck")).pos.isApprox(p.pos, 1e-12));
-  EXPECT_THROW(w.set_body_pose(w.body_id("table"), p), lwm::Error);
+  EXPECT_THROW(w.set_body_pose(w.body_id("table"), p, lwm::Vec3(0.1, 0, 0)), lwm::Error)
+      << "a body fixed to the world can be re-placed, never set moving";
   EXPECT_EQ(w.body_id("ghost"), -1);
   EXPECT_THROW(w.body_pose(99), lwm::Error);
+  lwm::PhysicsWorld f(scene(kFixtures));
+  EXPECT_THROW(f.set_body_pose(f.body_id("door"), p), lwm::Error) << "a jointed link moves by its joint";
+}
+
+TEST(PhysicsWorld, FixturesAreRePlacedUntilTheNextReset) {
+  // Meta-World draws fixture positions per episode: the root of a tree fixed to the world moves,
+  // with its shapes (contacts happen at the new place), its jointed links and their sites.
+  lwm::PhysicsWorld w(scene(std::string(R"(<scene name="t">
+  <body name="block" pos="0 0 0.05"><geom type="box" size="0.05 0.05 0.05"/></body>
+  <body name="ball" pos="0.3 0.2 0.3" mass="0.1"><joint type="free"/><geom type="sphere" size="0.02"/></body>
+  <body name="frame" pos="0 0 0.5">
+    <geom type="box" size="0.05 0.05 0.05"/>
+    <body name="door" pos="0.1 0 0" mass="1">
+      <joint type="hinge" axis="0 0 1" range="-2 2" damping="0.3"/>
+      <geom type="box" size="0.2 0.01 0.1" pos="0.2 0 0"/>
+      <site name="handle" pos="0.35 0.02 0"/>
+    </body>
+  </body>
+</scene>)")));
+  const int block = w.body_id("block"), ball = w.body_id("ball"), frame = w.body_id("frame");
+  const lwm::Vec3 handle0 = w.site_position(w.site_id("handle"));
+  lwm::Pose to;
+  to.pos = lwm::Vec3(0.3, 0.2, 0.05);
+  w.set_body_pose(block, to);
+  to.pos = lwm::Vec3(-0.2, 0.1, 0.6);
+  w.set_body_pose(frame, to);
+  EXPECT_TRUE(w.body_pose(block).pos.isApprox(lwm::Vec3(0.3, 0.2, 0.05), 1e-12));
+  EXPECT_TRUE(w.site_position(w.site_id("handle")).isApprox(handle0 + lwm::Vec3(-0.2, 0.1, 0.1), 1e-9));
+  w.step(400);
+  ASSERT_TRUE(w.healthy()) << w.fault();
+  EXPECT_NEAR(w.body_pose(ball).pos.z(), 0.12, 2e-3) << "the ball lands on the block where it now is";
+  EXPECT_TRUE(w.in_contact(ball, block));
+  w.reset();
+  EXPECT_TRUE(w.body_pose(block).pos.isApprox(lwm::Vec3(0, 0, 0.05), 1e-12)) << "reset restores the scene";
+  EXPECT_TRUE(w.site_position(w.site_id("handle")).isApprox(handle0, 1e-12));
+  w.step(400);
+  EXPECT_LT(w.body_pose(ball).pos.z(), 0.05) << "with the block back at the origin the ball falls past";
 }
 
 TEST(PhysicsWorld, HingeSpringReturnsTowardsItsReference) {

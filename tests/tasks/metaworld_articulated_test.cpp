@@ -1,0 +1,278 @@
+// The non-grasping Meta-World tasks (push, push-wall, reach-wall, the four button tasks,
+// door-open, door-lock, drawer-open) through the family plugin, as the runner loads them: reset
+// ranges over many seeds, the success rule against the observation on every step of real
+// episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
+// the reference programs succeeding through the whole LWM pipeline.
+#include <lwm/episode_runner.hpp>
+#include <lwm/plugin_host.hpp>
+#include <lwm/stage.hpp>
+#include <lwm/task.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace {
+
+using lwm::Vec3;
+
+lwm::PluginHost& host() {
+  static lwm::PluginHost h({LWM_PLUGIN_DIR});
+  return h;
+}
+
+std::unique_ptr<lwm::Task> make(const std::string& name) {
+  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
+  keep.push_back(host().create<lwm::TaskFamily>("family", "metaworld"));
+  return keep.back()->make_task(name);
+}
+
+/// What a test knows of a task, written from task-suites.md A.3 and the scene files, not from the
+/// task's code.
+struct Case {
+  std::string name;
+  /// The randomised origin (puck or fixture) from the initial state, and its range.
+  std::function<Vec3(const lwm::State&)> origin;
+  Vec3 lo, hi;
+  /// The goal the task must report for that origin (NaN components: drawn, see goal_lo/hi).
+  std::function<Vec3(const Vec3& origin)> goal_of;
+  Vec3 goal_lo, goal_hi;  ///< for drawn goals
+  double reject = 0.0;    ///< x-y rejection radius between origin and goal (0: none)
+  /// Meta-World's success rule, from the observation (and the tcp where it needs it).
+  std::function<bool(const Eigen::VectorXd& obs, const lwm::State& s)> success;
+  std::string joint;      ///< info key of the fixture's joint ("" for puck tasks)
+  double pushed = 0.0;    ///< the joint is at least this far from 0 after a success
+  bool wall = false;      ///< the task reports wall_contact
+};
+
+Vec3 obj(const Eigen::VectorXd& o) { return o.segment<3>(4); }
+Vec3 goal(const Eigen::VectorXd& o) { return o.segment<3>(36); }
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const Vec3 kDrawn(kNaN, kNaN, kNaN);
+
+std::vector<Case> cases() {
+  auto at = [](const lwm::State& s) { return s.obj; };
+  auto drawn = [](const Vec3&) { return kDrawn; };
+  std::vector<Case> c;
+  c.push_back({"push", at, {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}, drawn, {-0.1, 0.8, 0.02},
+               {0.1, 0.9, 0.02}, 0.15,
+               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.05; }, "", 0,
+               false});
+  c.push_back({"push-wall", at, {-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}, drawn,
+               {-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}, 0.15,
+               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.07; }, "", 0,
+               true});
+  c.push_back({"reach-wall", at, {-0.05, 0.6, 0.015}, {0.05, 0.65, 0.015}, drawn,
+               {-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}, 0.15,
+               [](const auto& o, const lwm::State& s) { return (s.ee - goal(o)).norm() <= 0.05; },
+               "", 0, true});
+  // Buttons: the object is the cap face, 0.194 m in front of (or above) the box centre; the goal
+  // is where the face sits after the full 0.06 m of travel.
+  auto front = [](const lwm::State& s) { return Vec3(s.obj + Vec3(0, 0.194, 0)); };
+  auto top = [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, 0, 0.194)); };
+  c.push_back({"button-press", front, {-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115},
+               [](const Vec3& b) { return Vec3(b + Vec3(0, -0.134, 0)); }, {}, {}, 0,
+               [](const auto& o, const auto&) { return std::abs(obj(o).y() - goal(o).y()) <= 0.02; },
+               "button_q", 0.04, false});
+  c.push_back({"button-press-wall", front, {-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115},
+               [](const Vec3& b) { return Vec3(b + Vec3(0, -0.134, 0)); }, {}, {}, 0,
+               [](const auto& o, const auto&) { return std::abs(obj(o).y() - goal(o).y()) <= 0.03; },
+               "button_q", 0.03, true});
+  for (const char* name : {"button-press-topdown", "button-press-topdown-wall"})
+    c.push_back({name, top, {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115},
+                 [](const Vec3& b) { return Vec3(b + Vec3(0, 0, 0.134)); }, {}, {}, 0,
+                 [](const auto& o, const auto&) {
+                   return std::abs(obj(o).z() - goal(o).z()) <= 0.024;
+                 },
+                 "button_q", 0.036, std::string(name).find("wall") != std::string::npos});
+  // door-open: the handle site is at hinge + (0.3, -0.08, 0), the hinge at door + (-0.185, -0.1, 0).
+  c.push_back({"door-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.115, -0.18, 0)); },
+               {0.0, 0.85, 0.15}, {0.1, 0.95, 0.15},
+               [](const Vec3& d) { return Vec3(d + Vec3(-0.3, -0.45, 0)); }, {}, {}, 0,
+               [](const auto& o, const auto&) { return std::abs(obj(o).x() - goal(o).x()) <= 0.08; },
+               "door_angle", 1.4, false});
+  // door-lock: the pin at door + (0, -0.185, -0.01), the object 0.09 m out along the lever, on its
+  // top front edge; the goal at pin + (0, -0.04, -0.1).
+  c.push_back({"door-lock", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.09, -0.2, 0.0)); },
+               {-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15},
+               [](const Vec3& d) { return Vec3(d + Vec3(0, -0.225, -0.11)); }, {}, {}, 0,
+               [](const auto& o, const auto&) { return std::abs(obj(o).z() - goal(o).z()) <= 0.02; },
+               "lock_angle", 1.15, false});
+  // drawer-open: the handle 0.21 m in front of the cabinet centre, 0.09 m up; the goal 0.36 m.
+  c.push_back({"drawer-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, -0.21, 0.09)); },
+               {-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0},
+               [](const Vec3& d) { return Vec3(d + Vec3(0, -0.36, 0.09)); }, {}, {}, 0,
+               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.03; },
+               "drawer_q", 0.12, false});
+  return c;
+}
+
+/// Forwards to a task and keeps what every step of the current episode returned.
+class Recorder final : public lwm::Task {
+ public:
+  explicit Recorder(lwm::Task& t) : t_(t) {}
+  const lwm::TaskSpec& spec() const override { return t_.spec(); }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    steps.clear();
+    states.clear();
+    initial = t_.reset(seed);
+    start = t_.state();
+    return initial;
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    steps.push_back(t_.step(a));
+    states.push_back(t_.state());
+    return steps.back();
+  }
+  lwm::State state() const override { return t_.state(); }
+  const lwm::ActionModel& action_model() const override { return t_.action_model(); }
+  const lwm::PhysicsWorld* physics() const override { return t_.physics(); }
+
+  Eigen::VectorXd initial;
+  lwm::State start;
+  std::vector<lwm::StepResult> steps;
+  std::vector<lwm::State> states;
+
+ private:
+  lwm::Task& t_;
+};
+
+lwm::Stages reference_pipeline() {
+  lwm::Stages s;
+  s.world_model = host().create<lwm::WorldModel>("world_model", "reference");
+  s.codespace = host().create<lwm::CodeSpace>("codespace", "lua");
+  s.upsample = host().create<lwm::Upsampler>("upsample", "linear");
+  s.action = host().create<lwm::ActionPlanner>("action", "newton");
+  return s;
+}
+
+class Articulated : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(Articulated, ResetDrawsMetaWorldsRanges) {
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  Vec3 seen_lo = Vec3::Constant(1e9), seen_hi = Vec3::Constant(-1e9);
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Eigen::VectorXd o = task->reset(seed);
+    const lwm::State s = task->state();
+    const Vec3 p = c.origin(s);
+    const double tol = c.joint.empty() ? 1e-3 : 1e-9;  // a puck settles; fixtures stand still
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_GE(p[i], c.lo[i] - tol) << "axis " << i;
+      EXPECT_LE(p[i], c.hi[i] + tol) << "axis " << i;
+    }
+    seen_lo = seen_lo.cwiseMin(p);
+    seen_hi = seen_hi.cwiseMax(p);
+    const Vec3 g = c.goal_of(p);
+    if (std::isnan(g.x())) {
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_GE(s.goal[i], c.goal_lo[i]);
+        EXPECT_LE(s.goal[i], c.goal_hi[i]);
+      }
+    } else {
+      EXPECT_LT((s.goal - g).norm(), 1e-9) << "goal " << s.goal.transpose() << " vs " << g.transpose();
+    }
+    if (c.reject > 0) EXPECT_GE((p - s.goal).head<2>().norm(), c.reject - 1e-3) << "rejection";
+    EXPECT_LT((obj(o) - s.obj).norm(), 1e-12) << "observation 4:7 is the task's object";
+    EXPECT_LT((goal(o) - s.goal).norm(), 1e-12) << "observation 36:39 is the goal";
+    EXPECT_FALSE(c.success(o, s)) << "nothing is done at the start";
+  }
+  // The draws cover their ranges (a fixture that never moves would fail here).
+  for (int i = 0; i < 3; ++i)
+    if (c.hi[i] > c.lo[i]) EXPECT_GT(seen_hi[i] - seen_lo[i], 0.6 * (c.hi[i] - c.lo[i])) << "axis " << i;
+}
+
+TEST_P(Articulated, IdleArmLeavesTheSceneAlone) {
+  // With zero actions the hand holds still: the fixture keeps its joint at 0 against gravity and
+  // springs, the puck stays, and the success rule stays false.
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  const Eigen::VectorXd o0 = task->reset(3);
+  const lwm::State s0 = task->state();
+  for (int t = 0; t < 150; ++t) {
+    const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+    ASSERT_FALSE(r.physics_fault);
+    ASSERT_FALSE(r.success) << "step " << t;
+    if (!c.joint.empty()) ASSERT_LT(std::abs(r.info.at(c.joint)), 2e-3) << c.joint << " at step " << t;
+    if (c.wall) ASSERT_EQ(r.info.at("wall_contact"), 0.0);
+  }
+  EXPECT_LT((task->state().obj - s0.obj).norm(), 2e-3);
+  EXPECT_LT((task->state().ee - s0.ee).norm(), 2e-3);
+}
+
+TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
+  // Episodes of the LWM pipeline with the shipped program: on every step the task's success flag
+  // equals Meta-World's rule evaluated on the observation; each episode starts false and ends in
+  // success; the fixture's joint (or the puck) has really moved; walls are never touched.
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  Recorder rec(*task);
+  lwm::RunConfig run;
+  run.seed = 11;
+  lwm::EpisodeRunner runner(rec, reference_pipeline(), run);
+  const lwm::ProgramRecord& program = runner.prepare();
+  ASSERT_TRUE(program.ok) << program.error;
+  int successes = 0;
+  const int episodes = 6;
+  for (int ep = 0; ep < episodes; ++ep) {
+    SCOPED_TRACE("episode " + std::to_string(ep));
+    const lwm::EpisodeRecord e = runner.run_episode(ep);
+    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
+    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
+      const lwm::StepResult& r = rec.steps[t];
+      ASSERT_FALSE(r.physics_fault) << "step " << t;
+      ASSERT_EQ(r.success, c.success(r.obs, rec.states[t])) << "step " << t;
+      if (c.wall) ASSERT_EQ(r.info.at("wall_contact"), 0.0) << "the gripper brushed the wall at step " << t;
+      ASSERT_GE(r.reward, 0.0);
+      ASSERT_LE(r.reward, 10.0);
+    }
+    EXPECT_FALSE(rec.steps.front().success);
+    if (!e.success) continue;
+    ++successes;
+    const lwm::StepResult& last = rec.steps.back();
+    if (!c.joint.empty()) {
+      EXPECT_GE(std::abs(last.info.at(c.joint)), c.pushed) << c.joint;
+      EXPECT_LT((rec.states.back().ee - rec.states.back().obj).norm(), 0.1) << "the hand did it";
+    } else if (c.name != "reach-wall") {
+      EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.1) << "the puck travelled";
+    }
+  }
+  EXPECT_GE(successes, episodes - 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(MetaWorld, Articulated, ::testing::ValuesIn(cases()),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
+  // Meta-World's door-lock hand box reaches z = -0.15 (task-suites.md A.3); the tcp box is it
+  // shifted by the hand -> tcp offset. The others keep z = 0.05.
+  EXPECT_NEAR(make("door-lock")->spec().workspace.lo.z(), -0.175, 1e-9);
+  EXPECT_NEAR(make("drawer-open")->spec().workspace.lo.z(), 0.025, 1e-9);
+}
+
+TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
+  const std::vector<std::pair<std::string, std::string>> expect = {
+      {"push-wall", "x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]"},
+      {"reach-wall", "x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]"},
+      {"button-press", "0.06 m"},
+      {"button-press-wall", "y [0.59, 0.61]"},
+      {"button-press-topdown-wall", "y [0.69, 0.71]"},
+      {"door-open", "goal + (0.115, 0.35, 0)"},
+      {"door-lock", "centre + (0, -0.185, -0.01)"},
+      {"drawer-open", "0.16 m"}};
+  for (const auto& [name, text] : expect) {
+    auto task = make(name);
+    EXPECT_NE(task->spec().description_detailed.find(text), std::string::npos) << name;
+    EXPECT_LT(task->spec().description.size(), task->spec().description_detailed.size()) << name;
+  }
+}
