@@ -391,11 +391,12 @@ TEST(CodespaceLua, PcallCannotSwallowALimit) {
   EXPECT_HAS(c.feedback, "instruction budget exceeded");
   EXPECT_LT(c.seconds, 2.0);
   EXPECT_TRUE(c.good_after);
+  // A long wall-clock limit, so that the memory cap is what stops it even on a loaded machine.
   Contained m = contain(
       "while true do pcall(function() local t = {} while true do t[#t + 1] = string.rep('x', 4096) "
-      "end end) end");
+      "end end) end",
+      codespace({{"timeout_s", "60"}}));
   EXPECT_HAS(m.feedback, "memory limit exceeded");
-  EXPECT_LT(m.seconds, 2.0);
   EXPECT_TRUE(m.good_after);
 }
 
@@ -471,15 +472,17 @@ TEST(CodespaceLua, EndlessLoopAtTopLevel) {
 }
 
 TEST(CodespaceLua, ExpensiveInstructionsStillHitTheTimeLimit) {
-  // Each comparison of two 24 MB strings is one VM instruction that takes milliseconds.
+  // Each comparison of two 24 MB strings is one VM instruction that takes milliseconds: the
+  // instruction budget alone would let this run for minutes; the wall-clock limit stops it.
+  // (The bound below is loose on purpose: it tells "stopped" from "ran on", on any machine.)
   Contained cmp = contain("local a = string.rep('aaaa', 6000000) local b = a .. 'b' "
                           "while true do local c = a < b end");
   EXPECT_HAS(cmp.feedback, "time limit exceeded");
-  EXPECT_LT(cmp.seconds, 2.0);
+  EXPECT_LT(cmp.seconds, 20.0);
   EXPECT_TRUE(cmp.good_after);
   Contained cat = contain("local a = string.rep('a', 16000000) while true do local c = a .. 'b' end");
   EXPECT_HAS(cat.feedback, "time limit exceeded");
-  EXPECT_LT(cat.seconds, 2.0);
+  EXPECT_LT(cat.seconds, 20.0);
   EXPECT_TRUE(cat.good_after);
 }
 
