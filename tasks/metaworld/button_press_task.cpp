@@ -26,7 +26,8 @@ struct ButtonVariant {
 const ButtonVariant kButtonPress{
     "button-press", "scenes/metaworld/button-press.xml",
     {-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115}, 1, 0.02,
-    "Button press: press the button on the front of the box, which faces the robot, into the box.",
+    "Button press: press the button on the front of the box, which faces the robot, into the box. "
+    "obj is the centre of the button's cap face; goal is where that face is when fully pressed.",
     "The box (0.24 m wide, 0.23 m tall, standing on the table) has its centre drawn with x in "
     "[-0.1, 0.1], y in [0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the "
     "centre of the button's cap face, 0.194 m in front of the box centre (-y) at the centre's "
@@ -40,7 +41,8 @@ const ButtonVariant kButtonPressWall{
     "button-press-wall", "scenes/metaworld/button-press-wall.xml",
     {-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115}, 1, 0.03,
     "Button press with a wall: press the button on the front of the box, which faces the robot, "
-    "into the box; a low wall stands between the robot and the button.",
+    "into the box; a low wall stands between the robot and the button. obj is the centre of the "
+    "button's cap face; goal is where that face is when fully pressed.",
     "A wall (a box) stands on the table spanning x [0, 0.2], y [0.59, 0.61], z [0, 0.15]. The "
     "button box (0.24 m wide, 0.23 m tall) has its centre drawn with x in [-0.05, 0.05], y in "
     "[0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the centre of the "
@@ -55,7 +57,8 @@ const ButtonVariant kButtonPressWall{
 const ButtonVariant kButtonPressTopdown{
     "button-press-topdown", "scenes/metaworld/button-press-topdown.xml",
     {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
-    "Button press from the top: press the button on top of the box down into the box.",
+    "Button press from the top: press the button on top of the box down into the box. obj is the "
+    "centre of the button's cap face; goal is where that face is when fully pressed.",
     "The box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
     "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "
     "face, 0.194 m above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The "
@@ -67,7 +70,8 @@ const ButtonVariant kButtonPressTopdownWall{
     "button-press-topdown-wall", "scenes/metaworld/button-press-topdown-wall.xml",
     {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
     "Button press from the top with a wall: press the button on top of the box down into the box; "
-    "a low wall stands in front of the box.",
+    "a low wall stands in front of the box. obj is the centre of the button's cap face; goal is "
+    "where that face is when fully pressed.",
     "A wall (a box) stands on the table spanning x [0, 0.2], y [0.69, 0.71], z [0, 0.15]. The "
     "button box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
     "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "

@@ -17,7 +17,8 @@ class DoorLockTask final : public SawyerFixtureTask {
     lock_link_ = world().body_id("lock_link");
     describe(
         "Door lock: turn the lock lever on the safe's door down, from pointing sideways (+x) to "
-        "pointing down.",
+        "pointing down. obj is a point near the lever's tip; goal is the point below the lever's pin "
+        "whose height the tip must come down to.",
         std::string(
             "The safe (0.44 m wide, 0.3 m tall, standing on the table) has its centre drawn with "
             "x in [-0.1, 0.1], y in [0.8, 0.85], z = 0.15; its door does not move and its front "

@@ -17,7 +17,8 @@ class DoorOpenTask final : public SawyerFixtureTask {
     door_link_ = world().body_id("door_link");
     describe(
         "Door open: pull the safe's door open by its handle, swinging it towards the robot and "
-        "to the left (-x) through about a quarter turn.",
+        "to the left (-x) through about a quarter turn. obj is the door's handle; goal is the point "
+        "the handle must come near in x.",
         std::string(
             "The safe (0.44 m wide, 0.2 m deep, 0.3 m tall, standing on the table) has its centre "
             "drawn with x in [0, 0.1], y in [0.85, 0.95], z = 0.15; goal = centre + (-0.3, -0.45, "

@@ -13,7 +13,8 @@ class DrawerOpenTask final : public SawyerFixtureTask {
   explicit DrawerOpenTask(const FamilyOptions& family)
       : SawyerFixtureTask(family, make_config(), "drawer", "drawer", "handle") {
     describe(
-        "Drawer open: pull the drawer out of the cabinet by its handle, towards the robot (-y).",
+        "Drawer open: pull the drawer out of the cabinet by its handle, towards the robot (-y). obj "
+        "is the middle of the handle; goal is where the handle must be brought.",
         std::string(
             "The cabinet (0.236 m wide, 0.2 m deep, 0.168 m tall, standing on the table) has its "
             "centre drawn with x in [-0.1, 0.1] at y = 0.9; its front is at y = 0.8. The drawer "
