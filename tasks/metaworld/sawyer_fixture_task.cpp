@@ -42,10 +42,6 @@ void SawyerFixtureTask::place_fixture(const Vec3& pos) {
   world().set_joint_state(joint_, 0.0, 0.0);
 }
 
-Vec3 SawyerFixtureTask::fixture_position() const { return world().body_pose(root_).pos; }
-
 double SawyerFixtureTask::joint_position() const { return world().joint_position(joint_); }
-
-void SawyerFixtureTask::set_joint_position(double q) { world().set_joint_state(joint_, q, 0.0); }
 
 }  // namespace lwm::metaworld

@@ -29,9 +29,7 @@ class SawyerFixtureTask : public SawyerXyzTask {
  protected:
   /// Puts the fixture's root at `pos` (upright) for this episode; the joint is at 0, at rest.
   void place_fixture(const Vec3& pos);
-  Vec3 fixture_position() const;
   double joint_position() const;
-  void set_joint_position(double q);
   /// A site of the scene by name (lwm::Error naming the task when missing).
   int site(const std::string& name) const;
   Vec3 site_position(int id) const { return world().site_position(id); }
