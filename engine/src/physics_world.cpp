@@ -438,6 +438,9 @@ struct PhysicsWorld::Impl {
     col->setFriction(nd.collider.friction.empty() ? 1.0 : nd.collider.friction[0]);
     col->setRestitution(0);
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    // step, so static friction holds without creep (grasped objects stay put between pads).
+    if (opt.friction_anchors)
+      col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }
 
   void rebuild() {

@@ -26,6 +26,8 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"drawer-open", &make_drawer_open},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
+    {"bin-picking", &make_bin_picking},
+    {"hand-insert", &make_hand_insert},
 };
 
 class MetaWorldFamily final : public TaskFamily {

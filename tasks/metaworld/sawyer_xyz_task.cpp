@@ -48,6 +48,9 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // The claws move as one (sawyer.urdf: l_close mimics r_close), as a real parallel gripper's
   // do; two independent force-limited claws let a squeezed object drift sideways in the hand.
   physics.enforce_mimic = true;
+  // Grasped objects hold by static friction (pads 2, as in Meta-World); anchored contacts keep
+  // it from creeping under the solver's iterations (a 10 g box was squeezed out otherwise).
+  physics.friction_anchors = true;
   world_ = std::make_unique<PhysicsWorld>(scene_, physics);
 
   ArmSpec arm = arm_spec(robot, "hand", "tcp");
@@ -55,10 +58,11 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // rated torques keep the hand within 6 mm of a target that moves 1 cm per axis per step, even
   // through sudden reversals (1-3 mm on smooth paths).
   arm.force_scale = 5.0;
-  // Grasps hold by pad friction (2, as in Meta-World) alone. 100 N per claw holds the 0.75 kg
-  // puck within 3 mm through 1 cm-per-step carries (40 N let it slip up to 1.6 cm); Meta-World's
-  // kp=400 position actuators squeeze with several hundred newtons.
-  arm.finger_force = 100.0;
+  // Grasps hold by pad friction alone. 60 N per claw holds the 0.75 kg puck and the 10 g box
+  // within 5 mm through 1 cm-per-step carries; 40 N lets the puck slip up to 1.8 cm, 100 N makes
+  // the light box jitter out of the pads (docs/metaworld.md). Meta-World's kp=400 position
+  // actuators squeeze harder, but MuJoCo's soft contacts take that without jitter.
+  arm.finger_force = 60.0;
   arm.rest = sawyer_seed();
   {
     Arm probe(*world_, robot.links, arm);
@@ -100,7 +104,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   spec_.description_detailed = config_.description_detailed;
   const Vec3 offset = controller_->tcp_offset_world();
   spec_.workspace = {config_.hand_box.lo + offset, config_.hand_box.hi + offset};
-  spec_.object_floor_z = 0.0;
+  spec_.object_floor_z = config_.object_floor_z;
   // What feedback sweeps along planned paths (everything below the wrist), and what it may touch.
   spec_.gripper_bodies = {"hand", "rightclaw", "rightpad", "leftclaw", "leftpad"};
   spec_.allowed_contacts = {config_.object};

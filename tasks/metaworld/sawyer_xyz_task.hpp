@@ -28,6 +28,7 @@ struct TaskConfig {
   Vec3 hand_init{0.0, 0.6, 0.2};        ///< hand_init_pos
   Box hand_box{{-0.5, 0.40, 0.05}, {0.5, 1.0, 0.5}};  ///< mocap box for the hand
   Box goal_space;                       ///< declared goal bounds (observation)
+  double object_floor_z = 0.0;          ///< TaskSpec::object_floor_z (below 0: a hole)
   std::string object = "puck";          ///< body reported as obs object 1 and State::obj
   std::string description, description_detailed;
 };

@@ -20,5 +20,7 @@ std::unique_ptr<Task> make_door_lock(const FamilyOptions& family);
 std::unique_ptr<Task> make_drawer_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
+std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);
+std::unique_ptr<Task> make_hand_insert(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

@@ -10,7 +10,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local px, py, pz = init_obj[1], init_obj[2], init_obj[3]
   local grasp_z = math.max(0.025, pz + 0.005)   -- pads around the puck's middle
   local hover_z = pz + 0.10
-  local carry_z = math.max(pz + 0.10, goal[3])
+  local carry_z = math.max(pz + 0.105, goal[3])   -- the puck itself rises 10 cm
   local g = { goal[1], goal[2], goal[3] }
   local hold = 0.6
   local w = {}

@@ -21,6 +21,10 @@ struct PhysicsOptions {
   /// URDF <mimic> joints follow their leader (q = multiplier * q_leader + offset) through a
   /// constraint instead of being merely recorded; both must be in the same articulation.
   bool enforce_mimic = false;
+  /// Contact points keep their anchor while the contact force stays inside the friction cone
+  /// (Bullet's friction anchors): static friction without creep, e.g. for objects held between
+  /// finger pads. Off: every contact point is re-made each step.
+  bool friction_anchors = false;
 };
 
 /// A contact point of the last step, between two scene bodies.

@@ -1,0 +1,252 @@
+// The Meta-World grasping tasks through the family plugin: a scripted grasp lifts the puck by pad
+// friction alone and carries it without slipping; success rules on constructed states (objects
+// teleported next to the goal); reset ranges and rejection radii over many seeds.
+#include <lwm/physics.hpp>
+#include <lwm/plugin_host.hpp>
+#include <lwm/task.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace {
+
+lwm::PluginHost& host() {
+  static lwm::PluginHost h({LWM_PLUGIN_DIR});
+  return h;
+}
+
+std::unique_ptr<lwm::Task> make(const std::string& name) {
+  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
+  keep.push_back(host().create<lwm::TaskFamily>("family", "metaworld"));
+  return keep.back()->make_task(name);
+}
+
+// Tests construct states by teleporting free bodies; the task's world is otherwise read-only.
+lwm::PhysicsWorld& world_of(lwm::Task& task) {
+  return *const_cast<lwm::PhysicsWorld*>(task.physics());
+}
+
+void teleport(lwm::Task& task, const std::string& body, const lwm::Vec3& pos) {
+  lwm::PhysicsWorld& w = world_of(task);
+  lwm::Pose p;
+  p.pos = pos;
+  w.set_body_pose(w.body_id(body), p);
+}
+
+// One step towards `ee` (at most 1 cm per axis, as the action space allows) with the gripper at
+// `closure`, aimed through the task's own action model.
+lwm::StepResult step_towards(lwm::Task& task, const lwm::Vec3& ee, double closure) {
+  const lwm::ActionModel& m = task.action_model();
+  lwm::Vec3 d = (ee - m.predict_tcp(lwm::Action::Zero(4))) / 0.01;
+  const double biggest = d.cwiseAbs().maxCoeff();
+  if (biggest > 1.0) d /= biggest;
+  lwm::Action a = lwm::Action::Zero(4);
+  a.head<3>() = d;
+  m.set_gripper(a, closure);
+  return task.step(a);
+}
+
+lwm::StepResult go(lwm::Task& task, const lwm::Vec3& ee, double closure, int steps) {
+  lwm::StepResult r;
+  for (int t = 0; t < steps; ++t) r = step_towards(task, ee, closure);
+  return r;
+}
+
+}  // namespace
+
+class ScriptedGrasp : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScriptedGrasp, LiftsTheObjectAndCarriesItBetweenThePads) {
+  // Friction only: no grasp assist exists. Down open around the object's middle, close, wait,
+  // lift 10 cm, carry 15 cm sideways and 10 cm forward at full speed. pick-place's puck is
+  // 0.75 kg; hand-insert's box is 10 g, which pads squeezing too hard (or contacts without
+  // friction anchors) shake out.
+  auto task = make(GetParam());
+  int clean_carries = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    task->reset(seed);
+    const lwm::Vec3 obj0 = task->state().obj;
+    go(*task, obj0 + lwm::Vec3(0, 0, 0.1), 0.0, 20);
+    go(*task, obj0 + lwm::Vec3(0, 0, 0.005), 0.0, 15);
+    lwm::StepResult r = go(*task, obj0 + lwm::Vec3(0, 0, 0.005), 1.0, 25);
+    EXPECT_EQ(r.info.at("grasped"), 1.0) << "both pads touch the object";
+    EXPECT_GT(task->state().gripper, 0.4) << "the claws closed onto the object";
+    EXPECT_LT(task->state().gripper, 0.65) << "... and were stopped by it";
+    go(*task, obj0 + lwm::Vec3(0, 0, 0.105), 1.0, 25);
+    lwm::State s = task->state();
+    ASSERT_GE(s.obj.z() - obj0.z(), 0.05) << "lifted at least 5 cm";
+    const lwm::Vec3 held = s.obj - s.ee;  // where the object sits in the hand
+    double drift = 0.0;
+    bool always_between = true;
+    const lwm::Vec3 far = obj0 + lwm::Vec3(obj0.x() > 0 ? -0.15 : 0.15, 0.1, 0.105);
+    for (int t = 0; t < 30; ++t) {
+      r = step_towards(*task, far, 1.0);
+      s = task->state();
+      drift = std::max(drift, (s.obj - s.ee - held).norm());
+      // Between the pads: centred in y (the claws close along y), inside the pads' width in x,
+      // level with them in z (they span ee +- 0.015).
+      always_between = always_between && std::abs(s.obj.y() - s.ee.y()) < 0.005 &&
+                       std::abs(s.obj.x() - s.ee.x()) < 0.01 &&
+                       std::abs(s.obj.z() - s.ee.z()) < 0.015 && r.info.at("grasped") == 1.0;
+    }
+    EXPECT_TRUE(always_between);
+    EXPECT_LT(drift, 0.01) << "the object does not slip in the hand";
+    EXPECT_GT(s.obj.z() - obj0.z(), 0.09) << "still up";
+    clean_carries += always_between && drift < 0.01;
+  }
+  EXPECT_EQ(clean_carries, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, ScriptedGrasp, ::testing::Values("pick-place", "hand-insert"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(MetaWorldGrasp, OpeningTheClawsDropsThePuck) {
+  auto task = make("pick-place");
+  task->reset(3);
+  const lwm::Vec3 puck0 = task->state().obj;
+  go(*task, puck0 + lwm::Vec3(0, 0, 0.1), 0.0, 20);
+  go(*task, puck0 + lwm::Vec3(0, 0, 0.005), 0.0, 15);
+  go(*task, puck0 + lwm::Vec3(0, 0, 0.005), 1.0, 25);
+  go(*task, puck0 + lwm::Vec3(0, 0, 0.105), 1.0, 25);
+  ASSERT_GT(task->state().obj.z(), 0.09);
+  go(*task, puck0 + lwm::Vec3(0, 0, 0.105), 0.0, 40);
+  EXPECT_NEAR(task->state().obj.z(), 0.02, 0.003) << "fell back onto the table";
+}
+
+// Success rules: the object put at distances just inside and just outside each task's radius
+// from its goal, then one step with the gripper open and the hand away.
+struct Rule {
+  const char* task;
+  const char* body;
+  double radius;
+};
+
+class GraspSuccessRule : public ::testing::TestWithParam<Rule> {};
+
+TEST_P(GraspSuccessRule, HoldsExactlyWithinTheRadius) {
+  const Rule rule = GetParam();
+  auto task = make(rule.task);
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    task->reset(seed);
+    const lwm::Vec3 goal = task->state().goal;
+    // Straight above the goal (which is where the object rests or floats free); a free body
+    // falls for one step (0.0125 s, under 1 mm) after the teleport: stay clear of the border by
+    // more than that.
+    for (const double d : {0.0, rule.radius - 0.01, rule.radius + 0.01, rule.radius + 0.05}) {
+      task->reset(seed);
+      teleport(*task, rule.body, goal + lwm::Vec3(0, 0, d));
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      const double dist = (task->state().obj - goal).norm();
+      SCOPED_TRACE(std::string(rule.task) + " seed " + std::to_string(seed) + " offset " +
+                   std::to_string(d));
+      EXPECT_NEAR(dist, d, 0.002);
+      EXPECT_EQ(r.success, d < rule.radius);
+      EXPECT_EQ(r.info.at("success"), r.success ? 1.0 : 0.0);
+      // Meta-World pays 10 within its target radius, 0.05 m, even where success reaches further.
+      if (d < 0.05) {
+        EXPECT_DOUBLE_EQ(r.reward, 10.0);
+      }
+      EXPECT_GE(r.reward, 0.0);
+      EXPECT_LE(r.reward, 10.0);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
+                         ::testing::Values(Rule{"pick-place", "puck", 0.07},
+                                           Rule{"pick-place-wall", "puck", 0.07},
+                                           Rule{"bin-picking", "cube", 0.05},
+                                           Rule{"hand-insert", "box", 0.05}),
+                         [](const auto& info) {
+                           std::string n = info.param.task;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+// Reset ranges (task-suites.md A.3) over many seeds.
+struct Ranges {
+  const char* task;
+  lwm::Box obj, goal;
+  double reject;  ///< minimum object-goal distance in x-y (0: none)
+};
+
+class GraspResetRanges : public ::testing::TestWithParam<Ranges> {};
+
+TEST_P(GraspResetRanges, ObjectAndGoalStayInTheirRanges) {
+  const Ranges want = GetParam();
+  auto task = make(want.task);
+  lwm::Box seen_obj{lwm::Vec3::Constant(1e9), lwm::Vec3::Constant(-1e9)};
+  lwm::Box seen_goal = seen_obj;
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    task->reset(seed);
+    const lwm::State s = task->state();
+    SCOPED_TRACE(std::string(want.task) + " seed " + std::to_string(seed));
+    EXPECT_TRUE(want.obj.contains(s.obj, 2e-3)) << s.obj.transpose();
+    EXPECT_TRUE(want.goal.contains(s.goal, 1e-9)) << s.goal.transpose();
+    if (want.reject > 0) {
+      EXPECT_GE((s.obj - s.goal).head<2>().norm(), want.reject - 2e-3);
+    }
+    EXPECT_LT(s.gripper, 0.05) << "the hand settles with the claws open";
+    seen_obj = {seen_obj.lo.cwiseMin(s.obj), seen_obj.hi.cwiseMax(s.obj)};
+    seen_goal = {seen_goal.lo.cwiseMin(s.goal), seen_goal.hi.cwiseMax(s.goal)};
+  }
+  // The draws spread over the ranges (not stuck at a corner): at least half of each extent.
+  for (int i = 0; i < 3; ++i) {
+    const double obj_extent = want.obj.hi[i] - want.obj.lo[i];
+    const double goal_extent = want.goal.hi[i] - want.goal.lo[i];
+    if (obj_extent > 0) {
+      EXPECT_GT(seen_obj.hi[i] - seen_obj.lo[i], 0.5 * obj_extent) << i;
+    }
+    if (goal_extent > 0) {
+      EXPECT_GT(seen_goal.hi[i] - seen_goal.lo[i], 0.5 * goal_extent) << i;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Tasks, GraspResetRanges,
+    ::testing::Values(
+        Ranges{"pick-place", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}}, 0.15},
+        Ranges{"pick-place-wall", {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}}, 0.15},
+        Ranges{"bin-picking", {{-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024}}, {{0.12, 0.7, 0.024}, {0.12, 0.7, 0.024}}, 0.0},
+        Ranges{"hand-insert", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15}),
+    [](const auto& info) {
+      std::string n = info.param.task;
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
+
+TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
+  // tcp box = hand box shifted 2.5 cm down (docs/robots.md).
+  EXPECT_NEAR(make("bin-picking")->spec().workspace.lo.z(), 0.07 - 0.025, 1e-9);
+  auto insert = make("hand-insert");
+  EXPECT_NEAR(insert->spec().workspace.lo.z(), -0.15 - 0.025, 1e-9);
+  EXPECT_NEAR(insert->spec().object_floor_z, -0.04, 1e-9) << "the hole's floor";
+  EXPECT_NEAR(make("pick-place")->spec().object_floor_z, 0.0, 1e-9);
+  for (const char* name : {"pick-place", "pick-place-wall", "bin-picking", "hand-insert"}) {
+    auto t = make(name);
+    EXPECT_EQ(t->spec().horizon, 500) << name;
+    EXPECT_NE(t->spec().description_detailed.find("Success: "), std::string::npos) << name;
+  }
+}
+
+TEST(MetaWorldGrasp, TheBoxDroppedOverTheHoleLandsOnTheGoal) {
+  // The hole is open: the box falls through the table's surface onto the pocket floor.
+  auto task = make("hand-insert");
+  task->reset(4);
+  const lwm::Vec3 goal = task->state().goal;
+  teleport(*task, "box", goal + lwm::Vec3(0, 0, 0.08));
+  lwm::StepResult r;
+  for (int t = 0; t < 40 && !r.success; ++t) r = task->step(lwm::Action::Zero(4));
+  for (int t = 0; t < 40; ++t) r = task->step(lwm::Action::Zero(4));
+  EXPECT_NEAR(task->state().obj.z(), -0.02, 0.003) << "resting on the pocket floor";
+  EXPECT_TRUE(r.success);
+}
