@@ -438,6 +438,7 @@ struct PhysicsWorld::Impl {
     col->setFriction(nd.collider.friction.empty() ? 1.0 : nd.collider.friction[0]);
     col->setRestitution(0);
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+    // A contact point within its friction cone keeps its anchor instead of being re-made each
     // step, so static friction holds without creep (grasped objects stay put between pads).
     if (opt.friction_anchors)
       col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
