@@ -1,3 +1,7 @@
+# omplConfig.cmake appends Boost and ODE libraries whose development links Debian does not
+# install; libompl.so (its first entry) carries those dependencies itself.
+list(GET OMPL_LIBRARIES 0 LWM_OMPL_LIBRARY)
+
 # The host engine: one shared library that the CLI and every plugin link against. It holds the
 # key functions of the plugin interfaces, so RTTI is shared across libraries.
 file(GLOB LWM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -7,7 +11,9 @@ target_include_directories(lwm_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(lwm_engine
   PUBLIC Eigen3::Eigen Boost::headers ${CMAKE_DL_LIBS} Threads::Threads
   PRIVATE tinyxml2::tinyxml2 PkgConfig::URDFDOM PkgConfig::BULLET fcl PkgConfig::CCD
-          nlohmann_json::nlohmann_json)
+          nlohmann_json::nlohmann_json ${LWM_OMPL_LIBRARY})
+# OMPL (path_planner.cpp) stays private: no public header includes it.
+target_include_directories(lwm_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_definitions(lwm_engine PRIVATE
   LWM_VERSION="${PROJECT_VERSION}"
   LWM_DEFAULT_ASSET_DIR="${LWM_ASSET_DIR}")

@@ -1,4 +1,5 @@
 #include <lwm/episode_runner.hpp>
+#include <lwm/planning.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -33,6 +34,7 @@ const ProgramRecord& EpisodeRunner::prepare() {
     }
     program_.origin = reply.program.origin;
     program_.source = reply.program.source;
+    current_ = reply.program;
     CompileResult compiled = stages_.codespace->compile(reply.program, task_.spec());
     if (!compiled.ok()) {
       program_.error = "code space: " + compiled.feedback;
@@ -64,21 +66,101 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     State s = task_.state();
     rec.goal = s.goal;
     rec.executed.push_back(s.ee);
+    FeedbackMonitor* monitor = stages_.feedback.get();
+    Replanner* replanner = monitor != nullptr ? stages_.replan.get() : nullptr;
+    if (monitor != nullptr) monitor->begin_episode(task_);
+
+    Trajectory waypoints, subs;
+    std::vector<int> waypoint_of;
+    auto upsample = [&]() {
+      subs = stages_.upsample->upsample(waypoints);
+      waypoint_of = waypoint_of_substates(waypoints, subs);
+    };
+    // Records feedback and, while replans are left, asks the replanner; true when the plan was
+    // replaced (waypoints, subs and waypoint_of then hold the new one).
+    auto handle = [&](Feedback f, int at_waypoint) {
+      ++rec.feedback_count;
+      FeedbackRecord fr;
+      fr.feedback = std::move(f);
+      if (replanner != nullptr && rec.replans < run_.max_replans) {
+        const auto r0 = std::chrono::steady_clock::now();
+        fr.replanned = true;
+        ++rec.replans;
+        ReplanResult result;
+        try {
+          const State now = task_.state();
+          ReplanRequest req{task_, now, waypoints, at_waypoint, fr.feedback, stages_.world_model.get(),
+                            stages_.codespace.get(),
+                            current_.source.empty() && current_.origin.empty() ? nullptr : &current_};
+          result = replanner->replan(req);
+        } catch (const std::exception& e) {
+          result = ReplanResult{};
+          result.note = std::string("the replanner threw: ") + e.what();
+        }
+        rec.llm_calls += result.llm_calls;
+        rec.cache_hits += result.cache_hits;
+        fr.note = result.note;
+        if (result.ok && !result.waypoints.empty()) {
+          waypoints = std::move(result.waypoints);
+          upsample();
+          if (!subs.empty()) {
+            fr.replan_ok = true;
+            ++rec.replans_ok;
+            fr.waypoints = static_cast<int>(waypoints.size());
+            for (const auto& w : subs) fr.plan.push_back(w.ee);
+            if (result.fn) {
+              fn_ = result.fn;  // later episodes use the repaired program too
+              current_ = result.program;
+              fr.program_origin = result.program.origin;
+            }
+          }
+        } else if (result.ok) {
+          fr.note += " (no waypoints came back)";
+        }
+        fr.replan_s = seconds_since(r0);
+      }
+      const bool replaced = fr.replan_ok;
+      if (static_cast<int>(rec.feedback_records.size()) < EpisodeRecord::kMaxFeedbackRecords)
+        rec.feedback_records.push_back(std::move(fr));
+      return replaced;
+    };
+    // Before executing a plan: check it, and check every replacement in turn.
+    auto check_plan = [&]() {
+      while (monitor != nullptr && !subs.empty()) {
+        std::optional<Feedback> f = monitor->check_plan(task_, subs, waypoint_of);
+        if (!f) return;
+        if (f->waypoint < 0) f->waypoint = waypoint_of.empty() ? -1 : waypoint_of.front();
+        if (!handle(std::move(*f), waypoint_of.empty() ? 0 : waypoint_of.front())) return;
+      }
+    };
+
+    std::string program_failure;
     if (!fn_) {
-      rec.status = "program_error";
-      rec.feedback = program_.error.empty() ? "no compiled program (prepare() not called)" : program_.error;
-      rec.wall_s = seconds_since(t0);
-      return rec;
+      program_failure = program_.error.empty() ? "no compiled program (prepare() not called)" : program_.error;
+    } else {
+      CallResult call = fn_->call(s);
+      if (call.ok) waypoints = std::move(call.waypoints);
+      else program_failure = call.feedback;
     }
-    CallResult call = fn_->call(s);
-    if (!call.ok) {
-      rec.status = "program_error";
-      rec.feedback = call.feedback;
-      rec.wall_s = seconds_since(t0);
-      return rec;
+    if (!program_failure.empty()) {
+      // A replanner (an LLM) may write a program that works; without one this is the end.
+      bool fixed = false;
+      if (replanner != nullptr) {
+        Feedback f;
+        f.kind = "program";
+        f.text = program_failure;
+        fixed = handle(std::move(f), 0);
+      }
+      if (!fixed) {
+        rec.status = "program_error";
+        rec.feedback = program_failure;
+        rec.wall_s = seconds_since(t0);
+        return rec;
+      }
+    } else {
+      upsample();
     }
-    rec.waypoints = static_cast<int>(call.waypoints.size());
-    Trajectory subs = stages_.upsample->upsample(call.waypoints);
+    rec.waypoints = static_cast<int>(waypoints.size());
     if (subs.empty()) {
       rec.status = "stage_error";
       rec.feedback = "the upsampler returned no sub-states";
@@ -87,6 +169,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     }
     rec.substates = static_cast<int>(subs.size());
     for (const auto& w : subs) rec.planned.push_back(w.ee);
+    check_plan();
 
     const int horizon = task_.spec().horizon;
     std::size_t i = 0;
@@ -114,6 +197,20 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       rec.success = r.success;  // without early termination, success is judged at the end
       if (r.success && run_.terminate_on_success) break;
       if (r.terminated || r.truncated) break;
+      if (monitor != nullptr) {
+        std::optional<Feedback> f = monitor->watch(task_, r, target, t, static_cast<int>(i));
+        if (f) {
+          const int at = i < waypoint_of.size() ? waypoint_of[i] : 0;
+          if (f->step < 0) f->step = t;
+          if (f->waypoint < 0) f->waypoint = at;
+          if (handle(std::move(*f), at)) {
+            check_plan();
+            i = 0;
+            steps_on = 0;
+            continue;
+          }
+        }
+      }
       // Move on once the controller commands the sub-state (it has "reached" it in controller
       // space; the arm follows) and the gripper has settled, or after substate_steps.
       ++steps_on;

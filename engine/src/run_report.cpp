@@ -20,6 +20,10 @@ RunSummary summarize(const RunReport& r) {
     s.successes += e.success ? 1 : 0;
     s.physics_faults += e.status == "physics_fault" ? 1 : 0;
     s.program_errors += e.status == "program_error" ? 1 : 0;
+    s.replans += e.replans;
+    s.replans_ok += e.replans_ok;
+    s.feedback += e.feedback_count;
+    s.replan_llm_calls += e.llm_calls;
     s.mean_length += e.length;
     s.mean_return += e.ret;
   }
@@ -44,6 +48,9 @@ std::string summary_table(const RunReport& r) {
     << s.mean_return << " | " << std::setprecision(2) << s.wall_s << " s |\n";
   if (s.physics_faults + s.program_errors > 0)
     o << "(" << s.program_errors << " program errors, " << s.physics_faults << " physics faults)\n";
+  if (s.feedback + s.replans > 0)
+    o << "(" << s.feedback << " feedback, " << s.replans << " replans, " << s.replans_ok
+      << " of them with a new plan)\n";
   return o.str();
 }
 
@@ -90,7 +97,8 @@ void write_result_file(const fs::path& file, const RunReport& r) {
               {"budget", r.run.budget},
               {"terminate_on_success", r.run.terminate_on_success},
               {"advance_tolerance", r.run.advance_tolerance},
-              {"substate_steps", r.run.substate_steps}};
+              {"substate_steps", r.run.substate_steps},
+              {"max_replans", r.run.max_replans}};
   json plugins = json::array();
   for (const auto& [slot, p] : r.plugins) {
     json pj = plugin_json(p);
@@ -112,6 +120,21 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                   {"cache_hits", r.program.cache_hits}};
   json eps = json::array();
   for (const auto& e : r.episodes) {
+    json records = json::array();
+    for (const FeedbackRecord& f : e.feedback_records)
+      records.push_back({{"kind", f.feedback.kind},
+                         {"step", f.feedback.step},
+                         {"waypoint", f.feedback.waypoint},
+                         {"bodies", f.feedback.bodies},
+                         {"numbers", f.feedback.numbers},
+                         {"text", f.feedback.text},
+                         {"replanned", f.replanned},
+                         {"replan_ok", f.replan_ok},
+                         {"note", f.note},
+                         {"waypoints", f.waypoints},
+                         {"plan", path(f.plan)},
+                         {"program_origin", f.program_origin},
+                         {"replan_s", f.replan_s}});
     eps.push_back({{"index", e.index},
                    {"seed", e.seed},
                    {"status", e.status},
@@ -124,6 +147,12 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                    {"goal", vec(e.goal)},
                    {"planned", path(e.planned)},
                    {"executed", path(e.executed)},
+                   {"feedback_records", records},
+                   {"feedback_count", e.feedback_count},
+                   {"replans", e.replans},
+                   {"replans_ok", e.replans_ok},
+                   {"llm_calls", e.llm_calls},
+                   {"cache_hits", e.cache_hits},
                    {"wall_s", e.wall_s}});
   }
   j["episodes"] = eps;
@@ -145,7 +174,11 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                   {"mean_length", s.mean_length},
                   {"mean_return", s.mean_return},
                   {"physics_faults", s.physics_faults},
-                  {"program_errors", s.program_errors}};
+                  {"program_errors", s.program_errors},
+                  {"feedback", s.feedback},
+                  {"replans", s.replans},
+                  {"replans_ok", s.replans_ok},
+                  {"replan_llm_calls", s.replan_llm_calls}};
   j["started_at"] = r.started_at;
   j["wall_s"] = r.wall_s;
   write_file_atomically(file, j.dump(1) + "\n");

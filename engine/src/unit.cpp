@@ -53,6 +53,8 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     make("codespace", stages.codespace);
     make("upsample", stages.upsample);
     make("action", stages.action);
+    if (config.stages.count("feedback")) make("feedback", stages.feedback);
+    if (config.stages.count("replan")) make("replan", stages.replan);
     EpisodeRunner runner(*task, stages, config.run_config);
     report.program = runner.prepare();
     for (int e = 0; e < config.run_config.episodes; ++e) {

@@ -1,6 +1,7 @@
 // Conformance: every plugin the build ships, and every task of every family, checked against the
 // contracts of plugin.hpp, stage.hpp and task.hpp. New plugins and tasks are covered without
 // editing this file.
+#include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
@@ -22,6 +23,9 @@ bool implements(const std::string& kind, lwm::Plugin* p) {
   if (kind == "codespace") return dynamic_cast<lwm::CodeSpace*>(p) != nullptr;
   if (kind == "upsample") return dynamic_cast<lwm::Upsampler*>(p) != nullptr;
   if (kind == "action") return dynamic_cast<lwm::ActionPlanner*>(p) != nullptr;
+  if (kind == "feedback") return dynamic_cast<lwm::FeedbackMonitor*>(p) != nullptr;
+  if (kind == "replan") return dynamic_cast<lwm::Replanner*>(p) != nullptr;
+  if (kind == "learner") return dynamic_cast<lwm::Learner*>(p) != nullptr;
   return true;  // slots whose interfaces are not defined yet
 }
 
@@ -81,6 +85,16 @@ TEST_P(TaskConformance, SpecIsComplete) {
   EXPECT_EQ(s.action_low.size(), task->action_model().dim());
   EXPECT_TRUE((s.action_low.array() == -1).all() && (s.action_high.array() == 1).all())
       << "actions are normalised to [-1, 1] (task.hpp)";
+}
+
+TEST_P(TaskConformance, FeedbackBodiesAreBodiesOfThePhysicsScene) {
+  std::shared_ptr<lwm::TaskFamily> fam;
+  auto task = make(GetParam(), fam);
+  const lwm::TaskSpec& s = task->spec();
+  if (s.gripper_bodies.empty() && s.allowed_contacts.empty()) GTEST_SKIP() << "no gripper geometry declared";
+  ASSERT_NE(task->physics(), nullptr) << "gripper_bodies and allowed_contacts need Task::physics()";
+  for (const auto& b : s.gripper_bodies) EXPECT_GE(task->physics()->body_id(b), 0) << "gripper body " << b;
+  for (const auto& b : s.allowed_contacts) EXPECT_GE(task->physics()->body_id(b), 0) << "allowed contact " << b;
 }
 
 TEST_P(TaskConformance, RandomActionsKeepShapesBoundsAndFiniteness) {

@@ -200,3 +200,240 @@ TEST(EpisodeRunner, EpisodeSeedsAreDistinctAndStable) {
   EXPECT_EQ(lwm::episode_seed(1, 0), lwm::episode_seed(1, 0));
   EXPECT_NE(lwm::episode_seed(1, 0), lwm::episode_seed(2, 0));
 }
+
+// --- feedback and replanning, with a fake monitor and replanner ---------------------------------
+
+namespace {
+
+/// Flags the first `flag_plans` checked plans as colliding, and fires a stall at step `stall_at`.
+struct FakeMonitor : lwm::FeedbackMonitor {
+  int flag_plans = 0, stall_at = -1;
+  int begins = 0, checks = 0, watches = 0;
+  std::vector<std::size_t> checked_sizes;
+  void begin_episode(const lwm::Task&) override { ++begins; }
+  std::optional<lwm::Feedback> check_plan(const lwm::Task&, const lwm::Trajectory& subs,
+                                          const std::vector<int>& waypoint_of) override {
+    ++checks;
+    checked_sizes.push_back(subs.size());
+    EXPECT_EQ(waypoint_of.size(), subs.size());
+    if (checks > flag_plans) return std::nullopt;
+    lwm::Feedback f;
+    f.kind = "collision";
+    f.bodies = {"wall"};
+    f.text = "the plan runs into the wall";
+    return f;
+  }
+  std::optional<lwm::Feedback> watch(const lwm::Task&, const lwm::StepResult&, const lwm::Waypoint&, int step,
+                                     int) override {
+    ++watches;
+    if (step != stall_at) return std::nullopt;
+    lwm::Feedback f;
+    f.kind = "stall";
+    f.text = "stuck";
+    return f;
+  }
+};
+
+/// Replans to the goal through a side point; or fails, or throws, or writes a new program.
+struct FakeReplanner : lwm::Replanner {
+  enum class Mode { detour, fail, fail_then_throw, new_program } mode = Mode::detour;
+  std::vector<std::string> kinds;
+  std::vector<int> at;
+  std::vector<std::size_t> waypoint_counts;
+  std::vector<bool> had_program;
+  std::shared_ptr<StraightFn> fn = std::make_shared<StraightFn>();
+  Vec3 side{0.05, -0.05, 0};
+  lwm::ReplanResult replan(const lwm::ReplanRequest& r) override {
+    kinds.push_back(r.feedback.kind);
+    at.push_back(r.at_waypoint);
+    waypoint_counts.push_back(r.waypoints.size());
+    had_program.push_back(r.program != nullptr);
+    lwm::ReplanResult out;
+    if (mode == Mode::fail || (mode == Mode::fail_then_throw && kinds.size() == 1)) {
+      out.note = "cannot";
+      return out;
+    }
+    if (mode == Mode::fail_then_throw) throw std::runtime_error("replanner exploded");
+    lwm::Waypoint a = r.now, b = r.now, c = r.now;
+    b.ee = side;
+    c.ee = r.now.goal;
+    out.ok = true;
+    out.waypoints = {a, b, c};
+    out.note = "detour";
+    out.llm_calls = 2;
+    if (mode == Mode::new_program) {
+      out.fn = fn;
+      out.program.origin = "fixed-by-replanner";
+      out.program.source = "-- new";
+    }
+    return out;
+  }
+};
+
+struct FeedbackFixture : Fixture {
+  std::shared_ptr<FakeMonitor> monitor = std::make_shared<FakeMonitor>();
+  std::shared_ptr<FakeReplanner> replanner = std::make_shared<FakeReplanner>();
+  bool with_replanner = true;
+  lwm::EpisodeRunner runner() {
+    return lwm::EpisodeRunner(task, {wm, cs, std::make_shared<Densify>(), std::make_shared<DeltaPlanner>(), monitor,
+                                     with_replanner ? replanner : nullptr},
+                              run);
+  }
+};
+
+bool passes_near(const std::vector<Vec3>& path, const Vec3& p, double d) {
+  for (const auto& x : path)
+    if ((x - p).norm() < d) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(EpisodeRunnerFeedback, WatchesEveryStepAndChangesNothingWhenAllIsWell) {
+  FeedbackFixture f;
+  auto r = f.runner();
+  ASSERT_TRUE(r.prepare().ok);
+  auto e = r.run_episode(0);
+  Fixture plain;
+  auto p = plain.runner();
+  p.prepare();
+  auto q = p.run_episode(0);
+  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.executed, q.executed) << "a silent monitor leaves the episode as it was";
+  EXPECT_EQ(f.monitor->begins, 1);
+  EXPECT_EQ(f.monitor->checks, 1);
+  EXPECT_EQ(f.monitor->watches, e.length - 1) << "every step but the last, which ends the episode";
+  EXPECT_TRUE(e.feedback_records.empty());
+  EXPECT_EQ(e.replans, 0);
+  EXPECT_TRUE(f.replanner->kinds.empty());
+}
+
+TEST(EpisodeRunnerFeedback, ACollidingPlanIsReplannedAndTheNewPlanCheckedBeforeExecution) {
+  FeedbackFixture f;
+  f.monitor->flag_plans = 1;
+  auto r = f.runner();
+  r.prepare();
+  auto e = r.run_episode(0);
+  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(f.monitor->checks, 2);
+  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"collision"});
+  EXPECT_EQ(f.replanner->at.front(), 0);
+  EXPECT_EQ(f.replanner->waypoint_counts.front(), 2u);
+  EXPECT_TRUE(f.replanner->had_program.front());
+  ASSERT_EQ(e.feedback_records.size(), 1u);
+  const auto& rec = e.feedback_records.front();
+  EXPECT_EQ(rec.feedback.kind, "collision");
+  EXPECT_EQ(rec.feedback.step, -1);
+  EXPECT_EQ(rec.feedback.waypoint, 0);
+  EXPECT_TRUE(rec.replanned);
+  EXPECT_TRUE(rec.replan_ok);
+  EXPECT_EQ(rec.note, "detour");
+  EXPECT_EQ(rec.waypoints, 3);
+  EXPECT_EQ(rec.plan.size(), 21u);
+  EXPECT_EQ(e.replans, 1);
+  EXPECT_EQ(e.replans_ok, 1);
+  EXPECT_EQ(e.llm_calls, 2);
+  EXPECT_EQ(e.substates, 11) << "the record keeps the program's own plan";
+  EXPECT_TRUE(passes_near(e.executed, f.replanner->side, 0.02)) << "the detour was followed";
+}
+
+TEST(EpisodeRunnerFeedback, FeedbackDuringExecutionReplansFromWhereTheRobotIs) {
+  FeedbackFixture f;
+  f.monitor->stall_at = 4;
+  auto r = f.runner();
+  r.prepare();
+  auto e = r.run_episode(0);
+  EXPECT_EQ(e.status, "success");
+  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"stall"});
+  EXPECT_EQ(f.replanner->at.front(), 1) << "heading for waypoint 1 when it fired";
+  ASSERT_EQ(e.feedback_records.size(), 1u);
+  EXPECT_EQ(e.feedback_records[0].feedback.step, 4);
+  EXPECT_EQ(e.feedback_records[0].feedback.waypoint, 1);
+  EXPECT_EQ(f.monitor->checks, 2) << "the new plan is checked too";
+  EXPECT_TRUE(passes_near(e.executed, f.replanner->side, 0.02));
+}
+
+TEST(EpisodeRunnerFeedback, MaxReplansBoundsTheReplannerAndFeedbackIsStillRecorded) {
+  FeedbackFixture f;
+  f.monitor->flag_plans = 100;
+  auto r = f.runner();
+  r.prepare();
+  auto e = r.run_episode(0);
+  EXPECT_EQ(e.replans, 3);
+  EXPECT_EQ(f.replanner->kinds.size(), 3u);
+  EXPECT_EQ(e.feedback_count, 4);
+  ASSERT_EQ(e.feedback_records.size(), 4u);
+  EXPECT_FALSE(e.feedback_records.back().replanned) << "no replans left";
+  EXPECT_EQ(e.status, "success") << "the last plan is executed as it is";
+
+  FeedbackFixture none;
+  none.monitor->flag_plans = 100;
+  none.run.max_replans = 0;
+  auto r0 = none.runner();
+  r0.prepare();
+  auto e0 = r0.run_episode(0);
+  EXPECT_EQ(e0.replans, 0);
+  EXPECT_TRUE(none.replanner->kinds.empty());
+  EXPECT_EQ(e0.feedback_count, 1);
+}
+
+TEST(EpisodeRunnerFeedback, WithoutAReplannerFeedbackIsOnlyRecorded) {
+  FeedbackFixture f;
+  f.with_replanner = false;
+  f.monitor->flag_plans = 1;
+  f.monitor->stall_at = 3;
+  auto r = f.runner();
+  r.prepare();
+  auto e = r.run_episode(0);
+  EXPECT_EQ(e.status, "success");
+  ASSERT_EQ(e.feedback_records.size(), 2u);
+  EXPECT_EQ(e.feedback_records[0].feedback.kind, "collision");
+  EXPECT_EQ(e.feedback_records[1].feedback.kind, "stall");
+  EXPECT_FALSE(e.feedback_records[0].replanned);
+  EXPECT_EQ(e.replans, 0);
+}
+
+TEST(EpisodeRunnerFeedback, AFailingOrThrowingReplannerIsRecordedAndTheEpisodeGoesOn) {
+  FeedbackFixture f;
+  f.replanner->mode = FakeReplanner::Mode::fail_then_throw;
+  f.monitor->flag_plans = 1;
+  f.monitor->stall_at = 2;
+  auto r = f.runner();
+  r.prepare();
+  auto e = r.run_episode(0);
+  EXPECT_EQ(e.status, "success");
+  ASSERT_EQ(e.feedback_records.size(), 2u);
+  EXPECT_FALSE(e.feedback_records[0].replan_ok);
+  EXPECT_EQ(e.feedback_records[0].note, "cannot");
+  EXPECT_FALSE(e.feedback_records[1].replan_ok);
+  EXPECT_EQ(e.feedback_records[1].note, "the replanner threw: replanner exploded");
+  EXPECT_EQ(e.replans, 2);
+  EXPECT_EQ(e.replans_ok, 0);
+}
+
+TEST(EpisodeRunnerFeedback, AProgramFailureGoesToTheReplannerAndItsProgramIsKept) {
+  FeedbackFixture f;
+  f.cs->fn->fail_on = {0};
+  f.replanner->mode = FakeReplanner::Mode::new_program;
+  auto r = f.runner();
+  r.prepare();
+  auto e0 = r.run_episode(0);
+  EXPECT_EQ(e0.status, "success") << e0.feedback;
+  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"program"});
+  EXPECT_EQ(f.replanner->waypoint_counts.front(), 0u);
+  ASSERT_EQ(e0.feedback_records.size(), 1u);
+  EXPECT_EQ(e0.feedback_records[0].feedback.text, "waypoint 1: bad");
+  EXPECT_EQ(e0.feedback_records[0].program_origin, "fixed-by-replanner");
+  auto e1 = r.run_episode(1);
+  EXPECT_EQ(e1.status, "success");
+  EXPECT_EQ(f.cs->fn->calls, 1) << "the failed program is not called again";
+  EXPECT_EQ(f.replanner->fn->calls, 1) << "later episodes use the replanner's program";
+
+  // Without a replanner the same failure ends the episode as before.
+  FeedbackFixture g;
+  g.with_replanner = false;
+  g.cs->fn->fail_on = {0};
+  auto rg = g.runner();
+  rg.prepare();
+  EXPECT_EQ(rg.run_episode(0).status, "program_error");
+}

@@ -10,3 +10,6 @@ if(LWM_BENCH_SOURCES)
     add_dependencies(lwm_bench lwm_family_metaworld)
   endif()
 endif()
+
+# Benchmarks with their own executables live in subfolders.
+add_subdirectory(replan)

@@ -19,8 +19,8 @@ struct Stages {
   std::shared_ptr<CodeSpace> codespace;
   std::shared_ptr<Upsampler> upsample;
   std::shared_ptr<ActionPlanner> action;
-  std::shared_ptr<FeedbackMonitor> feedback;  ///< optional: without it, no checks and no replans
-  std::shared_ptr<Replanner> replan;          ///< optional: used only with a feedback stage
+  std::shared_ptr<FeedbackMonitor> feedback{};  ///< optional: without it, no checks and no replans
+  std::shared_ptr<Replanner> replan{};          ///< optional: used only with a feedback stage
 };
 
 /// The program a world model wrote for the task, and how compiling it went.

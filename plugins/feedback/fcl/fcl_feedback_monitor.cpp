@@ -1,0 +1,305 @@
+// The feedback stage of the paper's loop: before execution, the gripper is swept along the
+// planned path through the FCL mirror of the task's scene; during execution, every step is
+// watched for a stall (the tool centre point stops following the plan), a jam (a large net
+// contact force on the robot, as when a gripper pushes a door lock the wrong way) and a lost
+// object (a held object leaves the gripper while the plan keeps it closed).
+#include <lwm/error.hpp>
+#include <lwm/physics.hpp>
+#include <lwm/planning.hpp>
+#include <lwm/stage.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace {
+
+using lwm::Vec3;
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::string fmt(double v, int digits = 3) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << std::fixed << (std::abs(v) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v);
+  return o.str();
+}
+
+std::string fmt(const Vec3& v) { return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")"; }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+std::string extent(const lwm::Box& b) {
+  return "x [" + fmt(b.lo.x()) + ", " + fmt(b.hi.x()) + "], y [" + fmt(b.lo.y()) + ", " + fmt(b.hi.y()) +
+         "], z [" + fmt(b.lo.z()) + ", " + fmt(b.hi.z()) + "]";
+}
+
+class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
+ public:
+  FclFeedbackMonitor(const lwm::Params& p, const lwm::HostContext&)
+      : sweep_(p.flag("sweep")),
+        sweep_step_(p.num("sweep_step")),
+        stall_distance_(p.num("stall_distance")),
+        stall_steps_(static_cast<int>(p.integer("stall_steps"))),
+        jam_force_(p.num("jam_force")),
+        jam_steps_(static_cast<int>(p.integer("jam_steps"))),
+        lost_distance_(p.num("lost_distance")) {
+    scene_options_.extra_gripper_bodies = split_names(p.str("gripper_bodies"));
+    scene_options_.extra_allowed = split_names(p.str("allowed_contacts"));
+    scene_options_.padding = p.num("padding");
+    scene_options_.tolerance = p.num("tolerance");
+    scene_options_.carry_held_object = p.flag("carry_held_object");
+    scene_options_.hold_radius = p.num("hold_radius");
+    scene_options_.hold_closure = p.num("hold_closure");
+    auto need = [](bool ok, const std::string& what) {
+      if (!ok) throw lwm::Error("feedback/fcl: " + what);
+    };
+    need(sweep_step_ > 0, "sweep_step must be > 0");
+    need(scene_options_.tolerance >= 0, "tolerance must be >= 0");
+    need(scene_options_.hold_radius > 0, "hold_radius must be > 0");
+    need(scene_options_.hold_closure > 0 && scene_options_.hold_closure <= 1, "hold_closure must be in (0, 1]");
+    need(stall_distance_ > 0, "stall_distance must be > 0");
+    need(stall_steps_ >= 0, "stall_steps must be >= 0 (0: no stall detection)");
+    need(jam_force_ >= 0, "jam_force must be >= 0 (0: no jam detection)");
+    need(jam_steps_ >= 1, "jam_steps must be >= 1");
+    need(lost_distance_ >= 0, "lost_distance must be >= 0 (0: no lost-object detection)");
+  }
+
+  void begin_episode(const lwm::Task& task) override {
+    reset_watch();
+    if (task.physics() == nullptr) {
+      scene_.reset();
+      robot_.clear();
+      if (sweep_)
+        throw lwm::Error("feedback/fcl: task " + task.spec().full_name() +
+                         " has no physics world to sweep the gripper through (set feedback.sweep=false "
+                         "to watch execution only)");
+      return;
+    }
+    // The mirror is built once per task instance; episodes only move its bodies.
+    if (!scene_ || scene_task_ != &task) {
+      scene_ = std::make_unique<lwm::GripperScene>(task, scene_options_);
+      scene_task_ = &task;
+      const lwm::PhysicsWorld& w = *task.physics();
+      robot_.assign(static_cast<std::size_t>(w.body_count()), 0);
+      for (const lwm::RobotRef& r : w.scene().robots)
+        for (const lwm::Body& link : r.links)
+          if (int id = w.body_id(link.name); id >= 0) robot_[static_cast<std::size_t>(id)] = 1;
+    }
+  }
+
+  std::optional<lwm::Feedback> check_plan(const lwm::Task& task, const lwm::Trajectory& subs,
+                                          const std::vector<int>& waypoint_of) override {
+    reset_watch();
+    if (!sweep_ || !scene_ || subs.empty()) return std::nullopt;
+    scene_->update(task);
+    std::vector<Vec3> path;
+    path.reserve(subs.size() + 1);
+    path.push_back(scene_->tcp());
+    for (const auto& s : subs) path.push_back(s.ee);
+    const lwm::PathHit hit = scene_->sweep(path, sweep_step_, true);
+    if (!hit.hit) return std::nullopt;
+
+    const int sub = std::max(0, hit.index - 1);
+    const int wp = sub < static_cast<int>(waypoint_of.size()) ? waypoint_of[static_cast<std::size_t>(sub)] : -1;
+    // Where the segment in trouble starts: the last sub-state of the waypoint before, or now.
+    Vec3 from = scene_->tcp();
+    for (int j = sub - 1; j >= 0; --j)
+      if (j < static_cast<int>(waypoint_of.size()) && waypoint_of[static_cast<std::size_t>(j)] < wp) {
+        from = subs[static_cast<std::size_t>(j)].ee;
+        break;
+      }
+    const Vec3 to = subs[static_cast<std::size_t>(sub)].ee;
+    lwm::Feedback f;
+    f.kind = "collision";
+    f.waypoint = wp;
+    f.bodies = hit.bodies;
+    f.numbers = {{"substate", sub},       {"depth", hit.depth},    {"x", hit.tcp.x()},
+                 {"y", hit.tcp.y()},      {"z", hit.tcp.z()},      {"contact_x", hit.point.x()},
+                 {"contact_y", hit.point.y()}, {"contact_z", hit.point.z()}};
+    std::string obstacles;
+    for (const std::string& b : hit.bodies) obstacles += "; " + b + " occupies " + extent(scene_->body_box(b));
+    const lwm::Box reach = lwm::bounding_box(scene_->gripper(), Eigen::Isometry3d::Identity());
+    const std::string part = hit.gripper_part.substr(0, hit.gripper_part.find('/'));
+    f.text = "The planned path runs the gripper" + (part.empty() ? "" : " (" + part + ")") + " into " +
+             joined(hit.bodies) + " when ee reaches " + fmt(hit.tcp) + " on the way from " + fmt(from) +
+             " to waypoint " + std::to_string(wp) + " at " + fmt(to) + " (" + fmt(1000 * hit.depth, 0) +
+             " mm deep)" + obstacles + "; the gripper extends " + fmt(-reach.lo.z()) + " m below ee and " +
+             fmt(std::max(-reach.lo.x(), reach.hi.x())) + " m / " + fmt(std::max(-reach.lo.y(), reach.hi.y())) +
+             " m from it in x / y, so route ee around " + (hit.bodies.size() > 1 ? "them" : "it") +
+             " with that clearance.";
+    return f;
+  }
+
+  std::optional<lwm::Feedback> watch(const lwm::Task& task, const lwm::StepResult&,
+                                     const lwm::Waypoint& target, int step, int substate) override {
+    const lwm::State s = task.state();
+    // Stall: the tool centre point stays far from the commanded sub-state.
+    if (stall_steps_ > 0) {
+      const double d = (s.ee - target.ee).norm();
+      stall_count_ = d > stall_distance_ ? stall_count_ + 1 : 0;
+      if (stall_count_ >= stall_steps_) {
+        stall_count_ = 0;
+        lwm::Feedback f;
+        f.kind = "stall";
+        f.step = step;
+        f.bodies = touching(task);
+        f.numbers = {{"distance", d}, {"steps", stall_steps_}, {"substate", substate},
+                     {"x", s.ee.x()}, {"y", s.ee.y()},          {"z", s.ee.z()}};
+        f.text = "At step " + std::to_string(step) + " the gripper stopped following the plan: ee stayed at " +
+                 fmt(s.ee) + ", more than " + fmt(stall_distance_) + " m from the commanded " + fmt(target.ee) +
+                 ", for " + std::to_string(stall_steps_) + " steps" +
+                 (f.bodies.empty() ? "" : "; it is touching " + joined(f.bodies)) +
+                 ": something blocks the way, so go around it or approach from another side.";
+        return f;
+      }
+    }
+    // Jam: the net contact force the scene exerts on the robot. A grasp's squeeze cancels out;
+    // pressing against something does not.
+    if (jam_force_ > 0 && task.physics() != nullptr && !robot_.empty()) {
+      std::vector<std::string> bodies;
+      const Vec3 force = net_robot_force(*task.physics(), bodies);
+      const double n = force.norm();
+      if (n > jam_force_) {
+        if (++jam_count_ >= jam_steps_) {
+          jam_count_ = 0;
+          lwm::Feedback f;
+          f.kind = "jam";
+          f.step = step;
+          f.bodies = bodies;
+          f.numbers = {{"force", n},  {"force_x", force.x()}, {"force_y", force.y()},
+                       {"force_z", force.z()}, {"substate", substate}, {"steps", jam_steps_}};
+          f.text = "At step " + std::to_string(step) + " the gripper is jammed against " +
+                   (bodies.empty() ? std::string("the scene") : joined(bodies)) + ": it pushes with " +
+                   fmt(n, 0) + " N (more than " + fmt(jam_force_, 0) + " N) for " + std::to_string(jam_steps_) +
+                   " steps at ee " + fmt(s.ee) + " while heading for " + fmt(target.ee) +
+                   "; the push points the wrong way or the part is locked, so change the approach or the "
+                   "direction of motion.";
+          return f;
+        }
+      } else {
+        jam_count_ = 0;
+      }
+    }
+    // Lost object: it was between the pads with the gripper closed, and left while the plan
+    // still keeps the gripper closed.
+    if (lost_distance_ > 0) {
+      const double closure = scene_options_.hold_closure;
+      const double d = (s.obj - s.ee).norm();
+      if (target.gripper < closure) {
+        held_ = false;  // the plan releases it
+      } else if (!held_ && s.gripper >= closure && d < scene_options_.hold_radius) {
+        held_ = true;
+      } else if (held_ && d > lost_distance_) {
+        held_ = false;
+        lwm::Feedback f;
+        f.kind = "lost_object";
+        f.step = step;
+        f.numbers = {{"distance", d},     {"substate", substate}, {"obj_x", s.obj.x()},
+                     {"obj_y", s.obj.y()}, {"obj_z", s.obj.z()}};
+        f.text = "At step " + std::to_string(step) + " the object slipped out of the gripper: it is at " +
+                 fmt(s.obj) + ", " + fmt(d) + " m from ee " + fmt(s.ee) +
+                 ", while the plan keeps the gripper closed (" + fmt(target.gripper, 2) +
+                 "); grasp it again: open, move above it, descend and close before carrying it on.";
+        return f;
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  void reset_watch() {
+    stall_count_ = 0;
+    jam_count_ = 0;
+    held_ = false;
+  }
+
+  bool known(const lwm::Contact& c) const {
+    const int n = static_cast<int>(robot_.size());
+    return c.body_a >= 0 && c.body_b >= 0 && c.body_a < n && c.body_b < n;
+  }
+
+  /// Scene bodies (not robot links) in contact with the robot after the last step.
+  std::vector<std::string> touching(const lwm::Task& task) const {
+    std::set<std::string> out;
+    const lwm::PhysicsWorld* w = task.physics();
+    if (w == nullptr || robot_.empty()) return {};
+    for (const lwm::Contact& c : w->contacts()) {
+      if (c.distance > 1e-3 || !known(c)) continue;
+      const bool ra = robot_[static_cast<std::size_t>(c.body_a)] != 0;
+      const bool rb = robot_[static_cast<std::size_t>(c.body_b)] != 0;
+      if (ra != rb) out.insert(w->body_name(ra ? c.body_b : c.body_a));
+    }
+    return {out.begin(), out.end()};
+  }
+
+  /// Net force (N) of the scene on the robot's links in the last physics step, and the bodies
+  /// pushing.
+  Vec3 net_robot_force(const lwm::PhysicsWorld& w, std::vector<std::string>& bodies) const {
+    Vec3 f = Vec3::Zero();
+    std::set<std::string> who;
+    const double dt = w.options().dt;
+    for (const lwm::Contact& c : w.contacts()) {
+      if (!known(c)) continue;
+      const bool ra = robot_[static_cast<std::size_t>(c.body_a)] != 0;
+      const bool rb = robot_[static_cast<std::size_t>(c.body_b)] != 0;
+      if (ra == rb || c.impulse <= 0) continue;
+      // The normal points from b towards a: the impulse pushes a along it and b against it.
+      const Vec3 push = c.impulse / dt * c.normal;
+      f += ra ? push : Vec3(-push);
+      who.insert(w.body_name(ra ? c.body_b : c.body_a));
+    }
+    bodies.assign(who.begin(), who.end());
+    return f;
+  }
+
+  bool sweep_;
+  double sweep_step_, stall_distance_;
+  int stall_steps_;
+  double jam_force_;
+  int jam_steps_;
+  double lost_distance_;
+  lwm::GripperSceneOptions scene_options_;
+  std::unique_ptr<lwm::GripperScene> scene_;
+  const lwm::Task* scene_task_ = nullptr;
+  std::vector<char> robot_;  ///< by physics body id: a robot link
+  int stall_count_ = 0, jam_count_ = 0;
+  bool held_ = false;
+};
+
+}  // namespace
+
+LWM_PLUGIN(FclFeedbackMonitor, "feedback", "fcl", "1.0.0",
+           "Sweeps the gripper along planned paths through the FCL mirror; watches execution for stalls, "
+           "jams and lost objects",
+           {"sweep", "bool", "true", "check every plan before execution by sweeping the gripper along it"},
+           {"sweep_step", "double", "0.005", "m between checked gripper poses along the planned path"},
+           {"padding", "double", "0", "m added to the gripper's shapes in the sweep (negative shrinks them)"},
+           {"tolerance", "double", "0.002", "m: contacts shallower than this are touching, not collisions"},
+           {"gripper_bodies", "string", "", "comma-separated links swept besides the task's gripper bodies"},
+           {"allowed_contacts", "string", "", "comma-separated bodies the gripper may touch besides the task's"},
+           {"carry_held_object", "bool", "true", "sweep a held object along with the gripper"},
+           {"hold_radius", "double", "0.03", "m: an object this close to the tcp with the gripper closed is held"},
+           {"hold_closure", "double", "0.3", "gripper closure (0 open .. 1 closed) from which it holds"},
+           {"stall_distance", "double", "0.03", "m: the tcp this far from the commanded sub-state is not following"},
+           {"stall_steps", "int", "15", "consecutive steps not following that make a stall (0: off)"},
+           {"jam_force", "double", "150", "N: net contact force of the scene on the robot that makes a jam (0: off)"},
+           {"jam_steps", "int", "3", "consecutive steps above jam_force that make a jam"},
+           {"lost_distance", "double", "0.05", "m: a held object this far from the tcp is lost (0: off)"});

@@ -1,0 +1,152 @@
+// Replanning by the world model first, as in the paper: the feedback text and the previous
+// program go back to the world model for up to `attempts` new programs; each is compiled in the
+// code space, called on the current state and its path checked in the FCL mirror. The first
+// good one replaces the program for the rest of the episode and for later episodes. When every
+// attempt fails (or the world model hands back the same program, as the offline reference model
+// does), the OMPL detour is the fallback.
+#include "../ompl_detour.hpp"
+
+#include <sstream>
+
+namespace {
+
+using lwm::Vec3;
+
+std::string fmt(const Vec3& v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << std::fixed << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return o.str();
+}
+
+class LlmReplanner final : public lwm::Replanner {
+ public:
+  LlmReplanner(const lwm::Params& p, const lwm::HostContext&)
+      : attempts_(static_cast<int>(p.integer("attempts"))),
+        fallback_(p.str("fallback")),
+        check_(p.flag("check")),
+        detour_(p, "replan/llm") {
+    if (attempts_ < 0) throw lwm::Error("replan/llm: attempts must be >= 0");
+    if (fallback_ != "ompl" && fallback_ != "none")
+      throw lwm::Error("replan/llm: fallback: '" + fallback_ + "' is not one of: ompl none");
+  }
+
+  lwm::ReplanResult replan(const lwm::ReplanRequest& r) override {
+    lwm::ReplanResult out;
+    std::string why;
+    if (r.world_model == nullptr || r.codespace == nullptr) {
+      why = "no world model or code space to ask";
+    } else {
+      std::string feedback = context(r);
+      for (int a = 1; a <= attempts_ && !out.ok; ++a) {
+        std::string failure;
+        if (attempt(r, feedback, out, failure)) {
+          out.note = "LLM: attempt " + std::to_string(a) + " of " + std::to_string(attempts_) +
+                     " gave a new program (" + out.program.origin + ", " + std::to_string(out.waypoints.size()) +
+                     " waypoints)";
+          return out;
+        }
+        why += (why.empty() ? "" : "; ") + ("attempt " + std::to_string(a) + ": " + failure);
+        if (failure.rfind("unchanged", 0) == 0 || failure.rfind("world model:", 0) == 0) break;  // asking again gives the same
+        feedback = context(r) + " Your previous attempt failed too: " + failure;
+      }
+      if (attempts_ == 0) why = "attempts = 0";
+    }
+    if (fallback_ == "ompl") {
+      lwm::ReplanResult d = detour_.replan(r);
+      d.llm_calls = out.llm_calls;
+      d.cache_hits = out.cache_hits;
+      d.note = "LLM: " + why + "; fallback " + d.note;
+      return d;
+    }
+    out.ok = false;
+    out.note = "LLM: " + why + "; no fallback";
+    return out;
+  }
+
+ private:
+  /// The feedback sentence plus where things stand now, for the world model.
+  static std::string context(const lwm::ReplanRequest& r) {
+    const lwm::Feedback& f = r.feedback;
+    std::ostringstream o;
+    o << "Replanning" << (f.step >= 0 ? " at step " + std::to_string(f.step) : std::string(" before execution"));
+    if (f.waypoint >= 0) o << " (near waypoint " << f.waypoint << " of the previous program's output)";
+    o << ". Problem (" << f.kind << "): " << f.text << " Now ee is at " << fmt(r.now.ee) << ", obj at "
+      << fmt(r.now.obj) << ", goal at " << fmt(r.now.goal) << ", gripper closure " << r.now.gripper
+      << ". Rewrite generate_trajectory so that it avoids this; it will be called with this current state "
+         "and must continue the task from here.";
+    return o.str();
+  }
+
+  bool attempt(const lwm::ReplanRequest& r, const std::string& feedback, lwm::ReplanResult& out,
+               std::string& failure) {
+    lwm::ProgramRequest req;
+    req.task = r.task.spec();
+    req.example = r.now;
+    req.previous = r.program;
+    req.feedback = feedback;
+    lwm::WorldModelReply reply = r.world_model->propose(req);
+    out.llm_calls += reply.llm_calls;
+    out.cache_hits += reply.cache_hits;
+    if (!reply.ok) {
+      failure = "world model: " + reply.error;
+      return false;
+    }
+    if (r.program != nullptr && reply.program.source == r.program->source) {
+      failure = "unchanged: the world model returned the same program";
+      return false;
+    }
+    lwm::CompileResult compiled = r.codespace->compile(reply.program, r.task.spec());
+    if (!compiled.ok()) {
+      failure = "the program did not compile: " + compiled.feedback;
+      return false;
+    }
+    lwm::CallResult call = compiled.fn->call(r.now);
+    if (!call.ok) {
+      failure = "the program failed on the current state: " + call.feedback;
+      return false;
+    }
+    if (call.waypoints.empty()) {
+      failure = "the program returned no waypoints";
+      return false;
+    }
+    if (check_ && r.task.physics() != nullptr && !r.task.spec().gripper_bodies.empty()) {
+      if (!scene_ || task_ != &r.task) {
+        scene_ = std::make_unique<lwm::GripperScene>(r.task, detour_.scene_options());
+        task_ = &r.task;
+      } else {
+        scene_->update(r.task);
+      }
+      std::vector<Vec3> path{r.now.ee};
+      for (const auto& w : call.waypoints) path.push_back(w.ee);
+      const lwm::PathHit hit = scene_->sweep(path, detour_.options().check_step, true);
+      if (hit.hit) {
+        std::string with;
+        for (const auto& b : hit.bodies) with += (with.empty() ? "" : ", ") + b;
+        failure = "the new program's path still runs the gripper into " + with + " at " + fmt(hit.tcp);
+        return false;
+      }
+    }
+    out.ok = true;
+    out.waypoints = std::move(call.waypoints);
+    out.fn = compiled.fn;
+    out.program = reply.program;
+    return true;
+  }
+
+  int attempts_;
+  std::string fallback_;
+  bool check_;
+  lwm::replan::OmplDetour detour_;
+  std::unique_ptr<lwm::GripperScene> scene_;
+  const lwm::Task* task_ = nullptr;
+};
+
+}  // namespace
+
+LWM_PLUGIN(LlmReplanner, "replan", "llm", "1.0.0",
+           "Feedback and the previous program back to the world model for a new program; OMPL detour as fallback",
+           {"attempts", "int", "2", "new programs asked of the world model per replan at most (K)"},
+           {"fallback", "string", "ompl", "when every attempt fails: ompl (an OMPL detour) or none"},
+           {"check", "bool", "true", "sweep each new program's path in the FCL mirror before accepting it"},
+           LWM_OMPL_DETOUR_PARAMS);
