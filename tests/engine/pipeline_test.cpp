@@ -150,3 +150,23 @@ TEST(Pipeline, EffectiveConfigHasDefaultsAndLoadsAgain) {
   const std::string xml2 = lwm::effective_pipeline_xml(again, host());
   EXPECT_EQ(xml2.substr(xml2.find("<run")), xml.substr(xml.find("<run")));
 }
+
+TEST(Pipeline, FeedbackStagesAndMaxReplans) {
+  const std::string fb = replace(kGood, "<action plugin=\"newton\"/>",
+                                 "<action plugin=\"newton\"/>\n  <feedback plugin=\"fcl\"/>\n"
+                                 "  <replan plugin=\"ompl\" planner=\"RRTstar\"/>");
+  auto c = lwm::load_pipeline(write_temp("fb.xml", replace(fb, "seed=\"7\"", "seed=\"7\" max_replans=\"5\"")));
+  lwm::validate_pipeline(c, host());
+  EXPECT_EQ(c.run_config.max_replans, 5);
+  const std::string xml = lwm::effective_pipeline_xml(c, host());
+  EXPECT_NE(xml.find("max_replans=\"5\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("planner=\"RRTstar\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("jam_force=\"150\""), std::string::npos) << xml;  // a feedback default, written out
+
+  auto e = config_error(replace(kGood, "<action plugin=\"newton\"/>",
+                                "<action plugin=\"newton\"/>\n  <replan plugin=\"ompl\"/>"));
+  EXPECT_EQ(e.key, "replan");
+  EXPECT_EQ(e.line, 8);
+  EXPECT_NE(std::string(e.what()).find("needs a <feedback> stage too"), std::string::npos) << e.what();
+  EXPECT_EQ(config_error(fb, {}, {"run.max_replans=-1"}).key, "run.max_replans");
+}
