@@ -1,12 +1,15 @@
 // The feedback loop end to end on metaworld/reach-wall: a program whose path runs straight
 // through the wall fails without feedback, and succeeds with feedback/fcl + replan/ompl (the
 // sweep catches the wall before execution, OMPL plans over it). With replan/llm and the offline
-// reference world model (which hands back the same program), the OMPL fallback does the same.
+// reference world model (which hands back the same program), the OMPL fallback does the same;
+// with world_model/openai on a scripted server, the LLM's second program replaces the first.
 #include <lwm/plugin_host.hpp>
 #include <lwm/unit.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "support/fake_chat_server.hpp"
 
 #include <fstream>
 #include <unistd.h>
@@ -23,6 +26,18 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
     { {init_ee[1], init_ee[2], init_ee[3]}, init_obj, goal, 0 },
     { {0.1, 0.62, low}, init_obj, goal, 0 },
     { {0.1, goal[2], low}, init_obj, goal, 0 },
+    { {goal[1], goal[2], goal[3]}, init_obj, goal, 0 },
+  }
+end
+)";
+
+// What the scripted LLM answers when told about the wall: over it, then down to the goal.
+const char* kOverTheWall = R"(
+function generate_trajectory(init_obj, goal, init_ee, init_gripper)
+  return {
+    { {init_ee[1], init_ee[2], init_ee[3]}, init_obj, goal, 0 },
+    { {0.1, 0.62, 0.25}, init_obj, goal, 0 },
+    { {0.1, goal[2], 0.25}, init_obj, goal, 0 },
     { {goal[1], goal[2], goal[3]}, init_obj, goal, 0 },
   }
 end
@@ -143,4 +158,38 @@ TEST(Replan, SameSeedSameEpisodes) {
     ASSERT_EQ(a.episodes[i].feedback_records.size(), b.episodes[i].feedback_records.size());
     EXPECT_EQ(a.episodes[i].feedback_records[0].plan, b.episodes[i].feedback_records[0].plan);
   }
+}
+
+TEST(Replan, TheLlmRewritesTheProgramFromTheFeedback) {
+  if (!have_reach_wall()) GTEST_SKIP() << "metaworld/reach-wall is not in this build";
+  Programs p;
+  lwm_test::FakeChatServer server;
+  server.push(lwm_test::FakeChatServer::ok(std::string("```lua\n") + kThroughTheWall + "```"));
+  server.push(lwm_test::FakeChatServer::ok(std::string("Going over it:\n```lua\n") + kOverTheWall + "```"));
+  lwm::RunReport r = run("lwm-llm-feedback", p, {},
+                         {"run.episodes=2", "world_model.base_url=" + server.base_url(), "world_model.cache=off",
+                          "world_model.max_retries=0", "world_model.programs=" + p.dir.string()});
+  ASSERT_TRUE(r.program.ok) << r.program.error;
+  ASSERT_EQ(r.episodes.size(), 2u);
+  const auto& first = r.episodes[0];
+  EXPECT_EQ(first.status, "success") << first.feedback;
+  ASSERT_EQ(first.feedback_records.size(), 1u);
+  const lwm::FeedbackRecord& f = first.feedback_records[0];
+  EXPECT_EQ(f.feedback.kind, "collision");
+  EXPECT_TRUE(f.replan_ok) << f.note;
+  EXPECT_NE(f.note.find("LLM: attempt 1 of 2 gave a new program"), std::string::npos) << f.note;
+  EXPECT_FALSE(f.program_origin.empty());
+  EXPECT_EQ(first.llm_calls, 1);
+  // The second request carried the previous program and the feedback text.
+  ASSERT_EQ(server.requests(), 2u);
+  const std::string body = server.seen()[1].body;
+  EXPECT_NE(body.find("runs the gripper"), std::string::npos) << body;
+  EXPECT_NE(body.find("into wall"), std::string::npos);
+  EXPECT_NE(body.find("local low = 0.08"), std::string::npos) << "the previous program goes back";
+  // The next episode runs the rewritten program: nothing to report, no LLM call.
+  const auto& second = r.episodes[1];
+  EXPECT_EQ(second.status, "success") << second.feedback;
+  EXPECT_TRUE(second.feedback_records.empty());
+  EXPECT_EQ(second.llm_calls, 0);
+  EXPECT_EQ(server.requests(), 2u);
 }
