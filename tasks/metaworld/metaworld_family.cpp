@@ -28,6 +28,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},
     {"hand-insert", &make_hand_insert},
+    {"basketball", &make_basketball},
 };
 
 class MetaWorldFamily final : public TaskFamily {

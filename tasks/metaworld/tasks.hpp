@@ -22,5 +22,6 @@ std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);
 std::unique_ptr<Task> make_hand_insert(const FamilyOptions& family);
+std::unique_ptr<Task> make_basketball(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

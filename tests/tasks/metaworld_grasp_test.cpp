@@ -164,7 +164,8 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
                          ::testing::Values(Rule{"pick-place", "puck", 0.07},
                                            Rule{"pick-place-wall", "puck", 0.07},
                                            Rule{"bin-picking", "cube", 0.05},
-                                           Rule{"hand-insert", "box", 0.05}),
+                                           Rule{"hand-insert", "box", 0.05},
+                                           Rule{"basketball", "ball", 0.08}),
                          [](const auto& info) {
                            std::string n = info.param.task;
                            std::replace(n.begin(), n.end(), '-', '_');
@@ -175,7 +176,8 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
 struct Ranges {
   const char* task;
   lwm::Box obj, goal;
-  double reject;  ///< minimum object-goal distance in x-y (0: none)
+  double reject;  ///< minimum x-y distance between the object and goal + reject_from (0: none)
+  lwm::Vec3 reject_from = lwm::Vec3::Zero();
 };
 
 class GraspResetRanges : public ::testing::TestWithParam<Ranges> {};
@@ -192,7 +194,7 @@ TEST_P(GraspResetRanges, ObjectAndGoalStayInTheirRanges) {
     EXPECT_TRUE(want.obj.contains(s.obj, 2e-3)) << s.obj.transpose();
     EXPECT_TRUE(want.goal.contains(s.goal, 1e-9)) << s.goal.transpose();
     if (want.reject > 0) {
-      EXPECT_GE((s.obj - s.goal).head<2>().norm(), want.reject - 2e-3);
+      EXPECT_GE((s.obj - s.goal - want.reject_from).head<2>().norm(), want.reject - 2e-3);
     }
     EXPECT_LT(s.gripper, 0.05) << "the hand settles with the claws open";
     seen_obj = {seen_obj.lo.cwiseMin(s.obj), seen_obj.hi.cwiseMax(s.obj)};
@@ -217,7 +219,9 @@ INSTANTIATE_TEST_SUITE_P(
         Ranges{"pick-place", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}}, 0.15},
         Ranges{"pick-place-wall", {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}}, 0.15},
         Ranges{"bin-picking", {{-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024}}, {{0.12, 0.7, 0.024}, {0.12, 0.7, 0.024}}, 0.0},
-        Ranges{"hand-insert", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15}),
+        Ranges{"hand-insert", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15},
+        // the goal is the rim's centre, hoop + (0, -0.083, 0.25); the rejection is from the hoop
+        Ranges{"basketball", {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}}, {{-0.1, 0.767, 0.25}, {0.1, 0.817, 0.25}}, 0.15, {0, 0.083, 0}}),
     [](const auto& info) {
       std::string n = info.param.task;
       std::replace(n.begin(), n.end(), '-', '_');
@@ -231,7 +235,8 @@ TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
   EXPECT_NEAR(insert->spec().workspace.lo.z(), -0.15 - 0.025, 1e-9);
   EXPECT_NEAR(insert->spec().object_floor_z, -0.04, 1e-9) << "the hole's floor";
   EXPECT_NEAR(make("pick-place")->spec().object_floor_z, 0.0, 1e-9);
-  for (const char* name : {"pick-place", "pick-place-wall", "bin-picking", "hand-insert"}) {
+  for (const char* name :
+       {"pick-place", "pick-place-wall", "bin-picking", "hand-insert", "basketball"}) {
     auto t = make(name);
     EXPECT_EQ(t->spec().horizon, 500) << name;
     EXPECT_NE(t->spec().description_detailed.find("Success: "), std::string::npos) << name;
