@@ -29,6 +29,8 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"bin-picking", &make_bin_picking},
     {"hand-insert", &make_hand_insert},
     {"basketball", &make_basketball},
+    {"box-close", &make_box_close},
+    {"hammer", &make_hammer},
 };
 
 class MetaWorldFamily final : public TaskFamily {

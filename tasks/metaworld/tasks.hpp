@@ -23,5 +23,7 @@ std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);
 std::unique_ptr<Task> make_hand_insert(const FamilyOptions& family);
 std::unique_ptr<Task> make_basketball(const FamilyOptions& family);
+std::unique_ptr<Task> make_box_close(const FamilyOptions& family);
+std::unique_ptr<Task> make_hammer(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

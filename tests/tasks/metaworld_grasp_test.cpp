@@ -142,6 +142,7 @@ TEST_P(GraspSuccessRule, HoldsExactlyWithinTheRadius) {
     // more than that.
     for (const double d : {0.0, rule.radius - 0.01, rule.radius + 0.01, rule.radius + 0.05}) {
       task->reset(seed);
+      go(*task, lwm::Vec3(0, 0.45, 0.35), 0.0, 20);  // the hand out of the way
       teleport(*task, rule.body, goal + lwm::Vec3(0, 0, d));
       const lwm::StepResult r = task->step(lwm::Action::Zero(4));
       const double dist = (task->state().obj - goal).norm();
@@ -165,7 +166,8 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
                                            Rule{"pick-place-wall", "puck", 0.07},
                                            Rule{"bin-picking", "cube", 0.05},
                                            Rule{"hand-insert", "box", 0.05},
-                                           Rule{"basketball", "ball", 0.08}),
+                                           Rule{"basketball", "ball", 0.08},
+                                           Rule{"box-close", "top_link", 0.08}),
                          [](const auto& info) {
                            std::string n = info.param.task;
                            std::replace(n.begin(), n.end(), '-', '_');
@@ -221,7 +223,9 @@ INSTANTIATE_TEST_SUITE_P(
         Ranges{"bin-picking", {{-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024}}, {{0.12, 0.7, 0.024}, {0.12, 0.7, 0.024}}, 0.0},
         Ranges{"hand-insert", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15},
         // the goal is the rim's centre, hoop + (0, -0.083, 0.25); the rejection is from the hoop
-        Ranges{"basketball", {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}}, {{-0.1, 0.767, 0.25}, {0.1, 0.817, 0.25}}, 0.15, {0, 0.083, 0}}),
+        Ranges{"basketball", {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}}, {{-0.1, 0.767, 0.25}, {0.1, 0.817, 0.25}}, 0.15, {0, 0.083, 0}},
+        Ranges{"box-close", {{-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02}}, {{-0.1, 0.7, 0.133}, {0.1, 0.8, 0.133}}, 0.25},
+        Ranges{"hammer", {{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {{0.24, 0.68, 0.11}, {0.24, 0.68, 0.11}}, 0.0}),
     [](const auto& info) {
       std::string n = info.param.task;
       std::replace(n.begin(), n.end(), '-', '_');
@@ -235,8 +239,8 @@ TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
   EXPECT_NEAR(insert->spec().workspace.lo.z(), -0.15 - 0.025, 1e-9);
   EXPECT_NEAR(insert->spec().object_floor_z, -0.04, 1e-9) << "the hole's floor";
   EXPECT_NEAR(make("pick-place")->spec().object_floor_z, 0.0, 1e-9);
-  for (const char* name :
-       {"pick-place", "pick-place-wall", "bin-picking", "hand-insert", "basketball"}) {
+  for (const char* name : {"pick-place", "pick-place-wall", "bin-picking", "hand-insert",
+                           "basketball", "box-close", "hammer"}) {
     auto t = make(name);
     EXPECT_EQ(t->spec().horizon, 500) << name;
     EXPECT_NE(t->spec().description_detailed.find("Success: "), std::string::npos) << name;
@@ -254,4 +258,38 @@ TEST(MetaWorldGrasp, TheBoxDroppedOverTheHoleLandsOnTheGoal) {
   for (int t = 0; t < 40; ++t) r = task->step(lwm::Action::Zero(4));
   EXPECT_NEAR(task->state().obj.z(), -0.02, 0.003) << "resting on the pocket floor";
   EXPECT_TRUE(r.success);
+}
+
+TEST(MetaWorldGrasp, HammerSucceedsOnceTheNailIsInBeyondNineCentimetres) {
+  auto task = make("hammer");
+  lwm::PhysicsWorld& w = world_of(*task);
+  const int nail = w.joint_id("NailSlideJoint");
+  ASSERT_GE(nail, 0);
+  for (const double q : {0.0, 0.05, 0.085, 0.095, 0.1}) {
+    task->reset(2);
+    w.set_joint_state(nail, q, 0.0);
+    const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+    SCOPED_TRACE("nail at " + std::to_string(q));
+    EXPECT_NEAR(r.info.at("nail_driven"), q, 1e-3) << "the nail's friction holds it";
+    EXPECT_EQ(r.success, q > 0.09);
+  }
+  // The goal is the nail head's face while it is out; the reset pulls the nail out again.
+  task->reset(3);
+  EXPECT_NEAR(w.joint_position(nail), 0.0, 1e-9);
+  EXPECT_TRUE(task->state().goal.isApprox(lwm::Vec3(0.24, 0.68, 0.11), 1e-6));
+}
+
+TEST(MetaWorldGrasp, TheLidRestsOnTheBoxAtTheGoal) {
+  // The box stands under the goal: a lid dropped onto it comes to rest with obj on the goal.
+  auto task = make("box-close");
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    task->reset(seed);
+    const lwm::Vec3 goal = task->state().goal;
+    teleport(*task, "top_link", goal + lwm::Vec3(0.01, -0.01, 0.03));
+    lwm::StepResult r;
+    for (int t = 0; t < 60; ++t) r = task->step(lwm::Action::Zero(4));
+    EXPECT_NEAR(task->state().obj.z(), goal.z(), 0.003) << "on the walls, not inside the box";
+    EXPECT_TRUE(r.success);
+    EXPECT_NEAR(r.info.at("upright"), 1.0, 1e-3);
+  }
 }
