@@ -51,6 +51,15 @@ std::string summary_table(const RunReport& r) {
   if (s.feedback + s.replans > 0)
     o << "(" << s.feedback << " feedback, " << s.replans << " replans, " << s.replans_ok
       << " of them with a new plan)\n";
+  if (r.learning) {  // the unit's headline when it learns: the last evaluation of the learned policy
+    const LearnResult& l = *r.learning;
+    if (!l.ok) o << "learning failed: " << l.error << "\n";
+    else if (!l.curve.empty())
+      o << "learned policy after " << l.env_steps << " environment steps (" << l.updates
+        << " updates), deterministic evaluation: success " << std::setprecision(1)
+        << 100.0 * l.curve.back().success_rate << "%, mean length " << l.curve.back().mean_length
+        << ", mean return " << std::setprecision(2) << l.curve.back().mean_return << "\n";
+  }
   return o.str();
 }
 

@@ -173,7 +173,8 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   ProgressDisplay progress(tty);
   if (!a.quiet) options.on_progress = std::ref(progress);
   lwm::RunReport report = lwm::run_unit(host, config, options);
-  if (!report.program.ok) std::printf("program: %s\n", report.program.error.c_str());
+  if (!report.program.ok && !report.program.error.empty())  // a learner-only pipeline has no program
+    std::printf("program: %s\n", report.program.error.c_str());
   if (!report.episodes.empty())
     std::printf("\nworld model: %s\n", report.program.world_model_label.c_str());
   std::printf("\n%s", lwm::summary_table(report).c_str());

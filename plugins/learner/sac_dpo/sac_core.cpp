@@ -1,0 +1,510 @@
+#include "sac_core.hpp"
+
+#include <lwm/error.hpp>
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <dlfcn.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+namespace lwm::sac {
+
+namespace {
+
+constexpr double kLog2 = 0.69314718055994530942;
+constexpr double kHalfLog2Pi = 0.91893853320467274178;
+
+}  // namespace
+
+void set_threads(int n) {
+  torch::set_num_threads(n);
+  // OpenBLAS keeps its own pool, which torch::set_num_threads does not reach; left alone it runs
+  // these small GEMMs on every core, slower than on one (docs/learning.md).
+  using SetThreads = void (*)(int);
+  for (const char* lib : {"libopenblas.so.0", "libblas.so.3"}) {
+    void* h = ::dlopen(lib, RTLD_NOW | RTLD_NOLOAD);
+    if (h == nullptr) continue;
+    auto f = reinterpret_cast<SetThreads>(::dlsym(h, "openblas_set_num_threads"));
+    if (f != nullptr) f(n);
+    ::dlclose(h);
+  }
+}
+
+// ---- distribution maths ----
+
+torch::Tensor log1m_tanh_sq(const torch::Tensor& u) {
+  return 2.0 * (kLog2 - u - torch::nn::functional::softplus(-2.0 * u));
+}
+
+torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mu, const torch::Tensor& log_std) {
+  const torch::Tensor z = (u - mu) * torch::exp(-log_std);
+  return (-0.5 * z * z - log_std - kHalfLog2Pi).sum(-1);
+}
+
+torch::Tensor squashed_log_prob(const torch::Tensor& u, const torch::Tensor& mu, const torch::Tensor& log_std) {
+  return gaussian_log_prob(u, mu, log_std) - log1m_tanh_sq(u).sum(-1);
+}
+
+torch::Tensor gaussian_kl(const torch::Tensor& mu_p, const torch::Tensor& log_std_p, const torch::Tensor& mu_q,
+                          const torch::Tensor& log_std_q) {
+  const torch::Tensor var_ratio = torch::exp(2.0 * (log_std_p - log_std_q));
+  const torch::Tensor d = (mu_p - mu_q) * torch::exp(-log_std_q);
+  return (log_std_q - log_std_p + 0.5 * (var_ratio + d * d) - 0.5).sum(-1);
+}
+
+torch::Tensor atanh_clipped(const torch::Tensor& y, double clip) {
+  return torch::atanh(y.clamp(-clip, clip));
+}
+
+torch::Tensor td_target(const torch::Tensor& reward, const torch::Tensor& no_bootstrap,
+                        const torch::Tensor& next_value, double gamma) {
+  return reward + gamma * (1.0 - no_bootstrap) * next_value;
+}
+
+torch::Tensor alpha_loss(const torch::Tensor& log_alpha, const torch::Tensor& log_prob, double target_entropy) {
+  return -(log_alpha * (log_prob + target_entropy).detach()).mean();
+}
+
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau) {
+  torch::NoGradGuard no_grad;
+  const auto t = target.parameters();
+  const auto s = source.parameters();
+  if (t.size() != s.size()) throw Error("polyak_update: the modules have different layouts");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!t[i].sizes().equals(s[i].sizes())) throw Error("polyak_update: the modules have different layouts");
+    if (tau >= 1.0) t[i].copy_(s[i]);
+    else t[i].mul_(1.0 - tau).add_(s[i], tau);
+  }
+}
+
+bool bootstraps(const Transition& t, bool success_is_terminal) {
+  if (!t.terminated) return true;
+  return t.success && !success_is_terminal;
+}
+
+// ---- networks ----
+
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers) {
+  torch::nn::Sequential net;
+  int width = in;
+  for (int l = 0; l < layers; ++l) {
+    net->push_back(torch::nn::Linear(width, hidden));
+    net->push_back(torch::nn::ReLU());
+    width = hidden;
+  }
+  net->push_back(torch::nn::Linear(width, out));
+  return net;
+}
+
+void init_mlp(torch::nn::Sequential& net, at::Generator& gen) {
+  torch::NoGradGuard no_grad;
+  for (const auto& m : net->children()) {
+    auto* lin = m->as<torch::nn::Linear>();
+    if (lin == nullptr) continue;
+    const double bound = 1.0 / std::sqrt(static_cast<double>(lin->weight.size(1)));
+    lin->weight.uniform_(-bound, bound, gen);
+    lin->bias.uniform_(-bound, bound, gen);
+  }
+}
+
+GaussianActorImpl::GaussianActorImpl(int obs_dim, int act_dim_, int hidden, int layers, double lo, double hi)
+    : act_dim(act_dim_), log_std_min(lo), log_std_max(hi) {
+  net = register_module("net", make_mlp(obs_dim, 2 * act_dim, hidden, layers));
+}
+
+std::pair<torch::Tensor, torch::Tensor> GaussianActorImpl::forward(const torch::Tensor& obs) {
+  const torch::Tensor out = net->forward(obs);
+  torch::Tensor mu = out.narrow(-1, 0, act_dim);
+  // A smooth squash into [min, max] keeps gradients alive at the bounds (a clamp would not).
+  torch::Tensor log_std =
+      log_std_min + 0.5 * (log_std_max - log_std_min) * (torch::tanh(out.narrow(-1, act_dim, act_dim)) + 1.0);
+  return {mu, log_std};
+}
+
+TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers) {
+  q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers));
+  q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers));
+}
+
+std::pair<torch::Tensor, torch::Tensor> TwinCriticImpl::forward(const torch::Tensor& obs, const torch::Tensor& act) {
+  const torch::Tensor x = torch::cat({obs, act}, -1);
+  return {q1->forward(x).squeeze(-1), q2->forward(x).squeeze(-1)};
+}
+
+torch::Tensor TwinCriticImpl::min_q(const torch::Tensor& obs, const torch::Tensor& act) {
+  auto [a, b] = forward(obs, act);
+  return torch::min(a, b);
+}
+
+PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::Generator& gen) {
+  PolicySample s;
+  std::tie(s.mu, s.log_std) = actor->forward(obs);
+  const torch::Tensor eps = torch::randn(s.mu.sizes(), gen, s.mu.options());
+  s.u = s.mu + torch::exp(s.log_std) * eps;
+  s.action = torch::tanh(s.u);
+  s.log_prob = squashed_log_prob(s.u, s.mu, s.log_std);
+  return s;
+}
+
+torch::Tensor to_tensor(const Eigen::VectorXd& v) {
+  torch::Tensor t = torch::empty({static_cast<long>(v.size())}, torch::kFloat32);
+  float* p = t.data_ptr<float>();
+  for (Eigen::Index i = 0; i < v.size(); ++i) p[i] = static_cast<float>(v[i]);
+  return t;
+}
+
+// ---- replay buffers ----
+
+ReplayBuffer::ReplayBuffer(int obs_dim, int act_dim, long capacity)
+    : obs_dim_(obs_dim), act_dim_(act_dim), capacity_(capacity) {
+  if (capacity < 1) throw Error("replay buffer: capacity must be at least 1");
+  obs_ = torch::zeros({capacity, obs_dim});
+  act_ = torch::zeros({capacity, act_dim});
+  reward_ = torch::zeros({capacity});
+  next_obs_ = torch::zeros({capacity, obs_dim});
+  no_bootstrap_ = torch::zeros({capacity});
+}
+
+void ReplayBuffer::add(const Eigen::VectorXd& obs, const Eigen::VectorXd& act, double reward,
+                       const Eigen::VectorXd& next_obs, bool no_bootstrap) {
+  if (obs.size() != obs_dim_ || next_obs.size() != obs_dim_ || act.size() != act_dim_)
+    throw Error("replay buffer: a transition has the wrong size (obs " + std::to_string(obs.size()) + ", action " +
+                std::to_string(act.size()) + "; expected " + std::to_string(obs_dim_) + ", " +
+                std::to_string(act_dim_) + ")");
+  const long i = next_;
+  float* o = obs_.data_ptr<float>() + i * obs_dim_;
+  float* n = next_obs_.data_ptr<float>() + i * obs_dim_;
+  for (int k = 0; k < obs_dim_; ++k) {
+    o[k] = static_cast<float>(obs[k]);
+    n[k] = static_cast<float>(next_obs[k]);
+  }
+  float* a = act_.data_ptr<float>() + i * act_dim_;
+  for (int k = 0; k < act_dim_; ++k) a[k] = static_cast<float>(std::clamp(act[k], -1.0, 1.0));
+  reward_.data_ptr<float>()[i] = static_cast<float>(reward);
+  no_bootstrap_.data_ptr<float>()[i] = no_bootstrap ? 1.0f : 0.0f;
+  next_ = (next_ + 1) % capacity_;
+  size_ = std::min(size_ + 1, capacity_);
+}
+
+Batch ReplayBuffer::gather(const torch::Tensor& index) const {
+  return {obs_.index_select(0, index), act_.index_select(0, index), reward_.index_select(0, index),
+          next_obs_.index_select(0, index), no_bootstrap_.index_select(0, index)};
+}
+
+Batch ReplayBuffer::sample(long n, at::Generator& gen) const {
+  if (size_ == 0) throw Error("replay buffer: sampling from an empty buffer");
+  return gather(torch::randint(size_, {n}, gen, torch::kLong));
+}
+
+Batch ReplayBuffer::all() const {
+  return {obs_.narrow(0, 0, size_), act_.narrow(0, 0, size_), reward_.narrow(0, 0, size_),
+          next_obs_.narrow(0, 0, size_), no_bootstrap_.narrow(0, 0, size_)};
+}
+
+void ReplayBuffer::save(torch::serialize::OutputArchive& ar) const {
+  ar.write("obs_dim", c10::IValue(static_cast<int64_t>(obs_dim_)));
+  ar.write("act_dim", c10::IValue(static_cast<int64_t>(act_dim_)));
+  ar.write("capacity", c10::IValue(static_cast<int64_t>(capacity_)));
+  ar.write("size", c10::IValue(static_cast<int64_t>(size_)));
+  ar.write("next", c10::IValue(static_cast<int64_t>(next_)));
+  ar.write("obs", obs_.narrow(0, 0, size_).clone(), true);
+  ar.write("act", act_.narrow(0, 0, size_).clone(), true);
+  ar.write("reward", reward_.narrow(0, 0, size_).clone(), true);
+  ar.write("next_obs", next_obs_.narrow(0, 0, size_).clone(), true);
+  ar.write("no_bootstrap", no_bootstrap_.narrow(0, 0, size_).clone(), true);
+}
+
+void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
+  c10::IValue v;
+  auto integer = [&](const char* key) {
+    ar.read(key, v);
+    return v.toInt();
+  };
+  if (integer("obs_dim") != obs_dim_ || integer("act_dim") != act_dim_)
+    throw Error("replay buffer: the checkpoint's buffer has other observation or action sizes");
+  const long capacity = integer("capacity"), size = integer("size"), next = integer("next");
+  *this = ReplayBuffer(obs_dim_, act_dim_, capacity);
+  size_ = size;
+  next_ = next;
+  auto fill = [&](const char* key, torch::Tensor& dst) {
+    torch::Tensor t;
+    ar.read(key, t, true);
+    dst.narrow(0, 0, size_).copy_(t);
+  };
+  fill("obs", obs_);
+  fill("act", act_);
+  fill("reward", reward_);
+  fill("next_obs", next_obs_);
+  fill("no_bootstrap", no_bootstrap_);
+}
+
+// ---- the agent ----
+
+Method parse_method(const std::string& name) {
+  if (name == "sac") return Method::Sac;
+  if (name == "dpo") return Method::Dpo;
+  if (name == "bc") return Method::Bc;
+  throw Error("learner/sac_dpo: method '" + name + "' is not one of sac, dpo, bc");
+}
+
+std::string method_name(Method m) {
+  switch (m) {
+    case Method::Sac: return "sac";
+    case Method::Dpo: return "dpo";
+    case Method::Bc: return "bc";
+  }
+  return "?";
+}
+
+Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl>(c.seed)), config_(c) {
+  actor = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
+  expert = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
+  critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
+  critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
+  init_mlp(actor->net, gen);
+  init_mlp(expert->net, gen);
+  init_mlp(critic->q1, gen);
+  init_mlp(critic->q2, gen);
+  polyak_update(*critic_target, *critic, 1.0);
+  for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
+  log_alpha = torch::full({1}, std::log(c.alpha_init)).set_requires_grad(true);
+  actor_opt_ = std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(c.lr));
+  critic_opt_ = std::make_unique<torch::optim::Adam>(critic->parameters(), torch::optim::AdamOptions(c.lr));
+  alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha},
+                                                    torch::optim::AdamOptions(c.lr));
+}
+
+double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
+
+double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip) {
+  const long n = demos.size();
+  if (n == 0 || epochs <= 0) return 0.0;
+  const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
+  torch::optim::Adam opt(expert->parameters(), torch::optim::AdamOptions(config_.lr));
+  double last = 0.0;
+  for (int e = 0; e < epochs; ++e) {
+    const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
+    double sum = 0.0;
+    long seen = 0;
+    for (long start = 0; start < n; start += batch) {
+      const long len = std::min<long>(batch, n - start);
+      const torch::Tensor idx = perm.narrow(0, start, len);
+      auto [mu, log_std] = expert->forward(demos.obs.index_select(0, idx));
+      const torch::Tensor nll = -gaussian_log_prob(target_u.index_select(0, idx), mu, log_std).mean();
+      opt.zero_grad();
+      nll.backward();
+      opt.step();
+      sum += nll.item<double>() * static_cast<double>(len);
+      seen += len;
+    }
+    last = sum / static_cast<double>(seen);
+  }
+  return last;
+}
+
+void Agent::actor_from_expert() {
+  torch::NoGradGuard no_grad;
+  const auto src = expert->parameters();
+  const auto dst = actor->parameters();
+  for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
+}
+
+torch::Tensor Agent::td_targets(const Batch& b) {
+  torch::NoGradGuard no_grad;
+  const PolicySample next = sample_policy(actor, b.next_obs, gen);
+  const torch::Tensor v = critic_target->min_q(b.next_obs, next.action) - log_alpha.exp() * next.log_prob;
+  return td_target(b.reward, b.no_bootstrap, v, config_.gamma);
+}
+
+double Agent::critic_step(const Batch& b) {
+  const torch::Tensor y = td_targets(b);
+  auto [q1, q2] = critic->forward(b.obs, b.act);
+  const torch::Tensor loss = torch::mse_loss(q1, y) + torch::mse_loss(q2, y);
+  critic_opt_->zero_grad();
+  loss.backward();
+  critic_opt_->step();
+  return loss.item<double>();
+}
+
+torch::Tensor Agent::regulariser(const Batch& b, const Batch* demos, const PolicySample& pi, bool gated,
+                                 double& active) {
+  active = 1.0;
+  if (config_.method == Method::Dpo) {
+    torch::Tensor mu_e, log_std_e, mask;
+    {
+      torch::NoGradGuard no_grad;
+      std::tie(mu_e, log_std_e) = expert->forward(b.obs);
+      if (gated) {
+        // On where the critic prefers the expert's mean action to the actor's (a Q-filter).
+        mask = (critic->min_q(b.obs, torch::tanh(mu_e)) >= critic->min_q(b.obs, torch::tanh(pi.mu.detach())))
+                   .to(torch::kFloat32);
+        active = mask.mean().item<double>();
+      }
+    }
+    const torch::Tensor kl = gaussian_kl(pi.mu, pi.log_std, mu_e, log_std_e);
+    return gated ? (mask * kl).mean() : kl.mean();
+  }
+  if (config_.method == Method::Bc && demos != nullptr && demos->size() > 0) {
+    auto [mu_d, log_std_d] = actor->forward(demos->obs);
+    const torch::Tensor pred = torch::tanh(mu_d);
+    const torch::Tensor se = (pred - demos->act).pow(2).sum(-1);
+    if (!gated) return se.mean();
+    torch::Tensor mask;
+    {
+      torch::NoGradGuard no_grad;
+      mask = (critic->min_q(demos->obs, demos->act) >= critic->min_q(demos->obs, pred.detach())).to(torch::kFloat32);
+      active = mask.mean().item<double>();
+    }
+    return (mask * se).mean();
+  }
+  return torch::zeros({}, torch::kFloat32);
+}
+
+UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight, bool gated) {
+  UpdateStats st;
+  st.critic_loss = critic_step(b);
+
+  for (auto& p : critic->parameters()) p.set_requires_grad(false);
+  const PolicySample pi = sample_policy(actor, b.obs, gen);
+  const torch::Tensor q = critic->min_q(b.obs, pi.action);
+  const torch::Tensor alpha = log_alpha.exp().detach();
+  torch::Tensor loss = (alpha * pi.log_prob - q).mean();
+  if (config_.method != Method::Sac) {
+    double active = 1.0;
+    const torch::Tensor reg = regulariser(b, demos, pi, gated, active);
+    st.reg = reg.item<double>();
+    st.reg_active = active;
+    if (gated && active > 0) st.reg /= active;  // the mean over the samples that were let through
+    if (reg_weight > 0) loss = loss + reg_weight * reg;
+  }
+  actor_opt_->zero_grad();
+  loss.backward();
+  actor_opt_->step();
+  for (auto& p : critic->parameters()) p.set_requires_grad(true);
+
+  const torch::Tensor a_loss = alpha_loss(log_alpha, pi.log_prob.detach(), config_.target_entropy);
+  alpha_opt_->zero_grad();
+  a_loss.backward();
+  alpha_opt_->step();
+
+  polyak_update(*critic_target, *critic, config_.tau);
+
+  st.actor_loss = loss.item<double>();
+  st.alpha = alpha.item<double>();
+  st.entropy = -pi.log_prob.mean().item<double>();
+  st.q = q.mean().item<double>();
+  return st;
+}
+
+Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
+  torch::NoGradGuard no_grad;
+  auto [mu, log_std] = actor->forward(to_tensor(obs).unsqueeze(0));
+  torch::Tensor a = deterministic ? torch::tanh(mu)
+                                  : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
+  a = a.squeeze(0).contiguous();
+  Eigen::VectorXd out(a.size(0));
+  const float* p = a.data_ptr<float>();
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = p[i];
+  return out;
+}
+
+void Agent::save(torch::serialize::OutputArchive& ar) {
+  auto module = [&](const char* key, torch::nn::Module& m) {
+    torch::serialize::OutputArchive sub;
+    m.save(sub);
+    ar.write(key, sub);
+  };
+  auto optimizer = [&](const char* key, torch::optim::Optimizer& o) {
+    torch::serialize::OutputArchive sub;
+    o.save(sub);
+    ar.write(key, sub);
+  };
+  module("actor", *actor);
+  module("expert", *expert);
+  module("critic", *critic);
+  module("critic_target", *critic_target);
+  optimizer("actor_opt", *actor_opt_);
+  optimizer("critic_opt", *critic_opt_);
+  optimizer("alpha_opt", *alpha_opt_);
+  ar.write("log_alpha", log_alpha.detach().clone(), true);
+  ar.write("rng", gen.get_state(), true);
+}
+
+void Agent::load(torch::serialize::InputArchive& ar) {
+  auto module = [&](const char* key, torch::nn::Module& m) {
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    m.load(sub);
+  };
+  auto optimizer = [&](const char* key, torch::optim::Optimizer& o) {
+    torch::serialize::InputArchive sub;
+    ar.read(key, sub);
+    o.load(sub);
+  };
+  module("actor", *actor);
+  module("expert", *expert);
+  module("critic", *critic);
+  module("critic_target", *critic_target);
+  for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
+  optimizer("actor_opt", *actor_opt_);
+  optimizer("critic_opt", *critic_opt_);
+  optimizer("alpha_opt", *alpha_opt_);
+  torch::Tensor la, rng;
+  ar.read("log_alpha", la, true);
+  {
+    torch::NoGradGuard no_grad;
+    log_alpha.copy_(la);
+  }
+  ar.read("rng", rng, true);
+  gen.set_state(rng);
+}
+
+// ---- export ----
+
+void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
+                  const Eigen::VectorXd& high, const std::filesystem::path& file) {
+  c10::Dict<std::string, torch::Tensor> state;
+  for (const auto& p : actor.named_parameters()) state.insert(p.key(), p.value().detach().clone());
+  c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
+  d.insert("format", std::string("lwm-actor-1"));
+  d.insert("obs_dim", static_cast<int64_t>(c.obs_dim));
+  d.insert("act_dim", static_cast<int64_t>(c.act_dim));
+  d.insert("hidden", static_cast<int64_t>(c.hidden));
+  d.insert("layers", static_cast<int64_t>(c.layers));
+  d.insert("log_std_min", actor.log_std_min);
+  d.insert("log_std_max", actor.log_std_max);
+  d.insert("action_low", torch::from_blob(const_cast<double*>(low.data()), {low.size()}, torch::kFloat64).clone());
+  d.insert("action_high", torch::from_blob(const_cast<double*>(high.data()), {high.size()}, torch::kFloat64).clone());
+  d.insert("state_dict", state);
+  const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw Error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+GaussianActor import_actor(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error("cannot read " + file.string());
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const c10::IValue v = torch::pickle_load(bytes);
+  const auto d = v.toGenericDict();
+  if (d.at("format").toStringRef() != "lwm-actor-1") throw Error(file.string() + " is not an lwm actor");
+  GaussianActor actor(static_cast<int>(d.at("obs_dim").toInt()), static_cast<int>(d.at("act_dim").toInt()),
+                      static_cast<int>(d.at("hidden").toInt()), static_cast<int>(d.at("layers").toInt()),
+                      d.at("log_std_min").toDouble(), d.at("log_std_max").toDouble());
+  const auto state = d.at("state_dict").toGenericDict();
+  torch::NoGradGuard no_grad;
+  for (auto& p : actor->named_parameters()) p.value().copy_(state.at(p.key()).toTensor());
+  return actor;
+}
+
+}  // namespace lwm::sac

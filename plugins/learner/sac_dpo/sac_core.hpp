@@ -1,0 +1,199 @@
+#pragma once
+// The numerical core of learner/sac_dpo on libtorch: distribution maths of tanh-squashed diagonal
+// Gaussians, the actor and twin-critic networks, the replay buffers, and one agent that runs
+// behaviour cloning (the expert π^E, paper eq. 3), SAC updates and the distillation term
+// γ·KL(π‖π^E) (paper eq. 4-5). Everything random draws from the agent's own torch generator, so a
+// run is a function of its seed and can be checkpointed and resumed bit for bit.
+//
+// Conventions: actions here are the task's action box mapped affinely onto [-1, 1] ("normalised");
+// a = tanh(u) with u the pre-tanh Gaussian sample, kept from sampling (never recomputed by atanh).
+// Log-densities are with respect to the normalised action.
+#include <lwm/stage.hpp>
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+
+namespace lwm::sac {
+
+/// Threads of torch's intra-op pool and of OpenBLAS (process-wide).
+void set_threads(int n);
+
+// ---- distribution maths; every function sums over the last dimension ----
+
+/// log(1 − tanh²u) in the stable form 2·(log 2 − u − softplus(−2u)): exact for any u (no ε).
+torch::Tensor log1m_tanh_sq(const torch::Tensor& u);
+/// log N(u; μ, σ²) of a diagonal Gaussian, σ = exp(log_std).
+torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mu, const torch::Tensor& log_std);
+/// log-density of a = tanh(u) when u ~ N(μ, σ²): change of variables, log N(u) − log(1 − tanh²u).
+torch::Tensor squashed_log_prob(const torch::Tensor& u, const torch::Tensor& mu, const torch::Tensor& log_std);
+/// KL(p ‖ q) of two diagonal Gaussians in closed form. Because tanh is a bijection shared by the
+/// actor and the expert, this is also the KL of the squashed policies.
+torch::Tensor gaussian_kl(const torch::Tensor& mu_p, const torch::Tensor& log_std_p,
+                          const torch::Tensor& mu_q, const torch::Tensor& log_std_q);
+/// atanh(clamp(y, −clip, clip)): pre-tanh targets for demonstration actions (clip < 1).
+torch::Tensor atanh_clipped(const torch::Tensor& y, double clip);
+/// r + γ·(1 − no_bootstrap)·next_value. Truncation by the horizon bootstraps (no_bootstrap = 0).
+torch::Tensor td_target(const torch::Tensor& reward, const torch::Tensor& no_bootstrap,
+                        const torch::Tensor& next_value, double gamma);
+/// The entropy-coefficient loss on log α: −log α · (log π + target_entropy), log π detached.
+/// Its gradient is negative (α rises) when the entropy −log π is below the target.
+torch::Tensor alpha_loss(const torch::Tensor& log_alpha, const torch::Tensor& log_prob, double target_entropy);
+/// target ← (1 − τ)·target + τ·source, parameter by parameter (the modules share a layout).
+void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+
+/// Whether the TD target of a recorded transition bootstraps from its next observation: a
+/// horizon cut does; a task termination or a physics fault does not; an episode ended by the
+/// success rule does unless `success_is_terminal` (the Meta-World MDP goes on after success; the
+/// runner only stops early to save steps).
+bool bootstraps(const Transition& t, bool success_is_terminal);
+
+// ---- networks ----
+
+/// An MLP in → hidden (× layers, ReLU) → out, registered as a Sequential.
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers);
+/// Re-initialises every Linear of `net` from `gen` (PyTorch's default uniform ±1/√fan_in for
+/// weights and biases), so initial weights depend on the run seed only.
+void init_mlp(torch::nn::Sequential& net, at::Generator& gen);
+
+/// obs → (μ, log σ) of the pre-tanh Gaussian; log σ is squashed smoothly into [min, max].
+struct GaussianActorImpl : torch::nn::Module {
+  GaussianActorImpl(int obs_dim, int act_dim, int hidden, int layers, double log_std_min, double log_std_max);
+  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs);
+  torch::nn::Sequential net{nullptr};
+  int act_dim;
+  double log_std_min, log_std_max;
+};
+TORCH_MODULE(GaussianActor);
+
+/// Two independent Q networks on concat(obs, action).
+struct TwinCriticImpl : torch::nn::Module {
+  TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers);
+  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs, const torch::Tensor& act);
+  torch::Tensor min_q(const torch::Tensor& obs, const torch::Tensor& act);
+  torch::nn::Sequential q1{nullptr}, q2{nullptr};
+};
+TORCH_MODULE(TwinCritic);
+
+struct PolicySample {
+  torch::Tensor mu, log_std;  ///< the pre-tanh Gaussian
+  torch::Tensor u;            ///< the reparameterised pre-tanh sample
+  torch::Tensor action;       ///< tanh(u), normalised
+  torch::Tensor log_prob;     ///< exact log-density of `action`, shape [B]
+};
+/// Reparameterised sample u = μ + σ·ε, ε from `gen`.
+PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::Generator& gen);
+
+// ---- replay buffers ----
+
+struct Batch {
+  torch::Tensor obs, act, reward, next_obs, no_bootstrap;  ///< float32; act normalised
+  long size() const { return obs.defined() ? obs.size(0) : 0; }
+};
+
+/// A ring buffer of transitions in preallocated float32 tensors.
+class ReplayBuffer {
+ public:
+  ReplayBuffer(int obs_dim, int act_dim, long capacity);
+  /// `act` is normalised to [-1, 1] (clipped here, as the task clips).
+  void add(const Eigen::VectorXd& obs, const Eigen::VectorXd& act, double reward,
+           const Eigen::VectorXd& next_obs, bool no_bootstrap);
+  long size() const { return size_; }
+  long capacity() const { return capacity_; }
+  /// `n` transitions drawn uniformly with replacement.
+  Batch sample(long n, at::Generator& gen) const;
+  /// The rows `index` (int64) of the stored transitions.
+  Batch gather(const torch::Tensor& index) const;
+  Batch all() const;
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
+
+ private:
+  int obs_dim_, act_dim_;
+  long capacity_, size_ = 0, next_ = 0;
+  torch::Tensor obs_, act_, reward_, next_obs_, no_bootstrap_;
+};
+
+// ---- the agent ----
+
+enum class Method { Sac, Dpo, Bc };
+Method parse_method(const std::string& name);  ///< "sac" | "dpo" | "bc"; throws lwm::Error
+std::string method_name(Method m);
+
+struct AgentConfig {
+  int obs_dim = 0, act_dim = 0;
+  int hidden = 256, layers = 2;
+  double lr = 3e-4, gamma = 0.99, tau = 0.005;
+  double alpha_init = 1.0;
+  double target_entropy = 0.0;  ///< usually −act_dim
+  double log_std_min = -5.0, log_std_max = 2.0;
+  /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;
+  /// the KL then pulls π's σ there too, which must not fight the entropy target (docs/learning.md).
+  double expert_log_std_min = -2.0;
+  Method method = Method::Dpo;
+  std::uint64_t seed = 0;
+};
+
+/// What one update measured (means over the batch).
+struct UpdateStats {
+  double critic_loss = 0, actor_loss = 0, alpha = 0, entropy = 0, q = 0;
+  double reg = 0;          ///< the KL (dpo) or the BC loss (bc) before weighting
+  double reg_active = 0;   ///< fraction of samples the gate let through (1 without a gate)
+};
+
+class Agent {
+ public:
+  explicit Agent(const AgentConfig& config);
+  const AgentConfig& config() const { return config_; }
+
+  /// Behaviour cloning of the expert by maximum likelihood of the pre-tanh targets atanh(clip(a))
+  /// (the tanh Jacobian term is constant in the parameters), Adam at the agent's lr, minibatches
+  /// of `batch` drawn as shuffled epochs. Returns the mean negative log-likelihood of the last epoch.
+  double train_expert(const Batch& demos, int epochs, int batch, double action_clip);
+  /// The actor starts as a copy of the expert: the same μ; its log σ maps the same raw output
+  /// through the actor's own bounds.
+  void actor_from_expert();
+
+  /// One critic step on `batch` (TD targets from the target critic and the current actor).
+  double critic_step(const Batch& batch);
+  /// The soft TD targets of `batch`: r + γ(1 − no_bootstrap)(min Q_targ(s', a') − α log π(a'|s')).
+  torch::Tensor td_targets(const Batch& batch);
+  /// One full SAC update: critic, actor (+ reg_weight × the method's regulariser, gated per
+  /// sample when `gated`), entropy coefficient, Polyak averaging of the target critic.
+  /// `demos` is a batch from D_p (used by method bc).
+  UpdateStats update(const Batch& batch, const Batch* demos, double reg_weight, bool gated);
+
+  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample.
+  Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
+  double alpha() const;
+
+  void save(torch::serialize::OutputArchive& archive);
+  void load(torch::serialize::InputArchive& archive);
+
+  GaussianActor actor{nullptr}, expert{nullptr};
+  TwinCritic critic{nullptr}, critic_target{nullptr};
+  torch::Tensor log_alpha;
+  at::Generator gen;
+
+ private:
+  torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi, bool gated,
+                            double& active);
+  AgentConfig config_;
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_;
+};
+
+/// Converts Eigen observations/actions to a float32 row tensor.
+torch::Tensor to_tensor(const Eigen::VectorXd& v);
+
+/// The actor as a plain dict for Python: {"format", "obs_dim", "act_dim", "hidden", "layers",
+/// "log_std_min", "log_std_max", "action_low", "action_high", "state_dict": {name: tensor}},
+/// written with torch::pickle_save (Python: torch.load(path)).
+void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
+                  const Eigen::VectorXd& action_high, const std::filesystem::path& file);
+/// Reads an exported actor back (torch::pickle_load) into a new module.
+GaussianActor import_actor(const std::filesystem::path& file);
+
+}  // namespace lwm::sac

@@ -1,0 +1,61 @@
+// learner/sac_dpo: the paper's learning stage. A BC expert π^E on the planner's demonstrations
+// D_p and a SAC actor π trained with −γ·KL(π‖π^E) (method dpo), plain SAC (sac), or SAC plus a BC
+// loss on D_p (bc, the paper's ablation). This file holds the manifest only; libtorch code lives
+// in sac_core.cpp and sac_learner.cpp.
+#include "sac_learner.hpp"
+
+#include <lwm/error.hpp>
+
+namespace {
+
+class SacDpoLearner final : public lwm::Learner {
+ public:
+  SacDpoLearner(const lwm::Params& p, const lwm::HostContext&) : options_(lwm::sac::parse_options(p)) {}
+
+  lwm::LearnResult learn(const lwm::LearnRequest& request) override {
+    try {
+      return lwm::sac::learn(options_, request);
+    } catch (const std::exception& e) {
+      lwm::LearnResult r;
+      r.error = std::string("learner/sac_dpo: ") + e.what();
+      return r;
+    }
+  }
+
+ private:
+  lwm::sac::LearnerOptions options_;
+};
+
+}  // namespace
+
+LWM_PLUGIN(SacDpoLearner, "learner", "sac_dpo", "1.0.0",
+           "SAC with a BC expert and the distillation term -gamma*KL(pi||pi_E) (LWM-DPO), on libtorch",
+           {"method", "string", "dpo", "sac (plain SAC) | dpo (SAC + kl_weight*KL(pi||pi_E)) | bc (SAC + kl_weight*BC loss on D_p)"},
+           {"hidden", "int", "256", "units per hidden layer (actor, expert and critics)"},
+           {"layers", "int", "2", "hidden layers"},
+           {"lr", "double", "3e-4", "Adam learning rate of actor, critics, entropy coefficient and the BC expert"},
+           {"batch", "int", "256", "minibatch size (SAC updates and BC)"},
+           {"gamma", "double", "0.99", "discount"},
+           {"tau", "double", "0.005", "Polyak rate of the target critics"},
+           {"learning_starts", "int", "1000", "the learner's first N environment steps take uniform random actions and make no updates"},
+           {"utd", "double", "1", "gradient updates per environment step (fractions allowed)"},
+           {"kl_weight", "double", "0.1", "gamma of the distillation term (dpo), or the BC-loss weight (bc)"},
+           {"kl_schedule", "string", "constant", "constant | linear-decay (to 0 over kl_decay_steps) | gated (per sample, on where Q(s, pi_E) >= Q(s, pi))"},
+           {"kl_decay_steps", "int", "0", "linear-decay: learner steps until the weight is 0 (0: the whole budget)"},
+           {"bc_epochs", "int", "1000", "epochs of behaviour cloning of the expert on D_p"},
+           {"critic_warmup_steps", "int", "1000", "critic-only updates on D_p before the first environment step (with demonstrations)"},
+           {"eval_every", "int", "1000", "environment steps between evaluations of the deterministic policy (0: first and last only)"},
+           {"eval_episodes", "int", "10", "episodes per evaluation, on fixed seeds derived from the run seed"},
+           {"checkpoint_every", "int", "1000", "learner steps between checkpoints (0: only at the end)"},
+           {"threads", "int", "1", "torch and BLAS threads (1 is fastest at these sizes and deterministic)"},
+           {"seed", "int", "-1", "seed of the networks, sampling and the learner's episodes (-1: the run seed)"},
+           {"alpha_init", "double", "1", "initial entropy coefficient (tuned automatically towards target_entropy)"},
+           {"target_entropy", "string", "auto", "entropy target: auto (-dim A) or a number"},
+           {"log_std_min", "double", "-5", "lower bound of the actor's pre-tanh log sigma"},
+           {"log_std_max", "double", "2", "upper bound of the pre-tanh log sigma (actor and expert)"},
+           {"expert_log_std_min", "double", "-2", "lower bound of the expert's log sigma: the KL pulls pi's sigma towards it, keep it compatible with target_entropy"},
+           {"actor_from_expert", "bool", "true", "dpo/bc with demonstrations: the actor starts as a copy of the BC expert"},
+           {"terminate_on_success", "bool", "true", "the learner's own and evaluation episodes end at the first success"},
+           {"success_is_terminal", "bool", "false", "a success-ended step is terminal for the TD target (default: bootstrap, the task goes on after success)"},
+           {"bc_action_clip", "double", "0.995", "demonstration actions are clipped to +-this before atanh (BC targets)"},
+           {"buffer_size", "int", "1000000", "replay buffer capacity (transitions)"});

@@ -1,0 +1,502 @@
+#include "sac_learner.hpp"
+
+#include "sac_core.hpp"
+
+#include <lwm/episode_runner.hpp>
+#include <lwm/error.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace lwm::sac {
+
+namespace {
+
+// Episode-seed index ranges, apart from the planner's (0, 1, ...): the learner's own episodes and
+// the fixed evaluation set, both functions of the run seed only.
+constexpr int kTrainSeedBase = 1000000;
+constexpr int kEvalSeedBase = 2000000;
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-1";
+
+/// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
+struct Env {
+  Task& task;
+  Eigen::VectorXd low, high;
+  int horizon = 0;
+  bool terminate_on_success = true;
+
+  Eigen::VectorXd to_box(const Eigen::VectorXd& a) const {
+    return low + (a.array() + 1.0).matrix().cwiseProduct(high - low) * 0.5;
+  }
+  Eigen::VectorXd to_unit(const Eigen::VectorXd& a) const {
+    Eigen::VectorXd y = (2.0 * a - low - high).cwiseQuotient(high - low);
+    return y.cwiseMax(-1.0).cwiseMin(1.0);
+  }
+  bool ends(const StepResult& r, long length) const {
+    return r.terminated || r.truncated || r.physics_fault || (horizon > 0 && length >= horizon) ||
+           (r.success && terminate_on_success);
+  }
+};
+
+/// Everything of the loop that a checkpoint must carry besides the agent and the buffers.
+struct LoopState {
+  long step = 0;      ///< learner environment steps done
+  long updates = 0;
+  double credit = 0;  ///< fractional updates owed (utd < 1 or non-integer)
+  long episode = 0;   ///< index of the current (or next) training episode
+  bool in_episode = false;
+  bool ep_success = false;
+  double ep_return = 0;
+  long ep_length = 0;
+  std::vector<Eigen::VectorXd> actions;  ///< this episode's actions, to rebuild the task's state
+  Eigen::VectorXd obs;
+  long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
+  double bc_nll = 0, warmup_loss = 0;
+  long warmup_updates = 0;
+  UpdateStats last;
+  std::vector<LearningCurvePoint> curve;
+};
+
+LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps) {
+  LearningCurvePoint p;
+  p.env_steps = env_steps;
+  for (int i = 0; i < episodes; ++i) {
+    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kEvalSeedBase + i));
+    bool success = false;
+    double ret = 0;
+    long len = 0;
+    for (;;) {
+      const StepResult r = env.task.step(env.to_box(agent.act(obs, true)));
+      ret += r.reward;
+      ++len;
+      success = success || r.success;
+      obs = r.obs;
+      if (env.ends(r, len)) break;
+    }
+    p.success_rate += success ? 1.0 : 0.0;
+    p.mean_return += ret;
+    p.mean_length += static_cast<double>(len);
+  }
+  if (episodes > 0) {
+    p.success_rate /= episodes;
+    p.mean_return /= episodes;
+    p.mean_length /= episodes;
+  }
+  return p;
+}
+
+/// Puts the task back into the state of the unfinished training episode by replaying its actions
+/// from its seed (tasks are deterministic), after an evaluation or when resuming.
+void restore_episode(const Env& env, std::uint64_t seed, LoopState& st) {
+  if (!st.in_episode) return;
+  Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
+  for (const auto& a : st.actions) obs = env.task.step(env.to_box(a)).obs;
+  if (obs.size() != st.obs.size() || obs != st.obs) {
+    ++st.replay_mismatches;
+    st.obs = obs;
+  }
+}
+
+torch::Tensor rows(const std::vector<Eigen::VectorXd>& v, long width) {
+  torch::Tensor t = torch::zeros({static_cast<long>(v.size()), width}, torch::kFloat64);
+  double* p = t.data_ptr<double>();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (long k = 0; k < width; ++k) p[i * width + k] = v[i][k];
+  return t;
+}
+
+Eigen::VectorXd row(const torch::Tensor& t, long i) {
+  const long w = t.size(1);
+  Eigen::VectorXd v(w);
+  const double* p = t.data_ptr<double>() + i * w;
+  for (long k = 0; k < w; ++k) v[k] = p[k];
+  return v;
+}
+
+void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, const ReplayBuffer& d,
+                     const ReplayBuffer& dp, const LoopState& st, int act_dim) {
+  torch::serialize::OutputArchive ar;
+  ar.write("format", c10::IValue(std::string(kCheckpointFormat)));
+  ar.write("fingerprint", c10::IValue(fp));
+  torch::serialize::OutputArchive a, b, c;
+  agent.save(a);
+  d.save(b);
+  dp.save(c);
+  ar.write("agent", a);
+  ar.write("replay", b);
+  ar.write("planned", c);
+  auto integer = [&](const char* k, long v) { ar.write(k, c10::IValue(static_cast<int64_t>(v))); };
+  auto real = [&](const char* k, double v) { ar.write(k, c10::IValue(v)); };
+  integer("step", st.step);
+  integer("updates", st.updates);
+  real("credit", st.credit);
+  integer("episode", st.episode);
+  integer("in_episode", st.in_episode);
+  integer("ep_success", st.ep_success);
+  real("ep_return", st.ep_return);
+  integer("ep_length", st.ep_length);
+  integer("episodes_done", st.episodes_done);
+  integer("train_successes", st.train_successes);
+  integer("replay_mismatches", st.replay_mismatches);
+  real("bc_nll", st.bc_nll);
+  real("warmup_loss", st.warmup_loss);
+  integer("warmup_updates", st.warmup_updates);
+  ar.write("actions", rows(st.actions, act_dim), true);
+  ar.write("obs", rows({st.obs}, st.obs.size()), true);
+  const UpdateStats& u = st.last;
+  ar.write("last", torch::tensor({u.critic_loss, u.actor_loss, u.alpha, u.entropy, u.q, u.reg, u.reg_active},
+                                 torch::kFloat64),
+           true);
+  std::vector<Eigen::VectorXd> curve;
+  for (const auto& p : st.curve)
+    curve.push_back(Eigen::Vector4d(static_cast<double>(p.env_steps), p.success_rate, p.mean_return, p.mean_length));
+  ar.write("curve", rows(curve, 4), true);
+  fs::create_directories(file.parent_path());
+  fs::path tmp = file;
+  tmp += ".tmp";
+  ar.save_to(tmp.string());
+  fs::rename(tmp, file);  // a kill mid-write leaves the previous checkpoint intact
+}
+
+void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, ReplayBuffer& d, ReplayBuffer& dp,
+                     LoopState& st) {
+  torch::serialize::InputArchive ar;
+  ar.load_from(file.string());
+  c10::IValue v;
+  ar.read("format", v);
+  if (v.toStringRef() != kCheckpointFormat) throw Error(file.string() + " is not a learner/sac_dpo checkpoint");
+  ar.read("fingerprint", v);
+  if (v.toStringRef() != fp)
+    throw Error("the checkpoint " + file.string() + " was written under another configuration; it has\n  " +
+                v.toStringRef() + "\nthis run has\n  " + fp);
+  torch::serialize::InputArchive a, b, c;
+  ar.read("agent", a);
+  ar.read("replay", b);
+  ar.read("planned", c);
+  agent.load(a);
+  d.load(b);
+  dp.load(c);
+  auto integer = [&](const char* k) {
+    ar.read(k, v);
+    return static_cast<long>(v.toInt());
+  };
+  auto real = [&](const char* k) {
+    ar.read(k, v);
+    return v.toDouble();
+  };
+  st.step = integer("step");
+  st.updates = integer("updates");
+  st.credit = real("credit");
+  st.episode = integer("episode");
+  st.in_episode = integer("in_episode") != 0;
+  st.ep_success = integer("ep_success") != 0;
+  st.ep_return = real("ep_return");
+  st.ep_length = integer("ep_length");
+  st.episodes_done = integer("episodes_done");
+  st.train_successes = integer("train_successes");
+  st.replay_mismatches = integer("replay_mismatches");
+  st.bc_nll = real("bc_nll");
+  st.warmup_loss = real("warmup_loss");
+  st.warmup_updates = integer("warmup_updates");
+  torch::Tensor t;
+  ar.read("actions", t, true);
+  st.actions.clear();
+  for (long i = 0; i < t.size(0); ++i) st.actions.push_back(row(t, i));
+  ar.read("obs", t, true);
+  st.obs = row(t, 0);
+  ar.read("last", t, true);
+  const double* l = t.data_ptr<double>();
+  st.last = {l[0], l[1], l[2], l[3], l[4], l[5], l[6]};
+  ar.read("curve", t, true);
+  st.curve.clear();
+  for (long i = 0; i < t.size(0); ++i) {
+    const Eigen::VectorXd r = row(t, i);
+    st.curve.push_back({static_cast<long>(r[0]), r[1], r[2], r[3]});
+  }
+}
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+}  // namespace
+
+LearnerOptions parse_options(const Params& p) {
+  LearnerOptions o;
+  o.method = p.str("method");
+  parse_method(o.method);
+  o.hidden = static_cast<int>(p.integer("hidden"));
+  o.layers = static_cast<int>(p.integer("layers"));
+  o.lr = p.num("lr");
+  o.batch = static_cast<int>(p.integer("batch"));
+  o.gamma = p.num("gamma");
+  o.tau = p.num("tau");
+  o.learning_starts = p.integer("learning_starts");
+  o.utd = p.num("utd");
+  o.kl_weight = p.num("kl_weight");
+  o.kl_schedule = p.str("kl_schedule");
+  o.kl_decay_steps = p.integer("kl_decay_steps");
+  o.bc_epochs = static_cast<int>(p.integer("bc_epochs"));
+  o.critic_warmup_steps = p.integer("critic_warmup_steps");
+  o.eval_every = p.integer("eval_every");
+  o.eval_episodes = static_cast<int>(p.integer("eval_episodes"));
+  o.checkpoint_every = p.integer("checkpoint_every");
+  o.threads = static_cast<int>(p.integer("threads"));
+  o.seed = p.integer("seed");
+  o.alpha_init = p.num("alpha_init");
+  o.target_entropy = p.str("target_entropy");
+  o.log_std_min = p.num("log_std_min");
+  o.log_std_max = p.num("log_std_max");
+  o.expert_log_std_min = p.num("expert_log_std_min");
+  o.actor_from_expert = p.flag("actor_from_expert");
+  o.terminate_on_success = p.flag("terminate_on_success");
+  o.success_is_terminal = p.flag("success_is_terminal");
+  o.bc_action_clip = p.num("bc_action_clip");
+  o.buffer_size = p.integer("buffer_size");
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw Error("learner/sac_dpo: " + what);
+  };
+  need(o.hidden >= 1 && o.layers >= 1, "hidden and layers must be at least 1");
+  need(o.lr > 0, "lr must be > 0");
+  need(o.batch >= 1, "batch must be at least 1");
+  need(o.gamma >= 0 && o.gamma < 1, "gamma must be in [0, 1)");
+  need(o.tau > 0 && o.tau <= 1, "tau must be in (0, 1]");
+  need(o.learning_starts >= 0, "learning_starts must be >= 0");
+  need(o.utd >= 0, "utd must be >= 0");
+  need(o.kl_weight >= 0, "kl_weight must be >= 0");
+  need(o.kl_schedule == "constant" || o.kl_schedule == "linear-decay" || o.kl_schedule == "gated",
+       "kl_schedule '" + o.kl_schedule + "' is not one of constant, linear-decay, gated");
+  need(o.kl_decay_steps >= 0, "kl_decay_steps must be >= 0");
+  need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0, "bc_epochs and critic_warmup_steps must be >= 0");
+  need(o.eval_every >= 0 && o.eval_episodes >= 0, "eval_every and eval_episodes must be >= 0");
+  need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
+  need(o.threads >= 1, "threads must be at least 1");
+  need(o.alpha_init > 0, "alpha_init must be > 0");
+  if (o.target_entropy != "auto") {
+    std::size_t used = 0;
+    bool ok = true;
+    try {
+      std::stod(o.target_entropy, &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto' or a number");
+  }
+  need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
+       "log_std_min and expert_log_std_min must be below log_std_max");
+  need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
+  need(o.buffer_size >= 1, "buffer_size must be at least 1");
+  return o;
+}
+
+std::string fingerprint(const LearnerOptions& o) {
+  std::ostringstream s;
+  s << "method=" << o.method << " hidden=" << o.hidden << " layers=" << o.layers << " lr=" << number(o.lr)
+    << " batch=" << o.batch << " gamma=" << number(o.gamma) << " tau=" << number(o.tau)
+    << " learning_starts=" << o.learning_starts << " utd=" << number(o.utd) << " kl_weight=" << number(o.kl_weight)
+    << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
+    << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
+    << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
+    << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
+    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
+    << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
+    << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
+  return s.str();
+}
+
+LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
+  LearnResult res;
+  if (req.task == nullptr) {
+    res.error = "no task to learn on";
+    return res;
+  }
+  set_threads(o.threads);
+  const Method method = parse_method(o.method);
+  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : req.seed;
+  Task& task = *req.task;
+  const TaskSpec& spec = task.spec();
+
+  Env env{task, spec.action_low, spec.action_high, spec.horizon, o.terminate_on_success};
+  if (env.low.size() == 0) {
+    env.low = Eigen::VectorXd::Constant(task.action_model().dim(), -1.0);
+    env.high = Eigen::VectorXd::Constant(task.action_model().dim(), 1.0);
+  }
+  const int act_dim = static_cast<int>(env.low.size());
+  const int obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
+
+  long demo_steps = 0;
+  for (const auto& ep : req.demonstrations) demo_steps += static_cast<long>(ep.size());
+  const long learner_budget = std::max(0L, req.budget - req.used);
+
+  AgentConfig ac;
+  ac.obs_dim = obs_dim;
+  ac.act_dim = act_dim;
+  ac.hidden = o.hidden;
+  ac.layers = o.layers;
+  ac.lr = o.lr;
+  ac.gamma = o.gamma;
+  ac.tau = o.tau;
+  ac.alpha_init = o.alpha_init;
+  ac.target_entropy = o.target_entropy == "auto" ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
+  ac.log_std_min = o.log_std_min;
+  ac.log_std_max = o.log_std_max;
+  ac.expert_log_std_min = o.expert_log_std_min;
+  ac.method = method;
+  ac.seed = seed;
+  Agent agent(ac);
+  ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
+  ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
+
+  std::ostringstream fps;
+  fps << fingerprint(o) << " task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
+      << " used=" << req.used << " demo_steps=" << demo_steps << " obs_dim=" << obs_dim;
+  const std::string fp = fps.str();
+  const bool checkpoints = !req.checkpoint_dir.empty();
+  const fs::path ckpt = req.checkpoint_dir / kCheckpointFile;
+
+  const bool gated = o.kl_schedule == "gated";
+  auto reg_weight = [&](long step) {
+    if (o.kl_schedule != "linear-decay") return o.kl_weight;
+    const double horizon = static_cast<double>(o.kl_decay_steps > 0 ? o.kl_decay_steps : std::max(1L, learner_budget));
+    return o.kl_weight * std::max(0.0, 1.0 - static_cast<double>(step) / horizon);
+  };
+
+  LoopState st;
+  bool resumed = false;
+  if (req.resume && checkpoints && fs::exists(ckpt)) {
+    load_checkpoint(ckpt, fp, agent, replay, planned, st);
+    resumed = true;
+    restore_episode(env, seed, st);
+  } else {
+    // D_p and D start with the planner's transitions (actions clipped as the task clips them).
+    for (const auto& ep : req.demonstrations)
+      for (const auto& t : ep) {
+        if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
+          throw Error("a demonstration transition has other sizes than the task's observation and action");
+        const Eigen::VectorXd a = env.to_unit(t.action);
+        const bool nb = !bootstraps(t, o.success_is_terminal);
+        planned.add(t.obs, a, t.reward, t.next_obs, nb);
+        replay.add(t.obs, a, t.reward, t.next_obs, nb);
+      }
+    if (planned.size() > 0 && demo_steps > 0) {
+      if (method != Method::Sac) {
+        st.bc_nll = agent.train_expert(planned.all(), o.bc_epochs, o.batch, o.bc_action_clip);
+        if (o.actor_from_expert) agent.actor_from_expert();
+      }
+      // Critic warm-up on D_p with the actor frozen, so that the first actor updates do not
+      // follow a random critic away from the BC initialisation.
+      for (long k = 0; k < o.critic_warmup_steps; ++k) {
+        st.warmup_loss = agent.critic_step(planned.sample(o.batch, agent.gen));
+        ++st.warmup_updates;
+      }
+    }
+    st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, req.used));
+  }
+
+  const long every = o.progress_every > 0 ? o.progress_every : std::max(1L, learner_budget / 200);
+  auto status = [&]() {
+    char b[200];
+    const LearningCurvePoint& p = st.curve.back();
+    std::snprintf(b, sizeof b, "%s%s | eval@%ld success %.0f%% return %.1f | alpha %.3g | Q %.1f", o.method.c_str(),
+                  resumed ? " (resumed)" : "", p.env_steps, 100 * p.success_rate, p.mean_return, st.last.alpha,
+                  st.last.q);
+    return std::string(b);
+  };
+  if (req.progress) req.progress(req.used + st.step, req.budget, status());
+
+  while (st.step < learner_budget) {
+    if (!st.in_episode) {
+      st.obs = task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
+      st.in_episode = true;
+      st.ep_success = false;
+      st.ep_return = 0;
+      st.ep_length = 0;
+      st.actions.clear();
+    }
+    Eigen::VectorXd a;
+    if (st.step < o.learning_starts) {
+      const torch::Tensor u = torch::rand({act_dim}, agent.gen, torch::kFloat64) * 2.0 - 1.0;
+      a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim);
+    } else {
+      a = agent.act(st.obs, false);
+    }
+    const StepResult r = task.step(env.to_box(a));
+    ++st.ep_length;
+    Transition t;
+    t.terminated = r.terminated || r.physics_fault || (r.success && o.terminate_on_success);
+    t.truncated = r.truncated || (env.horizon > 0 && st.ep_length >= env.horizon);
+    t.success = r.success;
+    replay.add(st.obs, a, r.reward, r.obs, !bootstraps(t, o.success_is_terminal));
+    st.actions.push_back(a);
+    st.obs = r.obs;
+    st.ep_return += r.reward;
+    st.ep_success = st.ep_success || r.success;
+    if (env.ends(r, st.ep_length)) {
+      st.in_episode = false;
+      ++st.episode;
+      ++st.episodes_done;
+      st.train_successes += st.ep_success ? 1 : 0;
+    }
+    ++st.step;
+
+    if (st.step > o.learning_starts) {
+      st.credit += o.utd;
+      while (st.credit >= 1.0) {
+        const Batch b = replay.sample(o.batch, agent.gen);
+        Batch demos;
+        if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
+        st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
+        ++st.updates;
+        st.credit -= 1.0;
+      }
+    }
+
+    const long total = req.used + st.step;
+    if (st.step == learner_budget || (o.eval_every > 0 && total % o.eval_every == 0)) {
+      st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, total));
+      restore_episode(env, seed, st);
+    }
+    if (checkpoints && (st.step == learner_budget || (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0)))
+      save_checkpoint(ckpt, fp, agent, replay, planned, st, act_dim);
+    if (req.progress && (st.step % every == 0 || st.step == learner_budget)) req.progress(total, req.budget, status());
+  }
+
+  if (checkpoints) {
+    if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, st, act_dim);
+    res.policy_file = req.checkpoint_dir / kPolicyFile;
+    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file);
+  }
+  res.ok = true;
+  res.curve = st.curve;
+  res.env_steps = req.used + st.step;
+  res.updates = st.updates;
+  res.stats = {{"critic_loss", st.last.critic_loss},
+               {"actor_loss", st.last.actor_loss},
+               {"alpha", agent.alpha()},
+               {"entropy", st.last.entropy},
+               {"q", st.last.q},
+               {method == Method::Bc ? "bc_loss" : "kl", st.last.reg},
+               {"reg_active", st.last.reg_active},
+               {"reg_weight", method == Method::Sac ? 0.0 : reg_weight(st.step)},
+               {"bc_nll", st.bc_nll},
+               {"warmup_updates", static_cast<double>(st.warmup_updates)},
+               {"warmup_critic_loss", st.warmup_loss},
+               {"demo_transitions", static_cast<double>(demo_steps)},
+               {"train_episodes", static_cast<double>(st.episodes_done)},
+               {"train_success_rate",
+                st.episodes_done > 0 ? static_cast<double>(st.train_successes) / st.episodes_done : 0.0},
+               {"replay_mismatches", static_cast<double>(st.replay_mismatches)}};
+  if (method == Method::Sac) {
+    res.stats.erase("kl");
+    res.stats.erase("reg_active");
+  }
+  return res;
+}
+
+}  // namespace lwm::sac

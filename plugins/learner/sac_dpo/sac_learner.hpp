@@ -1,0 +1,57 @@
+#pragma once
+// The training loop of learner/sac_dpo, behind a torch-free interface: options parsed from the
+// plugin's parameters, and learn(), which builds the buffers from the planner's demonstrations,
+// trains the BC expert, warms the critic up, then interacts with the task until the budget of
+// environment steps is spent, evaluating, checkpointing and exporting the actor on the way.
+#include <lwm/plugin.hpp>
+#include <lwm/stage.hpp>
+
+#include <string>
+
+namespace lwm::sac {
+
+struct LearnerOptions {
+  std::string method = "dpo";          ///< sac | dpo | bc
+  int hidden = 256, layers = 2;
+  double lr = 3e-4;
+  int batch = 256;
+  double gamma = 0.99, tau = 0.005;
+  long learning_starts = 1000;         ///< learner steps with uniform random actions, no updates
+  double utd = 1.0;                    ///< gradient updates per environment step (may be < 1)
+  double kl_weight = 0.1;              ///< γ of the paper's eq. 5 (the BC weight for method bc)
+  std::string kl_schedule = "constant";  ///< constant | linear-decay | gated
+  long kl_decay_steps = 0;             ///< linear-decay: steps to reach 0 (0: the learner's budget)
+  int bc_epochs = 1000;
+  long critic_warmup_steps = 1000;
+  long eval_every = 1000;              ///< environment steps between evaluations (0: first and last only)
+  int eval_episodes = 10;
+  long checkpoint_every = 1000;        ///< learner steps between checkpoints (0: only at the end)
+  int threads = 1;
+  long seed = -1;                      ///< -1: the run seed
+  double alpha_init = 1.0;
+  std::string target_entropy = "auto"; ///< "auto" (−dim A) or a number
+  double log_std_min = -5.0, log_std_max = 2.0;
+  double expert_log_std_min = -2.0;    ///< floor of the expert's log σ
+  bool actor_from_expert = true;       ///< dpo/bc with demonstrations: the actor starts as π^E
+  bool terminate_on_success = true;    ///< the learner's own and evaluation episodes stop at success
+  bool success_is_terminal = false;    ///< no bootstrapping after a success-ended step
+  double bc_action_clip = 0.995;       ///< demonstration actions clipped to ±this before atanh
+  long buffer_size = 1000000;
+  int progress_every = 0;              ///< learner steps between progress calls (0: about 1/200 of the budget)
+};
+
+/// Reads and checks the plugin's parameters; throws lwm::Error naming a bad one.
+LearnerOptions parse_options(const Params& params);
+/// The options that change results, as text (checkpoints refuse to resume under other ones).
+std::string fingerprint(const LearnerOptions& options);
+
+/// Runs the whole learning phase of a unit. Throws lwm::Error (or a torch error) on problems, and
+/// lets a throw from request.progress through, which tests use to stop a run as a kill would; the
+/// plugin turns throws into LearnResult::error.
+LearnResult learn(const LearnerOptions& options, const LearnRequest& request);
+
+/// File names inside request.checkpoint_dir.
+inline constexpr const char* kCheckpointFile = "learner.pt";
+inline constexpr const char* kPolicyFile = "policy.pt";
+
+}  // namespace lwm::sac

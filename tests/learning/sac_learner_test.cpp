@@ -1,0 +1,220 @@
+// The learning loop of learner/sac_dpo on a tiny point task: a run stopped after a checkpoint and
+// resumed ends exactly as an unbroken run; the exported actor round-trips through
+// torch::pickle_load; evaluations land where the budget says; bad configurations are refused.
+#include "point_task.hpp"
+#include "sac_core.hpp"
+#include "sac_learner.hpp"
+
+#include <lwm/error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace lwm::sac;
+
+namespace {
+
+struct Stop : std::runtime_error {
+  Stop() : std::runtime_error("stopped by the test") {}
+};
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("lwm-learning-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+LearnerOptions small(const std::string& method) {
+  LearnerOptions o;
+  o.method = method;
+  o.hidden = 32;
+  o.batch = 32;
+  o.learning_starts = method == "sac" ? 60 : 0;
+  o.bc_epochs = 5;
+  o.critic_warmup_steps = 20;
+  o.eval_every = 100;
+  o.eval_episodes = 3;
+  o.checkpoint_every = 70;  // not a multiple of the evaluation period nor of episode lengths
+  o.progress_every = 1;
+  o.utd = 1.5;
+  return o;
+}
+
+lwm::LearnRequest request(lwm::Task& task, std::vector<lwm::EpisodeTransitions> demos, const fs::path& dir) {
+  lwm::LearnRequest r;
+  r.task = &task;
+  r.used = 0;
+  for (const auto& e : demos) r.used += static_cast<long>(e.size());
+  r.demonstrations = std::move(demos);
+  r.budget = 420;
+  r.seed = 9;
+  r.checkpoint_dir = dir;
+  return r;
+}
+
+void expect_same_actor(const fs::path& a, const fs::path& b) {
+  GaussianActor x = import_actor(a), y = import_actor(b);
+  const auto px = x->named_parameters(), py = y->named_parameters();
+  ASSERT_EQ(px.size(), py.size());
+  for (const auto& p : px) EXPECT_TRUE(torch::equal(p.value(), py[p.key()])) << p.key();
+}
+
+class Resume : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
+  const LearnerOptions o = small(GetParam());
+  lwm::test::PointTask demo_task;
+  const bool demos = GetParam() != "sac";
+  auto make_demos = [&] { return demos ? demo_task.demonstrations(3, 100) : std::vector<lwm::EpisodeTransitions>{}; };
+
+  const fs::path whole_dir = fresh_dir("whole-" + GetParam()), broken_dir = fresh_dir("broken-" + GetParam());
+  lwm::test::PointTask t1;
+  const lwm::LearnResult whole = learn(o, request(t1, make_demos(), whole_dir));
+  ASSERT_TRUE(whole.ok) << whole.error;
+
+  lwm::test::PointTask t2;
+  lwm::LearnRequest stopped = request(t2, make_demos(), broken_dir);
+  const long stop_at = stopped.used + 250;  // last checkpoint before it: learner step 210
+  stopped.progress = [&](long steps, long, const std::string&) {
+    if (steps >= stop_at) throw Stop();
+  };
+  EXPECT_THROW(learn(o, stopped), Stop);
+  ASSERT_TRUE(fs::exists(broken_dir / kCheckpointFile));
+  EXPECT_FALSE(fs::exists(broken_dir / kPolicyFile));
+
+  lwm::test::PointTask t3;  // a new process would have a new task too
+  lwm::LearnRequest again = request(t3, make_demos(), broken_dir);
+  again.resume = true;
+  std::string first_status;
+  again.progress = [&](long, long, const std::string& s) {
+    if (first_status.empty()) first_status = s;
+  };
+  const lwm::LearnResult resumed = learn(o, again);
+  ASSERT_TRUE(resumed.ok) << resumed.error;
+  EXPECT_NE(first_status.find("(resumed)"), std::string::npos) << first_status;
+  // The resumed run did not redo the 210 learner steps before its checkpoint (an unbroken rerun
+  // would give the same numbers too): it replayed one unfinished episode instead.
+  EXPECT_LT(t3.steps_taken, t1.steps_taken - 150) << "resumed " << t3.steps_taken << ", whole " << t1.steps_taken;
+
+  EXPECT_EQ(resumed.env_steps, whole.env_steps);
+  EXPECT_EQ(resumed.updates, whole.updates);
+  ASSERT_EQ(resumed.curve.size(), whole.curve.size());
+  for (std::size_t i = 0; i < whole.curve.size(); ++i) {
+    EXPECT_EQ(resumed.curve[i].env_steps, whole.curve[i].env_steps);
+    EXPECT_EQ(resumed.curve[i].success_rate, whole.curve[i].success_rate);
+    EXPECT_EQ(resumed.curve[i].mean_return, whole.curve[i].mean_return) << "evaluation " << i;
+    EXPECT_EQ(resumed.curve[i].mean_length, whole.curve[i].mean_length);
+  }
+  EXPECT_EQ(resumed.stats, whole.stats);
+  EXPECT_EQ(resumed.stats.at("replay_mismatches"), 0.0);
+  expect_same_actor(resumed.policy_file, whole.policy_file);
+  fs::remove_all(whole_dir);
+  fs::remove_all(broken_dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc"));
+
+TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
+  LearnerOptions o = small("dpo");
+  o.kl_schedule = "gated";
+  lwm::test::PointTask task;
+  const fs::path dir = fresh_dir("export");
+  lwm::LearnRequest r = request(task, task.demonstrations(4, 200), dir);
+  const lwm::LearnResult res = learn(o, r);
+  ASSERT_TRUE(res.ok) << res.error;
+  EXPECT_EQ(res.env_steps, r.budget);
+  // The first evaluation is of the initial policy (after BC), at the demonstrations' steps; then
+  // every 100 total steps; the last at the budget.
+  ASSERT_GE(res.curve.size(), 3u);
+  EXPECT_EQ(res.curve.front().env_steps, r.used);
+  EXPECT_EQ(res.curve[1].env_steps, (r.used / 100 + 1) * 100);
+  EXPECT_EQ(res.curve.back().env_steps, r.budget);
+  EXPECT_GT(res.stats.at("warmup_updates"), 0.0);
+  EXPECT_GE(res.stats.at("reg_active"), 0.0);
+  EXPECT_LE(res.stats.at("reg_active"), 1.0);
+
+  // The export is a pickled dict (what Python's torch.load reads) with the actor's tensors.
+  std::ifstream in(res.policy_file, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto d = torch::pickle_load(bytes).toGenericDict();
+  EXPECT_EQ(d.at("format").toStringRef(), "lwm-actor-1");
+  EXPECT_EQ(d.at("obs_dim").toInt(), 4);
+  EXPECT_EQ(d.at("act_dim").toInt(), 2);
+  const auto state = d.at("state_dict").toGenericDict();
+  EXPECT_EQ(state.at("net.0.weight").toTensor().sizes(), (std::vector<int64_t>{32, 4}));
+  EXPECT_EQ(state.at("net.4.weight").toTensor().sizes(), (std::vector<int64_t>{4, 32}));  // μ and log σ
+
+  // The imported actor computes what the trained one did: compare with the checkpoint's actor.
+  GaussianActor imported = import_actor(res.policy_file);
+  AgentConfig c;
+  c.obs_dim = 4;
+  c.act_dim = 2;
+  c.hidden = 32;
+  Agent agent(c);
+  torch::serialize::InputArchive ar, sub;
+  ar.load_from((dir / kCheckpointFile).string());
+  ar.read("agent", sub);
+  agent.load(sub);
+  const torch::Tensor obs = torch::randn({16, 4});
+  torch::NoGradGuard g;
+  auto [mu_a, ls_a] = agent.actor->forward(obs);
+  auto [mu_b, ls_b] = imported->forward(obs);
+  EXPECT_TRUE(torch::equal(mu_a, mu_b));
+  EXPECT_TRUE(torch::equal(ls_a, ls_b));
+  fs::remove_all(dir);
+}
+
+TEST(Learner, RefusesToResumeUnderAnotherConfiguration) {
+  LearnerOptions o = small("sac");
+  lwm::test::PointTask task;
+  const fs::path dir = fresh_dir("refuse");
+  lwm::LearnRequest r = request(task, {}, dir);
+  r.budget = 80;
+  ASSERT_TRUE(learn(o, r).ok);
+  o.hidden = 16;
+  r.resume = true;
+  try {
+    learn(o, r);
+    FAIL() << "resumed under another configuration";
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("written under another configuration"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hidden=16"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Learner, OptionsAreChecked) {
+  std::map<std::string, std::string> v = {
+      {"method", "ddpg"},          {"hidden", "256"},           {"layers", "2"},
+      {"lr", "3e-4"},              {"batch", "256"},            {"gamma", "0.99"},
+      {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
+      {"kl_weight", "0.1"},        {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
+      {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
+      {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
+      {"seed", "-1"},              {"alpha_init", "1"},         {"target_entropy", "auto"},
+      {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},        {"actor_from_expert", "true"},
+      {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
+      {"buffer_size", "1000000"}};
+  try {
+    parse_options(lwm::Params(v));
+    FAIL();
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("method 'ddpg' is not one of sac, dpo, bc"), std::string::npos) << e.what();
+  }
+  v["method"] = "dpo";
+  v["kl_schedule"] = "cosine";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["kl_schedule"] = "linear-decay";
+  v["target_entropy"] = "-3x";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["target_entropy"] = "-3";
+  EXPECT_EQ(parse_options(lwm::Params(v)).kl_schedule, "linear-decay");
+}

@@ -1,0 +1,219 @@
+// The maths of learner/sac_dpo against independent references: the squashed-Gaussian density by
+// finite differences of its CDF, the closed-form KL by Monte Carlo, Polyak averaging by hand, the
+// sign of the entropy-coefficient gradient, TD targets through truncation, and BC on a known
+// linear expert.
+#include "point_task.hpp"
+#include "sac_core.hpp"
+
+#include <lwm/error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+
+using namespace lwm::sac;
+
+namespace {
+
+torch::Tensor scalar64(double v) { return torch::full({1}, v, torch::kFloat64); }
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+}  // namespace
+
+TEST(SquashedGaussian, DensityMatchesFiniteDifferencesOfTheCdf) {
+  // a = tanh(u), u ~ N(μ, σ²): P(a ≤ y) = Φ((atanh y − μ)/σ); its derivative is the density.
+  const double mu = 0.3, sigma = 0.7, h = 1e-6;
+  for (double y = -0.995; y <= 0.995; y += 0.0125) {
+    const double fd = (normal_cdf((std::atanh(y + h) - mu) / sigma) - normal_cdf((std::atanh(y - h) - mu) / sigma)) /
+                      (2 * h);
+    const double lp =
+        squashed_log_prob(scalar64(std::atanh(y)), scalar64(mu), scalar64(std::log(sigma))).item<double>();
+    EXPECT_NEAR(std::exp(lp), fd, 1e-5 * std::max(1.0, fd)) << "at a = " << y;
+  }
+}
+
+TEST(SquashedGaussian, DensityIntegratesToOneOverTheOpenInterval) {
+  const double mu = -0.8, sigma = 1.3;
+  const long n = 400000;
+  // Midpoint rule in a on (-1, 1); one row per grid point, a 1-D distribution each.
+  const torch::Tensor y = (-1.0 + (torch::arange(n, torch::kFloat64) + 0.5) * (2.0 / n)).unsqueeze(1);
+  const torch::Tensor lp = squashed_log_prob(torch::atanh(y), torch::full_like(y, mu), torch::full_like(y, std::log(sigma)));
+  EXPECT_NEAR(torch::exp(lp).sum().item<double>() * 2.0 / n, 1.0, 1e-3);
+}
+
+TEST(SquashedGaussian, StableJacobianHoldsWhereTheEpsilonFormFails) {
+  // log(1 − tanh²u) = −2 log cosh u, exactly −2(|u| − log 2 + log1p(e^{−2|u|})).
+  for (double u : {-30.0, -12.0, -3.0, 0.0, 0.5, 4.0, 12.0, 30.0}) {
+    const double exact = -2.0 * (std::abs(u) - std::log(2.0) + std::log1p(std::exp(-2.0 * std::abs(u))));
+    const float got = log1m_tanh_sq(torch::full({1}, u, torch::kFloat32)).item<float>();
+    EXPECT_NEAR(got, exact, 1e-5 * std::max(1.0, std::abs(exact))) << "u = " << u;
+  }
+  // The ε-form of several libraries saturates at log(1e-6) ≈ −13.8 in float32.
+  const torch::Tensor u = torch::full({1}, 12.0f);
+  const float eps_form = torch::log(1 - torch::tanh(u).pow(2) + 1e-6).item<float>();
+  EXPECT_GT(std::abs(eps_form - log1m_tanh_sq(u).item<float>()), 5.0f);
+}
+
+TEST(GaussianKl, ClosedFormMatchesMonteCarlo) {
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(7);
+  const auto opt = torch::TensorOptions().dtype(torch::kFloat64);
+  const torch::Tensor mu_p = torch::tensor({0.2, -1.0, 0.5}, opt), ls_p = torch::tensor({-0.5, 0.1, -1.2}, opt);
+  const torch::Tensor mu_q = torch::tensor({0.0, -0.4, 1.0}, opt), ls_q = torch::tensor({-0.2, 0.3, -0.7}, opt);
+  const long n = 400000;
+  const torch::Tensor u = mu_p + torch::exp(ls_p) * torch::randn({n, 3}, gen, opt);
+  const torch::Tensor diff = gaussian_log_prob(u, mu_p, ls_p) - gaussian_log_prob(u, mu_q, ls_q);
+  const double mc = diff.mean().item<double>();
+  const double se = diff.std().item<double>() / std::sqrt(static_cast<double>(n));
+  const double closed = gaussian_kl(mu_p, ls_p, mu_q, ls_q).item<double>();
+  EXPECT_NEAR(mc, closed, 4 * se);
+  EXPECT_GT(closed, 0.0);
+  // After the shared tanh the tanh Jacobians cancel sample by sample: the same KL.
+  const torch::Tensor squashed = squashed_log_prob(u, mu_p, ls_p) - squashed_log_prob(u, mu_q, ls_q);
+  EXPECT_NEAR(squashed.mean().item<double>(), mc, 1e-9);
+  EXPECT_NEAR(gaussian_kl(mu_p, ls_p, mu_p, ls_p).item<double>(), 0.0, 1e-12);
+}
+
+TEST(Polyak, MovesTargetTowardsSourceByTau) {
+  torch::nn::Linear a(2, 3), b(2, 3);
+  {
+    torch::NoGradGuard g;
+    for (auto& p : a->parameters()) p.fill_(1.0);
+    for (auto& p : b->parameters()) p.fill_(5.0);
+  }
+  polyak_update(*a, *b, 0.25);
+  for (auto& p : a->parameters()) EXPECT_TRUE(torch::allclose(p, torch::full_like(p, 2.0)));
+  for (auto& p : b->parameters()) EXPECT_TRUE(torch::allclose(p, torch::full_like(p, 5.0)));  // untouched
+  polyak_update(*a, *b, 1.0);
+  for (auto& p : a->parameters()) EXPECT_TRUE(torch::equal(p, torch::full_like(p, 5.0)));
+  torch::nn::Linear c(3, 3);
+  EXPECT_THROW(polyak_update(*a, *c, 0.5), lwm::Error);
+}
+
+TEST(EntropyCoefficient, RisesWhenEntropyIsBelowTargetAndFallsAbove) {
+  const double target = -2.0;  // −dim A for two action dimensions
+  for (double entropy : {-5.0, 1.0}) {
+    torch::Tensor log_alpha = torch::zeros({1}).set_requires_grad(true);
+    torch::optim::Adam opt({log_alpha}, torch::optim::AdamOptions(0.1));
+    const torch::Tensor log_prob = torch::full({64}, -entropy);
+    torch::Tensor loss = alpha_loss(log_alpha, log_prob, target);
+    loss.backward();
+    const double grad = log_alpha.grad().item<double>();
+    opt.step();
+    if (entropy < target) {
+      EXPECT_LT(grad, 0.0);
+      EXPECT_GT(log_alpha.item<double>(), 0.0) << "alpha must rise";
+    } else {
+      EXPECT_GT(grad, 0.0);
+      EXPECT_LT(log_alpha.item<double>(), 0.0) << "alpha must fall";
+    }
+  }
+}
+
+TEST(TdTarget, BootstrapsThroughTruncationNotThroughTermination) {
+  const torch::Tensor r = torch::tensor({1.0f, 1.0f, 1.0f});
+  const torch::Tensor nb = torch::tensor({0.0f, 1.0f, 0.0f});
+  const torch::Tensor v = torch::tensor({10.0f, 10.0f, -4.0f});
+  const torch::Tensor y = td_target(r, nb, v, 0.9);
+  EXPECT_FLOAT_EQ(y[0].item<float>(), 10.0f);
+  EXPECT_FLOAT_EQ(y[1].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(y[2].item<float>(), 1.0f - 3.6f);
+
+  lwm::Transition t;
+  t.truncated = true;  // the horizon cut it: the state still has a future
+  EXPECT_TRUE(bootstraps(t, false));
+  t.truncated = false;
+  t.terminated = true;  // the task ended (or the physics failed)
+  EXPECT_FALSE(bootstraps(t, false));
+  t.success = true;  // ended by the success rule: the task would go on
+  EXPECT_TRUE(bootstraps(t, false));
+  EXPECT_FALSE(bootstraps(t, true));
+  t.truncated = true;
+  t.terminated = false;
+  t.success = false;
+  EXPECT_TRUE(bootstraps(t, true));
+}
+
+TEST(TdTarget, AgentTargetsIgnoreNextStatesExactlyWhereTheyMayNot) {
+  AgentConfig c;
+  c.obs_dim = 4;
+  c.act_dim = 2;
+  c.hidden = 16;
+  c.target_entropy = -2;
+  c.seed = 3;
+  Agent agent(c);
+  ReplayBuffer buf(4, 2, 8);
+  const Eigen::VectorXd o = Eigen::VectorXd::Constant(4, 0.1), n = Eigen::VectorXd::Constant(4, 0.7);
+  buf.add(o, Eigen::VectorXd::Zero(2), 2.0, n, true);   // terminated
+  buf.add(o, Eigen::VectorXd::Zero(2), 2.0, n, false);  // truncated: bootstraps
+  const Batch b = buf.all();
+  const torch::Tensor y = agent.td_targets(b);
+  EXPECT_EQ(y[0].item<float>(), 2.0f);
+  EXPECT_NE(y[1].item<float>(), 2.0f);
+  // Moving the next state changes the bootstrapped target only.
+  Batch moved = b;
+  moved.next_obs = b.next_obs * -3.0;
+  const torch::Tensor y2 = agent.td_targets(moved);
+  EXPECT_EQ(y2[0].item<float>(), 2.0f);
+  EXPECT_NE(y2[1].item<float>(), y[1].item<float>());
+}
+
+TEST(ReplayBuffer, RingOverwritesOldestAndSamplesOnlyStoredRows) {
+  ReplayBuffer buf(1, 1, 3);
+  for (int i = 0; i < 5; ++i)
+    buf.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Constant(1, 2.0), i, Eigen::VectorXd::Constant(1, i), false);
+  EXPECT_EQ(buf.size(), 3);
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(1);
+  const Batch b = buf.sample(200, gen);
+  EXPECT_GE(b.reward.min().item<float>(), 2.0f);  // rows 0 and 1 were overwritten
+  EXPECT_EQ(b.act.max().item<float>(), 1.0f);     // actions are clipped as the task clips them
+}
+
+TEST(BehaviourCloning, FitsALinearExpert) {
+  // Demonstrations from a = 0.5·W s (inside the action box); the expert must reproduce them on
+  // states it has not seen, with a small σ.
+  const int od = 3, ad = 2;
+  Eigen::MatrixXd W(ad, od);
+  W << 0.8, -0.4, 0.3, -0.2, 0.9, -0.7;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto state = [&] {
+    Eigen::VectorXd s(od);
+    for (int i = 0; i < od; ++i) s[i] = u(rng);
+    return s;
+  };
+  ReplayBuffer demos(od, ad, 2000);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::VectorXd s = state();
+    demos.add(s, 0.5 * W * s, 0.0, s, false);
+  }
+  AgentConfig c;
+  c.obs_dim = od;
+  c.act_dim = ad;
+  c.hidden = 64;
+  c.lr = 1e-3;
+  c.expert_log_std_min = -5.0;  // let σ go as low as the data allows
+  c.seed = 5;
+  Agent agent(c);
+  const double nll = agent.train_expert(demos.all(), 60, 128, 0.995);
+  EXPECT_LT(nll, -2.0) << "the expert's likelihood of the demonstrations stayed low";
+  double se = 0, sigma = 0;
+  const int m = 500;
+  for (int i = 0; i < m; ++i) {
+    const Eigen::VectorXd s = state();
+    torch::NoGradGuard g;
+    auto [mu, log_std] = agent.expert->forward(to_tensor(s).unsqueeze(0));
+    const torch::Tensor a = torch::tanh(mu).squeeze(0).to(torch::kFloat64);
+    const Eigen::VectorXd want = 0.5 * W * s;
+    for (int k = 0; k < ad; ++k) se += std::pow(a[k].item<double>() - want[k], 2);
+    sigma += torch::exp(log_std).mean().item<double>();
+  }
+  EXPECT_LT(se / (m * ad), 1e-3);
+  EXPECT_LT(sigma / m, 0.1);
+  // The actor can start as the expert, exactly.
+  agent.actor_from_expert();
+  const torch::Tensor s = to_tensor(state()).unsqueeze(0);
+  EXPECT_TRUE(torch::equal(agent.actor->forward(s).first, agent.expert->forward(s).first));
+}

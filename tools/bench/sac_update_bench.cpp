@@ -1,0 +1,168 @@
+// SAC (and DPO) updates per second of learner/sac_dpo, against a floor measured in the same run:
+// the time of the update's matrix multiplies alone, each timed with torch::mm at its own shape and
+// operand layout. floor/update says how much of an update is GEMM; the rest is libtorch's per-op
+// overhead, element-wise work and the optimisers.
+//
+//   lwm_bench_sac [--hidden 256] [--layers 2] [--batch 256] [--obs 39] [--act 4] [--threads 1]
+//                 [--seconds 4]
+#include "sac_core.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+using namespace lwm::sac;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+/// One matrix multiply C[m×n] = op(A)[m×k] · op(B)[k×n]; ta/tb: that operand is a transposed view.
+struct Gemm {
+  long m, k, n;
+  bool ta, tb;
+  bool operator<(const Gemm& o) const { return std::tie(m, k, n, ta, tb) < std::tie(o.m, o.k, o.n, o.ta, o.tb); }
+  double flops() const { return 2.0 * m * k * n; }
+};
+
+/// The GEMMs of an MLP with layer widths dims[0] → ... → dims.back() at batch b, as torch's Linear
+/// runs them: forward in·Wᵀ; backward grad_in = grad_out·W and grad_W = grad_outᵀ·in.
+void forward(std::map<Gemm, int>& g, const std::vector<long>& dims, long b) {
+  for (std::size_t i = 0; i + 1 < dims.size(); ++i) ++g[{b, dims[i], dims[i + 1], false, true}];
+}
+void backward(std::map<Gemm, int>& g, const std::vector<long>& dims, long b, bool weights, bool first_input) {
+  for (std::size_t i = 0; i + 1 < dims.size(); ++i) {
+    if (weights) ++g[{dims[i + 1], b, dims[i], true, false}];
+    if (i > 0 || first_input) ++g[{b, dims[i + 1], dims[i], false, false}];
+  }
+}
+
+/// What Agent::update multiplies: critic step (actor on s', two target Qs, two Qs forward and
+/// backward), actor step (actor forward, two frozen Qs forward and backward to the action, actor
+/// backward), plus the expert's forward for dpo.
+std::map<Gemm, int> update_gemms(long obs, long act, long hidden, int layers, long b, bool dpo) {
+  std::vector<long> actor{obs}, q{obs + act};
+  for (int l = 0; l < layers; ++l) {
+    actor.push_back(hidden);
+    q.push_back(hidden);
+  }
+  actor.push_back(2 * act);
+  q.push_back(1);
+  std::map<Gemm, int> g;
+  forward(g, actor, b);  // a' ~ π(s')
+  for (int i = 0; i < 2; ++i) forward(g, q, b);  // target Qs
+  for (int i = 0; i < 2; ++i) {
+    forward(g, q, b);
+    backward(g, q, b, true, false);
+  }
+  forward(g, actor, b);  // ã ~ π(s)
+  for (int i = 0; i < 2; ++i) {
+    forward(g, q, b);
+    backward(g, q, b, false, true);  // to the action only
+  }
+  backward(g, actor, b, true, false);
+  if (dpo) forward(g, actor, b);  // π^E(s)
+  return g;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Best of three timings of one torch::mm at this shape and layout, in seconds.
+double time_mm(const Gemm& s) {
+  const torch::Tensor a = s.ta ? torch::randn({s.k, s.m}).t() : torch::randn({s.m, s.k});
+  const torch::Tensor b = s.tb ? torch::randn({s.n, s.k}).t() : torch::randn({s.k, s.n});
+  torch::Tensor c = torch::mm(a, b);
+  double best = 1e30;
+  for (int trial = 0; trial < 3; ++trial) {
+    long reps = 0;
+    const auto t0 = Clock::now();
+    do {
+      for (int i = 0; i < 16; ++i) c = torch::mm(a, b);
+      reps += 16;
+    } while (seconds_since(t0) < 0.05);
+    best = std::min(best, seconds_since(t0) / reps);
+  }
+  return best;
+}
+
+struct Measured {
+  double update_s, floor_s, gflop;
+  int gemms;
+};
+
+Measured measure(Method method, long obs, long act, long hidden, int layers, long batch, double seconds) {
+  AgentConfig c;
+  c.obs_dim = static_cast<int>(obs);
+  c.act_dim = static_cast<int>(act);
+  c.hidden = static_cast<int>(hidden);
+  c.layers = layers;
+  c.target_entropy = -static_cast<double>(act);
+  c.method = method;
+  c.seed = 1;
+  Agent agent(c);
+  ReplayBuffer buf(c.obs_dim, c.act_dim, 20000);
+  for (int i = 0; i < 20000; ++i)
+    buf.add(Eigen::VectorXd::Random(obs), Eigen::VectorXd::Random(act), 1.0, Eigen::VectorXd::Random(obs), i % 50 == 0);
+  for (int i = 0; i < 20; ++i) agent.update(buf.sample(batch, agent.gen), nullptr, 0.1, false);
+  long n = 0;
+  const auto t0 = Clock::now();
+  do {
+    for (int i = 0; i < 10; ++i) agent.update(buf.sample(batch, agent.gen), nullptr, 0.1, false);
+    n += 10;
+  } while (seconds_since(t0) < seconds);
+  Measured m{seconds_since(t0) / n, 0, 0, 0};
+  for (const auto& [shape, count] : update_gemms(obs, act, hidden, layers, batch, method == Method::Dpo)) {
+    m.floor_s += count * time_mm(shape);
+    m.gflop += count * shape.flops() / 1e9;
+    m.gemms += count;
+  }
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long hidden = 256, batch = 256, obs = 39, act = 4;
+  int layers = 2, threads = 1;
+  double seconds = 4;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const char* v = argv[i + 1];
+    if (k == "--hidden") hidden = std::atol(v);
+    else if (k == "--layers") layers = std::atoi(v);
+    else if (k == "--batch") batch = std::atol(v);
+    else if (k == "--obs") obs = std::atol(v);
+    else if (k == "--act") act = std::atol(v);
+    else if (k == "--threads") threads = std::atoi(v);
+    else if (k == "--seconds") seconds = std::atof(v);
+    else {
+      std::fprintf(stderr, "lwm_bench_sac: unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  set_threads(threads);
+  double load = -1;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+    std::fclose(f);
+  }
+  std::printf("machine: %u hardware threads, load average %.2f before the run (other work skews both columns)\n",
+              std::thread::hardware_concurrency(), load);
+  std::printf("learner/sac_dpo update: hidden %ld x %d, batch %ld, obs %ld, act %ld, %d thread(s)\n", hidden, layers,
+              batch, obs, act, threads);
+  std::printf("| update | updates/s | ms/update | GEMMs | GFLOP | GEMM floor ms | GEMM GFLOP/s | floor/update |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (Method m : {Method::Sac, Method::Dpo}) {
+    const Measured r = measure(m, obs, act, hidden, layers, batch, seconds);
+    std::printf("| %s | %.1f | %.2f | %d | %.3f | %.2f | %.1f | %.2f |\n", method_name(m).c_str(), 1.0 / r.update_s,
+                1e3 * r.update_s, r.gemms, r.gflop, 1e3 * r.floor_s, r.gflop / r.floor_s, r.floor_s / r.update_s);
+    std::fflush(stdout);
+  }
+  std::printf("floor/update: the share of an update that its matrix multiplies alone take (target >= 0.7)\n");
+  return 0;
+}
