@@ -196,7 +196,7 @@ TEST(Learner, OptionsAreChecked) {
       {"method", "ddpg"},          {"hidden", "256"},           {"layers", "2"},
       {"lr", "3e-4"},              {"batch", "256"},            {"gamma", "0.99"},
       {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
-      {"kl_weight", "0.1"},        {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
+      {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"target_entropy", "auto"},
