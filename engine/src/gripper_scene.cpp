@@ -16,6 +16,9 @@ Pose pose_of(const Eigen::Isometry3d& t) {
   return p;
 }
 
+/// m: a held object this close to a body counts as resting on it.
+constexpr double kRestingGap = 0.003;
+
 Eigen::Isometry3d at(const Vec3& tcp) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = tcp;
@@ -85,18 +88,32 @@ struct GripperScene::Impl {
   std::vector<Shape> gripper;
   Vec3 tcp = Vec3::Zero();
   std::string held;
+  std::vector<Shape> held_shapes;          // tcp frame, empty when nothing is held
+  std::vector<std::string> held_ignored;   // ignored, plus what the held object rests on now
   std::string task_name;
 
   /// Shapes of `body` at its mirrored pose, in a frame at `tcp` with world axes.
-  void add_shapes(const std::string& body, const std::string& prefix, double margin) {
+  void add_shapes(const std::string& body, const std::string& prefix, double margin,
+                  std::vector<Shape>& to) const {
     const Eigen::Isometry3d tcp_from_body = at(-tcp) * mirror.body_pose(body);
     std::vector<Shape> shapes = mirror.shapes_of(body);
     if (margin != 0.0) shapes = inflate(std::move(shapes), margin);
     for (Shape s : shapes) {
       s.pose = pose_of(tcp_from_body * s.pose.iso());
       s.name = prefix + body + (s.name.empty() ? "" : "/" + s.name);
-      gripper.push_back(std::move(s));
+      to.push_back(std::move(s));
     }
+  }
+
+  /// Contacts deeper than the tolerance of `shapes` (tcp frame) with the tcp at `p`.
+  void query(const std::vector<Shape>& shapes, const std::vector<std::string>& skip, const Vec3& p,
+             int max_contacts, std::vector<CollisionContact>& out) const {
+    if (shapes.empty()) return;
+    SweepOptions o;
+    o.max_contacts = std::max(1, max_contacts);
+    SweepHit hit = mirror.sweep(shapes, {at(p)}, skip, o);
+    for (CollisionContact& c : hit.contacts)
+      if (c.depth > options.tolerance) out.push_back(std::move(c));
   }
 };
 
@@ -160,9 +177,12 @@ void GripperScene::update(const Task& task) {
   const State s = task.state();
   m.tcp = s.ee;
   m.gripper.clear();
-  for (const std::string& b : m.gripper_bodies) m.add_shapes(b, "", m.options.padding);
-  // A held object is swept along: it moves with the gripper and can hit things itself.
+  for (const std::string& b : m.gripper_bodies) m.add_shapes(b, "", m.options.padding, m.gripper);
+  // A held object is swept along: it moves with the gripper and can hit things itself. What it
+  // rests on now (the table under a ball being grasped) it may go on touching.
   m.held.clear();
+  m.held_shapes.clear();
+  m.held_ignored.clear();
   if (m.options.carry_held_object && s.gripper >= m.options.hold_closure) {
     double best = m.options.hold_radius;
     for (const std::string& b : m.allowed) {
@@ -174,18 +194,27 @@ void GripperScene::update(const Task& task) {
         m.held = b;
       }
     }
-    if (!m.held.empty()) m.add_shapes(m.held, "held:", 0.0);
+    if (!m.held.empty()) {
+      m.add_shapes(m.held, "held:", 0.0, m.held_shapes);
+      m.held_ignored = m.ignored;
+      SweepOptions o;
+      o.max_contacts = 16;
+      const SweepHit resting = m.mirror.sweep(inflate(m.held_shapes, kRestingGap), {at(m.tcp)}, m.ignored, o);
+      for (const std::string& b : resting.bodies) append_unique(m.held_ignored, {b});
+    }
   }
 }
 
 std::vector<CollisionContact> GripperScene::contacts(const std::vector<Shape>& shapes, const Vec3& tcp,
                                                      int max_contacts) const {
-  SweepOptions o;
-  o.max_contacts = std::max(1, max_contacts);
-  SweepHit hit = impl_->mirror.sweep(shapes, {at(tcp)}, impl_->ignored, o);
+  const Impl& m = *impl_;
   std::vector<CollisionContact> out;
-  for (CollisionContact& c : hit.contacts)
-    if (c.depth > impl_->options.tolerance) out.push_back(std::move(c));
+  m.query(shapes, m.ignored, tcp, max_contacts, out);
+  m.query(m.held_shapes, m.held_ignored, tcp, max_contacts, out);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const CollisionContact& a, const CollisionContact& b) { return a.depth > b.depth; });
+  if (out.size() > static_cast<std::size_t>(std::max(1, max_contacts)))
+    out.resize(static_cast<std::size_t>(std::max(1, max_contacts)));
   return out;
 }
 
@@ -256,6 +285,7 @@ const std::vector<std::string>& GripperScene::allowed() const { return impl_->al
 const GripperSceneOptions& GripperScene::options() const { return impl_->options; }
 Vec3 GripperScene::tcp() const { return impl_->tcp; }
 const std::string& GripperScene::held() const { return impl_->held; }
+const std::vector<Shape>& GripperScene::held_shapes() const { return impl_->held_shapes; }
 
 std::vector<int> waypoint_of_substates(const Trajectory& waypoints, const Trajectory& substates,
                                        double tolerance) {

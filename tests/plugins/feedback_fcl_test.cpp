@@ -69,13 +69,13 @@ Plan plan_through(const lwm::State& s, const std::vector<Vec3>& points) {
 /// Steps the task towards `target` (1 cm per unit action), at most `steps` times; calls `each`
 /// after every step and stops when it returns true.
 template <class F>
-int drive(lwm::Task& task, const Vec3& target, int steps, F each) {
+int drive(lwm::Task& task, const Vec3& target, int steps, F each, double closure = 0.0) {
   for (int t = 0; t < steps; ++t) {
     const lwm::ActionModel& m = task.action_model();
     Action a = Action::Zero(m.dim());
     const Vec3 d = (target - m.predict_tcp(Action::Zero(m.dim()))) / 0.01;
     a.head<3>() = d / std::max(1.0, d.cwiseAbs().maxCoeff());
-    m.set_gripper(a, 0.0);
+    m.set_gripper(a, closure);
     lwm::StepResult r = task.step(a);
     if (each(r, t)) return t;
   }
@@ -183,6 +183,37 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
   std::optional<lwm::Feedback> f = strict->check_plan(bare, p.subs, p.waypoint_of);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->bodies, std::vector<std::string>{"puck"});
+}
+
+TEST(FeedbackFcl, AHeldObjectIsSweptAlongButMayStayOnWhatItRestsOn) {
+  std::shared_ptr<lwm::TaskFamily> family = host().create<lwm::TaskFamily>("family", "metaworld");
+  auto names = family->task_names();
+  if (std::find(names.begin(), names.end(), "pick-place-wall") == names.end())
+    GTEST_SKIP() << "metaworld/pick-place-wall is not in this build";
+  std::unique_ptr<lwm::Task> task = family->make_task("pick-place-wall");
+  task->reset(1);
+  const Vec3 obj = task->state().obj;
+  auto never = [](const lwm::StepResult&, int) { return false; };
+  drive(*task, obj + Vec3(0, 0, 0.1), 40, never);
+  drive(*task, Vec3(obj.x(), obj.y(), std::max(0.025, obj.z() + 0.005)), 40, never);
+  drive(*task, Vec3(obj.x(), obj.y(), std::max(0.025, obj.z() + 0.005)), 25, never, 1.0);
+  ASSERT_GT(task->state().gripper, 0.3) << "closed on the puck";
+  lwm::GripperScene scene(*task);
+  ASSERT_EQ(scene.held(), "puck");
+  EXPECT_FALSE(scene.held_shapes().empty());
+  EXPECT_TRUE(scene.contacts(scene.tcp()).empty()) << "the puck still stands on the table: that is no collision";
+  EXPECT_FALSE(scene.collides(scene.tcp() - Vec3(0, 0, 0.005)));
+  // Carried low into the wall, the puck hits it as well as the claws.
+  const Vec3 into(0.1, 0.735, 0.06);
+  bool puck_hits = false;
+  for (const auto& c : scene.contacts(into, 16)) puck_hits |= c.shape_a.rfind("held:puck", 0) == 0 && c.body_b == "wall";
+  EXPECT_TRUE(puck_hits);
+  // Without carrying, only the gripper counts.
+  lwm::GripperSceneOptions o;
+  o.carry_held_object = false;
+  lwm::GripperScene bare(*task, o);
+  EXPECT_EQ(bare.held(), "");
+  for (const auto& c : bare.contacts(into, 16)) EXPECT_NE(c.shape_a.rfind("held:", 0), 0u) << c.shape_a;
 }
 
 TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {

@@ -70,9 +70,11 @@ class GripperScene {
   void update(const Task& task);
 
   /// Contacts deeper than the tolerance, deepest first, of the gripper with its tcp at `tcp`
-  /// against everything not ignored.
+  /// against everything not ignored. A held object comes along; it is not checked against what
+  /// it rested on at the last update (a ball on the table while the claws close on it).
   std::vector<CollisionContact> contacts(const Vec3& tcp, int max_contacts = 8) const;
-  /// The same for other geometry in the tcp frame, e.g. inflate(gripper(), 0.01).
+  /// The same for other gripper geometry in the tcp frame, e.g. inflate(gripper(), 0.01); the
+  /// held object still comes along as it is.
   std::vector<CollisionContact> contacts(const std::vector<Shape>& shapes, const Vec3& tcp,
                                          int max_contacts = 8) const;
   bool collides(const Vec3& tcp) const;
@@ -88,13 +90,14 @@ class GripperScene {
 
   const CollisionMirror& mirror() const;
   CollisionMirror& mirror();  ///< e.g. to move bodies of a scene built without a task
-  const std::vector<Shape>& gripper() const;        ///< tcp frame, padding applied, held object included
+  const std::vector<Shape>& gripper() const;        ///< tcp frame, padding applied, without a held object
   const std::vector<std::string>& ignored() const;  ///< robot links, allowed contacts
   const std::vector<std::string>& gripper_bodies() const;
   const std::vector<std::string>& allowed() const;
   const GripperSceneOptions& options() const;
   Vec3 tcp() const;                 ///< at the last update
   const std::string& held() const;  ///< the held body at the last update ("" when none)
+  const std::vector<Shape>& held_shapes() const;  ///< its shapes in the tcp frame
 
  private:
   struct Impl;
