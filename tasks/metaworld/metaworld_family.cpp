@@ -31,6 +31,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"basketball", &make_basketball},
     {"box-close", &make_box_close},
     {"hammer", &make_hammer},
+    {"assembly", &make_assembly},
 };
 
 class MetaWorldFamily final : public TaskFamily {

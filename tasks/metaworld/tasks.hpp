@@ -25,5 +25,6 @@ std::unique_ptr<Task> make_hand_insert(const FamilyOptions& family);
 std::unique_ptr<Task> make_basketball(const FamilyOptions& family);
 std::unique_ptr<Task> make_box_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_hammer(const FamilyOptions& family);
+std::unique_ptr<Task> make_assembly(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

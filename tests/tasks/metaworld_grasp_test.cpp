@@ -225,7 +225,9 @@ INSTANTIATE_TEST_SUITE_P(
         // the goal is the rim's centre, hoop + (0, -0.083, 0.25); the rejection is from the hoop
         Ranges{"basketball", {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}}, {{-0.1, 0.767, 0.25}, {0.1, 0.817, 0.25}}, 0.15, {0, 0.083, 0}},
         Ranges{"box-close", {{-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02}}, {{-0.1, 0.7, 0.133}, {0.1, 0.8, 0.133}}, 0.25},
-        Ranges{"hammer", {{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {{0.24, 0.68, 0.11}, {0.24, 0.68, 0.11}}, 0.0}),
+        Ranges{"hammer", {{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {{0.24, 0.68, 0.11}, {0.24, 0.68, 0.11}}, 0.0},
+        // the nut lies at a fixed place; obj is its handle, 0.13 m along +x from its centre
+        Ranges{"assembly", {{0.13, 0.6, 0.019}, {0.13, 0.6, 0.019}}, {{-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}}, 0.1, {0.13, 0, 0}}),
     [](const auto& info) {
       std::string n = info.param.task;
       std::replace(n.begin(), n.end(), '-', '_');
@@ -240,7 +242,7 @@ TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
   EXPECT_NEAR(insert->spec().object_floor_z, -0.04, 1e-9) << "the hole's floor";
   EXPECT_NEAR(make("pick-place")->spec().object_floor_z, 0.0, 1e-9);
   for (const char* name : {"pick-place", "pick-place-wall", "bin-picking", "hand-insert",
-                           "basketball", "box-close", "hammer"}) {
+                           "basketball", "box-close", "hammer", "assembly"}) {
     auto t = make(name);
     EXPECT_EQ(t->spec().horizon, 500) << name;
     EXPECT_NE(t->spec().description_detailed.find("Success: "), std::string::npos) << name;
@@ -291,5 +293,33 @@ TEST(MetaWorldGrasp, TheLidRestsOnTheBoxAtTheGoal) {
     EXPECT_NEAR(task->state().obj.z(), goal.z(), 0.003) << "on the walls, not inside the box";
     EXPECT_TRUE(r.success);
     EXPECT_NEAR(r.info.at("upright"), 1.0, 1e-3);
+  }
+}
+
+TEST(MetaWorldGrasp, TheNutCountsOnlyAroundThePegBelowItsTop) {
+  auto task = make("assembly");
+  struct Case {
+    lwm::Vec3 offset;  ///< nut centre from the peg's top
+    bool success;
+  };
+  // Around the peg (the hole leaves 9 mm), above its top, and beside it at the same height.
+  const Case cases[] = {{{0, 0, -0.03}, true},     {{0.005, 0, -0.06}, true},
+                        {{0, 0, 0.03}, false},     {{0.1, 0, -0.05}, false},
+                        {{0, -0.12, -0.05}, false}};
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    for (const Case& c : cases) {
+      task->reset(seed);
+      const lwm::Vec3 peg_top = task->state().goal;
+      go(*task, lwm::Vec3(0, 0.45, 0.35), 0.0, 20);  // the hand out of the way
+      teleport(*task, "RoundNut", peg_top + c.offset);
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      SCOPED_TRACE("seed " + std::to_string(seed) + " offset " +
+                   std::to_string(c.offset.x()) + " " + std::to_string(c.offset.y()) + " " +
+                   std::to_string(c.offset.z()));
+      EXPECT_EQ(r.success, c.success);
+      EXPECT_NEAR(r.info.at("nut_to_peg_xy"), c.offset.head<2>().norm(), 1e-3);
+      // obj is the handle, 0.13 m along +x from the nut's centre
+      EXPECT_NEAR((task->state().obj - (peg_top + c.offset)).norm(), 0.13, 2e-3);
+    }
   }
 }
