@@ -2,12 +2,14 @@
 <!-- LWM-DPO, the paper's method: the planner's episodes (run.episodes of them) are the
      demonstrations D_p; a BC expert is fitted to them, and SAC trains the policy with the
      distillation term -kl_weight * KL(pi || pi_E) on the remaining environment steps of
-     run.budget (demonstration steps count against it). -->
+     run.budget (demonstration steps count against it). The entropy target is the expert's own
+     entropy: with -dim(A) the KL and the entropy bonus pull against each other and alpha runs away
+     (docs/learning.md). -->
 <pipeline name="lwm-dpo">
   <run episodes="10" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
   <codespace plugin="lua"/>
   <upsample plugin="linear" max_step="0.01"/>
   <action plugin="newton"/>
-  <learner plugin="sac_dpo" method="dpo" learning_starts="0"/>
+  <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"/>
 </pipeline>

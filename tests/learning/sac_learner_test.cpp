@@ -43,6 +43,7 @@ LearnerOptions small(const std::string& method) {
   o.checkpoint_every = 70;  // not a multiple of the evaluation period nor of episode lengths
   o.progress_every = 1;
   o.utd = 1.5;
+  if (method == "dpo") o.target_entropy = "expert";  // measured after BC: must survive a resume
   return o;
 }
 
@@ -138,6 +139,7 @@ TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   EXPECT_EQ(res.curve[1].env_steps, (r.used / 100 + 1) * 100);
   EXPECT_EQ(res.curve.back().env_steps, r.budget);
   EXPECT_GT(res.stats.at("warmup_updates"), 0.0);
+  EXPECT_NE(res.stats.at("target_entropy"), -2.0);  // "expert": the expert's entropy, not −dim A
   EXPECT_GE(res.stats.at("reg_active"), 0.0);
   EXPECT_LE(res.stats.at("reg_active"), 1.0);
 

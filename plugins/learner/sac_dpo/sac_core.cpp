@@ -305,6 +305,13 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
   return last;
 }
 
+double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
+  torch::NoGradGuard no_grad;
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) sum -= sample_policy(expert, obs, gen).log_prob.mean().item<double>();
+  return sum / samples;
+}
+
 void Agent::actor_from_expert() {
   torch::NoGradGuard no_grad;
   const auto src = expert->parameters();

@@ -169,6 +169,9 @@ class Agent {
   /// Normalised action for one observation: tanh(μ) when deterministic, else a sample.
   Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
   double alpha() const;
+  /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
+  double expert_entropy(const torch::Tensor& obs, int samples);
+  void set_target_entropy(double h) { config_.target_entropy = h; }
 
   void save(torch::serialize::OutputArchive& archive);
   void load(torch::serialize::InputArchive& archive);

@@ -56,6 +56,7 @@ struct LoopState {
   Eigen::VectorXd obs;
   long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
   double bc_nll = 0, warmup_loss = 0;
+  double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
   std::vector<LearningCurvePoint> curve;
@@ -143,6 +144,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("train_successes", st.train_successes);
   integer("replay_mismatches", st.replay_mismatches);
   real("bc_nll", st.bc_nll);
+  real("target_entropy", st.target_entropy);
   real("warmup_loss", st.warmup_loss);
   integer("warmup_updates", st.warmup_updates);
   ar.write("actions", rows(st.actions, act_dim), true);
@@ -200,6 +202,7 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.train_successes = integer("train_successes");
   st.replay_mismatches = integer("replay_mismatches");
   st.bc_nll = real("bc_nll");
+  st.target_entropy = real("target_entropy");
   st.warmup_loss = real("warmup_loss");
   st.warmup_updates = integer("warmup_updates");
   torch::Tensor t;
@@ -278,7 +281,7 @@ LearnerOptions parse_options(const Params& p) {
   need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
-  if (o.target_entropy != "auto") {
+  if (o.target_entropy != "auto" && o.target_entropy != "expert") {
     std::size_t used = 0;
     bool ok = true;
     try {
@@ -286,7 +289,7 @@ LearnerOptions parse_options(const Params& p) {
     } catch (const std::exception&) {
       ok = false;
     }
-    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto' or a number");
+    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto', 'expert' or a number");
   }
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
        "log_std_min and expert_log_std_min must be below log_std_max");
@@ -343,7 +346,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.gamma = o.gamma;
   ac.tau = o.tau;
   ac.alpha_init = o.alpha_init;
-  ac.target_entropy = o.target_entropy == "auto" ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
+  ac.target_entropy = o.target_entropy == "auto" || o.target_entropy == "expert" ? -static_cast<double>(act_dim)
+                                                                                : std::stod(o.target_entropy);
   ac.log_std_min = o.log_std_min;
   ac.log_std_max = o.log_std_max;
   ac.expert_log_std_min = o.expert_log_std_min;
@@ -368,9 +372,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   };
 
   LoopState st;
+  st.target_entropy = ac.target_entropy;
   bool resumed = false;
   if (req.resume && checkpoints && fs::exists(ckpt)) {
     load_checkpoint(ckpt, fp, agent, replay, planned, st);
+    agent.set_target_entropy(st.target_entropy);
     resumed = true;
     restore_episode(env, seed, st);
   } else {
@@ -388,6 +394,12 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(planned.all(), o.bc_epochs, o.batch, o.bc_action_clip);
         if (o.actor_from_expert) agent.actor_from_expert();
+        if (o.target_entropy == "expert") {
+          // π is held near π^E by the KL; an entropy target the expert cannot meet would make
+          // α grow without bound and drown the reward in the soft values (docs/learning.md).
+          st.target_entropy = agent.expert_entropy(planned.all().obs, 4);
+          agent.set_target_entropy(st.target_entropy);
+        }
       }
       // Critic warm-up on D_p with the actor frozen, so that the first actor updates do not
       // follow a random critic away from the BC initialisation.
@@ -485,6 +497,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
                {"reg_active", st.last.reg_active},
                {"reg_weight", method == Method::Sac ? 0.0 : reg_weight(st.step)},
                {"bc_nll", st.bc_nll},
+               {"target_entropy", st.target_entropy},
                {"warmup_updates", static_cast<double>(st.warmup_updates)},
                {"warmup_critic_loss", st.warmup_loss},
                {"demo_transitions", static_cast<double>(demo_steps)},

@@ -29,7 +29,9 @@ struct LearnerOptions {
   int threads = 1;
   long seed = -1;                      ///< -1: the run seed
   double alpha_init = 1.0;
-  std::string target_entropy = "auto"; ///< "auto" (−dim A) or a number
+  /// "auto" (−dim A), "expert" (the BC expert's mean entropy on D_p; auto without demonstrations)
+  /// or a number.
+  std::string target_entropy = "auto";
   double log_std_min = -5.0, log_std_max = 2.0;
   double expert_log_std_min = -2.0;    ///< floor of the expert's log σ
   bool actor_from_expert = true;       ///< dpo/bc with demonstrations: the actor starts as π^E
