@@ -1,0 +1,51 @@
+#pragma once
+// Robosuite's OSC_POSE controller in delta mode (task-suites.md B.1), done with joint servos:
+// the commanded tool-centre-point pose moves by the scaled action each control step
+// (position += clip(a[0:3]) * 0.05 m, orientation = exp(clip(a[3:6]) * 0.5 rad) * orientation,
+// an axis-angle delta in the world frame), position clipped to a box; IK once per step (full
+// pose, warm-started, null-space pull to the rest posture) gives the joint targets, which the
+// servos follow along a straight joint-space line over the substeps. a[6] is the gripper:
+// -1 open, +1 closed, a position target in between.
+#include <lwm/controllers.hpp>
+
+namespace lwm::robosuite {
+
+class OscPoseController : public Controller {
+ public:
+  struct Config {
+    double position_scale = 0.05;  ///< m per step at |a| = 1
+    double rotation_scale = 0.5;   ///< rad per step at |a| = 1
+    Box box;                       ///< where the commanded tcp may go
+    int substeps = 25;
+    IkOptions ik;                  ///< per step; warm-started from the last solution
+  };
+  OscPoseController(Arm& arm, Config config);
+
+  int dim() const override { return 7; }
+  /// The commanded tcp position after `a`; rotations turn the tool about the tcp, so only the
+  /// position channels move it.
+  Vec3 predict_tcp(const Action& a) const override;
+  Eigen::MatrixXd jacobian(const Action& a) const override;
+  void set_gripper(Action& a, double closure) const override;
+
+  void reset() override;
+  void apply(const Action& a) override;
+  void substep(int k) override;
+  int substeps() const override { return config_.substeps; }
+
+  /// The commanded tcp pose (world).
+  const Eigen::Isometry3d& target() const { return target_; }
+  const Config& config() const { return config_; }
+  const IkResult& last_ik() const { return ik_; }
+
+ private:
+  void solve();
+  Arm* arm_;
+  Config config_;
+  Eigen::Isometry3d target_ = Eigen::Isometry3d::Identity();
+  double grip_ = -1.0;
+  Eigen::VectorXd q_from_, q_to_;
+  IkResult ik_;
+};
+
+}  // namespace lwm::robosuite

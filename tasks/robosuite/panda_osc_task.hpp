@@ -1,0 +1,117 @@
+#pragma once
+// What every Robosuite task shares (task-suites.md B.1): the Panda with its two-finger gripper
+// on a mount, driven by the OSC_POSE controller (7-D action) at 20 Hz over 2 ms physics steps,
+// robosuite's init posture with 0.02 rad Gaussian joint noise, the 500-step horizon, and the
+// proprioceptive part of the flat observation:
+//   eef_pos (3), eef_quat (4, xyzw), gripper_qpos (2), then the task's object part.
+// A task adds its scene, how it places objects, the object observation, reward and success.
+#include "osc_pose_controller.hpp"
+
+#include <lwm/physics.hpp>
+#include <lwm/task.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace lwm::robosuite {
+
+/// Family-wide options (from the family plugin's Params).
+struct FamilyOptions {
+  std::filesystem::path assets;
+};
+
+/// What differs between tasks in the shared part.
+struct TaskConfig {
+  std::string name;            ///< e.g. "lift"
+  std::string scene;           ///< relative to the assets folder
+  Box workspace;               ///< where the commanded tcp may go (TaskSpec::workspace)
+  double object_floor_z = 0.8; ///< TaskSpec::object_floor_z
+  std::string object;          ///< the body the gripper works (allowed contact)
+  int object_obs = 0;          ///< size of the task's object observation
+  Eigen::VectorXd object_obs_low, object_obs_high;
+};
+
+class PandaOscTask : public Task {
+ public:
+  static constexpr int kHorizon = 500;
+  static constexpr int kSubsteps = 25;         ///< 20 Hz control
+  static constexpr double kTimestep = 0.002;   ///< robosuite's SIMULATION_TIMESTEP
+  static constexpr double kInitNoise = 0.02;   ///< rad, Gaussian, per joint
+  static constexpr int kSettleSteps = 50;      ///< physics steps after placing objects
+
+  PandaOscTask(const FamilyOptions& family, TaskConfig config);
+  ~PandaOscTask() override;
+
+  const TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t seed) override;
+  StepResult step(const Action& a) override;
+  State state() const override;
+  const ActionModel& action_model() const override { return *controller_; }
+  const PhysicsWorld* physics() const override { return world_.get(); }
+
+  /// Robosuite's Panda init_qpos.
+  static Eigen::VectorXd init_qpos();
+
+ protected:
+  /// Places objects and sets goal_ for a new episode (the arm is placed already).
+  virtual void reset_model(std::mt19937_64& rng) = 0;
+  /// Reward (robosuite's shaped reward, scaled to at most 1), success and diagnostics.
+  virtual void evaluate(const Action& a, StepResult& r) = 0;
+  /// The task's part of the observation (config.object_obs values).
+  virtual Eigen::VectorXd object_observation() const = 0;
+  /// State::obj: the point the program works with.
+  virtual Vec3 object_position() const = 0;
+  /// Called before the physics world is rebuilt for a new episode; a task may edit the scene
+  /// (e.g. the cube's size) and return true to rebuild, false to keep the scene as it is.
+  virtual bool edit_scene(SceneDesc& scene, std::mt19937_64& rng);
+
+  PhysicsWorld& world() { return *world_; }
+  const PhysicsWorld& world() const { return *world_; }
+  const TaskConfig& config() const { return config_; }
+  const SceneDesc& scene() const { return scene_; }
+  Vec3 tcp() const { return arm_->tcp_position(); }
+  Eigen::Quaterniond tcp_orientation() const;
+  /// Both finger pads touch scene body `body` (contacts of the last physics step).
+  bool pads_touch(int body) const;
+  /// Teleports free body `id` to `pos` with yaw `yaw` about z, at rest.
+  void place_free(int id, const Vec3& pos, double yaw);
+  /// Body id, or lwm::Error naming the task.
+  int require_body(const std::string& name) const;
+  int require_joint(const std::string& name) const;
+  /// Sets the texts: the task's own sentence(s) and its geometry for the detailed variant.
+  void describe(const std::string& task_text, const std::string& obj_text,
+                const std::string& goal_text, const std::string& geometry);
+
+  /// Uniform in [lo, hi), from 53 random bits (identical on every platform).
+  static double uniform(std::mt19937_64& rng, double lo, double hi);
+  /// Standard normal (Box-Muller on two uniforms), identical on every platform.
+  static double gaussian(std::mt19937_64& rng);
+
+  Vec3 goal_ = Vec3::Zero();
+
+ private:
+  Eigen::VectorXd observation() const;
+  void build_world();
+
+  FamilyOptions family_;
+  TaskConfig config_;
+  TaskSpec spec_;
+  SceneDesc scene_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<OscPoseController> controller_;
+  Eigen::VectorXd q_start_;  ///< init_qpos turned so that the gripper points down
+  Eigen::VectorXd last_obs_;
+  int steps_ = 0;
+  int fingers_[2] = {-1, -1};
+  int finger_joints_[2] = {-1, -1};
+};
+
+/// "(x, y, z)" with short numbers, for task texts.
+std::string fmt(double v);
+std::string fmt(const Vec3& v);
+
+}  // namespace lwm::robosuite
