@@ -1,0 +1,144 @@
+// The Franka-Kitchen family plugin: seven tasks in one kitchen scene, one row each below
+// (joints and goals from OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS, task-suites.md C.2).
+#include "kitchen_task.hpp"
+
+#include <lwm/error.hpp>
+#include <lwm/plugin.hpp>
+
+namespace lwm::kitchen {
+
+namespace {
+
+std::vector<Element> elements() {
+  const std::string pull =
+      " Pull the pin with the closed fingertips from behind: lower them onto the cabinet's top "
+      "just behind the pin (3 cm from its axis, on the side away from the robot), then move ee "
+      "along the circle about the hinge on which that point turns as the door opens.";
+  const std::string push_fin =
+      " Turn it by pushing the fin near its -x end with the closed fingertips: put ee 2.4 cm from "
+      "the fin on its -y side, 3.5 cm from the axis, at z 1.68, and move ee along the circle "
+      "about the knob's axis through about -1 rad.";
+  return {
+      {"microwave",
+       {"microwave"},
+       {-0.75},
+       "microwave_pin",
+       {"microwave_door"},
+       "Microwave: open the microwave's door (a hinge on its left edge) to -0.75 rad, swinging "
+       "its free edge towards the robot. obj is a pin on top of the door's free edge; goal is "
+       "where that pin is with the door at -0.75 rad.",
+       "The microwave stands on the counter at (-0.63, 0.55), yawed by 0.3 rad; its top is z = "
+       "1.9. The door's vertical hinge is at (-0.7738, 0.338); the pin (radius 0.01 m, z 1.89 to "
+       "1.95) is 0.34 m from the hinge, at obj = (-0.449, 0.4385, 1.92) when closed, on the line "
+       "from the hinge at angle 0.3 rad. Opening by a rad turns that line to 0.3 + a (a < 0). "
+       "Success: |door angle + 0.75| < 0.3. Grasp the pin: lower the open fingers around it (ee "
+       "at the pin, 0.5 cm above obj), close them (they stop on it at a closure of about 0.7), "
+       "and carry it along its circle about the hinge."},
+      {"kettle",
+       {},
+       {},
+       "",
+       {"kettle"},
+       "Kettle: move the kettle from the bottom-left burner to the top-left burner. obj is the "
+       "centre of the kettle's base; goal is the top-left burner.",
+       "The kettle (a pot of radius 0.07 m, 0.1 m tall, with a lid and a handle on top, 1 kg) "
+       "stands on the stove slab (top z 1.626) at about (-0.269, 0.35); goal = (-0.23, 0.75, "
+       "1.62). Success: the distance between obj and goal is below 0.3 m. It slides on the "
+       "slab (friction 0.3): push it from behind with the closed fingertips low on the pot "
+       "(ee 1.7 cm above the slab, 8.6 cm behind obj) along the direction of the goal."},
+      {"light-switch",
+       {"light_switch", "light_joint"},
+       {-0.69, -0.05},
+       "light_lever_tip",
+       {"light_lever"},
+       "Light switch: flip the light switch lever on the control panel to -0.69 rad, which "
+       "turns the light on. obj is the lever's tip; goal is where the tip is when flipped.",
+       "The lever is 8 cm tall, hinged about the x axis at its foot (0.44, 0.40, 1.64); obj = "
+       "(0.44, 0.40, 1.71) at rest. Negative angles tip its top towards +y (range -0.7 to 0). "
+       "Success: |(switch + 0.69, light + 0.05)| < 0.3, the light following the switch. Push "
+       "the lever near its top from its -y side with the closed fingertips: ee 2.5 cm from the "
+       "lever at 6 cm above the foot, along the circle about the foot's axis through -0.75 rad."},
+      {"slide-cabinet",
+       {"slide_cabinet"},
+       {0.37},
+       "slide_handle",
+       {"slide_door"},
+       "Slide cabinet: slide the cabinet's door to the right (+x) by 0.37 m. obj is the door's "
+       "handle; goal is where the handle is with the door slid 0.37 m.",
+       "The handle is a block 2.4 cm wide (x), 6 cm deep (y), 6 cm tall, at obj = (0.075, "
+       "0.572, 1.83) with the door closed, on the door's front (y 0.602); the door slides along "
+       "+x from 0 to 0.44 m. Success: |slide - 0.37| < 0.3. Push the handle's -x face with the "
+       "closed fingertips (ee 3.6 cm left of obj, same y and z) along +x."},
+      {"bottom-burner",
+       {"knob_Joint_2", "bottom_left_burner"},
+       {-0.88, -0.01},
+       "knob_bottom_left_tip",
+       {"knob_bottom_left"},
+       "Bottom burner: turn the bottom-left burner's knob to -0.88 rad. obj is the -x end of "
+       "the knob's fin; goal is where that end is with the knob at -0.88 rad.",
+       "The knob is a dial on the control panel turning about the vertical axis through "
+       "(0.18, 0.32); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
+       "-x end at obj = (0.14, 0.32, 1.675). Negative angles turn that end towards +y (range "
+       "-1.57 to 0). Success: |(knob + 0.88, flame + 0.01)| < 0.3, the flame indicator "
+       "following the knob." + push_fin},
+      {"top-burner",
+       {"knob_Joint_4", "top_left_burner"},
+       {-0.92, -0.01},
+       "knob_top_left_tip",
+       {"knob_top_left"},
+       "Top burner: turn the top-left burner's knob to -0.92 rad. obj is the -x end of the "
+       "knob's fin; goal is where that end is with the knob at -0.92 rad.",
+       "The knob is a dial on the control panel turning about the vertical axis through "
+       "(0.18, 0.48); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
+       "-x end at obj = (0.14, 0.48, 1.675). Negative angles turn that end towards +y (range "
+       "-1.57 to 0). Success: |(knob + 0.92, flame + 0.01)| < 0.3, the flame indicator "
+       "following the knob." + push_fin},
+      {"hinge-cabinet",
+       {"left_hinge_cabinet", "right_hinge_cabinet"},
+       {0.0, 1.45},
+       "hinge_right_pin",
+       {"hinge_door_right"},
+       "Hinge cabinet: open the hinge cabinet's right door to 1.45 rad and leave the left door "
+       "closed. obj is a pin on top of the right door; goal is where that pin is with the door "
+       "at 1.45 rad.",
+       "The cabinet stands on the counter's wing facing the robot (-x); its top is z = 1.95. "
+       "The right door's vertical hinge is at (0.49, -0.25); its pin (radius 0.01 m, z 1.94 to "
+       "2.0) is 0.2 m from the hinge, at obj = (0.49, -0.05, 1.97) when closed, on the line from "
+       "the hinge at angle pi/2. Opening by a rad turns that line to pi/2 + a (a > 0, towards "
+       "the robot). The left door's pin is at (0.49, 0.05). Success: |(left, right - 1.45)| < "
+       "0.3." + pull},
+  };
+}
+
+class KitchenFamily final : public TaskFamily {
+ public:
+  KitchenFamily(const Params&, const HostContext& host) : assets_(host.assets), elements_(elements()) {}
+
+  std::vector<std::string> task_names() const override {
+    std::vector<std::string> names;
+    for (const Element& e : elements_) names.push_back(e.name);
+    return names;
+  }
+
+  std::unique_ptr<Task> make_task(const std::string& name) const override {
+    for (const Element& e : elements_)
+      if (e.name == name) return std::make_unique<KitchenTask>(assets_, e);
+    std::string list;
+    for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
+    const std::string hint = closest_name(name, task_names());
+    throw Error("kitchen: no task '" + name + "'" +
+                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + list);
+  }
+
+ private:
+  std::filesystem::path assets_;
+  std::vector<Element> elements_;
+};
+
+}  // namespace
+
+}  // namespace lwm::kitchen
+
+LWM_PLUGIN(lwm::kitchen::KitchenFamily, "family", "kitchen", "0.1.0",
+           "Franka-Kitchen tasks (microwave, kettle, light switch, slide and hinge cabinets, "
+           "burners) on a Panda with 9-D joint-velocity actions");

@@ -1,0 +1,319 @@
+#include "kitchen_task.hpp"
+
+#include <lwm/error.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace lwm::kitchen {
+
+namespace {
+
+// Franka Kitchen's element joints in qpos order 9..22 (task-suites.md C.2); the kettle follows.
+const char* const kObjectJoints[] = {
+    "knob_Joint_1", "bottom_right_burner", "knob_Joint_2", "bottom_left_burner",
+    "knob_Joint_3", "top_right_burner",    "knob_Joint_4", "top_left_burner",
+    "light_switch", "light_joint",         "slide_cabinet", "left_hinge_cabinet",
+    "right_hinge_cabinet", "microwave"};
+// The indicator slides follow their knob or switch in proportion over both ranges (visual in
+// Franka Kitchen too: the flame and the light).
+const std::pair<const char*, const char*> kIndicators[] = {
+    {"knob_Joint_1", "bottom_right_burner"}, {"knob_Joint_2", "bottom_left_burner"},
+    {"knob_Joint_3", "top_right_burner"},    {"knob_Joint_4", "top_left_burner"},
+    {"light_switch", "light_joint"}};
+
+const Vec3 kKettleStart{-0.269, 0.35, 1.626};
+// Where the tool centre point starts, above the middle of the counter, gripper pointing down.
+const Vec3 kTcpStart{0.0, 0.35, 2.0};
+// Gripper down, fingers closing along world x: hand x = world y, hand y = world x, z = -world z.
+Eigen::Matrix3d gripper_down() {
+  Eigen::Matrix3d r;
+  r << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  return r;
+}
+// An elbow-up seed with the gripper pointing down in front of the robot (base yaw 1.57).
+Eigen::VectorXd panda_seed() {
+  Eigen::VectorXd q(7);
+  q << 0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785;
+  return q;
+}
+
+const Box kWorkspace{{-0.75, -0.35, 1.63}, {0.75, 0.9, 2.3}};
+const Vec3 kKettleObsLow(-1.5, -1.0, 0.0), kKettleObsHigh(1.5, 2.0, 3.0);
+constexpr double kArmSpeedBound = 10.0, kFingerSpeedBound = 1.0, kObjectSpeedBound = 20.0;
+
+/// Uniform in [lo, hi] from 53 bits of the generator, identical on every platform.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + static_cast<double>(rng() >> 11) * 0x1.0p-53 * (hi - lo);
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << (std::abs(v) < 1e-9 ? 0.0 : v);
+  return s.str();
+}
+
+std::string fmt(const Vec3& v) {
+  return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")";
+}
+
+}  // namespace
+
+KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
+    : element_(std::move(element)) {
+  const std::string who = "kitchen/" + element_.name;
+  if (element_.joints.size() != element_.goals.size())
+    throw Error(who + ": " + std::to_string(element_.joints.size()) + " joints but " +
+                std::to_string(element_.goals.size()) + " goals");
+  scene_ = load_scene(assets / "scenes/kitchen/kitchen.xml", assets);
+  if (scene_.robots.empty()) throw Error(who + ": the kitchen scene has no robot");
+  const RobotRef& robot = scene_.robots.front();
+  PhysicsOptions physics;
+  physics.dt = kTimestep;
+  world_ = std::make_unique<PhysicsWorld>(scene_, physics);
+
+  ArmSpec arm = arm_spec(robot, "panda_hand", "panda_hand_tcp");
+  arm.rest = panda_seed();
+  {
+    Arm probe(*world_, robot.links, arm);
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.linear() = gripper_down();
+    start.translation() = kTcpStart;
+    IkOptions ik;
+    ik.max_iterations = 300;
+    ik.rest_gain = 0.0;
+    const IkResult r = solve_ik(probe.tcp_chain(), start, panda_seed(), ik);
+    if (!r.converged) throw Error(who + ": the arm cannot reach its start " + fmt(kTcpStart));
+    q_init_ = r.q;
+  }
+  arm.rest = q_init_;
+  arm_ = std::make_unique<Arm>(*world_, robot.links, arm);
+  controller_ = std::make_unique<JointVelocityController>(
+      *arm_, JointVelocityController::Config{kActionScale, kFrameSkip});
+
+  auto joint = [&](const std::string& name) {
+    const int id = world_->joint_id(name);
+    if (id < 0) throw Error(who + ": the kitchen scene lacks joint '" + name + "'");
+    return id;
+  };
+  for (const char* name : kObjectJoints) object_joints_.push_back(joint(name));
+  for (const auto& [driver, follower] : kIndicators) indicators_.emplace_back(joint(driver), joint(follower));
+  for (const std::string& name : element_.joints) joints_.push_back(joint(name));
+  kettle_ = world_->body_id("kettle");
+  if (kettle_ < 0) throw Error(who + ": the kitchen scene lacks body 'kettle'");
+  if (!element_.site.empty()) {
+    site_ = world_->site_id(element_.site);
+    if (site_ < 0) throw Error(who + ": the kitchen scene lacks site '" + element_.site + "'");
+  }
+  for (const std::string& b : element_.bodies)
+    if (world_->body_id(b) < 0) throw Error(who + ": the kitchen scene lacks body '" + b + "'");
+
+  // The goal point: the object point with the element's joints at their goals (the fixtures
+  // never move, so it is the same in every episode).
+  if (joints_.empty()) {
+    goal_ = kKettleGoal;
+  } else {
+    for (std::size_t i = 0; i < joints_.size(); ++i) world_->set_joint_state(joints_[i], element_.goals[i]);
+    couple_indicators();
+    goal_ = world_->site_position(site_);
+    world_->reset();
+  }
+
+  spec_.family = "kitchen";
+  spec_.name = element_.name;
+  spec_.description = element_.description;
+  spec_.workspace = kWorkspace;
+  spec_.object_floor_z = 0.0;  // the kitchen floor: a kettle knocked off the counter lands there
+  spec_.horizon = kHorizon;
+  spec_.control_dt = kFrameSkip * kTimestep;
+  spec_.action_low = -Eigen::VectorXd::Ones(controller_->dim());
+  spec_.action_high = Eigen::VectorXd::Ones(controller_->dim());
+  spec_.gripper_bodies = {"panda_hand", "panda_leftfinger", "panda_rightfinger"};
+  spec_.allowed_contacts = element_.bodies;
+  const Box& w = spec_.workspace;
+  spec_.state_space =
+      "All positions are (x, y, z) in metres in the world frame: z up; the robot stands at the "
+      "origin facing +y; the counter top is z = 1.6.\n"
+      "- ee: the gripper's tool centre point (between the fingertips, 1 cm above their lower "
+      "ends). Keep it in x [" + fmt(w.lo.x()) + ", " + fmt(w.hi.x()) + "], y [" + fmt(w.lo.y()) +
+      ", " + fmt(w.hi.y()) + "], z [" + fmt(w.lo.z()) + ", " + fmt(w.hi.z()) + "]. It starts near " +
+      fmt(kTcpStart) + " with the gripper pointing down; the controller moves the arm's joints "
+      "(the gripper's orientation is not held and may tilt as the arm moves). " +
+      std::to_string(kHorizon) + " control steps per episode, " + fmt(1.0 / spec_.control_dt) +
+      " per second; plan about 1 cm of ee motion per step.\n"
+      "- obj: the point of the element the task works on (see the task text).\n"
+      "- goal: where obj is once the task is done.\n"
+      "- gripper: closure in [0, 1]; 0 fully open (fingertips 8 cm apart), 1 closed.";
+  spec_.description_detailed =
+      element_.description + "\n" + element_.geometry +
+      "\nScene: a Franka Panda on a 1.8 m pedestal at the origin faces +y over a counter (top z = "
+      "1.6, x [-1, 0.9], y [0.25, 1.1], and a wing x [0.5, 0.9], y [-0.35, 0.25] to the robot's "
+      "right). On it: a stove slab (top z 1.626, x [-0.35, 0.06], y [0.25, 0.85]) with the kettle; "
+      "a control panel (x [0.1, 0.5], y [0.26, 0.56], top z 1.64) with four burner knobs and the "
+      "light switch; a slide cabinet (x [0.05, 0.55], y [0.62, 0.92], z up to 1.95); a hinge "
+      "cabinet on the wing facing the robot (front face x = 0.5, y [-0.25, 0.25], z up to 1.95); "
+      "a microwave (top z 1.9) to the left. Closed, the two fingers form a block about 3.6 cm "
+      "along x, 2 cm along y and 5 cm tall above ee's 1 cm below it; the hand above them is "
+      "20 cm along x, 6 cm along y, from 5 to 10 cm above ee. To work an element, put the closed "
+      "fingertips against it from the side it must move away from and move ee along the path "
+      "the contact point takes.";
+
+  const int n = arm_->dof(), f = static_cast<int>(arm_->spec().fingers.size());
+  const int dim = 2 * (n + f) + 21 + 20;
+  spec_.obs_low.resize(dim);
+  spec_.obs_high.resize(dim);
+  int k = 0;
+  for (int i = 0; i < n; ++i, ++k) {
+    spec_.obs_low[k] = arm_->chain().lower()[i];
+    spec_.obs_high[k] = arm_->chain().upper()[i];
+  }
+  for (int i = 0; i < f; ++i, ++k) {
+    const Joint& j = world_->joint(world_->joint_id(arm_->spec().fingers[i]));
+    spec_.obs_low[k] = j.lower;
+    spec_.obs_high[k] = j.upper;
+  }
+  for (int i = 0; i < n + f; ++i, ++k) {
+    const double b = i < n ? kArmSpeedBound : kFingerSpeedBound;
+    spec_.obs_low[k] = -b;
+    spec_.obs_high[k] = b;
+  }
+  for (int id : object_joints_) {
+    spec_.obs_low[k] = world_->joint(id).lower;
+    spec_.obs_high[k++] = world_->joint(id).upper;
+  }
+  spec_.obs_low.segment<3>(k) = kKettleObsLow;
+  spec_.obs_high.segment<3>(k) = kKettleObsHigh;
+  k += 3;
+  spec_.obs_low.segment<4>(k).setConstant(-1.0);
+  spec_.obs_high.segment<4>(k).setConstant(1.0);
+  k += 4;
+  spec_.obs_low.tail(20).setConstant(-kObjectSpeedBound);
+  spec_.obs_high.tail(20).setConstant(kObjectSpeedBound);
+  last_obs_ = Eigen::VectorXd::Zero(dim);
+}
+
+KitchenTask::~KitchenTask() = default;
+
+void KitchenTask::couple_indicators() {
+  for (const auto& [driver, follower] : indicators_) {
+    const double lo = world_->joint(driver).lower;
+    const double s = lo != 0.0 ? world_->joint_position(driver) / lo : 0.0;
+    world_->set_joint_state(follower, s * world_->joint(follower).lower, 0.0);
+  }
+}
+
+Eigen::VectorXd KitchenTask::reset(std::uint64_t seed) {
+  world_->reset();
+  std::mt19937_64 rng(seed);
+  Eigen::VectorXd q = q_init_;
+  for (int i = 0; i < q.size(); ++i) q[i] += uniform(rng, -kArmNoise, kArmNoise);
+  arm_->place(q, 0.0);
+  // Element joints start closed, up to kElementNoise towards where they open.
+  for (int id : object_joints_) {
+    const Joint& j = world_->joint(id);
+    const double u = uniform(rng, 0.0, kElementNoise);
+    world_->set_joint_state(id, j.upper > 0.0 ? u : -u, 0.0);
+  }
+  couple_indicators();
+  Pose kettle;
+  kettle.pos = kKettleStart + Vec3(uniform(rng, -kKettleNoise, kKettleNoise),
+                                   uniform(rng, -kKettleNoise, kKettleNoise), 0.0);
+  world_->set_body_pose(kettle_, kettle);
+  controller_->reset();
+  steps_ = 0;
+  initial_error_ = std::max(error(), 1e-6);
+  last_obs_ = observation();
+  return last_obs_;
+}
+
+StepResult KitchenTask::step(const Action& action) {
+  const int dim = controller_->dim();
+  if (action.size() != dim)
+    throw Error("kitchen/" + element_.name + ": actions have " + std::to_string(dim) +
+                " values, got " + std::to_string(action.size()));
+  Action a = action;
+  for (int i = 0; i < dim; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
+  controller_->apply(a);
+  for (int k = 0; k < kFrameSkip; ++k) {
+    controller_->substep(k);
+    world_->step();
+  }
+  ++steps_;
+  StepResult r;
+  r.truncated = steps_ >= kHorizon;
+  if (!world_->healthy()) {
+    r.physics_fault = true;
+    r.obs = last_obs_;
+    return r;
+  }
+  couple_indicators();
+  r.obs = observation();
+  last_obs_ = r.obs;
+  // Shaped reward on Meta-World's 0-10 scale: 2 for the fingertips at the element's point,
+  // 8 for the fraction of the initial error removed; 10 on success (Franka Kitchen's own reward
+  // is the sparse count of completed tasks).
+  const double err = error();
+  const double d = (arm_->tcp_position() - object_position()).norm();
+  const double near = 1.0 / (1.0 + (d / 0.05) * (d / 0.05));
+  const double progress = std::clamp(1.0 - err / initial_error_, 0.0, 1.0);
+  r.success = err < kSuccessError;
+  r.reward = r.success ? 10.0 : 2.0 * near + 8.0 * progress;
+  r.info["success"] = r.success ? 1.0 : 0.0;
+  r.info["element_error"] = err;
+  r.info["tcp_to_obj"] = d;
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    r.info[element_.joints[i]] = world_->joint_position(joints_[i]);
+  return r;
+}
+
+double KitchenTask::error() const {
+  if (joints_.empty()) return (world_->body_pose(kettle_).pos - kKettleGoal).norm();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const double e = world_->joint_position(joints_[i]) - element_.goals[i];
+    sum += e * e;
+  }
+  return std::sqrt(sum);
+}
+
+Vec3 KitchenTask::object_position() const {
+  return site_ >= 0 ? world_->site_position(site_) : world_->body_pose(kettle_).pos;
+}
+
+State KitchenTask::state() const {
+  State s;
+  s.ee = arm_->tcp_position();
+  s.obj = object_position();
+  s.goal = goal_;
+  s.gripper = arm_->closure();
+  return s;
+}
+
+Eigen::VectorXd KitchenTask::observation() const {
+  const int n = arm_->dof(), f = static_cast<int>(arm_->spec().fingers.size());
+  Eigen::VectorXd o(spec_.obs_low.size());
+  int k = 0;
+  o.segment(k, n) = arm_->q();
+  k += n;
+  o.segment(k, f) = arm_->finger_q();
+  k += f;
+  for (const std::string& name : arm_->chain().joint_names())
+    o[k++] = world_->joint_velocity(world_->joint_id(name));
+  for (const std::string& name : arm_->spec().fingers) o[k++] = world_->joint_velocity(world_->joint_id(name));
+  for (int id : object_joints_) o[k++] = world_->joint_position(id);
+  const Pose kettle = world_->body_pose(kettle_);
+  o.segment<3>(k) = kettle.pos;
+  k += 3;
+  o.segment<4>(k) << kettle.rot.w(), kettle.rot.x(), kettle.rot.y(), kettle.rot.z();  // MuJoCo's wxyz
+  k += 4;
+  for (int id : object_joints_) o[k++] = world_->joint_velocity(id);
+  o.segment<3>(k) = world_->body_linear_velocity(kettle_);
+  k += 3;
+  o.segment<3>(k) = world_->body_angular_velocity(kettle_);
+  for (int i = 0; i < o.size(); ++i)
+    if (!std::isfinite(o[i])) o[i] = 0.0;
+  return o.cwiseMax(spec_.obs_low).cwiseMin(spec_.obs_high);
+}
+
+}  // namespace lwm::kitchen

@@ -1,0 +1,87 @@
+#pragma once
+// One Franka-Kitchen task (task-suites.md C): the Panda in the shared kitchen scene, driven by
+// 9-D joint velocities (JointVelocityController, 2 ms physics, 40 substeps, 280 steps), the
+// 59-D observation (robot qpos/qvel, element qpos/qvel), and one element to operate. The tasks
+// differ only by an Element row (kitchen_family.cpp): which joints count, their goals
+// (OBS_ELEMENT_GOALS), the point a program works with, and the texts.
+#include <lwm/controllers.hpp>
+#include <lwm/physics.hpp>
+#include <lwm/task.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace lwm::kitchen {
+
+/// What one task operates and when it is done.
+struct Element {
+  std::string name;                 ///< task name, e.g. "microwave"
+  std::vector<std::string> joints;  ///< the joints whose error counts (empty: the kettle)
+  std::vector<double> goals;        ///< OBS_ELEMENT_GOALS for those joints
+  /// The point reported as State::obj: a site on the element (its pin, fin tip, lever tip,
+  /// handle), or the kettle body's origin when `site` is empty.
+  std::string site;
+  std::vector<std::string> bodies;  ///< scene bodies the gripper works on (allowed contacts)
+  std::string description, geometry;  ///< terse text, and what the detailed text adds
+};
+
+/// The kettle's goal position (OBS_ELEMENT_GOALS, position part).
+inline const Vec3 kKettleGoal{-0.23, 0.75, 1.62};
+
+class KitchenTask final : public Task {
+ public:
+  static constexpr int kHorizon = 280;
+  static constexpr int kFrameSkip = 40;
+  static constexpr double kTimestep = 0.002;
+  static constexpr double kActionScale = 2.0;   ///< rad/s (m/s for fingers) at |a| = 1
+  static constexpr double kSuccessError = 0.3;  ///< BONUS_THRESH
+  static constexpr double kArmNoise = 0.01;     ///< rad, uniform per arm joint on reset
+  static constexpr double kElementNoise = 0.005;  ///< rad or m towards opening, per element joint
+  static constexpr double kKettleNoise = 0.01;  ///< m, uniform in x and y on reset
+
+  KitchenTask(const std::filesystem::path& assets, Element element);
+  ~KitchenTask() override;
+
+  const TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t seed) override;
+  StepResult step(const Action& a) override;
+  State state() const override;
+  const ActionModel& action_model() const override { return *controller_; }
+  const PhysicsWorld* physics() const override { return world_.get(); }
+
+  /// L2 distance of the element's joints from their goals (the kettle: of its position from
+  /// kKettleGoal); success is error() < kSuccessError.
+  double error() const;
+  /// The arm's posture at reset before noise, and the joints of the robot.
+  const Eigen::VectorXd& rest_posture() const { return q_init_; }
+  const Arm& arm() const { return *arm_; }
+
+ private:
+  Vec3 object_position() const;
+  /// Where the object point is with the element's joints at their goals (kettle: the goal).
+  Vec3 goal_position();
+  void couple_indicators();
+  Eigen::VectorXd observation() const;
+
+  Element element_;
+  TaskSpec spec_;
+  SceneDesc scene_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<JointVelocityController> controller_;
+  Eigen::VectorXd q_init_;
+  std::vector<int> joints_;         ///< the element's joints
+  std::vector<int> object_joints_;  ///< all element joints of the scene, Franka Kitchen's order
+  std::vector<std::pair<int, int>> indicators_;  ///< (driver, follower) joint ids
+  int kettle_ = -1, site_ = -1;
+  Vec3 goal_ = Vec3::Zero();
+  double initial_error_ = 1.0;
+  int steps_ = 0;
+  Eigen::VectorXd last_obs_;
+};
+
+}  // namespace lwm::kitchen
