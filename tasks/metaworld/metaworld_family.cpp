@@ -5,6 +5,7 @@
 #include <lwm/error.hpp>
 #include <lwm/plugin.hpp>
 
+#include <algorithm>
 #include <utility>
 
 namespace lwm::metaworld {
@@ -34,6 +35,67 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"assembly", &make_assembly},
 };
 
+// Dynamic-environment variants (docs/dynamic.md): the base task, plus an obstacle that appears
+// across one leg of the base task's reference program (assets/programs/metaworld/<base>.lua),
+// which the variant is served (world_model/reference). The legs follow those programs.
+DynamicObstacle reach_leg() {  // straight from the start to the goal
+  return {[](const State& s, Vec3& from, Vec3& to) {
+    from = s.ee;
+    to = s.goal;
+  }};
+}
+DynamicObstacle push_leg() {  // the slide from the puck to the goal, low over the table
+  return {[](const State& s, Vec3& from, Vec3& to) {
+    const double z = std::max(0.025, s.obj.z() + 0.005);
+    from = {s.obj.x(), s.obj.y(), z};
+    to = {s.goal.x(), s.goal.y(), z};
+  }};
+}
+DynamicObstacle pick_place_leg() {  // the carry from above the puck to above the goal
+  return {[](const State& s, Vec3& from, Vec3& to) {
+    const double z = std::max(s.obj.z() + 0.105, s.goal.z());
+    from = {s.obj.x(), s.obj.y(), z};
+    to = {s.goal.x(), s.goal.y(), z};
+  }};
+}
+DynamicObstacle reach_wall_leg() {  // from above the start to above the goal, over the wall
+  return {[](const State& s, Vec3& from, Vec3& to) {
+    const double z = std::max({0.2, s.goal.z(), s.ee.z()});
+    from = {s.ee.x(), s.ee.y(), z};
+    to = {s.goal.x(), s.goal.y(), z};
+  }};
+}
+DynamicObstacle pick_place_wall_leg() {  // the carry over the wall
+  return {[](const State& s, Vec3& from, Vec3& to) {
+    const double z = std::max(0.175, s.goal.z());
+    from = {s.obj.x(), s.obj.y(), z};
+    to = {s.goal.x(), s.goal.y(), z};
+  }};
+}
+DynamicObstacle button_press_leg() {  // the approach from the start to in front of the button
+  DynamicObstacle d;
+  d.leg = [](const State& s, Vec3& from, Vec3& to) {
+    from = s.ee;
+    to = {s.obj.x(), s.obj.y() - 0.08, s.obj.z() + 0.015};
+  };
+  d.min_length = 0.12;  // the claws are closed here: they reach 0.015 m ahead of ee
+  return d;
+}
+
+struct DynamicVariant {
+  const char* name;
+  Factory base;
+  DynamicObstacle (*obstacle)();
+};
+const DynamicVariant kDynamic[] = {
+    {"reach-dynamic", &make_reach, &reach_leg},
+    {"push-dynamic", &make_push, &push_leg},
+    {"pick-place-dynamic", &make_pick_place, &pick_place_leg},
+    {"reach-wall-dynamic", &make_reach_wall, &reach_wall_leg},
+    {"pick-place-wall-dynamic", &make_pick_place_wall, &pick_place_wall_leg},
+    {"button-press-dynamic", &make_button_press, &button_press_leg},
+};
+
 class MetaWorldFamily final : public TaskFamily {
  public:
   MetaWorldFamily(const Params& params, const HostContext& host) {
@@ -44,12 +106,19 @@ class MetaWorldFamily final : public TaskFamily {
   std::vector<std::string> task_names() const override {
     std::vector<std::string> names;
     for (const auto& [name, make] : kTasks) names.emplace_back(name);
+    for (const DynamicVariant& d : kDynamic) names.emplace_back(d.name);
     return names;
   }
 
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     for (const auto& [known, make] : kTasks)
       if (name == known) return make(options_);
+    for (const DynamicVariant& d : kDynamic)
+      if (name == d.name) {
+        FamilyOptions o = options_;
+        o.dynamic = d.obstacle;
+        return d.base(o);
+      }
     std::string list;
     for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
     std::string hint = closest_name(name, task_names());

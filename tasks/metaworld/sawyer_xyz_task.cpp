@@ -26,6 +26,8 @@ Eigen::VectorXd sawyer_seed() {
 // (Meta-World leaves them infinite) so that learners can normalise.
 const Vec3 kHandObsLow(-0.525, 0.348, -0.0525), kHandObsHigh(0.525, 1.025, 0.7);
 const Vec3 kObjObsLow(-1.0, -0.5, -0.5), kObjObsHigh(1.0, 1.5, 1.5);
+// Where a dynamic variant's obstacle waits until it appears: under the table, clear of everything.
+const Vec3 kParkedObstacle(0.0, 0.3, -1.0);
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -42,6 +44,10 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   scene_ = load_scene(family_.assets / config_.scene, family_.assets);
   if (scene_.robots.empty())
     throw Error("metaworld/" + config_.name + ": scene '" + config_.scene + "' has no robot");
+  if (family_.dynamic) {
+    dynamic_ = family_.dynamic();
+    add_obstacle_body();
+  }
   const RobotRef& robot = scene_.robots.front();
   PhysicsOptions physics;
   physics.dt = kTimestep;
@@ -91,6 +97,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   c.ik.orientation_tolerance = 1e-4;
   controller_ = std::make_unique<EndEffectorDeltaController>(*arm_, c);
 
+  if (dynamic_.leg) obstacle_ = world_->body_id("obstacle");
   object_ = world_->body_id(config_.object);
   right_claw_ = world_->body_id("rightclaw");
   left_claw_ = world_->body_id("leftclaw");
@@ -99,7 +106,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
                 "' or the claws");
 
   spec_.family = "metaworld";
-  spec_.name = config_.name;
+  spec_.name = config_.name + (dynamic_.leg ? "-dynamic" : "");
   spec_.description = config_.description;
   spec_.description_detailed = config_.description_detailed;
   const Vec3 offset = controller_->tcp_offset_world();
@@ -129,8 +136,15 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
 
 SawyerXyzTask::~SawyerXyzTask() = default;
 
-void SawyerXyzTask::describe(const std::string& task_text, const std::string& task_geometry) {
+void SawyerXyzTask::describe(const std::string& task_text_base, const std::string& task_geometry) {
   const Box& w = spec_.workspace;
+  const Vec3 panel = 2.0 * dynamic_.half_size;
+  const std::string task_text =
+      task_text_base +
+      (obstacle_ < 0 ? ""
+                     : " The environment is dynamic: while the episode runs, an obstacle (a " +
+                           fmt(panel.x()) + " m x " + fmt(panel.z()) + " m panel, " + fmt(panel.y()) +
+                           " m thick) may appear across the path; go around it without touching it.");
   spec_.description = task_text;
   spec_.state_space =
       "All positions are (x, y, z) in metres in the world frame: x to the robot's right, y "
@@ -184,6 +198,7 @@ Eigen::VectorXd SawyerXyzTask::reset(std::uint64_t seed) {
     }
   }
   init_tcp_ = tcp();
+  if (obstacle_ >= 0) draw_obstacle(rng);
   steps_ = 0;
   previous_ = current_obs_part();
   last_obs_ = observation();
@@ -209,6 +224,10 @@ StepResult SawyerXyzTask::step(const Action& action) {
     r.obs = last_obs_;  // the world holds NaNs or runaway values; keep the last good frame
     return r;
   }
+  if (obstacle_ >= 0) {
+    maybe_place_obstacle();
+    r.info["obstacle"] = obstacle_episode_.placed ? 1.0 : 0.0;
+  }
   r.obs = observation();
   last_obs_ = r.obs;
   evaluate(a, r);
@@ -223,6 +242,48 @@ State SawyerXyzTask::state() const {
   s.goal = goal_;
   s.gripper = arm_->closure();
   return s;
+}
+
+void SawyerXyzTask::add_obstacle_body() {
+  Body b;
+  b.name = "obstacle";
+  b.pose.pos = kParkedObstacle;
+  Shape panel;
+  panel.type = Shape::Type::box;
+  panel.size = dynamic_.half_size;
+  panel.name = "obstacle";
+  b.shapes.push_back(panel);
+  scene_.bodies.push_back(b);
+}
+
+void SawyerXyzTask::draw_obstacle(std::mt19937_64& rng) {
+  ObstacleEpisode& e = obstacle_episode_;
+  e = ObstacleEpisode{};
+  // Drawn after the base task's own draws, so the variant's episodes start as the base task's do.
+  const Vec3 u = uniform(rng, {0.0, 0.45, -0.02}, {4.0, 0.55, 0.02});  // delay, fraction, offset
+  e.delay = std::min(3, static_cast<int>(u.x()));
+  e.fraction = u.y();
+  e.offset_u = u.z();
+  e.offset_v = uniform(rng, Vec3::Constant(-0.02), Vec3::Constant(0.02)).x();
+  dynamic_.leg(state(), e.from, e.to);
+  e.pending = true;
+}
+
+void SawyerXyzTask::maybe_place_obstacle() {
+  ObstacleEpisode& e = obstacle_episode_;
+  if (!e.pending) return;
+  const Vec3 now = tcp();
+  if (e.waited == 0 && (now - e.from).norm() > dynamic_.arrive) return;
+  if (e.waited++ < e.delay) return;
+  e.pending = false;
+  const Vec3 ahead = e.to - now;
+  if (ahead.norm() < dynamic_.min_length) return;  // too little of the leg left to block
+  const Eigen::Quaterniond facing = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitY(), ahead.normalized());
+  Pose p;
+  p.rot = facing;
+  p.pos = now + e.fraction * ahead + facing * Vec3(e.offset_u, 0.0, e.offset_v);
+  world_->set_body_pose(obstacle_, p);
+  e.placed = true;
 }
 
 Eigen::VectorXd SawyerXyzTask::current_obs_part() const {

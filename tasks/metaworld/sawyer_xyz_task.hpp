@@ -9,16 +9,32 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
 
 namespace lwm::metaworld {
 
+/// The obstacle of a dynamic-environment variant (`<task>-dynamic`, docs/dynamic.md): a static
+/// panel, part of the scene (physics and the FCL mirror see it), parked under the table until it
+/// appears across one leg of the base task's reference path while the episode runs.
+struct DynamicObstacle {
+  /// The leg to block, from the state after the reset: the panel appears once the tcp has come
+  /// within `arrive` of `from` (plus a seeded delay of 0-3 steps), halfway (seeded 0.45-0.55)
+  /// between the tcp and `to`, facing the tcp, with a seeded offset of up to 2 cm in its plane.
+  std::function<void(const State& initial, Vec3& from, Vec3& to)> leg;
+  double arrive = 0.03;       ///< m
+  double min_length = 0.17;   ///< m of the leg left; shorter: no obstacle this episode
+  Vec3 half_size{0.1, 0.015, 0.1};  ///< panel half extents; its thin side (y) faces the tcp
+};
+
 /// Family-wide options (from the family plugin's Params).
 struct FamilyOptions {
   std::filesystem::path assets;
   bool partially_observable = false;  ///< zero the goal in observations (Meta-World ML mode)
+  /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
+  std::function<DynamicObstacle()> dynamic;
 };
 
 /// What differs between tasks in the shared part.
@@ -79,6 +95,19 @@ class SawyerXyzTask : public Task {
  private:
   Eigen::VectorXd current_obs_part() const;  ///< the 18 values of one frame
   Eigen::VectorXd observation();
+  void add_obstacle_body();                      ///< dynamic variants: the parked panel
+  void draw_obstacle(std::mt19937_64& rng);      ///< its leg and seeded timing, per episode
+  void maybe_place_obstacle();                   ///< after each step
+
+  struct ObstacleEpisode {
+    Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+    int delay = 0, waited = 0;
+    double fraction = 0.5, offset_u = 0.0, offset_v = 0.0;
+    bool pending = false, placed = false;
+  };
+  DynamicObstacle dynamic_;
+  ObstacleEpisode obstacle_episode_;
+  int obstacle_ = -1;
 
   FamilyOptions family_;
   TaskConfig config_;

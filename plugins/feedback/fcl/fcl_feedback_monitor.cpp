@@ -55,6 +55,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
  public:
   FclFeedbackMonitor(const lwm::Params& p, const lwm::HostContext&)
       : sweep_(p.flag("sweep")),
+        resweep_(p.flag("resweep")),
         sweep_step_(p.num("sweep_step")),
         stall_distance_(p.num("stall_distance")),
         stall_steps_(static_cast<int>(p.integer("stall_steps"))),
@@ -97,6 +98,9 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     if (!scene_ || scene_task_ != &task) {
       scene_ = std::make_unique<lwm::GripperScene>(task, scene_options_);
       scene_task_ = &task;
+      watched_.clear();
+      poses_.clear();
+      watched_built_ = false;
       const lwm::PhysicsWorld& w = *task.physics();
       robot_.assign(static_cast<std::size_t>(w.body_count()), 0);
       for (const lwm::RobotRef& r : w.scene().robots)
@@ -108,16 +112,44 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
   std::optional<lwm::Feedback> check_plan(const lwm::Task& task, const lwm::Trajectory& subs,
                                           const std::vector<int>& waypoint_of) override {
     reset_watch();
+    plan_ = subs;
+    waypoint_of_ = waypoint_of;
     if (!sweep_ || !scene_ || subs.empty()) return std::nullopt;
+    return sweep_rest(task, 0);
+  }
+
+  std::optional<lwm::Feedback> watch(const lwm::Task& task, const lwm::StepResult& result,
+                                     const lwm::Waypoint& target, int step, int substate) override {
+    // The scene changed (an obstacle appeared, something was moved): the rest of the plan is
+    // swept again from where the gripper is now.
+    if (resweep_ && sweep_ && scene_ && scene_moved(task)) {
+      std::optional<lwm::Feedback> f = sweep_rest(task, std::max(0, substate));
+      if (f) {
+        f->step = step;
+        f->text = "At step " + std::to_string(step) + " the scene changed. " + f->text;
+        return f;
+      }
+    }
+    return watch_execution(task, result, target, step, substate);
+  }
+
+ private:
+  /// Sweeps the gripper from the tcp through plan_[first..] in the mirror at the task's current
+  /// poses; feedback names what it hits. Remembers the poses, for scene_moved().
+  std::optional<lwm::Feedback> sweep_rest(const lwm::Task& task, int first) {
     scene_->update(task);
+    remember_poses(task);
+    const lwm::Trajectory& subs = plan_;
+    const std::vector<int>& waypoint_of = waypoint_of_;
+    if (first >= static_cast<int>(subs.size())) return std::nullopt;
     std::vector<Vec3> path;
-    path.reserve(subs.size() + 1);
+    path.reserve(subs.size() + 1 - static_cast<std::size_t>(first));
     path.push_back(scene_->tcp());
-    for (const auto& s : subs) path.push_back(s.ee);
+    for (std::size_t k = static_cast<std::size_t>(first); k < subs.size(); ++k) path.push_back(subs[k].ee);
     const lwm::PathHit hit = scene_->sweep(path, sweep_step_, true);
     if (!hit.hit) return std::nullopt;
 
-    const int sub = std::max(0, hit.index - 1);
+    const int sub = first + std::max(0, hit.index - 1);
     const int wp = sub < static_cast<int>(waypoint_of.size()) ? waypoint_of[static_cast<std::size_t>(sub)] : -1;
     // Where the segment in trouble starts: the last sub-state of the waypoint before, or now.
     Vec3 from = scene_->tcp();
@@ -148,8 +180,36 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     return f;
   }
 
-  std::optional<lwm::Feedback> watch(const lwm::Task& task, const lwm::StepResult&,
-                                     const lwm::Waypoint& target, int step, int substate) override {
+  /// Poses of the bodies the gripper must avoid (not robot links, gripper bodies or allowed
+  /// contacts), as the mirror was last updated with.
+  void remember_poses(const lwm::Task& task) {
+    const lwm::PhysicsWorld& w = *task.physics();
+    if (!watched_built_) {
+      std::set<std::string> skip(scene_->ignored().begin(), scene_->ignored().end());
+      skip.insert(scene_->gripper_bodies().begin(), scene_->gripper_bodies().end());
+      for (int id = 0; id < w.body_count(); ++id)
+        if (robot_[static_cast<std::size_t>(id)] == 0 && skip.count(w.body_name(id)) == 0) watched_.push_back(id);
+      watched_built_ = true;
+    }
+    poses_.clear();
+    for (int id : watched_) poses_.push_back(w.body_pose(id));
+  }
+
+  /// True when a watched body moved by more than 1 mm or turned by more than 1 mrad since the
+  /// last sweep.
+  bool scene_moved(const lwm::Task& task) const {
+    const lwm::PhysicsWorld& w = *task.physics();
+    if (poses_.size() != watched_.size()) return false;
+    for (std::size_t k = 0; k < watched_.size(); ++k) {
+      const lwm::Pose now = w.body_pose(watched_[k]);
+      const lwm::Pose& then = poses_[k];
+      if ((now.pos - then.pos).norm() > 1e-3 || now.rot.angularDistance(then.rot) > 1e-3) return true;
+    }
+    return false;
+  }
+
+  std::optional<lwm::Feedback> watch_execution(const lwm::Task& task, const lwm::StepResult&,
+                                               const lwm::Waypoint& target, int step, int substate) {
     const lwm::State s = task.state();
     // Stall: the tool centre point stays far from the commanded sub-state.
     if (stall_steps_ > 0) {
@@ -224,7 +284,6 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     return std::nullopt;
   }
 
- private:
   void reset_watch() {
     stall_count_ = 0;
     jam_count_ = 0;
@@ -270,7 +329,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     return f;
   }
 
-  bool sweep_;
+  bool sweep_, resweep_;
   double sweep_step_, stall_distance_;
   int stall_steps_;
   double jam_force_;
@@ -280,6 +339,11 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
   std::unique_ptr<lwm::GripperScene> scene_;
   const lwm::Task* scene_task_ = nullptr;
   std::vector<char> robot_;  ///< by physics body id: a robot link
+  lwm::Trajectory plan_;     ///< the last checked plan
+  std::vector<int> waypoint_of_;
+  std::vector<int> watched_;         ///< body ids resweep watches
+  bool watched_built_ = false;
+  std::vector<lwm::Pose> poses_;     ///< their poses at the last sweep
   int stall_count_ = 0, jam_count_ = 0;
   bool held_ = false;
 };
@@ -290,6 +354,9 @@ LWM_PLUGIN(FclFeedbackMonitor, "feedback", "fcl", "1.0.0",
            "Sweeps the gripper along planned paths through the FCL mirror; watches execution for stalls, "
            "jams and lost objects",
            {"sweep", "bool", "true", "check every plan before execution by sweeping the gripper along it"},
+           {"resweep", "bool", "true",
+            "sweep the rest of the plan again when a body that is not the robot's, the gripper's or an allowed "
+            "contact moves (an obstacle appears)"},
            {"sweep_step", "double", "0.005", "m between checked gripper poses along the planned path"},
            {"padding", "double", "0", "m added to the gripper's shapes in the sweep (negative shrinks them)"},
            {"tolerance", "double", "0.002", "m: contacts shallower than this are touching, not collisions"},

@@ -27,7 +27,8 @@ class ReferenceWorldModel final : public lwm::WorldModel {
 
   lwm::WorldModelReply propose(const lwm::ProgramRequest& req) override {
     lwm::WorldModelReply reply;
-    const fs::path file = programs_ / req.task.family / (req.task.name + ".lua");
+    const std::string name = program_name(req.task.family, req.task.name);
+    const fs::path file = programs_ / req.task.family / (name + ".lua");
     std::ifstream in(file, std::ios::binary);
     if (!in) {
       std::vector<std::string> have;
@@ -45,8 +46,19 @@ class ReferenceWorldModel final : public lwm::WorldModel {
     reply.ok = true;
     reply.program.language = "lua";
     reply.program.source = text.str();
-    reply.program.origin = "reference:" + req.task.family + "/" + req.task.name + ".lua";
+    reply.program.origin = "reference:" + req.task.family + "/" + name + ".lua";
     return reply;
+  }
+
+  /// A task's own program, or else, for a dynamic-environment variant "<base>-dynamic"
+  /// (docs/dynamic.md), its base task's: the variant changes the scene while the episode runs,
+  /// not what the program is asked.
+  std::string program_name(const std::string& family, const std::string& task) const {
+    static const std::string kDynamic = "-dynamic";
+    const bool dynamic = task.size() > kDynamic.size() &&
+                         task.compare(task.size() - kDynamic.size(), kDynamic.size(), kDynamic) == 0;
+    if (!dynamic || fs::exists(programs_ / family / (task + ".lua"))) return task;
+    return task.substr(0, task.size() - kDynamic.size());
   }
 
  private:
@@ -56,5 +68,6 @@ class ReferenceWorldModel final : public lwm::WorldModel {
 }  // namespace
 
 LWM_PLUGIN(ReferenceWorldModel, "world_model", "reference", "1.0.0",
-           "Offline stand-in for the LLM: serves assets/programs/<family>/<task>.lua",
+           "Offline stand-in for the LLM: serves assets/programs/<family>/<task>.lua (a <base>-dynamic task without "
+           "its own: <base>.lua)",
            {"programs", "string", "", "folder of reference programs; empty: <assets>/programs"});
