@@ -41,6 +41,7 @@ Eigen::VectorXd panda_seed() {
 
 const Box kWorkspace{{-0.75, -0.35, 1.63}, {0.75, 0.9, 2.3}};
 const Vec3 kKettleObsLow(-1.5, -1.0, 0.0), kKettleObsHigh(1.5, 2.0, 3.0);
+constexpr double kLimitMargin = 0.1;  // rad or m
 constexpr double kArmSpeedBound = 10.0, kFingerSpeedBound = 1.0, kObjectSpeedBound = 20.0;
 
 /// Uniform in [lo, hi] from 53 bits of the generator, identical on every platform.
@@ -165,22 +166,22 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
   spec_.obs_high.resize(dim);
   int k = 0;
   for (int i = 0; i < n; ++i, ++k) {
-    spec_.obs_low[k] = arm_->chain().lower()[i];
-    spec_.obs_high[k] = arm_->chain().upper()[i];
+    spec_.obs_low[k] = arm_->chain().lower()[i] - kLimitMargin;
+    spec_.obs_high[k] = arm_->chain().upper()[i] + kLimitMargin;
   }
   for (int i = 0; i < f; ++i, ++k) {
     const Joint& j = world_->joint(world_->joint_id(arm_->spec().fingers[i]));
-    spec_.obs_low[k] = j.lower;
-    spec_.obs_high[k] = j.upper;
+    spec_.obs_low[k] = j.lower - kLimitMargin;
+    spec_.obs_high[k] = j.upper + kLimitMargin;
   }
   for (int i = 0; i < n + f; ++i, ++k) {
     const double b = i < n ? kArmSpeedBound : kFingerSpeedBound;
     spec_.obs_low[k] = -b;
     spec_.obs_high[k] = b;
   }
-  for (int id : object_joints_) {
-    spec_.obs_low[k] = world_->joint(id).lower;
-    spec_.obs_high[k++] = world_->joint(id).upper;
+  for (int id : object_joints_) {  // joint limits are soft: leave room for overshoot
+    spec_.obs_low[k] = world_->joint(id).lower - kLimitMargin;
+    spec_.obs_high[k++] = world_->joint(id).upper + kLimitMargin;
   }
   spec_.obs_low.segment<3>(k) = kKettleObsLow;
   spec_.obs_high.segment<3>(k) = kKettleObsHigh;
