@@ -65,8 +65,9 @@ std::vector<ReportRow> collect_report(const fs::path& folder) {
       s.length.push_back(j["summary"]["mean_length"]);
       s.ret.push_back(j["summary"]["mean_return"]);
     }
-    s.llm_calls += j["program"].value("llm_calls", 0);
-    s.cache_hits += j["program"].value("cache_hits", 0);
+    // LLM exchanges: the first program's, then the replanner's over the episodes.
+    s.llm_calls += j["program"].value("llm_calls", 0) + j["summary"].value("replan_llm_calls", 0);
+    s.cache_hits += j["program"].value("cache_hits", 0) + j["summary"].value("replan_cache_hits", 0);
     s.replans += j["summary"].value("replans", 0);
     s.wall_s += j.value("wall_s", 0.0);
   }

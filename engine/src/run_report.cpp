@@ -24,6 +24,7 @@ RunSummary summarize(const RunReport& r) {
     s.replans_ok += e.replans_ok;
     s.feedback += e.feedback_count;
     s.replan_llm_calls += e.llm_calls;
+    s.replan_cache_hits += e.cache_hits;
     s.mean_length += e.length;
     s.mean_return += e.ret;
   }
@@ -187,7 +188,8 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                   {"feedback", s.feedback},
                   {"replans", s.replans},
                   {"replans_ok", s.replans_ok},
-                  {"replan_llm_calls", s.replan_llm_calls}};
+                  {"replan_llm_calls", s.replan_llm_calls},
+                  {"replan_cache_hits", s.replan_cache_hits}};
   j["started_at"] = r.started_at;
   j["wall_s"] = r.wall_s;
   write_file_atomically(file, j.dump(1) + "\n");

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -16,45 +18,16 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace lwm_test;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lwm-batch-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-int lwm(const std::string& args, const fs::path& log) {
-  std::string cmd = std::string(LWM_BIN_DIR) + "/lwm " + args + " > " + log.string() + " 2>&1";
-  int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void strip_times(json& j) {
-  if (j.is_object()) {
-    j.erase("wall_s");
-    j.erase("started_at");
-    for (auto& [k, v] : j.items()) strip_times(v);
-  } else if (j.is_array()) {
-    for (auto& v : j) strip_times(v);
-  }
-}
 
 /// Every unit's result below a batch folder, keyed by its folder, without timestamps and times.
 std::map<std::string, std::string> results(const fs::path& batch) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(batch))
     if (e.path().filename() == "result.json") {
-      json j = json::parse(read(e.path()));
+      json j = json::parse(read_text(e.path()));
       strip_times(j);
       j.erase("effective_pipeline");  // names the pipeline file's folder
       j.erase("pipeline_file");
@@ -74,26 +47,26 @@ fs::path experiment(const fs::path& dir, int seeds, int episodes, const std::str
 }  // namespace
 
 TEST(Batch, CrashingUnitIsRecordedAndTheOthersFinish) {
-  fs::path dir = scratch("crash");
+  fs::path dir = scratch_dir("batch", "crash");
   std::ofstream(dir / "crash.xml") << "<pipeline name=\"crash\">\n  <world_model plugin=\"crashing\"/>\n"
                                       "  <codespace plugin=\"lua\"/>\n  <upsample plugin=\"linear\"/>\n"
                                       "  <action plugin=\"newton\"/>\n</pipeline>\n";
   fs::path exp = experiment(dir, 2, 2, "  <pipeline name=\"crash.xml\"/>\n");
-  int rc = lwm("--plugin-path " LWM_PLUGIN_DIR " --plugin-path " LWM_TEST_PLUGIN_DIR " batch " + exp.string() +
+  int rc = run_lwm("--plugin-path " LWM_PLUGIN_DIR " --plugin-path " LWM_TEST_PLUGIN_DIR " batch " + exp.string() +
                    " -j 2 --out " + (dir / "out").string(), dir / "log");
-  EXPECT_EQ(rc, 3) << read(dir / "log");  // finished, but not every unit succeeded
-  json st = json::parse(read(dir / "out/metaworld-reach/crash/seed-0/status.json"));
+  EXPECT_EQ(rc, 3) << read_text(dir / "log");  // finished, but not every unit succeeded
+  json st = json::parse(read_text(dir / "out/metaworld-reach/crash/seed-0/status.json"));
   EXPECT_EQ(st["status"], "crashed");
   EXPECT_NE(st["detail"].get<std::string>().find("signal 11"), std::string::npos) << st.dump();
   EXPECT_FALSE(fs::exists(dir / "out/metaworld-reach/crash/seed-0/result.json"));
   EXPECT_TRUE(fs::exists(dir / "out/metaworld-reach/lwm/seed-0/result.json"));
   EXPECT_TRUE(fs::exists(dir / "out/metaworld-reach/lwm/seed-1/result.json"));
-  std::string report = read(dir / "out/report.md");
+  std::string report = read_text(dir / "out/report.md");
   EXPECT_NE(report.find("| metaworld/reach | crash | 0 (+2 failed)"), std::string::npos) << report;
 }
 
 TEST(Batch, SigkillMidwayThenRerunRedoesNothingAndMatchesAnUnbrokenRun) {
-  fs::path dir = scratch("kill");
+  fs::path dir = scratch_dir("batch", "kill");
   fs::path exp = experiment(dir, 6, 12);
   fs::path out = dir / "out";
   // Start the batch, kill it hard once two units are complete.
@@ -109,7 +82,8 @@ TEST(Batch, SigkillMidwayThenRerunRedoesNothingAndMatchesAnUnbrokenRun) {
       for (const auto& e : fs::recursive_directory_iterator(out)) n += e.path().filename() == "result.json";
     return n;
   };
-  for (int i = 0; i < 600 && complete() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Poll for up to 5 minutes: a loaded machine (ctest -j, other builds) makes units slow.
+  for (int i = 0; i < 15000 && complete() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a worker would still be writing now
@@ -121,51 +95,51 @@ TEST(Batch, SigkillMidwayThenRerunRedoesNothingAndMatchesAnUnbrokenRun) {
     if (e.path().filename() == "result.json") stamps[e.path().string()] = fs::last_write_time(e.path());
   EXPECT_EQ(complete(), before) << "a worker outlived its batch";
 
-  ASSERT_EQ(lwm("batch " + exp.string() + " -j 2 --out " + out.string(), dir / "log2"), 0) << read(dir / "log2");
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " -j 2 --out " + out.string(), dir / "log2"), 0) << read_text(dir / "log2");
   for (const auto& [file, t] : stamps) EXPECT_EQ(fs::last_write_time(file), t) << file << " was redone";
-  ASSERT_EQ(lwm("batch " + exp.string() + " -j 2 --out " + (dir / "unbroken").string(), dir / "log3"), 0);
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " -j 2 --out " + (dir / "unbroken").string(), dir / "log3"), 0);
   auto resumed = results(out), unbroken = results(dir / "unbroken");
   EXPECT_EQ(resumed.size(), 6u);
   EXPECT_EQ(resumed, unbroken);
 }
 
 TEST(Batch, ShardsTogetherEqualTheUnshardedBatch) {
-  fs::path dir = scratch("shard");
+  fs::path dir = scratch_dir("batch", "shard");
   fs::path exp = experiment(dir, 5, 3);
-  ASSERT_EQ(lwm("batch " + exp.string() + " --shard 0/2 --out " + (dir / "sharded").string(), dir / "a"), 0);
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " --shard 0/2 --out " + (dir / "sharded").string(), dir / "a"), 0);
   auto first = results(dir / "sharded");
   EXPECT_EQ(first.size(), 3u);  // units 0, 2, 4
-  ASSERT_EQ(lwm("batch " + exp.string() + " --shard 1/2 --out " + (dir / "sharded").string(), dir / "b"), 0);
-  ASSERT_EQ(lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " --shard 1/2 --out " + (dir / "sharded").string(), dir / "b"), 0);
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
   EXPECT_EQ(results(dir / "sharded"), results(dir / "whole"));
-  EXPECT_EQ(read(dir / "sharded/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"),
-            read(dir / "whole/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"));
+  EXPECT_EQ(read_text(dir / "sharded/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"),
+            read_text(dir / "whole/report.csv").substr(0, 200).find("metaworld/reach,lwm,5,0"));
 }
 
 TEST(Batch, MpiRanksTogetherEqualTheUnshardedBatch) {
 #ifndef LWM_HAVE_MPI
   GTEST_SKIP() << "built without MPI";
 #else
-  fs::path dir = scratch("mpi");
+  fs::path dir = scratch_dir("batch", "mpi");
   fs::path exp = experiment(dir, 5, 3);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   std::string cmd = "mpirun -np 2 --oversubscribe " LWM_BIN_DIR "/lwm batch " + exp.string() + " --mpi --out " +
                     (dir / "mpi").string() + " > " + (dir / "log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir / "log");
-  EXPECT_NE(read(dir / "log").find("rank 1 of 2"), std::string::npos) << read(dir / "log");
-  ASSERT_EQ(lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "log");
+  EXPECT_NE(read_text(dir / "log").find("rank 1 of 2"), std::string::npos) << read_text(dir / "log");
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " --out " + (dir / "whole").string(), dir / "c"), 0);
   EXPECT_EQ(results(dir / "mpi"), results(dir / "whole"));
   EXPECT_TRUE(fs::exists(dir / "mpi" / "report.md"));
 #endif
 }
 
 TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
-  fs::path dir = scratch("pattern");
+  fs::path dir = scratch_dir("batch", "pattern");
   std::ofstream(dir / "p.xml") << "<experiment>\n  <task name=\"*/*\"/>\n  <task name=\"metaworld/reach\"/>\n"
                                   "  <pipeline name=\"lwm\"/>\n  <seeds list=\"3 9\"/>\n</experiment>\n";
-  ASSERT_EQ(lwm("batch " + (dir / "p.xml").string() + " --list --out " + (dir / "out").string(), dir / "log"), 0);
-  std::string list = read(dir / "log");
+  ASSERT_EQ(run_lwm("batch " + (dir / "p.xml").string() + " --list --out " + (dir / "out").string(), dir / "log"), 0);
+  std::string list = read_text(dir / "log");
   EXPECT_NE(list.find("metaworld/reach"), std::string::npos) << list;
   EXPECT_NE(list.find("seed 9"), std::string::npos) << list;
   // Matched by both patterns, listed once per seed; nothing ran.
@@ -176,15 +150,15 @@ TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
 }
 
 TEST(Batch, BadShardAndUnknownTaskPatternAreClearErrors) {
-  fs::path dir = scratch("bad");
+  fs::path dir = scratch_dir("batch", "bad");
   fs::path exp = experiment(dir, 1, 1);
-  EXPECT_NE(lwm("batch " + exp.string() + " --shard 2/2", dir / "log"), 0);
-  EXPECT_NE(read(dir / "log").find("expected K/N with 0 <= K < N"), std::string::npos) << read(dir / "log");
+  EXPECT_NE(run_lwm("batch " + exp.string() + " --shard 2/2", dir / "log"), 0);
+  EXPECT_NE(read_text(dir / "log").find("expected K/N with 0 <= K < N"), std::string::npos) << read_text(dir / "log");
   std::ofstream(dir / "bad.xml") << "<experiment>\n  <task name=\"metaworld/reahc\"/>\n  <pipeline name=\"lwm\"/>\n</experiment>\n";
-  EXPECT_NE(lwm("batch " + (dir / "bad.xml").string(), dir / "log2"), 0);
-  EXPECT_NE(read(dir / "log2").find("did you mean 'metaworld/reach'"), std::string::npos) << read(dir / "log2");
+  EXPECT_NE(run_lwm("batch " + (dir / "bad.xml").string(), dir / "log2"), 0);
+  EXPECT_NE(read_text(dir / "log2").find("did you mean 'metaworld/reach'"), std::string::npos) << read_text(dir / "log2");
   std::ofstream(dir / "bad2.xml") << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <pipelin name=\"lwm\"/>\n</experiment>\n";
-  EXPECT_NE(lwm("batch " + (dir / "bad2.xml").string(), dir / "log3"), 0);
-  EXPECT_NE(read(dir / "log3").find("bad2.xml:3: pipelin: unknown element; did you mean 'pipeline'?"), std::string::npos)
-      << read(dir / "log3");
+  EXPECT_NE(run_lwm("batch " + (dir / "bad2.xml").string(), dir / "log3"), 0);
+  EXPECT_NE(read_text(dir / "log3").find("bad2.xml:3: pipelin: unknown element; did you mean 'pipeline'?"), std::string::npos)
+      << read_text(dir / "log3");
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,47 +15,9 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace lwm_test;
 
 namespace {
-
-struct Cmd {
-  int rc;
-  std::string out;
-};
-
-Cmd lwm(const std::string& args) {
-  fs::path log = fs::temp_directory_path() / ("lwm-cli-" + std::to_string(::getpid()) + ".log");
-  std::string cmd = std::string(LWM_BIN_DIR) + "/lwm " + args + " > " + log.string() + " 2>&1";
-  int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lwm-cli-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
-
-/// Drops what may differ between two runs of the same seed: timestamps and wall times.
-void strip_times(json& j) {
-  if (j.is_object()) {
-    j.erase("wall_s");
-    j.erase("started_at");
-    for (auto& [k, v] : j.items()) strip_times(v);
-  } else if (j.is_array()) {
-    for (auto& v : j) strip_times(v);
-  }
-}
 
 std::string pipeline_with(const std::string& from, const std::string& to) {
   std::ifstream in(std::string(LWM_CONFIG_DIR) + "/pipelines/lwm.xml");
@@ -74,26 +38,26 @@ int line_of(const std::string& text, const std::string& needle) {
 }  // namespace
 
 TEST(Cli, PluginsListsKindNameVersionPathAndParameters) {
-  Cmd c = lwm("plugins");
+  Cmd c = run_lwm("plugins");
   ASSERT_EQ(c.rc, 0) << c.out;
   for (const char* s : {"world_model:", "reference 1.0.0", "codespace:", "lua", "upsample:",
                         "max_step (double, default \"0.01\")", "action:", "newton", "family:",
                         "metaworld", "lib/lwm/plugins/lwm_action_newton.so"})
     EXPECT_NE(c.out.find(s), std::string::npos) << s << "\n" << c.out;
-  Cmd v = lwm("plugins --verbose");
+  Cmd v = run_lwm("plugins --verbose");
   EXPECT_NE(v.out.find("plugin search path (in order)"), std::string::npos) << v.out;
 }
 
 TEST(Cli, TasksListsReach) {
-  Cmd c = lwm("tasks");
+  Cmd c = run_lwm("tasks");
   ASSERT_EQ(c.rc, 0) << c.out;
   EXPECT_NE(c.out.find("metaworld/reach\n"), std::string::npos) << c.out;
 }
 
 TEST(Cli, SameSeedGivesIdenticalResultFiles) {
-  fs::path a = temp_dir("a"), b = temp_dir("b");
-  Cmd ra = lwm("run --task metaworld/reach --episodes 3 --seed 5 --out " + a.string());
-  Cmd rb = lwm("run --task metaworld/reach --episodes 3 --seed 5 --out " + b.string());
+  fs::path a = scratch_dir("cli", "a"), b = scratch_dir("cli", "b");
+  Cmd ra = run_lwm("run --task metaworld/reach --episodes 3 --seed 5 --out " + a.string());
+  Cmd rb = run_lwm("run --task metaworld/reach --episodes 3 --seed 5 --out " + b.string());
   ASSERT_EQ(ra.rc, 0) << ra.out;
   ASSERT_EQ(rb.rc, 0) << rb.out;
   EXPECT_NE(ra.out.find("| metaworld/reach | lwm | 3 |"), std::string::npos) << ra.out;
@@ -105,14 +69,14 @@ TEST(Cli, SameSeedGivesIdenticalResultFiles) {
   strip_times(jb);
   EXPECT_EQ(ja.dump(), jb.dump());
   // A different seed gives different episodes.
-  fs::path c = temp_dir("c");
-  ASSERT_EQ(lwm("run --task metaworld/reach --episodes 3 --seed 6 --out " + c.string()).rc, 0);
+  fs::path c = scratch_dir("cli", "c");
+  ASSERT_EQ(run_lwm("run --task metaworld/reach --episodes 3 --seed 6 --out " + c.string()).rc, 0);
   json jc = read_json(c / "result.json");
   EXPECT_NE(jc["episodes"][0]["goal"], read_json(a / "result.json")["episodes"][0]["goal"]);
   // The effective, merged config is written next to the result and loads again.
   EXPECT_TRUE(fs::exists(a / "pipeline.xml"));
-  fs::path d = temp_dir("d");
-  Cmd again = lwm("run --pipeline " + (a / "pipeline.xml").string() + " --out " + d.string());
+  fs::path d = scratch_dir("cli", "d");
+  Cmd again = run_lwm("run --pipeline " + (a / "pipeline.xml").string() + " --out " + d.string());
   ASSERT_EQ(again.rc, 0) << again.out;
   json jd = read_json(d / "result.json");
   strip_times(jd);
@@ -121,9 +85,9 @@ TEST(Cli, SameSeedGivesIdenticalResultFiles) {
 
 TEST(Cli, MisspeltPluginExitsNonZeroWithFileLineAndClosest) {
   std::string text = pipeline_with("plugin=\"newton\"", "plugin=\"newtonn\"");
-  fs::path p = temp_dir("bad") / "bad.xml";
+  fs::path p = scratch_dir("cli", "bad") / "bad.xml";
   std::ofstream(p) << text;
-  Cmd c = lwm("run --task metaworld/reach --pipeline " + p.string());
+  Cmd c = run_lwm("run --task metaworld/reach --pipeline " + p.string());
   EXPECT_NE(c.rc, 0);
   const std::string where = p.string() + ":" + std::to_string(line_of(text, "newtonn")) + ": action.plugin";
   EXPECT_NE(c.out.find(where), std::string::npos) << c.out;
@@ -132,9 +96,9 @@ TEST(Cli, MisspeltPluginExitsNonZeroWithFileLineAndClosest) {
 
 TEST(Cli, UnknownParameterExitsNonZeroWithFileLineAndClosest) {
   std::string text = pipeline_with("max_step=", "max_setp=");
-  fs::path p = temp_dir("badkey") / "badkey.xml";
+  fs::path p = scratch_dir("cli", "badkey") / "badkey.xml";
   std::ofstream(p) << text;
-  Cmd c = lwm("run --task metaworld/reach --pipeline " + p.string());
+  Cmd c = run_lwm("run --task metaworld/reach --pipeline " + p.string());
   EXPECT_NE(c.rc, 0);
   const std::string where = p.string() + ":" + std::to_string(line_of(text, "max_setp")) + ": upsample.max_setp";
   EXPECT_NE(c.out.find(where), std::string::npos) << c.out;
@@ -142,10 +106,10 @@ TEST(Cli, UnknownParameterExitsNonZeroWithFileLineAndClosest) {
 }
 
 TEST(Cli, UnknownTaskAndFamilyAreClearErrors) {
-  Cmd c = lwm("run --task metaworld/reahc --episodes 1");
+  Cmd c = run_lwm("run --task metaworld/reahc --episodes 1");
   EXPECT_NE(c.rc, 0);
   EXPECT_NE(c.out.find("reach"), std::string::npos) << c.out;
-  Cmd f = lwm("run --task metawrold/reach --episodes 1");
+  Cmd f = run_lwm("run --task metawrold/reach --episodes 1");
   EXPECT_NE(f.rc, 0);
   EXPECT_NE(f.out.find("did you mean 'metaworld'"), std::string::npos) << f.out;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli.hpp"
 #include "support/fake_chat_server.hpp"
 
 #include <cstdlib>
@@ -17,51 +18,12 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 using lwm_test::FakeChatServer;
+using namespace lwm_test;
 
 namespace {
 
 constexpr const char* kKeyEnv = "LWM_TEST_OPENAI_KEY";
 constexpr const char* kKey = "sk-test-CLI-SECRET-77c1d0";
-
-struct Cmd {
-  int rc;
-  std::string out;
-};
-
-Cmd lwm(const std::string& args) {
-  fs::path log = fs::temp_directory_path() / ("lwm-llm-cli-" + std::to_string(::getpid()) + ".log");
-  std::string cmd = std::string(LWM_BIN_DIR) + "/lwm " + args + " > " + log.string() + " 2>&1";
-  int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lwm-llm-cli-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void strip_times(json& j) {
-  if (j.is_object()) {
-    j.erase("wall_s");
-    j.erase("started_at");
-    for (auto& [k, v] : j.items()) strip_times(v);
-  } else if (j.is_array()) {
-    for (auto& v : j) strip_times(v);
-  }
-}
 
 /// Replaces every occurrence of `from` in every string of `j`.
 void replace_text(json& j, const std::string& from, const std::string& to) {
@@ -89,10 +51,10 @@ TEST(LlmCli, RecordThenReplayWithTheServerStoppedGivesTheSameResult) {
   ::setenv(kKeyEnv, kKey, 1);
   for (const char* v : {"http_proxy", "https_proxy", "HTTP_PROXY", "HTTPS_PROXY", "ALL_PROXY", "all_proxy"})
     ::unsetenv(v);
-  const std::string program = slurp(fs::path(LWM_ASSET_DIR) / "programs" / "metaworld" / "reach.lua");
+  const std::string program = read_text(fs::path(LWM_ASSET_DIR) / "programs" / "metaworld" / "reach.lua");
   ASSERT_FALSE(program.empty());
-  const fs::path cache = temp_dir("cache"), a = temp_dir("record"), b = temp_dir("replay"),
-                 c = temp_dir("miss");
+  const fs::path cache = scratch_dir("llm-cli", "cache"), a = scratch_dir("llm-cli", "record"), b = scratch_dir("llm-cli", "replay"),
+                 c = scratch_dir("llm-cli", "miss");
 
   std::string url;
   Cmd record;
@@ -101,7 +63,7 @@ TEST(LlmCli, RecordThenReplayWithTheServerStoppedGivesTheSameResult) {
     url = server.base_url();
     server.push(FakeChatServer::ok("Here is a program that moves straight to the goal:\n```lua\n" +
                                    program + "```\n"));
-    record = lwm(run_args(url, cache, "read-write", a));
+    record = run_lwm(run_args(url, cache, "read-write", a));
     ASSERT_EQ(record.rc, 0) << record.out;
     EXPECT_EQ(server.requests(), 1u);
     ASSERT_GE(server.requests(), 1u);
@@ -112,10 +74,10 @@ TEST(LlmCli, RecordThenReplayWithTheServerStoppedGivesTheSameResult) {
   EXPECT_NE(record.out.find("world model: openai-compatible LLM: model 'test-model' at " + url),
             std::string::npos) << record.out;
 
-  Cmd replay = lwm(run_args(url, cache, "replay-only", b));
+  Cmd replay = run_lwm(run_args(url, cache, "replay-only", b));
   ASSERT_EQ(replay.rc, 0) << replay.out;
 
-  json ja = json::parse(slurp(a / "result.json")), jb = json::parse(slurp(b / "result.json"));
+  json ja = json::parse(read_text(a / "result.json")), jb = json::parse(read_text(b / "result.json"));
   ASSERT_TRUE(ja["program"]["ok"].get<bool>()) << ja["program"].dump(1);
   EXPECT_EQ(ja["program"]["source"], program);
   EXPECT_EQ(ja["program"]["llm_calls"], 1);
@@ -135,15 +97,15 @@ TEST(LlmCli, RecordThenReplayWithTheServerStoppedGivesTheSameResult) {
   EXPECT_EQ(ja.dump(1), jb.dump(1));
 
   // The key is in no output: console, result files, cache.
-  std::string everything = record.out + replay.out + slurp(a / "result.json") +
-                           slurp(a / "pipeline.xml") + slurp(b / "result.json");
-  for (const auto& e : fs::recursive_directory_iterator(cache)) everything += slurp(e.path());
+  std::string everything = record.out + replay.out + read_text(a / "result.json") +
+                           read_text(a / "pipeline.xml") + read_text(b / "result.json");
+  for (const auto& e : fs::recursive_directory_iterator(cache)) everything += read_text(e.path());
   EXPECT_EQ(everything.find(kKey), std::string::npos);
 
   // Replay-only with something never recorded: the run reports the miss, it does not crash.
-  Cmd miss = lwm(run_args(url, cache, "replay-only", c) + " --set world_model.prompt=detailed");
+  Cmd miss = run_lwm(run_args(url, cache, "replay-only", c) + " --set world_model.prompt=detailed");
   EXPECT_NE(miss.out.find("replay-only cache miss"), std::string::npos) << miss.out;
-  const json jc = json::parse(slurp(c / "result.json"));
+  const json jc = json::parse(read_text(c / "result.json"));
   EXPECT_FALSE(jc["program"]["ok"].get<bool>());
   EXPECT_NE(jc["program"]["error"].get<std::string>().find("the last user message begins \"Task (metaworld/reach)"),
             std::string::npos) << jc["program"]["error"];

@@ -6,10 +6,13 @@ if(LWM_BENCH_SOURCES)
   target_link_libraries(lwm_bench PRIVATE lwm_engine ${CMAKE_DL_LIBS})
   target_compile_definitions(lwm_bench PRIVATE
     LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}" LWM_ASSET_DIR="${LWM_ASSET_DIR}")
-  # The bench loads the family plugin; build it first.
-  if(TARGET lwm_family_metaworld)
-    add_dependencies(lwm_bench lwm_family_metaworld)
-  endif()
+  # The bench loads every family plugin; build them first.
+  get_property(lwm_plugin_targets GLOBAL PROPERTY LWM_PLUGINS)
+  foreach(t IN LISTS lwm_plugin_targets)
+    if(t MATCHES "^lwm_family_")
+      add_dependencies(lwm_bench ${t})
+    endif()
+  endforeach()
 endif()
 
 # SAC/DPO updates per second vs their GEMM floor; needs libtorch (via plugins/learner/sac_dpo).

@@ -26,7 +26,8 @@ struct RunReport {
 
 struct RunSummary {
   int episodes = 0, successes = 0, physics_faults = 0, program_errors = 0;
-  int feedback = 0, replans = 0, replans_ok = 0, replan_llm_calls = 0;  ///< summed over episodes
+  int feedback = 0, replans = 0, replans_ok = 0;      ///< summed over episodes
+  int replan_llm_calls = 0, replan_cache_hits = 0;  ///< the replanner's, summed over episodes
   double success_rate = 0.0, mean_length = 0.0, mean_return = 0.0, wall_s = 0.0;
 };
 
