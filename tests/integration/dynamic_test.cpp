@@ -1,0 +1,166 @@
+// Dynamic environments (docs/dynamic.md): in every <task>-dynamic variant an obstacle appears
+// while the episode runs across the base task's reference path. Before it appears the path is
+// clear in the FCL mirror; after it appears the same sweep hits it. Without feedback the episodes
+// fail; with feedback/fcl (which re-sweeps when the scene changes) and replan/ompl they succeed.
+#include <lwm/physics.hpp>
+#include <lwm/planning.hpp>
+#include <lwm/plugin_host.hpp>
+#include <lwm/stage.hpp>
+#include <lwm/unit.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace fs = std::filesystem;
+using lwm::Vec3;
+
+namespace {
+
+lwm::PluginHost& host() {
+  static lwm::PluginHost h({LWM_PLUGIN_DIR});
+  return h;
+}
+
+const std::vector<std::string> kVariants = {
+    "metaworld/reach-dynamic",      "metaworld/push-dynamic",           "metaworld/pick-place-dynamic",
+    "metaworld/reach-wall-dynamic", "metaworld/pick-place-wall-dynamic", "metaworld/button-press-dynamic",
+    "maze/paper-dynamic",           "maze/large-dynamic",
+};
+
+std::unique_ptr<lwm::Task> make(const std::string& full, std::shared_ptr<lwm::TaskFamily>& keep) {
+  keep = host().create<lwm::TaskFamily>("family", full.substr(0, full.find('/')));
+  return keep->make_task(full.substr(full.find('/') + 1));
+}
+
+// The variant's program as the lwm pipeline gets it: world_model/reference, codespace/lua.
+lwm::Trajectory reference_substates(const lwm::Task& task, std::string* origin) {
+  auto wm = host().create<lwm::WorldModel>("world_model", "reference", {});
+  auto cs = host().create<lwm::CodeSpace>("codespace", "lua", {});
+  auto up = host().create<lwm::Upsampler>("upsample", "linear", {});
+  lwm::ProgramRequest req;
+  req.task = task.spec();
+  req.example = task.state();
+  const lwm::WorldModelReply reply = wm->propose(req);
+  EXPECT_TRUE(reply.ok) << reply.error;
+  *origin = reply.program.origin;
+  const lwm::CompileResult compiled = cs->compile(reply.program, task.spec());
+  EXPECT_TRUE(compiled.ok()) << compiled.feedback;
+  if (!compiled.ok()) return {};
+  const lwm::CallResult call = compiled.fn->call(task.state());
+  EXPECT_TRUE(call.ok) << call.feedback;
+  return up->upsample(call.waypoints);
+}
+
+std::string obstacle_of(const std::string& variant) {
+  return variant.rfind("maze/", 0) == 0 ? "blocker" : "obstacle";
+}
+
+lwm::RunReport run(const std::string& pipeline, const std::string& task, int episodes) {
+  lwm::PipelineConfig c = lwm::load_pipeline(fs::path(LWM_CONFIG_DIR) / "pipelines" / (pipeline + ".xml"));
+  lwm::apply_overrides(c, {}, {"task.name=" + task, "run.episodes=" + std::to_string(episodes), "run.seed=0"});
+  lwm::validate_pipeline(c, host());
+  return lwm::run_unit(host(), c);
+}
+
+}  // namespace
+
+TEST(Dynamic, TheReferenceModelServesTheBaseProgram) {
+  std::shared_ptr<lwm::TaskFamily> fam;
+  auto task = make("metaworld/reach-dynamic", fam);
+  task->reset(0);
+  std::string origin;
+  reference_substates(*task, &origin);
+  EXPECT_EQ(origin, "reference:metaworld/reach.lua");
+  auto maze = make("maze/paper-dynamic", fam);
+  maze->reset(0);
+  reference_substates(*maze, &origin);
+  EXPECT_EQ(origin, "reference:maze/paper.lua");
+}
+
+class DynamicVariant : public ::testing::TestWithParam<std::string> {};
+
+// Follows the reference plan as the episode runner does (action/newton, move on when the
+// controller commands the sub-state) until the obstacle appears; the plan's rest then collides.
+TEST_P(DynamicVariant, TheObstacleAppearsAcrossTheReferencePath) {
+  std::shared_ptr<lwm::TaskFamily> fam;
+  auto task = make(GetParam(), fam);
+  auto newton = host().create<lwm::ActionPlanner>("action", "newton", {});
+  const int obstacle = task->physics()->body_id(obstacle_of(GetParam()));
+  ASSERT_GE(obstacle, 0) << "the obstacle is a body of the physics scene";
+  int blocked = 0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    task->reset(seed);
+    std::string origin;
+    const lwm::Trajectory subs = reference_substates(*task, &origin);
+    ASSERT_FALSE(subs.empty());
+    lwm::GripperScene scene(*task);
+    auto sweep_rest = [&](std::size_t from) {
+      scene.update(*task);
+      std::vector<Vec3> path{task->state().ee};
+      for (std::size_t k = from; k < subs.size(); ++k) path.push_back(subs[k].ee);
+      return scene.sweep(path, 0.005, true);
+    };
+    EXPECT_FALSE(sweep_rest(0).hit) << "the base path is clear before the obstacle appears";
+    const Vec3 parked = task->physics()->body_pose(obstacle).pos;
+    std::size_t i = 0;
+    int on = 0;
+    bool appeared = false;
+    for (int t = 0; t < task->spec().horizon && !appeared; ++t) {
+      const lwm::ActionModel& model = task->action_model();
+      lwm::StepResult r = task->step(newton->plan(model, task->state(), subs[i]));
+      appeared = r.info.count("obstacle") != 0 && r.info.at("obstacle") > 0;
+      const lwm::ActionModel& now = task->action_model();
+      const Vec3 commanded = now.predict_tcp(lwm::Action::Zero(now.dim()));
+      if (i + 1 < subs.size() && ((commanded - subs[i].ee).norm() <= 0.004 || ++on >= 25)) {
+        ++i;
+        on = 0;
+      }
+    }
+    if (!appeared) continue;  // allowed (a leg too short to block), but rare: counted below
+    EXPECT_GT((task->physics()->body_pose(obstacle).pos - parked).norm(), 0.3) << "it moved into the scene";
+    const lwm::PathHit hit = sweep_rest(i);
+    EXPECT_TRUE(hit.hit) << "the rest of the reference path runs into the new obstacle";
+    if (hit.hit) {
+      EXPECT_NE(std::find(hit.bodies.begin(), hit.bodies.end(), obstacle_of(GetParam())), hit.bodies.end());
+      ++blocked;
+    }
+  }
+  EXPECT_GE(blocked, 3) << "the obstacle blocks the path in most episodes";
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, DynamicVariant, ::testing::ValuesIn(kVariants), [](const auto& info) {
+  std::string n = info.param;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+});
+
+// Seeded episodes: each fails without feedback (the gripper or agent is stopped by the obstacle),
+// and succeeds with feedback/fcl + replan/ompl, which saw the obstacle appear mid-episode.
+TEST(Dynamic, FeedbackAndOmplSucceedWhereThePlanAloneFails) {
+  for (const char* task : {"metaworld/reach-dynamic", "metaworld/pick-place-dynamic", "maze/paper-dynamic"}) {
+    SCOPED_TRACE(task);
+    const lwm::RunReport plain = run("lwm", task, 3);
+    const lwm::RunReport fed = run("lwm-feedback", task, 3);
+    ASSERT_EQ(plain.episodes.size(), 3u);
+    ASSERT_EQ(fed.episodes.size(), 3u);
+    for (int k = 0; k < 3; ++k) {
+      SCOPED_TRACE("episode " + std::to_string(k));
+      const lwm::EpisodeRecord& p = plain.episodes[static_cast<std::size_t>(k)];
+      const lwm::EpisodeRecord& f = fed.episodes[static_cast<std::size_t>(k)];
+      EXPECT_EQ(p.seed, f.seed);
+      EXPECT_EQ(p.status, "failure") << p.feedback;
+      EXPECT_EQ(f.status, "success") << f.feedback;
+      ASSERT_FALSE(f.feedback_records.empty());
+      const lwm::FeedbackRecord& first = f.feedback_records.front();
+      EXPECT_EQ(first.feedback.kind, "collision");
+      EXPECT_GE(first.feedback.step, 0) << "seen when the scene changed, not before execution";
+      EXPECT_NE(std::find(first.feedback.bodies.begin(), first.feedback.bodies.end(),
+                          obstacle_of(task)), first.feedback.bodies.end());
+      EXPECT_NE(first.feedback.text.find("the scene changed"), std::string::npos) << first.feedback.text;
+      EXPECT_TRUE(first.replan_ok) << first.note;
+    }
+  }
+}
