@@ -14,6 +14,12 @@ double clip(double v) { return std::isfinite(v) ? std::clamp(v, -1.0, 1.0) : 0.0
 OscPoseController::OscPoseController(Arm& arm, Config config)
     : arm_(&arm), config_(std::move(config)) {
   config_.ik.rest = arm.spec().rest;
+  const double span = config_.substeps * arm.world().options().dt;
+  max_step_ = Eigen::VectorXd::Constant(arm.dof(), 1e9);
+  for (int i = 0; i < arm.dof(); ++i) {
+    const double v = arm.world().joint(arm.world().joint_id(arm.chain().joint_names()[i])).max_velocity;
+    if (v > 0) max_step_[i] = v * span;
+  }
   reset();
 }
 
@@ -43,13 +49,14 @@ void OscPoseController::reset() {
   target_.translation() = config_.box.clamp(target_.translation());
   ik_ = IkResult{};
   ik_.q = q_to_;
-  grip_ = 2.0 * arm_->closure() - 1.0;
+  closure_ = arm_->closure();
+  grip_ = 2.0 * closure_ - 1.0;
 }
 
 void OscPoseController::solve() {
   ik_ = solve_ik(arm_->tcp_chain(), target_, q_to_, config_.ik);
   q_from_ = q_to_;
-  q_to_ = ik_.q;
+  q_to_ = q_from_ + (ik_.q - q_from_).cwiseMax(-max_step_).cwiseMin(max_step_);
 }
 
 void OscPoseController::apply(const Action& a) {
@@ -69,7 +76,21 @@ void OscPoseController::substep(int k) {
   const double s = static_cast<double>(k + 1) / config_.substeps;
   const double span = config_.substeps * arm_->world().options().dt;
   arm_->command(q_from_ + s * (q_to_ - q_from_), (q_to_ - q_from_) / span);
-  arm_->command_fingers(0.5 * (grip_ + 1.0));
+  // The finger targets move towards the commanded closure at the finger speed.
+  const int n = static_cast<int>(arm_->spec().fingers.size());
+  if (n == 0) return;
+  const double dt = arm_->world().options().dt;
+  const double stroke = std::abs(arm_->finger_position(0, 0.0) - arm_->finger_position(0, 1.0));
+  const double rate = stroke > 0 ? config_.finger_speed * dt / stroke : 1.0;  // closure per step
+  const double want = 0.5 * (grip_ + 1.0);
+  const double step = std::clamp(want - closure_, -rate, rate);
+  closure_ += step;
+  Eigen::VectorXd q(n), qd(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = arm_->finger_position(i, closure_);
+    qd[i] = (arm_->finger_position(i, closure_) - arm_->finger_position(i, closure_ - step)) / dt;
+  }
+  arm_->command_finger_positions(q, qd);
 }
 
 }  // namespace lwm::robosuite

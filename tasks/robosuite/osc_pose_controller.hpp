@@ -4,8 +4,10 @@
 // (position += clip(a[0:3]) * 0.05 m, orientation = exp(clip(a[3:6]) * 0.5 rad) * orientation,
 // an axis-angle delta in the world frame), position clipped to a box; IK once per step (full
 // pose, warm-started, null-space pull to the rest posture) gives the joint targets, which the
-// servos follow along a straight joint-space line over the substeps. a[6] is the gripper:
-// -1 open, +1 closed, a position target in between.
+// servos follow along a straight joint-space line over the substeps, no faster than the joints'
+// rated velocities (URDF <limit velocity>). a[6] is the gripper:
+// -1 open, +1 closed, a position target in between, which the fingers approach at most at
+// `finger_speed` (the Franka hand's 0.2 m/s; slamming shut squirts light objects out).
 #include <lwm/controllers.hpp>
 
 namespace lwm::robosuite {
@@ -17,6 +19,7 @@ class OscPoseController : public Controller {
     double rotation_scale = 0.5;   ///< rad per step at |a| = 1
     Box box;                       ///< where the commanded tcp may go
     int substeps = 25;
+    double finger_speed = 0.2;     ///< m/s per finger
     IkOptions ik;                  ///< per step; warm-started from the last solution
   };
   OscPoseController(Arm& arm, Config config);
@@ -44,7 +47,9 @@ class OscPoseController : public Controller {
   Config config_;
   Eigen::Isometry3d target_ = Eigen::Isometry3d::Identity();
   double grip_ = -1.0;
+  double closure_ = 0.0;  ///< where the finger targets are now (0 open .. 1 closed)
   Eigen::VectorXd q_from_, q_to_;
+  Eigen::VectorXd max_step_;  ///< rad per control step, from the joints' velocity limits
   IkResult ik_;
 };
 

@@ -14,6 +14,10 @@ namespace {
 using Factory = std::unique_ptr<Task> (*)(const FamilyOptions&);
 const std::pair<const char*, Factory> kTasks[] = {
     {"lift", &make_lift},
+    {"pick-place-bread", &make_pick_place_bread},
+    {"pick-place-cereal", &make_pick_place_cereal},
+    {"pick-place-can", &make_pick_place_can},
+    {"pick-place-milk", &make_pick_place_milk},
 };
 
 class RobosuiteFamily final : public TaskFamily {

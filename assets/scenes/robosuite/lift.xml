@@ -7,7 +7,7 @@
     <geom name="pedestal" type="box" size="0.11 0.11 0.451" pos="0 0 0.451"/>
   </body>
   <body name="floor" pos="0 0 0">
-    <geom name="floor" type="box" size="2 2 0.05" pos="0 0 -0.05"/>
+    <geom name="floor" type="box" size="10 10 0.5" pos="0 0 -0.5"/>
   </body>
   <body name="table" pos="0 0 0.8">
     <geom name="top" type="box" size="0.4 0.4 0.025" pos="0 0 -0.025"/>
