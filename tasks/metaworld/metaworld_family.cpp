@@ -79,6 +79,7 @@ DynamicObstacle button_press_leg() {  // the approach from the start to in front
     to = {s.obj.x(), s.obj.y() - 0.08, s.obj.z() + 0.015};
   };
   d.min_length = 0.12;  // the claws are closed here: they reach 0.015 m ahead of ee
+  d.half_size = {0.06, 0.015, 0.06};
   return d;
 }
 
