@@ -14,6 +14,9 @@
      visual only (the task couples them to their knob or switch). -->
 <scene name="kitchen/kitchen">
   <robot name="panda" urdf="robots/panda.urdf" pos="0 0 1.8" euler="0 0 1.57"/>
+  <body name="floor" pos="0 0 -0.05">
+    <geom type="box" size="3 3 0.05"/>
+  </body>
   <body name="pedestal" pos="0 0 0.9">
     <geom type="cylinder" size="0.15 0.895"/>
   </body>
