@@ -5,7 +5,14 @@
 // medians are printed with their ratio to one episode's simulated steps (100 env steps with the
 // arm moving), so the cost reads as "a fraction of an episode".
 //
+// Then, end to end on reach-wall and the dynamic-environment variants (docs/dynamic.md), the
+// lwm-feedback stages (reference world model, lua, linear, newton, feedback/fcl, replan/ompl)
+// run episodes through the EpisodeRunner: the program's compile and per-episode call cost, the
+// replans (OMPL detours after an obstacle appeared) and their time, next to the episode's.
+//
 //   lwm_bench_replan [--episodes N] [--planners A,B,...] [--time-limit S] [--plugin-dir DIR]
+//                    [--run-episodes N] [--tasks family/a,family/b,...]
+#include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/plugin_host.hpp>
@@ -61,12 +68,60 @@ std::vector<Vec3> dense(const lwm::Trajectory& w, double step) {
   return out;
 }
 
+// The program's cost and the replans of the lwm-feedback stages on `name`, one table row.
+void end_to_end(lwm::PluginHost& host, const std::string& name, int episodes, double time_limit) {
+  auto family = host.create<lwm::TaskFamily>("family", name.substr(0, name.find('/')));
+  std::unique_ptr<lwm::Task> task = family->make_task(name.substr(name.find('/') + 1));
+  lwm::Stages st;
+  st.world_model = host.create<lwm::WorldModel>("world_model", "reference");
+  st.codespace = host.create<lwm::CodeSpace>("codespace", "lua");
+  st.upsample = host.create<lwm::Upsampler>("upsample", "linear");
+  st.action = host.create<lwm::ActionPlanner>("action", "newton");
+  st.feedback = host.create<lwm::FeedbackMonitor>("feedback", "fcl");
+  st.replan = host.create<lwm::Replanner>("replan", "ompl", {{"time_limit", std::to_string(time_limit)}});
+  lwm::RunConfig run;
+  run.episodes = episodes;
+  lwm::EpisodeRunner runner(*task, st, run);
+  auto t0 = Clock::now();
+  const lwm::ProgramRecord& program = runner.prepare();
+  const double prepare_s = seconds(t0);
+  if (!program.ok) throw std::runtime_error(name + ": " + program.error);
+  // The call alone, on each episode's initial state (what every episode pays).
+  const lwm::CompileResult compiled = st.codespace->compile({"lua", program.source, program.origin}, task->spec());
+  std::vector<double> call_s, replan_s, episode_s;
+  int successes = 0, replans = 0;
+  for (int e = 0; e < episodes; ++e) {
+    task->reset(lwm::episode_seed(run.seed, e));
+    const lwm::State s0 = task->state();
+    t0 = Clock::now();
+    for (int k = 0; k < 20; ++k) compiled.fn->call(s0);
+    call_s.push_back(seconds(t0) / 20);
+    const lwm::EpisodeRecord rec = runner.run_episode(e);
+    successes += rec.success ? 1 : 0;
+    replans += rec.replans;
+    for (const auto& f : rec.feedback_records)
+      if (f.replanned) replan_s.push_back(f.replan_s);
+    episode_s.push_back(rec.wall_s);
+  }
+  const double ep = quantile(episode_s, 0.5);
+  std::printf("| %s | %d/%d | %.2f | %.2f ms | %.1f us | %.1f ms | %.1f ms | %.1f ms | %.3f |\n", name.c_str(),
+              successes, episodes, static_cast<double>(replans) / episodes, 1e3 * prepare_s,
+              1e6 * quantile(call_s, 0.5), 1e3 * quantile(replan_s, 0.5), 1e3 * quantile(replan_s, 0.9), 1e3 * ep,
+              ep > 0 ? quantile(replan_s, 0.5) / ep : 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int episodes = 30;
   double time_limit = 1.0;
   std::string plugin_dir = LWM_PLUGIN_DIR;
+  int run_episodes = 20;
+  std::vector<std::string> tasks = {"metaworld/reach-wall",          "metaworld/reach-dynamic",
+                                    "metaworld/push-dynamic",        "metaworld/pick-place-dynamic",
+                                    "metaworld/reach-wall-dynamic",  "metaworld/pick-place-wall-dynamic",
+                                    "metaworld/button-press-dynamic", "maze/paper-dynamic",
+                                    "maze/large-dynamic"};
   std::vector<std::string> planners = {"RRTConnect", "RRT", "KPIECE1", "BKPIECE1", "EST", "SBL", "PRM",
                                        "LazyPRM", "RRTstar", "BITstar"};
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -74,9 +129,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--planners")) planners = split(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--time-limit")) time_limit = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--plugin-dir")) plugin_dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--run-episodes")) run_episodes = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--tasks")) tasks = split(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: lwm_bench_replan [--episodes N] [--planners A,B,...] [--time-limit S] "
-                           "[--plugin-dir DIR]\n");
+                           "[--plugin-dir DIR] [--run-episodes N] [--tasks family/a,...]\n");
       return 2;
     }
   }
@@ -144,6 +201,11 @@ int main(int argc, char** argv) {
                   episodes, 1e3 * med, 1e3 * quantile(plan_s[p], 0.9), med / ep, base > 0 ? med / base : 0.0,
                   quantile(length[p], 0.5));
     }
+    std::printf("\nEnd to end with the lwm-feedback stages (reference program, feedback/fcl, replan/ompl "
+                "RRTConnect), %d episodes of run seed 0 per task:\n\n", run_episodes);
+    std::printf("| task | success | replans / episode | program (read + compile) | program call | median replan "
+                "| p90 replan | median episode | replan / episode |\n|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& t : tasks) end_to_end(host, t, run_episodes, time_limit);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lwm_bench_replan: %s\n", e.what());
     return 1;
