@@ -81,6 +81,8 @@ class PandaOscTask : public Task {
   /// Body id, or lwm::Error naming the task.
   int require_body(const std::string& name) const;
   int require_joint(const std::string& name) const;
+  /// Adds a scene body the gripper is meant to touch (TaskSpec::allowed_contacts).
+  void allow_contact(const std::string& body) { spec_.allowed_contacts.push_back(body); }
   /// Sets the texts: the task's own sentence(s) and its geometry for the detailed variant.
   void describe(const std::string& task_text, const std::string& obj_text,
                 const std::string& goal_text, const std::string& geometry);
