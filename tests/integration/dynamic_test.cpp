@@ -56,9 +56,11 @@ std::string obstacle_of(const std::string& variant) {
   return variant.rfind("maze/", 0) == 0 ? "blocker" : "obstacle";
 }
 
-lwm::RunReport run(const std::string& pipeline, const std::string& task, int episodes) {
+lwm::RunReport run(const std::string& pipeline, const std::string& task, int episodes,
+                   std::vector<std::string> sets = {}) {
   lwm::PipelineConfig c = lwm::load_pipeline(fs::path(LWM_CONFIG_DIR) / "pipelines" / (pipeline + ".xml"));
-  lwm::apply_overrides(c, {}, {"task.name=" + task, "run.episodes=" + std::to_string(episodes), "run.seed=0"});
+  sets.insert(sets.begin(), {"task.name=" + task, "run.episodes=" + std::to_string(episodes), "run.seed=0"});
+  lwm::apply_overrides(c, {}, sets);
   lwm::validate_pipeline(c, host());
   return lwm::run_unit(host(), c);
 }
@@ -162,5 +164,22 @@ TEST(Dynamic, FeedbackAndOmplSucceedWhereThePlanAloneFails) {
       EXPECT_NE(first.feedback.text.find("the scene changed"), std::string::npos) << first.feedback.text;
       EXPECT_TRUE(first.replan_ok) << first.note;
     }
+  }
+}
+
+// Without the resweep, nothing looks at the plan again when the panel appears: only the watch's
+// jam or stall detector notices, once the gripper is already pressed against it.
+TEST(Dynamic, WithoutTheResweepTheObstacleIsNoticedOnlyOnContact) {
+  const lwm::RunReport with = run("lwm-feedback", "metaworld/reach-dynamic", 3);
+  const lwm::RunReport without = run("lwm-feedback", "metaworld/reach-dynamic", 3, {"feedback.resweep=false"});
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE("episode " + std::to_string(k));
+    ASSERT_FALSE(with.episodes[k].feedback_records.empty());
+    ASSERT_FALSE(without.episodes[k].feedback_records.empty());
+    const lwm::Feedback& early = with.episodes[k].feedback_records.front().feedback;
+    const lwm::Feedback& late = without.episodes[k].feedback_records.front().feedback;
+    EXPECT_EQ(early.kind, "collision");
+    EXPECT_TRUE(late.kind == "jam" || late.kind == "stall") << late.kind;
+    EXPECT_GT(late.step, early.step);
   }
 }
