@@ -89,8 +89,8 @@ std::vector<Element> elements() {
        "Top burner: turn the top-left burner's knob to -0.92 rad. obj is the -x end of the "
        "knob's fin; goal is where that end is with the knob at -0.92 rad.",
        "The knob is a dial on the control panel turning about the vertical axis through "
-       "(0.18, 0.48); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
-       "-x end at obj = (0.14, 0.48, 1.675). Negative angles turn that end towards +y (range "
+       "(0.18, 0.45); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
+       "-x end at obj = (0.14, 0.45, 1.675). Negative angles turn that end towards +y (range "
        "-1.57 to 0). Success: |(knob + 0.92, flame + 0.01)| < 0.3, the flame indicator "
        "following the knob." + push_fin},
       {"hinge-cabinet",
@@ -102,10 +102,10 @@ std::vector<Element> elements() {
        "closed. obj is a pin on top of the right door; goal is where that pin is with the door "
        "at 1.45 rad.",
        "The cabinet stands on the counter's wing facing the robot (-x); its top is z = 1.95. "
-       "The right door's vertical hinge is at (0.49, -0.25); its pin (radius 0.01 m, z 1.94 to "
-       "2.0) is 0.2 m from the hinge, at obj = (0.49, -0.05, 1.97) when closed, on the line from "
+       "The right door's vertical hinge is at (0.54, -0.25); its pin (radius 0.01 m, z 1.94 to "
+       "2.0) is 0.2 m from the hinge, at obj = (0.54, -0.05, 1.97) when closed, on the line from "
        "the hinge at angle pi/2. Opening by a rad turns that line to pi/2 + a (a > 0, towards "
-       "the robot). The left door's pin is at (0.49, 0.05). Success: |(left, right - 1.45)| < "
+       "the robot). The left door's pin is at (0.54, 0.15). Success: |(left, right - 1.45)| < "
        "0.3." + pull},
   };
 }

@@ -153,7 +153,7 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
       "right). On it: a stove slab (top z 1.626, x [-0.35, 0.06], y [0.25, 0.85]) with the kettle; "
       "a control panel (x [0.1, 0.5], y [0.26, 0.56], top z 1.64) with four burner knobs and the "
       "light switch; a slide cabinet (x [0.05, 0.55], y [0.62, 0.92], z up to 1.95); a hinge "
-      "cabinet on the wing facing the robot (front face x = 0.5, y [-0.25, 0.25], z up to 1.95); "
+      "cabinet on the wing facing the robot (front face x = 0.55, y [-0.25, 0.25], z up to 1.95); "
       "a microwave (top z 1.9) to the left. Closed, the two fingers form a block about 3.6 cm "
       "along x, 2 cm along y and 5 cm tall above ee's 1 cm below it; the hand above them is "
       "20 cm along x, 6 cm along y, from 5 to 10 cm above ee. To work an element, put the closed "

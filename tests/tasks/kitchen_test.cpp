@@ -5,6 +5,7 @@
 // finite differences, and the reference programs succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
 #include <lwm/error.hpp>
+#include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
@@ -146,10 +147,10 @@ TEST(KitchenFamily, GoalsSitWhereTheElementsReachOBS_ELEMENT_GOALS) {
     auto t = make("hinge-cabinet");
     t->reset(3);
     const lwm::State s = t->state();
-    EXPECT_NEAR(angle_about(s.goal, 0.49, -0.25) - angle_about(s.obj, 0.49, -0.25), 1.45, noise);
+    EXPECT_NEAR(angle_about(s.goal, 0.54, -0.25) - angle_about(s.obj, 0.54, -0.25), 1.45, noise);
   }
   for (const auto& [name, ax, ay, goal] : {std::tuple{"bottom-burner", 0.18, 0.32, -0.88},
-                                           std::tuple{"top-burner", 0.18, 0.48, -0.92}}) {
+                                           std::tuple{"top-burner", 0.18, 0.45, -0.92}}) {
     auto t = make(name);
     t->reset(3);
     const lwm::State s = t->state();
@@ -228,6 +229,24 @@ TEST(KitchenFamily, JointVelocityJacobianMatchesFiniteDifferences) {
   EXPECT_LT(g[7], 0.0) << "closing moves the fingers towards their lower limit";
   EXPECT_LT(g[8], 0.0);
   EXPECT_TRUE(g.head(7).isZero()) << "set_gripper leaves the arm alone";
+}
+
+TEST(KitchenFamily, WanderingArmKeepsThePhysicsHealthy) {
+  // The benchmark's smooth wander (every channel 0.3 sin(0.05 t + 1.3 i)) sweeps the arm through
+  // the kitchen and knocks the kettle off the counter in episode 2; it must land on the floor
+  // (it once fell forever, until its speed faulted the physics).
+  auto task = make("kettle");
+  for (std::uint64_t ep = 0; ep < 3; ++ep) {
+    task->reset(ep);
+    for (int t = 0; t < task->spec().horizon; ++t) {
+      lwm::Action a(9);
+      for (int i = 0; i < 9; ++i) a[i] = 0.3 * std::sin(0.05 * t + 1.3 * i);
+      const lwm::StepResult r = task->step(a);
+      ASSERT_FALSE(r.physics_fault) << "episode " << ep << ", step " << t << ": " << task->physics()->fault();
+    }
+    EXPECT_GE(task->state().obj.z(), task->spec().object_floor_z - 0.005);
+    if (ep == 2) EXPECT_LT(task->state().obj.z(), 1.0) << "the case this test is about: the kettle fell";
+  }
 }
 
 TEST_P(Kitchen, ReferenceProgramSucceedsAndSuccessIsTheJointErrorRule) {

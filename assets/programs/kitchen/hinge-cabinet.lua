@@ -1,11 +1,11 @@
 -- Reference program for kitchen/hinge-cabinet (plays the LLM's part offline).
--- The right door's vertical hinge is at (0.49, -0.25); the pin on top of the door is 0.2 m from
+-- The right door's vertical hinge is at (0.54, -0.25); the pin on top of the door is 0.2 m from
 -- it. Close the fingers, go above the point just behind the pin (over the cabinet's top), lower
 -- the fingertips there, and carry that point along its circle about the hinge to 1.52 rad: the
 -- fingertips drag the pin and the door swings open towards the robot. The left door stays shut.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
-  local cx, cy = 0.49, -0.25
+  local cx, cy = 0.54, -0.25
   local r = math.sqrt((init_obj[1] - cx) ^ 2 + (init_obj[2] - cy) ^ 2)
   local phi0 = math.atan(init_obj[2] - cy, init_obj[1] - cx)
   local behind = 0.03

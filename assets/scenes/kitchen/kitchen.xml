@@ -77,13 +77,13 @@
       <geom name="fin" type="box" size="0.05 0.008 0.015" pos="0 0 0.035"/>
       <site name="knob_bottom_right_tip" pos="-0.04 0 0.035"/>
     </body>
-    <body name="knob_top_left" pos="-0.12 0.07 0.02" mass="0.1">
+    <body name="knob_top_left" pos="-0.12 0.04 0.02" mass="0.1">
       <joint name="knob_Joint_4" type="hinge" axis="0 0 1" range="-1.57 0" damping="0.02" friction="0.05"/>
       <geom name="dial" type="cylinder" size="0.025 0.01" pos="0 0 0.01"/>
       <geom name="fin" type="box" size="0.05 0.008 0.015" pos="0 0 0.035"/>
       <site name="knob_top_left_tip" pos="-0.04 0 0.035"/>
     </body>
-    <body name="knob_top_right" pos="0.02 0.07 0.02" mass="0.1">
+    <body name="knob_top_right" pos="0.02 0.04 0.02" mass="0.1">
       <joint name="knob_Joint_3" type="hinge" axis="0 0 1" range="-1.57 0" damping="0.02" friction="0.05"/>
       <geom name="dial" type="cylinder" size="0.025 0.01" pos="0 0 0.01"/>
       <geom name="fin" type="box" size="0.05 0.008 0.015" pos="0 0 0.035"/>
@@ -115,17 +115,18 @@
     </body>
   </body>
 
-  <!-- Hinge cabinet on the right wing, facing the robot (-x): carcass x [0.5, 0.8],
+  <!-- Hinge cabinet on the right wing, facing the robot (-x): carcass x [0.55, 0.85],
        y [-0.25, 0.25], z [1.6, 1.95] (frame yawed by -pi/2: local +x is world -y). Two doors; the
        right one (hinge at world y = -0.25) opens towards the robot for positive angles. A pin on
-       each door's top, 0.2 m from its hinge. -->
-  <body name="hinge_cabinet_box" pos="0.5 0 1.6" euler="0 0 -1.5707963267948966">
+       each door's top, 0.2 m from the right door's hinge and 0.1 m from the left one's (the pins
+       stand 0.2 m apart, so that the hand working one clears the other). -->
+  <body name="hinge_cabinet_box" pos="0.55 0 1.6" euler="0 0 -1.5707963267948966">
     <geom name="carcass" type="box" size="0.25 0.15 0.175" pos="0 0.15 0.175"/>
     <body name="hinge_door_left" pos="-0.25 -0.01 0" mass="1.0">
       <joint name="left_hinge_cabinet" type="hinge" axis="0 0 1" range="-1.57 0" damping="1" friction="0.3"/>
       <geom name="panel" type="box" size="0.123 0.008 0.17" pos="0.124 0 0.175"/>
-      <geom name="pin" type="capsule" size="0.01 0.02" pos="0.2 0 0.37"/>
-      <site name="hinge_left_pin" pos="0.2 0 0.37"/>
+      <geom name="pin" type="capsule" size="0.01 0.02" pos="0.1 0 0.37"/>
+      <site name="hinge_left_pin" pos="0.1 0 0.37"/>
     </body>
     <body name="hinge_door_right" pos="0.25 -0.01 0" mass="1.0">
       <joint name="right_hinge_cabinet" type="hinge" axis="0 0 1" range="0 1.57" damping="1" friction="0.3"/>
