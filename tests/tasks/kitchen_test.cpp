@@ -245,7 +245,9 @@ TEST(KitchenFamily, WanderingArmKeepsThePhysicsHealthy) {
       ASSERT_FALSE(r.physics_fault) << "episode " << ep << ", step " << t << ": " << task->physics()->fault();
     }
     EXPECT_GE(task->state().obj.z(), task->spec().object_floor_z - 0.005);
-    if (ep == 2) EXPECT_LT(task->state().obj.z(), 1.0) << "the case this test is about: the kettle fell";
+    if (ep == 2) {
+      EXPECT_LT(task->state().obj.z(), 1.0) << "the case this test is about: the kettle fell";
+    }
   }
 }
 
