@@ -20,7 +20,7 @@ class DoorTask final : public PandaOscTask {
  public:
   static constexpr double kSuccess = 0.3;   ///< rad of the hinge
   static constexpr double kUnlatch = 0.35;  ///< rad of the handle that releases the latch
-  static constexpr double kHandleZ = 0.2;   ///< handle above the table top (door frame origin)
+  static constexpr double kHandleZ = 0.12;   ///< handle above the table top (door frame origin)
 
   explicit DoorTask(const FamilyOptions& family) : PandaOscTask(family, make_config()) {
     frame_ = require_body("door_frame");
@@ -90,13 +90,17 @@ class DoorTask final : public PandaOscTask {
 
   // Robosuite's shaped reward: 0.25 (1 - tanh(10 d)) for the tcp near the handle plus
   // 0.25 |handle| / (pi/2) for turning it (at most 0.25); 1 on success.
-  void evaluate(const Action&, StepResult& r) override {
-    const double hinge = world().joint_position(hinge_);
-    const double handle = world().joint_position(latch_);
-    if (latched_ && handle > kUnlatch) {
+  // The latch lets go as soon as the handle passes kUnlatch, within a control step too.
+  void after_physics_step() override {
+    if (latched_ && world().joint_position(latch_) > kUnlatch) {
       latched_ = false;
       world().clear_joint_servo(hinge_);
     }
+  }
+
+  void evaluate(const Action&, StepResult& r) override {
+    const double hinge = world().joint_position(hinge_);
+    const double handle = world().joint_position(latch_);
     const double d = (object_position() - tcp()).norm();
     r.success = hinge > kSuccess;
     const double reach = 0.25 * (1.0 - std::tanh(10.0 * d));

@@ -56,7 +56,11 @@ void OscPoseController::reset() {
 void OscPoseController::solve() {
   ik_ = solve_ik(arm_->tcp_chain(), target_, q_to_, config_.ik);
   q_from_ = q_to_;
-  q_to_ = q_from_ + (ik_.q - q_from_).cwiseMax(-max_step_).cwiseMin(max_step_);
+  // Scaled as a whole, so that the joints stay on the straight line to the IK solution (the tcp
+  // does not swerve); the rest of the way follows on the next steps.
+  const Eigen::VectorXd dq = ik_.q - q_from_;
+  const double over = (dq.cwiseAbs().array() / max_step_.array()).maxCoeff();
+  q_to_ = over > 1.0 ? Eigen::VectorXd(q_from_ + dq / over) : ik_.q;
 }
 
 void OscPoseController::apply(const Action& a) {

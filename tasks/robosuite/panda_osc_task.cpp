@@ -223,6 +223,7 @@ StepResult PandaOscTask::step(const Action& action) {
   for (int k = 0; k < kSubsteps; ++k) {
     controller_->substep(k);
     world_->step();
+    after_physics_step();
   }
   ++steps_;
   StepResult r;

@@ -64,6 +64,8 @@ class PandaOscTask : public Task {
   virtual Eigen::VectorXd object_observation() const = 0;
   /// State::obj: the point the program works with.
   virtual Vec3 object_position() const = 0;
+  /// Called after every physics step of a control step (e.g. a latch that reacts at once).
+  virtual void after_physics_step() {}
   /// Called before the physics world is rebuilt for a new episode; a task may edit the scene
   /// (e.g. the cube's size) and return true to rebuild, false to keep the scene as it is.
   virtual bool edit_scene(SceneDesc& scene, std::mt19937_64& rng);

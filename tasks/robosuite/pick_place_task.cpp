@@ -18,6 +18,7 @@ struct PickObject {
   const char* shape;    ///< for the texts
   double half_height;   ///< centre above the bin floor when standing
   double yaw_range;     ///< yaw drawn in [-yaw_range, yaw_range]
+  double radius;        ///< horizontal bounding radius: the centre stays this far inside the range
   Vec3 quadrant_lo, quadrant_hi;  ///< target quadrant of bin2 (x, y) and z range
 };
 
@@ -30,13 +31,13 @@ constexpr double kFree = 0.0424;  // tcp-object distance beyond which it is not 
 // its width between the pads, hence the closure at which the fingers stop, would then vary with
 // the yaw (docs/robosuite.md). The can is round and takes any yaw.
 constexpr double kBoxYaw = M_PI / 36;
-const PickObject kMilk{"milk", "a carton, a box 0.046 x 0.046 x 0.16 m (34 g)", 0.08, kBoxYaw,
+const PickObject kMilk{"milk", "a carton, a box 0.046 x 0.046 x 0.16 m (34 g)", 0.08, kBoxYaw, 0.0325,
                        {-0.095, 0.035, 0.8}, {0.1, 0.28, 0.9}};
 const PickObject kBread{"bread", "a loaf, a box 0.08 (x) x 0.04 (y) x 0.07 m (11 g)", 0.035,
-                        kBoxYaw, {0.1, 0.035, 0.8}, {0.295, 0.28, 0.9}};
-const PickObject kCereal{"cereal", "a box 0.08 (x) x 0.04 (y) x 0.13 m (62 g)", 0.065, kBoxYaw,
+                        kBoxYaw, 0.0447, {0.1, 0.035, 0.8}, {0.295, 0.28, 0.9}};
+const PickObject kCereal{"cereal", "a box 0.08 (x) x 0.04 (y) x 0.13 m (62 g)", 0.065, kBoxYaw, 0.0447,
                          {-0.095, 0.28, 0.8}, {0.1, 0.525, 0.9}};
-const PickObject kCan{"can", "a cylinder of radius 0.03 m, 0.1 m tall (28 g)", 0.05, M_PI,
+const PickObject kCan{"can", "a cylinder of radius 0.03 m, 0.1 m tall (28 g)", 0.05, M_PI, 0.03,
                       {0.1, 0.28, 0.8}, {0.295, 0.525, 0.9}};
 
 class PickPlaceTask final : public PandaOscTask {
@@ -85,8 +86,9 @@ class PickPlaceTask final : public PandaOscTask {
   Vec3 quadrant_centre() const { return 0.5 * (o_.quadrant_lo + o_.quadrant_hi); }
 
   void reset_model(std::mt19937_64& rng) override {
-    const double x = uniform(rng, 0.1 - 0.145, 0.1 + 0.145);
-    const double y = uniform(rng, -0.25 - 0.195, -0.25 + 0.195);
+    // Robosuite's ensure_object_boundary_in_range: the whole object inside the sampling range.
+    const double x = uniform(rng, 0.1 - 0.145 + o_.radius, 0.1 + 0.145 - o_.radius);
+    const double y = uniform(rng, -0.25 - 0.195 + o_.radius, -0.25 + 0.195 - o_.radius);
     const double yaw = uniform(rng, -o_.yaw_range, o_.yaw_range);
     place_free(body_, {x, y, kBinZ + o_.half_height}, yaw);
     const Vec3 c = quadrant_centre();

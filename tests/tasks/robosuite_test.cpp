@@ -1,0 +1,375 @@
+// The Robosuite tasks through the family plugin: the OSC_POSE controller's step semantics; the
+// reference programs solve lift, door and the pick-place tasks by pad friction; success rules on
+// constructed states (the door's hinge angle behind its latch, each object's own quadrant); reset
+// ranges over many seeds.
+#include <lwm/episode_runner.hpp>
+#include <lwm/physics.hpp>
+#include <lwm/plugin_host.hpp>
+#include <lwm/stage.hpp>
+#include <lwm/task.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace {
+
+using lwm::Vec3;
+
+lwm::PluginHost& host() {
+  static lwm::PluginHost h({LWM_PLUGIN_DIR});
+  return h;
+}
+
+std::unique_ptr<lwm::Task> make(const std::string& name) {
+  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;
+  keep.push_back(host().create<lwm::TaskFamily>("family", "robosuite"));
+  return keep.back()->make_task(name);
+}
+
+/// Forwards to a task and keeps what every step of the current episode returned.
+class Recorder final : public lwm::Task {
+ public:
+  explicit Recorder(lwm::Task& t) : t_(t) {}
+  const lwm::TaskSpec& spec() const override { return t_.spec(); }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    steps.clear();
+    states.clear();
+    actions.clear();
+    initial = t_.reset(seed);
+    start = t_.state();
+    return initial;
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    actions.push_back(a);
+    steps.push_back(t_.step(a));
+    states.push_back(t_.state());
+    return steps.back();
+  }
+  lwm::State state() const override { return t_.state(); }
+  const lwm::ActionModel& action_model() const override { return t_.action_model(); }
+  const lwm::PhysicsWorld* physics() const override { return t_.physics(); }
+
+  Eigen::VectorXd initial;
+  lwm::State start;
+  std::vector<lwm::Action> actions;
+  std::vector<lwm::StepResult> steps;
+  std::vector<lwm::State> states;
+
+ private:
+  lwm::Task& t_;
+};
+
+// Tests construct states by teleporting bodies and joints; the task's world is otherwise
+// read-only.
+lwm::PhysicsWorld& world_of(lwm::Task& task) {
+  return *const_cast<lwm::PhysicsWorld*>(task.physics());
+}
+
+lwm::Action zero() { return lwm::Action::Zero(7); }
+
+Eigen::Quaterniond tcp_rotation(const lwm::Task& task) {
+  const lwm::PhysicsWorld& w = *task.physics();
+  return w.body_pose(w.body_id("panda_hand_tcp")).rot;
+}
+
+double yaw_of(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+lwm::Stages reference_pipeline() {
+  lwm::Stages s;
+  s.world_model = host().create<lwm::WorldModel>("world_model", "reference");
+  s.codespace = host().create<lwm::CodeSpace>("codespace", "lua");
+  s.upsample = host().create<lwm::Upsampler>("upsample", "linear");
+  s.action = host().create<lwm::ActionPlanner>("action", "newton");
+  return s;
+}
+
+// Runs `episodes` episodes of the lwm pipeline with the shipped program and calls `check` on
+// every recorded episode.
+void run_reference(const std::string& name, int episodes, std::uint64_t seed,
+                   const std::function<void(const Recorder&, const lwm::EpisodeRecord&)>& check) {
+  auto task = make(name);
+  Recorder rec(*task);
+  lwm::RunConfig run;
+  run.seed = seed;
+  lwm::EpisodeRunner runner(rec, reference_pipeline(), run);
+  const lwm::ProgramRecord& program = runner.prepare();
+  ASSERT_TRUE(program.ok) << program.error;
+  for (int ep = 0; ep < episodes; ++ep) {
+    SCOPED_TRACE(name + " episode " + std::to_string(ep));
+    const lwm::EpisodeRecord e = runner.run_episode(ep);
+    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
+    for (const lwm::StepResult& r : rec.steps) {
+      ASSERT_FALSE(r.physics_fault);
+      ASSERT_EQ(r.info.at("success"), r.success ? 1.0 : 0.0);
+      ASSERT_GE(r.reward, 0.0);
+      ASSERT_LE(r.reward, 1.0);
+    }
+    EXPECT_FALSE(rec.steps.front().success);
+    check(rec, e);
+  }
+}
+
+}  // namespace
+
+TEST(OscPoseController, FullActionInXMovesTheTcpFiveCentimetresWithoutTurningIt) {
+  auto task = make("lift");
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    task->reset(seed);
+    const Vec3 p0 = task->state().ee;
+    const Eigen::Quaterniond q0 = tcp_rotation(*task);
+    const lwm::ActionModel& m = task->action_model();
+    lwm::Action a = zero();
+    a[0] = 1.0;
+    m.set_gripper(a, 0.0);
+    EXPECT_NEAR((m.predict_tcp(a) - m.predict_tcp(zero())).norm(), 0.05, 1e-12);
+    const Eigen::MatrixXd j = m.jacobian(zero());
+    ASSERT_EQ(j.rows(), 3);
+    ASSERT_EQ(j.cols(), 7);
+    EXPECT_TRUE(j.leftCols(3).isApprox(0.05 * Eigen::Matrix3d::Identity()));
+    EXPECT_EQ(j.rightCols(4).cwiseAbs().maxCoeff(), 0.0) << "turning about the tcp does not move it";
+    task->step(a);
+    EXPECT_GT((task->state().ee - p0).x(), 0.03) << "most of the way in the step itself";
+    for (int t = 0; t < 5; ++t) {
+      // The rest follows (the joints' velocity limits), along the line, without turning.
+      const Vec3 d = task->state().ee - p0;
+      EXPECT_LT(std::hypot(d.y(), d.z()), 0.003) << "step " << t;
+      EXPECT_LT(tcp_rotation(*task).angularDistance(q0), 0.01) << "no orientation drift";
+      task->step(zero());
+    }
+    EXPECT_NEAR((task->state().ee - p0).x(), 0.05, 0.002) << "5 cm for a = +1";
+  }
+}
+
+TEST(OscPoseController, RotationChannelsTurnTheToolAboutTheTcp) {
+  // a[5] = +1: half a radian about world z in one command; the joints' velocity limits spread
+  // the turn over a few steps, the tcp stays where it was.
+  auto task = make("lift");
+  task->reset(4);
+  const Vec3 p0 = task->state().ee;
+  const double yaw0 = yaw_of(tcp_rotation(*task));
+  lwm::Action a = zero();
+  a[5] = 1.0;
+  task->step(a);
+  for (int t = 0; t < 8; ++t) task->step(zero());
+  EXPECT_NEAR(yaw_of(tcp_rotation(*task)) - yaw0, 0.5, 0.02);
+  EXPECT_LT((task->state().ee - p0).norm(), 0.005);
+  EXPECT_NEAR((task->action_model().predict_tcp(zero()) - p0).norm(), 0.0, 0.003);
+}
+
+TEST(RobosuiteLift, ResetDrawsTheCubeWithinThreeCentimetresWithRandomYawAndSize) {
+  auto task = make("lift");
+  double zmin = 1e9, zmax = -1e9, yawmin = 1e9, yawmax = -1e9;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Eigen::VectorXd o = task->reset(seed);
+    const lwm::State s = task->state();
+    EXPECT_LE(std::abs(s.obj.x()), 0.03 + 1e-3);
+    EXPECT_LE(std::abs(s.obj.y()), 0.03 + 1e-3);
+    EXPECT_GE(s.obj.z(), 0.8 + 0.020 - 1e-3) << "half size at least 0.020";
+    EXPECT_LE(s.obj.z(), 0.8 + 0.022 + 1e-3) << "half size at most 0.022";
+    EXPECT_NEAR(s.goal.z(), s.obj.z() + 0.04, 2e-3);
+    EXPECT_LT((o.segment<3>(9) - s.obj).norm(), 1e-12) << "observation 9:12 is the cube";
+    EXPECT_LT((o.segment<3>(16) - (s.obj - s.ee)).norm(), 1e-12) << "16:19 gripper to cube";
+    zmin = std::min(zmin, s.obj.z());
+    zmax = std::max(zmax, s.obj.z());
+    const Eigen::Quaterniond q(o[15], o[12], o[13], o[14]);
+    yawmin = std::min(yawmin, yaw_of(q));
+    yawmax = std::max(yawmax, yaw_of(q));
+    const lwm::StepResult r = task->step(zero());
+    EXPECT_FALSE(r.success);
+  }
+  EXPECT_GT(zmax - zmin, 0.0012) << "the cube's size is drawn per episode";
+  EXPECT_GT(yawmax - yawmin, 4.0) << "yaw covers most of the circle";
+}
+
+TEST(RobosuiteLift, ReferenceProgramLiftsTheCubeByPadFriction) {
+  run_reference("lift", 5, 3, [](const Recorder& rec, const lwm::EpisodeRecord& e) {
+    EXPECT_TRUE(e.success) << e.status << ": " << e.feedback;
+    for (std::size_t t = 0; t < rec.steps.size(); ++t)
+      ASSERT_EQ(rec.steps[t].success, rec.states[t].obj.z() > 0.84) << "step " << t;
+    if (!e.success) return;
+    EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "both pads hold the cube";
+    EXPECT_LT((rec.states.back().obj - rec.states.back().ee).norm(), 0.03) << "it is in the hand";
+  });
+}
+
+TEST(RobosuiteDoor, TheLatchHoldsTheDoorUntilTheHandleIsTurned) {
+  auto task = make("door");
+  task->reset(5);
+  lwm::PhysicsWorld& w = world_of(*task);
+  const int hinge = w.joint_id("door_hinge"), latch = w.joint_id("door_latch");
+  w.set_joint_state(hinge, 0.35);
+  lwm::StepResult r = task->step(zero());
+  EXPECT_LT(std::abs(r.info.at("hinge_qpos")), 0.01) << "the latch pulls the door shut";
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.info.at("latched"), 1.0);
+  w.set_joint_state(latch, 0.3);
+  r = task->step(zero());
+  EXPECT_EQ(r.info.at("latched"), 1.0) << "0.3 rad of the handle is not enough";
+  w.set_joint_state(latch, 0.5);
+  r = task->step(zero());
+  EXPECT_EQ(r.info.at("latched"), 0.0);
+  for (int t = 0; t < 20; ++t) r = task->step(zero());
+  EXPECT_LT(r.info.at("handle_qpos"), 0.1) << "the handle's spring turned it back";
+  EXPECT_EQ(r.info.at("latched"), 0.0) << "the door stays unlatched";
+}
+
+TEST(RobosuiteDoor, SuccessIsTheHingeAnglePastPointThree) {
+  auto task = make("door");
+  task->reset(6);
+  lwm::PhysicsWorld& w = world_of(*task);
+  const int hinge = w.joint_id("door_hinge");
+  w.set_joint_state(w.joint_id("door_latch"), 0.5);
+  lwm::Action back = zero();
+  back[0] = -1.0;  // the gripper out of the opening door's way
+  for (int t = 0; t < 5; ++t) task->step(back);
+  for (double q : {0.25, 0.29, 0.31, 0.38, 0.2}) {
+    w.set_joint_state(hinge, q);
+    const lwm::StepResult r = task->step(zero());
+    EXPECT_NEAR(r.info.at("hinge_qpos"), q, 0.005) << "the door stays where it was put";
+    EXPECT_EQ(r.success, r.info.at("hinge_qpos") > 0.3) << "hinge " << q;
+  }
+}
+
+TEST(RobosuiteDoor, ResetPlacesAndTurnsTheDoorWithinRobosuitesRanges) {
+  auto task = make("door");
+  double yaw_min = 1e9, yaw_max = -1e9;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    task->reset(seed);
+    const lwm::PhysicsWorld& w = *task->physics();
+    const lwm::Pose frame = w.body_pose(w.body_id("door_frame"));
+    EXPECT_GE(frame.pos.x(), -0.2 + 0.07 - 1e-9);
+    EXPECT_LE(frame.pos.x(), -0.2 + 0.09 + 1e-9);
+    EXPECT_GE(frame.pos.y(), -0.35 - 0.01 - 1e-9);
+    EXPECT_LE(frame.pos.y(), -0.35 + 0.01 + 1e-9);
+    const double yaw = yaw_of(frame.rot);
+    EXPECT_GE(yaw, -0.25 - 1e-9);
+    EXPECT_LE(yaw, 1e-9);
+    yaw_min = std::min(yaw_min, yaw);
+    yaw_max = std::max(yaw_max, yaw);
+    const lwm::State s = task->state();
+    EXPECT_NEAR((s.goal - (frame.pos + Vec3(0, 0, 0.12))).norm(), 0.0, 1e-9) << "goal: the hinge";
+    EXPECT_NEAR((s.obj - s.goal).head<2>().norm(), 0.35, 1e-3) << "the handle 0.35 m from it";
+  }
+  EXPECT_GT(yaw_max - yaw_min, 0.15);
+}
+
+TEST(RobosuiteDoor, ReferenceProgramTurnsTheHandleThenOpensTheDoor) {
+  run_reference("door", 4, 2, [](const Recorder& rec, const lwm::EpisodeRecord& e) {
+    EXPECT_TRUE(e.success) << e.status << ": " << e.feedback;
+    int unlatched_at = -1, opening_at = -1;
+    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
+      const lwm::StepResult& r = rec.steps[t];
+      ASSERT_EQ(r.success, r.info.at("hinge_qpos") > 0.3) << "step " << t;
+      if (unlatched_at < 0 && r.info.at("latched") == 0.0) unlatched_at = static_cast<int>(t);
+      if (opening_at < 0 && r.info.at("hinge_qpos") > 0.05) opening_at = static_cast<int>(t);
+    }
+    EXPECT_GE(unlatched_at, 0) << "the handle was turned";
+    EXPECT_GT(opening_at, unlatched_at) << "the door moved only after the latch let go";
+  });
+}
+
+namespace {
+
+struct PickCase {
+  const char* object;
+  Vec3 quadrant_lo, quadrant_hi;  // B.4's table
+  double max_yaw;
+  double radius;  // the object's whole footprint stays inside robosuite's sampling range
+};
+
+const PickCase kPickCases[] = {
+    {"milk", {-0.095, 0.035, 0}, {0.1, 0.28, 0}, M_PI / 36, 0.0325},
+    {"bread", {0.1, 0.035, 0}, {0.295, 0.28, 0}, M_PI / 36, 0.0447},
+    {"cereal", {-0.095, 0.28, 0}, {0.1, 0.525, 0}, M_PI / 36, 0.0447},
+    {"can", {0.1, 0.28, 0}, {0.295, 0.525, 0}, M_PI, 0.03},
+};
+
+class PickPlace : public ::testing::TestWithParam<PickCase> {};
+
+void teleport(lwm::Task& task, const std::string& body, const Vec3& pos) {
+  lwm::PhysicsWorld& w = world_of(task);
+  lwm::Pose p;
+  p.pos = pos;
+  w.set_body_pose(w.body_id(body), p);
+}
+
+}  // namespace
+
+TEST_P(PickPlace, SuccessIsTheObjectInItsOwnQuadrant) {
+  const PickCase& c = GetParam();
+  auto task = make(std::string("pick-place-") + c.object);
+  const lwm::State s0 = [&] { task->reset(1); return task->state(); }();
+  const Vec3 centre = 0.5 * (c.quadrant_lo + c.quadrant_hi);
+  EXPECT_NEAR((s0.goal - centre).head<2>().norm(), 0.0, 1e-12) << "goal: the quadrant's centre";
+  const double stand = s0.obj.z();
+  for (const PickCase& other : kPickCases) {
+    SCOPED_TRACE(std::string("placed in the quadrant of ") + other.object);
+    task->reset(1);
+    const Vec3 q = 0.5 * (other.quadrant_lo + other.quadrant_hi);
+    teleport(*task, c.object, {q.x(), q.y(), stand});
+    lwm::StepResult r;
+    for (int t = 0; t < 3; ++t) r = task->step(zero());
+    EXPECT_EQ(r.success, std::string(other.object) == c.object);
+    EXPECT_EQ(r.info.at("in_quadrant"), std::string(other.object) == c.object ? 1.0 : 0.0);
+  }
+  // Inside the quadrant in x-y but lifted above z 0.9 does not count.
+  task->reset(1);
+  for (int t = 0; t < 2; ++t) {
+    teleport(*task, c.object, {centre.x(), centre.y(), 1.0});
+    EXPECT_FALSE(task->step(zero()).success);
+  }
+}
+
+TEST_P(PickPlace, ResetDrawsTheObjectInBinOne) {
+  const PickCase& c = GetParam();
+  auto task = make(std::string("pick-place-") + c.object);
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    task->reset(seed);
+    const lwm::State s = task->state();
+    EXPECT_GE(s.obj.x(), 0.1 - 0.145 + c.radius - 2e-3);
+    EXPECT_LE(s.obj.x(), 0.1 + 0.145 - c.radius + 2e-3);
+    EXPECT_GE(s.obj.y(), -0.25 - 0.195 + c.radius - 2e-3);
+    EXPECT_LE(s.obj.y(), -0.25 + 0.195 - c.radius + 2e-3);
+    EXPECT_NEAR(s.obj.z(), s.goal.z(), 2e-3) << "standing on bin1's floor, as at the goal";
+    const lwm::PhysicsWorld& w = *task->physics();
+    EXPECT_LE(std::abs(yaw_of(w.body_pose(w.body_id(c.object)).rot)), c.max_yaw + 1e-3);
+    lo = lo.cwiseMin(s.obj);
+    hi = hi.cwiseMax(s.obj);
+  }
+  EXPECT_GT(hi.x() - lo.x(), 0.6 * (0.29 - 2 * c.radius));
+  EXPECT_GT(hi.y() - lo.y(), 0.6 * (0.39 - 2 * c.radius));
+}
+
+TEST_P(PickPlace, ReferenceProgramCarriesTheObjectIntoItsQuadrantAndLetsGo) {
+  const PickCase& c = GetParam();
+  run_reference(std::string("pick-place-") + c.object, 3, 7,
+                [&](const Recorder& rec, const lwm::EpisodeRecord& e) {
+    EXPECT_TRUE(e.success) << e.status << ": " << e.feedback;
+    bool carried = false;
+    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
+      const lwm::StepResult& r = rec.steps[t];
+      const lwm::State& st = rec.states[t];
+      if (st.obj.z() > rec.start.obj.z() + 0.08 && (st.obj - st.ee).norm() < 0.05) carried = true;
+      const Vec3 o = rec.states[t].obj;
+      const bool inside = o.x() > c.quadrant_lo.x() && o.x() < c.quadrant_hi.x() &&
+                          o.y() > c.quadrant_lo.y() && o.y() < c.quadrant_hi.y() && o.z() > 0.8 &&
+                          o.z() < 0.9;
+      ASSERT_EQ(r.success, inside && (o - rec.states[t].ee).norm() > 0.0424) << "step " << t;
+    }
+    EXPECT_TRUE(carried) << "lifted 8 cm in the hand";
+  });
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, PickPlace, ::testing::ValuesIn(kPickCases),
+                         [](const auto& info) { return std::string(info.param.object); });
