@@ -98,6 +98,8 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
     if (id < 0) throw Error(who + ": the kitchen scene lacks joint '" + name + "'");
     return id;
   };
+  for (const std::string& name : arm_->chain().joint_names()) robot_joints_.push_back(joint(name));
+  for (const std::string& name : arm_->spec().fingers) robot_joints_.push_back(joint(name));
   for (const char* name : kObjectJoints) object_joints_.push_back(joint(name));
   for (const auto& [driver, follower] : kIndicators) indicators_.emplace_back(joint(driver), joint(follower));
   for (const std::string& name : element_.joints) joints_.push_back(joint(name));
@@ -299,9 +301,7 @@ Eigen::VectorXd KitchenTask::observation() const {
   k += n;
   o.segment(k, f) = arm_->finger_q();
   k += f;
-  for (const std::string& name : arm_->chain().joint_names())
-    o[k++] = world_->joint_velocity(world_->joint_id(name));
-  for (const std::string& name : arm_->spec().fingers) o[k++] = world_->joint_velocity(world_->joint_id(name));
+  for (int id : robot_joints_) o[k++] = world_->joint_velocity(id);
   for (int id : object_joints_) o[k++] = world_->joint_position(id);
   const Pose kettle = world_->body_pose(kettle_);
   o.segment<3>(k) = kettle.pos;

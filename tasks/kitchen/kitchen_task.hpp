@@ -53,14 +53,11 @@ class KitchenTask final : public Task {
   const ActionModel& action_model() const override { return *controller_; }
   const PhysicsWorld* physics() const override { return world_.get(); }
 
+
+ private:
   /// L2 distance of the element's joints from their goals (the kettle: of its position from
   /// kKettleGoal); success is error() < kSuccessError.
   double error() const;
-  /// The arm's posture at reset before noise, and the joints of the robot.
-  const Eigen::VectorXd& rest_posture() const { return q_init_; }
-  const Arm& arm() const { return *arm_; }
-
- private:
   Vec3 object_position() const;
   /// Where the object point is with the element's joints at their goals (kettle: the goal).
   Vec3 goal_position();
@@ -74,6 +71,7 @@ class KitchenTask final : public Task {
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<JointVelocityController> controller_;
   Eigen::VectorXd q_init_;
+  std::vector<int> robot_joints_;   ///< arm joints, then fingers
   std::vector<int> joints_;         ///< the element's joints
   std::vector<int> object_joints_;  ///< all element joints of the scene, Franka Kitchen's order
   std::vector<std::pair<int, int>> indicators_;  ///< (driver, follower) joint ids
