@@ -45,7 +45,9 @@ std::vector<Element> elements() {
        "stands on the stove slab (top z 1.626) at about (-0.269, 0.35); goal = (-0.23, 0.75, "
        "1.62). Success: the distance between obj and goal is below 0.3 m. It slides on the "
        "slab (friction 0.3): push it from behind with the closed fingertips low on the pot "
-       "(ee 1.7 cm above the slab, 8.6 cm behind obj) along the direction of the goal."},
+       "(ee 2.9 cm above the slab, 8.6 cm behind obj) along the direction of the goal. Near the "
+       "robot the hand above the fingertips leans forward over what is in front of them, so "
+       "come down well behind the pot (about 0.2 m behind obj) and move in low."},
       {"light-switch",
        {"light_switch", "light_joint"},
        {-0.69, -0.05},
@@ -57,7 +59,9 @@ std::vector<Element> elements() {
        "(0.44, 0.40, 1.71) at rest. Negative angles tip its top towards +y (range -0.7 to 0). "
        "Success: |(switch + 0.69, light + 0.05)| < 0.3, the light following the switch. Push "
        "the lever near its top from its -y side with the closed fingertips: ee 2.5 cm from the "
-       "lever at 6 cm above the foot, along the circle about the foot's axis through -0.75 rad."},
+       "lever at 6 cm above the foot, along the circle about the foot's axis through -0.75 rad. "
+       "Come down 5 cm further from the lever and move in: the hand above the fingertips leans "
+       "towards +y and would land on the lever."},
       {"slide-cabinet",
        {"slide_cabinet"},
        {0.37},
