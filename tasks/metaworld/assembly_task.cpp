@@ -52,10 +52,8 @@ class AssemblyTask final : public SawyerGraspTask {
     do {
       peg_top = uniform(rng, config().goal_space.lo, config().goal_space.hi);
     } while ((peg_top - nut).head<2>().norm() < 0.1);
-    Pose peg;
-    peg.pos = Vec3(peg_top.x(), peg_top.y(), 0.0);
-    world().set_body_pose(world().body_id("peg"), peg);
-    place_free("RoundNut", nut);
+    place_body("peg", Vec3(peg_top.x(), peg_top.y(), 0.0));
+    place_body("RoundNut", nut);
     handle_init_ = world().site_position(handle_);
     goal_ = world().site_position(peg_top_);
   }
@@ -75,12 +73,7 @@ class AssemblyTask final : public SawyerGraspTask {
     const double in_place =
         0.1 * (lifted ? 1.0 : 0.0) +
         0.9 * tolerance(Vec3(error.x(), error.y(), 3.0 * error.z()).norm(), 0.0, 0.02, 0.4);
-    CagingParams cp;
-    cp.obj_radius = 0.015;
-    cp.pad_success_thresh = 0.02;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.01;
-    cp.medium_density = true;
+    const CagingParams cp{.pad_success_thresh = 0.02, .xz_thresh = 0.01, .medium_density = true};
     const double grab = gripper_caging_reward(a, handle, handle_init_, cp);
     const Eigen::Quaterniond q = object_orientation();
     const double quat =
@@ -88,12 +81,9 @@ class AssemblyTask final : public SawyerGraspTask {
     double reward = (2.0 * grab + 6.0 * in_place) * quat;
     if (r.success) reward = 10.0;
     r.reward = std::clamp(reward, 0.0, 10.0);
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["nut_to_peg_xy"] = radius;
     r.info["nut_below_top"] = goal_.z() - centre.z();
-    r.info["grasp_reward"] = grab;
-    r.info["in_place_reward"] = in_place;
-    r.info["grasped"] = pads_touch(world().body_id("RoundNut")) ? 1.0 : 0.0;
+    report_grasp(r, grab, in_place);
   }
 
   static constexpr double kAligned = 0.02;

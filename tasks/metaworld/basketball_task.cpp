@@ -43,15 +43,10 @@ class BasketballTask final : public SawyerGraspTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    Vec3 ball, hoop;
-    do {
-      ball = uniform(rng, {-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03});
-      hoop = uniform(rng, {-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0});
-    } while ((ball - hoop).head<2>().norm() < 0.15);
-    Pose p;
-    p.pos = hoop;
-    world().set_body_pose(world().body_id("basket_goal"), p);
-    place_free("ball", ball);
+    const auto [ball, hoop] = uniform_apart(rng, {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}},
+                                            {{-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0}}, 0.15);
+    place_body("basket_goal", hoop);
+    place_body("ball", ball);
     obj_init_ = ball;
     goal_ = world().site_position(goal_site_);
   }
@@ -64,12 +59,7 @@ class BasketballTask final : public SawyerGraspTask {
     const double in_place =
         tolerance((obj - aim).norm(), 0.0, kInPlaceRadius, (aim - obj_init_).norm());
     const double tcp_to_obj = (obj - tcp()).norm();
-    CagingParams cp;
-    cp.obj_radius = 0.025;
-    cp.pad_success_thresh = 0.06;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.005;
-    cp.high_density = true;
+    const CagingParams cp{.obj_radius = 0.025, .pad_success_thresh = 0.06, .high_density = true};
     double grasp = gripper_caging_reward(a, obj, obj_init_, cp);
     const bool held = tcp_to_obj < 0.035 && r.obs[3] > 0 && obj.z() - 0.01 > obj_init_.z();
     if (held) grasp = 1.0;
@@ -78,12 +68,9 @@ class BasketballTask final : public SawyerGraspTask {
     if ((obj - aim).norm() < kInPlaceRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
     r.success = to_goal <= kSuccessRadius;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
-    r.info["grasp_reward"] = grasp;
-    r.info["in_place_reward"] = in_place;
-    r.info["grasped"] = pads_touch(world().body_id("ball")) ? 1.0 : 0.0;
+    report_grasp(r, grasp, in_place);
   }
 
   static constexpr double kSuccessRadius = 0.08, kInPlaceRadius = 0.08;

@@ -44,7 +44,7 @@ class BinPickingTask final : public SawyerGraspTask {
 
   void reset_model(std::mt19937_64& rng) override {
     const Vec3 obj = uniform(rng, {-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024});
-    place_free("cube", obj);
+    place_body("cube", obj);
     obj_init_ = obj;
     goal_ = world().site_position(world().site_id("bin_goal"));
   }
@@ -63,13 +63,8 @@ class BinPickingTask final : public SawyerGraspTask {
     }
     const double above_floor =
         h.z() >= floor ? 1.0 : tolerance(std::max(floor - h.z(), 0.0), 0.0, 0.01, 0.05);
-    CagingParams cp;
-    cp.obj_radius = 0.015;
-    cp.pad_success_thresh = 0.05;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.01;
-    cp.high_density = true;
-    const double grasp = gripper_caging_reward(a, obj, obj_init_, cp);
+    const double grasp =
+        gripper_caging_reward(a, obj, obj_init_, {.xz_thresh = 0.01, .high_density = true});
     double reward = hamacher_product(grasp, in_place);
     const bool near_object = (obj - h).norm() < 0.07;
     const bool pinched_without_object = r.obs[3] < 0.3;
@@ -79,12 +74,9 @@ class BinPickingTask final : public SawyerGraspTask {
     if (to_goal < kTargetRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
     r.success = to_goal <= kTargetRadius;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["obj_to_target"] = to_goal;
-    r.info["grasp_reward"] = grasp;
     r.info["grasp_success"] = grasp_success ? 1.0 : 0.0;
-    r.info["in_place_reward"] = in_place;
-    r.info["grasped"] = pads_touch(world().body_id("cube")) ? 1.0 : 0.0;
+    report_grasp(r, grasp, in_place);
   }
 
   static constexpr double kTargetRadius = 0.05;

@@ -43,15 +43,10 @@ class BoxCloseTask final : public SawyerGraspTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    Vec3 lid, goal;
-    do {
-      lid = uniform(rng, {-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02});
-      goal = uniform(rng, config().goal_space.lo, config().goal_space.hi);
-    } while ((lid - goal).head<2>().norm() < 0.25);
-    Pose box;
-    box.pos = Vec3(goal.x(), goal.y(), 0.0);
-    world().set_body_pose(world().body_id("box"), box);
-    place_free("top_link", lid);
+    const auto [lid, goal] =
+        uniform_apart(rng, {{-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02}}, config().goal_space, 0.25);
+    place_body("box", Vec3(goal.x(), goal.y(), 0.0));
+    place_body("top_link", lid);
     obj_init_ = lid;
     goal_ = world().site_position(goal_site_);
   }
@@ -64,23 +59,15 @@ class BoxCloseTask final : public SawyerGraspTask {
     const Eigen::Quaterniond q = object_orientation();
     const double upright = std::clamp((q * Vec3::UnitZ()).z(), 0.0, 1.0);
     const double in_place = tolerance(to_goal, 0.0, kSuccessRadius, (obj_init_ - goal_).norm());
-    CagingParams cp;
-    cp.obj_radius = 0.02;
-    cp.pad_success_thresh = 0.05;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.005;
-    cp.medium_density = true;
+    const CagingParams cp{.obj_radius = 0.02, .medium_density = true};
     const double grab = gripper_caging_reward(a, handle, obj_init_ + Vec3(0, 0, 0.02), cp);
     double reward = 2.0 * hamacher_product(grab, upright) + 8.0 * in_place * upright;
     r.success = to_goal < kSuccessRadius;
     if (r.success) reward = 10.0;
     r.reward = std::clamp(reward, 0.0, 10.0);
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["obj_to_target"] = to_goal;
-    r.info["grasp_reward"] = grab;
-    r.info["in_place_reward"] = in_place;
     r.info["upright"] = upright;
-    r.info["grasped"] = pads_touch(world().body_id("top_link")) ? 1.0 : 0.0;
+    report_grasp(r, grab, in_place);
   }
 
   static constexpr double kSuccessRadius = 0.08;

@@ -8,6 +8,7 @@
 #include "tasks.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace lwm::metaworld {
 
@@ -20,7 +21,7 @@ struct ButtonVariant {
   int axis;             ///< 1: the button faces -y and is pressed along +y; 2: faces up, pressed down
   double threshold;     ///< success: |hole - face| along the axis at most this
   const char* text;
-  const char* geometry;
+  std::string geometry;
 };
 
 const ButtonVariant kButtonPress{
@@ -54,17 +55,20 @@ const ButtonVariant kButtonPressWall{
     "with ee about 0.015 m above the cap's centre (the palm then clears the wall and the cap), "
     "and press along +y."};
 
+// The top-down variants' box, cap and success rule, as the detailed texts describe them.
+const std::string kTopdownBox =
+    " (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn with x in "
+    "[-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap face, 0.194 m "
+    "above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The button slides down "
+    "by up to 0.06 m; goal is where the cap face is when fully pressed (obj - (0, 0, 0.06) at the "
+    "start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least 0.036 m. ";
+
 const ButtonVariant kButtonPressTopdown{
     "button-press-topdown", "scenes/metaworld/button-press-topdown.xml",
     {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
     "Button press from the top: press the button on top of the box down into the box. obj is the "
     "centre of the button's cap face; goal is where that face is when fully pressed.",
-    "The box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
-    "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "
-    "face, 0.194 m above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The "
-    "button slides down by up to 0.06 m; goal is where the cap face is when fully pressed (obj - "
-    "(0, 0, 0.06) at the start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least "
-    "0.036 m. Press down with the closed claws centred over the cap."};
+    "The box" + kTopdownBox + "Press down with the closed claws centred over the cap."};
 
 const ButtonVariant kButtonPressTopdownWall{
     "button-press-topdown-wall", "scenes/metaworld/button-press-topdown-wall.xml",
@@ -73,13 +77,8 @@ const ButtonVariant kButtonPressTopdownWall{
     "a low wall stands in front of the box. obj is the centre of the button's cap face; goal is "
     "where that face is when fully pressed.",
     "A wall (a box) stands on the table spanning x [0, 0.2], y [0.69, 0.71], z [0, 0.15]. The "
-    "button box (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn "
-    "with x in [-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap "
-    "face, 0.194 m above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The "
-    "button slides down by up to 0.06 m; goal is where the cap face is when fully pressed (obj - "
-    "(0, 0, 0.06) at the start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least "
-    "0.036 m. Stay above the wall, then press down with the closed claws centred over the cap."
-   };
+    "button box" + kTopdownBox +
+        "Stay above the wall, then press down with the closed claws centred over the cap."};
 
 class ButtonPressTask final : public SawyerFixtureTask {
  public:
@@ -87,7 +86,7 @@ class ButtonPressTask final : public SawyerFixtureTask {
       : SawyerFixtureTask(family, make_config(v), "box", "button", "button_face"), v_(v) {
     hole_ = site("hole");
     wall_ = world().body_id("wall");  // the wall variants only
-    describe(v.text, std::string(v.geometry) + kGripperShape);
+    describe(v.text, v.geometry + kGripperShape);
   }
 
  private:
@@ -105,7 +104,7 @@ class ButtonPressTask final : public SawyerFixtureTask {
   void reset_model(std::mt19937_64& rng) override {
     place_fixture(uniform(rng, v_.box_lo, v_.box_hi));
     goal_ = site_position(hole_);
-    to_target_init_ = std::abs(goal_[v_.axis] - object_position()[v_.axis]);
+    to_target_init_ = std::abs(goal_[v_.axis] - object_init()[v_.axis]);
   }
 
   void evaluate(const Action&, StepResult& r) override {
@@ -125,7 +124,6 @@ class ButtonPressTask final : public SawyerFixtureTask {
     r.info["button_q"] = joint_position();
     r.info["near_object"] = tcp_to_obj <= 0.05 ? 1.0 : 0.0;
     r.info["in_place_reward"] = pressed;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
   }
 

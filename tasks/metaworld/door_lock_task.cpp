@@ -48,7 +48,6 @@ class DoorLockTask final : public SawyerFixtureTask {
   void reset_model(std::mt19937_64& rng) override {
     place_fixture(uniform(rng, {-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15}));
     goal_ = world().body_pose(lock_link_).pos + Vec3(0.0, -0.04, -0.1);
-    obj_init_ = object_position();
   }
 
   void evaluate(const Action&, StepResult& r) override {
@@ -57,7 +56,7 @@ class DoorLockTask final : public SawyerFixtureTask {
     const Vec3 obj = object_position();
     const Vec3 scale(0.25, 1.0, 0.5);
     const double tcp_to_obj = (obj - tcp()).cwiseProduct(scale).norm();
-    const double tcp_to_obj_init = (obj_init_ - init_tcp()).cwiseProduct(scale).norm();
+    const double tcp_to_obj_init = (object_init() - init_tcp()).cwiseProduct(scale).norm();
     const double to_target = std::abs(goal_.z() - obj.z());
     const double near = tolerance(tcp_to_obj, 0.0, 0.01, tcp_to_obj_init);
     const double pressed = tolerance(to_target, 0.0, 0.005, kLeverLength);
@@ -68,12 +67,10 @@ class DoorLockTask final : public SawyerFixtureTask {
     r.info["lock_angle"] = joint_position();
     r.info["near_object"] = near;
     r.info["in_place_reward"] = pressed;
-    r.info["success"] = r.success ? 1.0 : 0.0;
   }
 
   static constexpr double kLeverLength = 0.1;  // Meta-World's _lock_length margin
   int lock_link_ = -1;
-  Vec3 obj_init_ = Vec3::Zero();
 };
 
 }  // namespace

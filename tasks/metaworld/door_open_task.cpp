@@ -48,7 +48,6 @@ class DoorOpenTask final : public SawyerFixtureTask {
     const Vec3 door = uniform(rng, {0.0, 0.85, 0.15}, {0.1, 0.95, 0.15});
     place_fixture(door);
     goal_ = door + Vec3(-0.3, -0.45, 0.0);
-    handle_init_ = object_position();
   }
 
   void evaluate(const Action&, StepResult& r) override {
@@ -59,7 +58,8 @@ class DoorOpenTask final : public SawyerFixtureTask {
     const double tcp_to_hook = (tcp() - hook).norm();
     const double ready = tolerance(tcp_to_hook, 0.0, 0.02, 0.5);
     const double to_target = std::abs(handle.x() - goal_.x());
-    const double opened = tolerance(to_target, 0.0, kTargetRadius, std::abs(handle_init_.x() - goal_.x()));
+    const double opened =
+        tolerance(to_target, 0.0, kTargetRadius, std::abs(object_init().x() - goal_.x()));
     r.success = to_target <= kTargetRadius;
     r.reward = r.success ? 10.0 : 2.0 * hamacher_product(ready, state().gripper) + 8.0 * opened;
     r.info["obj_to_target"] = to_target;
@@ -67,13 +67,11 @@ class DoorOpenTask final : public SawyerFixtureTask {
     r.info["door_angle"] = joint_position();
     r.info["near_object"] = ready;
     r.info["in_place_reward"] = opened;
-    r.info["success"] = r.success ? 1.0 : 0.0;
   }
 
   static constexpr double kTargetRadius = 0.08;
   inline static const Vec3 kHook{0.33, -0.1, -0.005};  // in the door panel's frame (the hinge)
   int door_link_ = -1;
-  Vec3 handle_init_ = Vec3::Zero();
 };
 
 }  // namespace

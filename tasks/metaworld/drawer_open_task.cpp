@@ -41,7 +41,6 @@ class DrawerOpenTask final : public SawyerFixtureTask {
     const Vec3 cabinet = uniform(rng, {-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0});
     place_fixture(cabinet);
     goal_ = cabinet + Vec3(0.0, -0.16 - 0.2, 0.09);
-    handle_init_ = object_position();
   }
 
   void evaluate(const Action&, StepResult& r) override {
@@ -50,9 +49,8 @@ class DrawerOpenTask final : public SawyerFixtureTask {
     const Vec3 handle = object_position();
     const double to_target = (handle - goal_).norm();
     const double tcp_to_handle = (handle - tcp()).norm();
-    const double reach = tolerance(tcp_to_handle, 0.0, 0.05, (handle_init_ - init_tcp()).norm());
-    const double opened =
-        tolerance(to_target, 0.0, 0.02, (handle_init_ - goal_).norm());
+    const double reach = tolerance(tcp_to_handle, 0.0, 0.05, (object_init() - init_tcp()).norm());
+    const double opened = tolerance(to_target, 0.0, 0.02, (object_init() - goal_).norm());
     r.success = to_target <= kTargetRadius;
     r.reward = r.success ? 10.0 : 5.0 * hamacher_product(reach, state().gripper) + 5.0 * opened;
     r.info["obj_to_target"] = to_target;
@@ -60,11 +58,9 @@ class DrawerOpenTask final : public SawyerFixtureTask {
     r.info["drawer_q"] = joint_position();
     r.info["near_object"] = reach;
     r.info["in_place_reward"] = opened;
-    r.info["success"] = r.success ? 1.0 : 0.0;
   }
 
   static constexpr double kTargetRadius = 0.03;
-  Vec3 handle_init_ = Vec3::Zero();
 };
 
 }  // namespace

@@ -51,7 +51,7 @@ class HammerTask final : public SawyerGraspTask {
 
   void reset_model(std::mt19937_64& rng) override {
     const Vec3 hammer = uniform(rng, {-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02});
-    place_free("hammer", hammer);
+    place_body("hammer", hammer);
     world().set_joint_state(nail_, 0.0, 0.0);
     obj_init_ = hammer;
     goal_ = world().site_position(nail_head_);
@@ -66,12 +66,7 @@ class HammerTask final : public SawyerGraspTask {
     Vec3 threshed = obj;
     if (std::abs(obj.x() - tcp().x()) < 0.14) threshed.x() = tcp().x();
     const double quat = std::max(1.0 - (q.coeffs() - Eigen::Quaterniond::Identity().coeffs()).norm() / 0.4, 0.0);
-    CagingParams cp;
-    cp.obj_radius = 0.015;
-    cp.pad_success_thresh = 0.02;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.01;
-    cp.high_density = true;
+    const CagingParams cp{.pad_success_thresh = 0.02, .xz_thresh = 0.01, .high_density = true};
     const double grab = gripper_caging_reward(a, threshed, obj_init_, cp);
     const bool lifted = head.z() > 0.03;
     const double in_place =
@@ -81,11 +76,8 @@ class HammerTask final : public SawyerGraspTask {
     r.success = driven > kDriven;
     if (r.success && reward > 5.0) reward = 10.0;
     r.reward = std::clamp(reward, 0.0, 10.0);
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["nail_driven"] = driven;
-    r.info["grasp_reward"] = grab;
-    r.info["in_place_reward"] = in_place;
-    r.info["grasped"] = pads_touch(world().body_id("hammer")) ? 1.0 : 0.0;
+    report_grasp(r, grab, in_place);
   }
 
   static constexpr double kDriven = 0.09;

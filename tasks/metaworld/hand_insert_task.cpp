@@ -40,12 +40,9 @@ class HandInsertTask final : public SawyerGraspTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    Vec3 obj, goal;
-    do {
-      obj = uniform(rng, {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02});
-      goal = uniform(rng, config().goal_space.lo, config().goal_space.hi);
-    } while ((obj - goal).head<2>().norm() < 0.15);
-    place_free("box", obj);
+    const auto [obj, goal] =
+        uniform_apart(rng, {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, config().goal_space, 0.15);
+    place_body("box", obj);
     obj_init_ = obj;
     goal_ = goal;
   }
@@ -55,24 +52,15 @@ class HandInsertTask final : public SawyerGraspTask {
     const double to_goal = (obj - goal_).norm();
     const double tcp_to_obj = (obj - tcp()).norm();
     const double in_place = tolerance(to_goal, 0.0, kTargetRadius, (obj_init_ - goal_).norm());
-    CagingParams cp;
-    cp.obj_radius = 0.015;
-    cp.pad_success_thresh = 0.05;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.005;
-    cp.high_density = true;
-    const double grasp = gripper_caging_reward(a, obj, obj_init_, cp);
+    const double grasp = gripper_caging_reward(a, obj, obj_init_, {.high_density = true});
     double reward = hamacher_product(grasp, in_place);
     if (tcp_to_obj < 0.02 && a[3] > 0) reward += 1.0 + 7.0 * in_place;
     if (to_goal < kTargetRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
     r.success = to_goal <= kTargetRadius;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
-    r.info["grasp_reward"] = grasp;
-    r.info["in_place_reward"] = in_place;
-    r.info["grasped"] = pads_touch(world().body_id("box")) ? 1.0 : 0.0;
+    report_grasp(r, grasp, in_place);
   }
 
   static constexpr double kTargetRadius = 0.05, kPocketFloorZ = -0.04;

@@ -39,12 +39,9 @@ class PickPlaceWallTask final : public SawyerGraspTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    Vec3 obj, goal;
-    do {
-      obj = uniform(rng, {-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02});
-      goal = uniform(rng, config().goal_space.lo, config().goal_space.hi);
-    } while ((obj - goal).head<2>().norm() < 0.15);
-    place_free("puck", obj);
+    const auto [obj, goal] =
+        uniform_apart(rng, {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, config().goal_space, 0.15);
+    place_body("puck", obj);
     obj_init_ = obj;
     goal_ = goal;
   }
@@ -59,13 +56,7 @@ class PickPlaceWallTask final : public SawyerGraspTask {
     const double in_place_1 =
         tolerance((obj - over_wall).norm(), 0.0, kTargetRadius, (obj_init_ - over_wall).norm());
     const double in_place_2 = tolerance(to_goal, 0.0, kTargetRadius, (over_wall - goal_).norm());
-    CagingParams cp;
-    cp.obj_radius = 0.015;
-    cp.pad_success_thresh = 0.05;
-    cp.object_reach_radius = 0.01;
-    cp.xz_thresh = 0.005;
-    cp.high_density = true;
-    const double grasp = gripper_caging_reward(a, obj, obj_init_, cp);
+    const double grasp = gripper_caging_reward(a, obj, obj_init_, {.high_density = true});
     const double grasped_in_place = hamacher_product(grasp, in_place_1);
     double reward = grasped_in_place;
     const bool lifted = obj.z() - 0.015 > obj_init_.z();
@@ -76,12 +67,9 @@ class PickPlaceWallTask final : public SawyerGraspTask {
     if (to_goal < kTargetRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
     r.success = to_goal <= kSuccessRadius;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
-    r.info["grasp_reward"] = grasp;
-    r.info["in_place_reward"] = in_place_2;
-    r.info["grasped"] = pads_touch(world().body_id("puck")) ? 1.0 : 0.0;
+    report_grasp(r, grasp, in_place_2);
   }
 
   static constexpr double kTargetRadius = 0.05, kSuccessRadius = 0.07;

@@ -13,7 +13,7 @@ namespace {
 struct PushVariant {
   const char* name;
   const char* scene;
-  Vec3 obj_lo, obj_hi, goal_lo, goal_hi;
+  Box obj_box, goal_space;
   double target_radius;
   const char* text;
   const char* geometry;
@@ -21,7 +21,7 @@ struct PushVariant {
 
 const PushVariant kPush{
     "push", "scenes/metaworld/push.xml",
-    {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}, {-0.1, 0.8, 0.02}, {0.1, 0.9, 0.02}, 0.05,
+    {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.1, 0.8, 0.02}, {0.1, 0.9, 0.02}}, 0.05,
     "Push: move the puck standing on the table to the goal position on the table.",
     "Success: the puck's centre is within 0.05 m of the goal. The puck is a cylinder of radius "
     "0.02 m and height 0.04 m (its centre 0.02 m above the table, 0.75 kg), drawn with x in "
@@ -32,7 +32,7 @@ const PushVariant kPush{
 
 const PushVariant kPushWall{
     "push-wall", "scenes/metaworld/push-wall.xml",
-    {-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}, {-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}, 0.07,
+    {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, {{-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}}, 0.07,
     "Push with a wall: move the puck standing on the table to the goal position on the table; a "
     "wall stands between them.",
     "Success: the puck's centre is within 0.07 m of the goal. A wall (a box) stands on the table "
@@ -57,21 +57,14 @@ class PushTask final : public SawyerXyzTask {
     TaskConfig c;
     c.name = v.name;
     c.scene = v.scene;
-    c.goal_space = {v.goal_lo, v.goal_hi};
+    c.goal_space = v.goal_space;
     c.object = "puck";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    // Puck and goal are drawn together and redrawn while they are closer than 0.15 m in x-y.
-    Vec3 obj, goal;
-    do {
-      obj = uniform(rng, v_.obj_lo, v_.obj_hi);
-      goal = uniform(rng, v_.goal_lo, v_.goal_hi);
-    } while ((obj - goal).head<2>().norm() < 0.15);
-    Pose puck;
-    puck.pos = obj;
-    world().set_body_pose(world().body_id("puck"), puck);
+    const auto [obj, goal] = uniform_apart(rng, v_.obj_box, v_.goal_space, 0.15);
+    place_body("puck", obj);
     obj_init_ = obj;
     goal_ = goal;
   }
@@ -93,7 +86,6 @@ class PushTask final : public SawyerXyzTask {
     r.info["tcp_to_obj"] = tcp_to_obj;
     r.info["near_object"] = tcp_to_obj <= 0.05 ? 1.0 : 0.0;
     r.info["in_place_reward"] = in_place;
-    r.info["success"] = r.success ? 1.0 : 0.0;
     if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
   }
 

@@ -40,6 +40,7 @@ void SawyerFixtureTask::place_fixture(const Vec3& pos) {
   p.pos = pos;
   world().set_body_pose(root_, p);
   world().set_joint_state(joint_, 0.0, 0.0);
+  object_init_ = object_position();
 }
 
 double SawyerFixtureTask::joint_position() const { return world().joint_position(joint_); }

@@ -28,7 +28,10 @@ class SawyerFixtureTask : public SawyerXyzTask {
 
  protected:
   /// Puts the fixture's root at `pos` (upright) for this episode; the joint is at 0, at rest.
+  /// Records where the object (the site) then is: object_init().
   void place_fixture(const Vec3& pos);
+  /// The object's position at the start of the episode (a reward margin's reference).
+  const Vec3& object_init() const { return object_init_; }
   double joint_position() const;
   /// A site of the scene by name (lwm::Error naming the task when missing).
   int site(const std::string& name) const;
@@ -37,6 +40,7 @@ class SawyerFixtureTask : public SawyerXyzTask {
 
  private:
   int root_ = -1, joint_ = -1, site_ = -1;
+  Vec3 object_init_ = Vec3::Zero();
 };
 
 }  // namespace lwm::metaworld

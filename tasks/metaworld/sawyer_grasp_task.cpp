@@ -11,6 +11,7 @@ namespace lwm::metaworld {
 
 SawyerGraspTask::SawyerGraspTask(const FamilyOptions& family, TaskConfig config)
     : SawyerXyzTask(family, std::move(config)) {
+  object_ = world().body_id(this->config().object);  // the base checked it exists
   const char* names[2] = {"leftpad", "rightpad"};
   for (int s = 0; s < 2; ++s) {
     pad_[s] = world().body_id(names[s]);
@@ -68,14 +69,10 @@ double SawyerGraspTask::gripper_caging_reward(const Action& a, const Vec3& obj,
   return out;
 }
 
-void SawyerGraspTask::place_free(const std::string& name, const Vec3& pos,
-                                 const Eigen::Quaterniond& rot) {
-  const int id = world().body_id(name);
-  if (id < 0) throw Error("metaworld/" + config().name + ": no body '" + name + "'");
-  Pose p;
-  p.pos = pos;
-  p.rot = rot;
-  world().set_body_pose(id, p);
+void SawyerGraspTask::report_grasp(StepResult& r, double grasp, double in_place) const {
+  r.info["grasp_reward"] = grasp;
+  r.info["in_place_reward"] = in_place;
+  r.info["grasped"] = pads_touch(object_) ? 1.0 : 0.0;
 }
 
 }  // namespace lwm::metaworld

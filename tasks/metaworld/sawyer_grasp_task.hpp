@@ -8,7 +8,8 @@
 
 namespace lwm::metaworld {
 
-/// Parameters of Meta-World's _gripper_caging_reward.
+/// Parameters of Meta-World's _gripper_caging_reward. The defaults are pick-place's, so a task
+/// names only what differs, e.g. `{.obj_radius = 0.025, .high_density = true}`.
 struct CagingParams {
   double obj_radius = 0.015;          ///< pads this close in y count as caging
   double pad_success_thresh = 0.05;   ///< ... up to this far
@@ -32,11 +33,12 @@ class SawyerGraspTask : public SawyerXyzTask {
   /// position, action[3] the grip effort.
   double gripper_caging_reward(const Action& a, const Vec3& obj, const Vec3& obj_init,
                                const CagingParams& p) const;
-  /// Teleports free body `name` to `pos` (upright unless `rot` is given), at rest.
-  void place_free(const std::string& name, const Vec3& pos,
-                  const Eigen::Quaterniond& rot = Eigen::Quaterniond::Identity());
+  /// The diagnostics every grasping task reports: grasp_reward, in_place_reward and grasped
+  /// (both pads touch config.object).
+  void report_grasp(StepResult& r, double grasp, double in_place) const;
 
  private:
+  int object_ = -1;
   int pad_[2] = {-1, -1};
   Vec3 pad_offset_[2];
 };

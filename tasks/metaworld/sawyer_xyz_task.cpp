@@ -177,6 +177,26 @@ Vec3 SawyerXyzTask::uniform(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi
   return out;
 }
 
+std::pair<Vec3, Vec3> SawyerXyzTask::uniform_apart(std::mt19937_64& rng, const Box& first,
+                                                   const Box& second, double min_xy) {
+  Vec3 a, b;
+  do {
+    a = uniform(rng, first.lo, first.hi);
+    b = uniform(rng, second.lo, second.hi);
+  } while ((a - b).head<2>().norm() < min_xy);
+  return {a, b};
+}
+
+void SawyerXyzTask::place_body(const std::string& name, const Vec3& pos,
+                               const Eigen::Quaterniond& rot) {
+  const int id = world_->body_id(name);
+  if (id < 0) throw Error("metaworld/" + config_.name + ": no body '" + name + "'");
+  Pose p;
+  p.pos = pos;
+  p.rot = rot;
+  world_->set_body_pose(id, p);
+}
+
 Vec3 SawyerXyzTask::object_position() const { return world_->body_pose(object_).pos; }
 
 Eigen::Quaterniond SawyerXyzTask::object_orientation() const {
@@ -231,6 +251,7 @@ StepResult SawyerXyzTask::step(const Action& action) {
   r.obs = observation();
   last_obs_ = r.obs;
   evaluate(a, r);
+  r.info["success"] = r.success ? 1.0 : 0.0;
   r.info["ik_error"] = controller_->last_ik().position_error;
   return r;
 }

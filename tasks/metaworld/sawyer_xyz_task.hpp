@@ -13,6 +13,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace lwm::metaworld {
 
@@ -70,7 +71,8 @@ class SawyerXyzTask : public Task {
  protected:
   /// Places objects and sets goal_ for a new episode; the hand settles afterwards.
   virtual void reset_model(std::mt19937_64& rng) = 0;
-  /// Reward (Meta-World's 0-10 scale), success and diagnostics after a step.
+  /// Reward (Meta-World's 0-10 scale), success and diagnostics after a step; step() adds
+  /// info["success"] (1 or 0) from r.success.
   virtual void evaluate(const Action& a, StepResult& r) = 0;
   /// Observation object 1 (default: the pose of config.object).
   virtual Vec3 object_position() const;
@@ -84,6 +86,14 @@ class SawyerXyzTask : public Task {
   Vec3 init_tcp() const { return init_tcp_; }
   /// Uniform in [lo, hi] per axis, from the episode's generator, identical on every platform.
   static Vec3 uniform(std::mt19937_64& rng, const Vec3& lo, const Vec3& hi);
+  /// Meta-World's object-and-goal draw: a point in `first`, then one in `second`, both drawn
+  /// again while they are closer than `min_xy` in x-y.
+  static std::pair<Vec3, Vec3> uniform_apart(std::mt19937_64& rng, const Box& first,
+                                             const Box& second, double min_xy);
+  /// Teleports scene body `name` (a free object, or a static body placed per episode) to `pos`,
+  /// upright unless `rot` is given, at rest.
+  void place_body(const std::string& name, const Vec3& pos,
+                  const Eigen::Quaterniond& rot = Eigen::Quaterniond::Identity());
   /// Sets the state space text and the detailed description's shared geometry.
   void describe(const std::string& task_text, const std::string& task_geometry);
   /// Adds a scene body the gripper is meant to touch (TaskSpec::allowed_contacts), e.g. the
