@@ -31,7 +31,9 @@ class LiftTask final : public PandaOscTask {
     TaskConfig c;
     c.name = "lift";
     c.scene = "scenes/robosuite/lift.xml";
-    c.workspace = {{-0.3, -0.2, 0.81}, {0.12, 0.2, 1.25}};
+    // ee at least 0.815: the finger tips 5 mm above the table (pressed into it, a finger can
+    // be forced past its limit)
+    c.workspace = {{-0.3, -0.2, 0.815}, {0.12, 0.2, 1.25}};
     // The table has no rim: a cube knocked off it lands on the floor.
     c.object_floor_z = 0.0;
     c.object = "cube";

@@ -90,6 +90,7 @@ PandaOscTask::PandaOscTask(const FamilyOptions& family, TaskConfig config)
     fingers_[s] = require_body(fingers[s]);
     finger_joints_[s] = require_joint(joints[s]);
   }
+  tcp_body_ = require_body("panda_hand_tcp");
   if (!config_.object.empty()) require_body(config_.object);
 
   spec_.family = "robosuite";
@@ -172,7 +173,7 @@ void PandaOscTask::build_world() {
 }
 
 Eigen::Quaterniond PandaOscTask::tcp_orientation() const {
-  return world_->body_pose(world_->body_id("panda_hand_tcp")).rot;
+  return world_->body_pose(tcp_body_).rot;
 }
 
 bool PandaOscTask::pads_touch(int body) const {

@@ -110,6 +110,7 @@ class PandaOscTask : public Task {
   Eigen::VectorXd q_start_;  ///< init_qpos turned so that the gripper points down
   Eigen::VectorXd last_obs_;
   int steps_ = 0;
+  int tcp_body_ = -1;
   int fingers_[2] = {-1, -1};
   int finger_joints_[2] = {-1, -1};
 };

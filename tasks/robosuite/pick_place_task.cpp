@@ -63,7 +63,7 @@ class PickPlaceTask final : public PandaOscTask {
         "y [0.035, 0.525]. Carry the object with its bottom above z = 0.89 between the bins. The "
         "pads are 0.05 m tall and end 0.01 m below ee, and the palm is 0.048 m above ee: grasp "
         "with ee 0.015 m below the object's centre, or higher, 0.045 m below its top, so that the "
-        "palm stays above the object (ee at least z 0.812).");
+        "palm stays above the object (ee at least z 0.815).");
   }
 
  private:
@@ -71,7 +71,9 @@ class PickPlaceTask final : public PandaOscTask {
     TaskConfig c;
     c.name = std::string("pick-place-") + o.name;
     c.scene = std::string("scenes/robosuite/pick-place-") + o.name + ".xml";
-    c.workspace = {{-0.1, -0.45, 0.81}, {0.3, 0.5, 1.2}};
+    // ee at least 0.815: the finger tips 5 mm above the bin floors (pressed into them, a finger
+    // can be forced past its limit)
+    c.workspace = {{-0.1, -0.45, 0.815}, {0.3, 0.5, 1.2}};
     c.object_floor_z = 0.0;  // an object thrown out of the bins lands on the floor
     c.object = o.name;
     // pos, quat (xyzw), object relative to the eef: position (world axes), quaternion

@@ -8,7 +8,7 @@
 -- the gripper as settled and moves on without waiting at every waypoint.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local cx, cy, cz = init_obj[1], init_obj[2], init_obj[3]
-  local grasp_z = math.max(0.812, cz + 0.002)
+  local grasp_z = math.max(0.815, cz + 0.002)
   local hover_z = cz + 0.10
   local g = { goal[1], goal[2], goal[3] }
   local hold = 0.6

@@ -12,7 +12,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local ox, oy, oz = init_obj[1], init_obj[2], init_obj[3]
   local top = floor + 2 * (oz - floor)   -- the object stands on bin1's floor
   -- pads (ee - 0.01 .. ee + 0.04) around the middle, the palm (from ee + 0.048) above the top
-  local grasp_z = math.max(0.812, oz - 0.015, top - 0.045)
+  local grasp_z = math.max(0.815, oz - 0.015, top - 0.045)
   local carry_z = grasp_z + 0.11                    -- the object's bottom 0.11 m up, over the walls
   local hover_z = math.max(carry_z, top + 0.03)     -- finger tips clear of the object's top
   local place_z = grasp_z + 0.01
