@@ -1,12 +1,15 @@
 <?xml version="1.0"?>
-<!-- docs/learning.md: LWM-DPO against the planner alone (LWM), SAC from scratch and the BC
-     ablation, 10k environment steps (planner demonstrations included), three seeds. -->
+<!-- docs/learning.md: LWM-DPO against the planner alone (LWM) and SAC from scratch on
+     metaworld/reach, 10k environment steps (planner demonstrations included), three seeds. Every
+     method sees 20 planner episodes (lwm: its measured episodes; lwm-dpo: its demonstrations).
+     Runs into the same folder as learning-metaworld.xml, whose reach units these are:
+       lwm batch learning-reach --jobs 1 --out results/batch/learning-metaworld -->
 <experiment name="learning-reach">
   <task name="metaworld/reach"/>
   <pipeline name="lwm"/>
   <pipeline name="lwm-dpo"/>
-  <pipeline name="lwm-bc"/>
   <pipeline name="sac"/>
   <seeds first="0" count="3"/>
+  <set key="run.episodes" value="20"/>
   <limits unit_timeout_s="7200"/>
 </experiment>

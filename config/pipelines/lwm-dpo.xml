@@ -4,9 +4,10 @@
      distillation term -kl_weight * KL(pi || pi_E) on the remaining environment steps of
      run.budget (demonstration steps count against it). The entropy target is the expert's own
      entropy: with -dim(A) the KL and the entropy bonus pull against each other and alpha runs away
-     (docs/learning.md). -->
+     (docs/learning.md). 20 demonstrations: with 10, BC alone reached 90-100 % on reach, with
+     20 100 % on three seeds (docs/learning.md). -->
 <pipeline name="lwm-dpo">
-  <run episodes="10" seed="0" budget="10000"/>
+  <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
   <codespace plugin="lua"/>
   <upsample plugin="linear" max_step="0.01"/>

@@ -1,16 +1,20 @@
 // SAC (and DPO) updates per second of learner/sac_dpo, against a floor measured in the same run:
 // the time of the update's matrix multiplies alone, each timed with torch::mm at its own shape and
 // operand layout. floor/update says how much of an update is GEMM; the rest is libtorch's per-op
-// overhead, element-wise work and the optimisers.
+// overhead, element-wise work and the optimisers. Then it counts the op calls of a dpo update (over
+// --profile updates) and prices them at the cost of one op call. Timings are CPU time of the thread.
 //
 //   lwm_bench_sac [--hidden 256] [--layers 2] [--batch 256] [--obs 39] [--act 4] [--threads 1]
-//                 [--seconds 4]
+//                 [--seconds 4] [--profile 200]
 #include "sac_core.hpp"
 
-#include <chrono>
+#include <torch/csrc/autograd/profiler_legacy.h>
+
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <map>
 #include <string>
 #include <thread>
@@ -18,7 +22,6 @@
 #include <vector>
 
 using namespace lwm::sac;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -70,7 +73,14 @@ std::map<Gemm, int> update_gemms(long obs, long act, long hidden, int layers, lo
   return g;
 }
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+/// CPU time of this thread, in seconds. Both columns are timed in it, so that other processes on a
+/// shared machine do not count (wall time would include the time this thread waits for a core).
+double cpu_now() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double seconds_since(double t0) { return cpu_now() - t0; }
 
 /// Best of three timings of one torch::mm at this shape and layout, in seconds.
 double time_mm(const Gemm& s) {
@@ -80,7 +90,7 @@ double time_mm(const Gemm& s) {
   double best = 1e30;
   for (int trial = 0; trial < 3; ++trial) {
     long reps = 0;
-    const auto t0 = Clock::now();
+    const double t0 = cpu_now();
     do {
       for (int i = 0; i < 16; ++i) c = torch::mm(a, b);
       reps += 16;
@@ -95,24 +105,39 @@ struct Measured {
   int gemms;
 };
 
+/// An agent and a replay buffer of random transitions at the bench's sizes, warmed up.
+struct Setup {
+  Setup(Method method, long obs, long act, long hidden, int layers, long batch_)
+      : agent(config(method, obs, act, hidden, layers)), buf(static_cast<int>(obs), static_cast<int>(act), 20000),
+        batch(batch_) {
+    for (int i = 0; i < 20000; ++i)
+      buf.add(Eigen::VectorXd::Random(obs), Eigen::VectorXd::Random(act), 1.0, Eigen::VectorXd::Random(obs),
+              i % 50 == 0);
+    for (int i = 0; i < 20; ++i) update();
+  }
+  static AgentConfig config(Method method, long obs, long act, long hidden, int layers) {
+    AgentConfig c;
+    c.obs_dim = static_cast<int>(obs);
+    c.act_dim = static_cast<int>(act);
+    c.hidden = static_cast<int>(hidden);
+    c.layers = layers;
+    c.target_entropy = -static_cast<double>(act);
+    c.method = method;
+    c.seed = 1;
+    return c;
+  }
+  void update() { agent.update(buf.sample(batch, agent.gen), nullptr, 0.1, false); }
+  Agent agent;
+  ReplayBuffer buf;
+  long batch;
+};
+
 Measured measure(Method method, long obs, long act, long hidden, int layers, long batch, double seconds) {
-  AgentConfig c;
-  c.obs_dim = static_cast<int>(obs);
-  c.act_dim = static_cast<int>(act);
-  c.hidden = static_cast<int>(hidden);
-  c.layers = layers;
-  c.target_entropy = -static_cast<double>(act);
-  c.method = method;
-  c.seed = 1;
-  Agent agent(c);
-  ReplayBuffer buf(c.obs_dim, c.act_dim, 20000);
-  for (int i = 0; i < 20000; ++i)
-    buf.add(Eigen::VectorXd::Random(obs), Eigen::VectorXd::Random(act), 1.0, Eigen::VectorXd::Random(obs), i % 50 == 0);
-  for (int i = 0; i < 20; ++i) agent.update(buf.sample(batch, agent.gen), nullptr, 0.1, false);
+  Setup setup(method, obs, act, hidden, layers, batch);
   long n = 0;
-  const auto t0 = Clock::now();
+  const double t0 = cpu_now();
   do {
-    for (int i = 0; i < 10; ++i) agent.update(buf.sample(batch, agent.gen), nullptr, 0.1, false);
+    for (int i = 0; i < 10; ++i) setup.update();
     n += 10;
   } while (seconds_since(t0) < seconds);
   Measured m{seconds_since(t0) / n, 0, 0, 0};
@@ -124,12 +149,63 @@ Measured measure(Method method, long obs, long act, long hidden, int layers, lon
   return m;
 }
 
+/// Where the rest of an update goes: how many libtorch ops it calls (counted by libtorch's legacy
+/// profiler over `n` updates; its timings are not used, it slows every op down several times),
+/// times the fixed cost of one op call, measured on a one-element add.
+void count_ops(Method method, long obs, long act, long hidden, int layers, long batch, int n, double update_s,
+               double floor_s) {
+  namespace prof = torch::autograd::profiler;
+  Setup setup(method, obs, act, hidden, layers, batch);
+  std::map<std::string, long> calls;
+  long top_level = 0, all = 0;
+  {
+    prof::TLSLegacyProfilerGuard guard(
+        torch::profiler::impl::ProfilerConfig(torch::profiler::impl::ProfilerState::CPU),
+        [&](const prof::thread_event_lists& lists) {
+          for (const auto& list : lists) {
+            int depth = 0;
+            for (const auto& e : list) {
+              if (e.kind() == prof::EventKind::PushRange) {
+                if (depth++ == 0) ++top_level;
+                ++all;
+                ++calls[e.name()];
+              } else if (e.kind() == prof::EventKind::PopRange && depth > 0) {
+                --depth;
+              }
+            }
+          }
+        });
+    for (int i = 0; i < n; ++i) setup.update();
+  }
+  const torch::Tensor x = torch::zeros({1});
+  torch::Tensor y = x + 1.0;
+  double per_op = 1e30;
+  for (int trial = 0; trial < 3; ++trial) {
+    const double t0 = cpu_now();
+    for (int i = 0; i < 20000; ++i) y = x + 1.0;
+    per_op = std::min(per_op, seconds_since(t0) / 20000);
+  }
+  std::vector<std::pair<std::string, long>> rows(calls.begin(), calls.end());
+  std::sort(rows.begin(), rows.end(), [](const auto& p, const auto& q) { return p.second > q.second; });
+  const double ops = static_cast<double>(top_level) / n;
+  std::printf("\nwhere the rest of a %s update goes: %.2f ms beyond the GEMM floor\n", method_name(method).c_str(),
+              1e3 * (update_s - floor_s));
+  std::printf("  %.0f op calls per update (%.0f counting the ops they call); one op call costs %.1f us "
+              "(a one-element add), so dispatch alone is about %.2f ms\n",
+              ops, static_cast<double>(all) / n, 1e6 * per_op, 1e3 * ops * per_op);
+  std::printf("  most called:");
+  for (std::size_t i = 0; i < rows.size() && i < 8; ++i)
+    std::printf(" %s %.0f%s", rows[i].first.c_str(), static_cast<double>(rows[i].second) / n, i + 1 < 8 ? "," : "\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   long hidden = 256, batch = 256, obs = 39, act = 4;
   int layers = 2, threads = 1;
   double seconds = 4;
+  int profiled = 200;
+  bool flush = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
@@ -140,12 +216,16 @@ int main(int argc, char** argv) {
     else if (k == "--act") act = std::atol(v);
     else if (k == "--threads") threads = std::atoi(v);
     else if (k == "--seconds") seconds = std::atof(v);
+    else if (k == "--profile") profiled = std::atoi(v);
+    else if (k == "--flush-denormal") flush = std::atoi(v) != 0;
     else {
       std::fprintf(stderr, "lwm_bench_sac: unknown option %s\n", k.c_str());
       return 2;
     }
   }
   set_threads(threads);
+  keep_freed_memory();  // as the learner does
+  at::globalContext().setFlushDenormal(flush);
   double load = -1;
   if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
     if (std::fscanf(f, "%lf", &load) != 1) load = -1;
@@ -157,12 +237,15 @@ int main(int argc, char** argv) {
               batch, obs, act, threads);
   std::printf("| update | updates/s | ms/update | GEMMs | GFLOP | GEMM floor ms | GEMM GFLOP/s | floor/update |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
+  Measured last{};
   for (Method m : {Method::Sac, Method::Dpo}) {
     const Measured r = measure(m, obs, act, hidden, layers, batch, seconds);
     std::printf("| %s | %.1f | %.2f | %d | %.3f | %.2f | %.1f | %.2f |\n", method_name(m).c_str(), 1.0 / r.update_s,
                 1e3 * r.update_s, r.gemms, r.gflop, 1e3 * r.floor_s, r.gflop / r.floor_s, r.floor_s / r.update_s);
     std::fflush(stdout);
+    last = r;
   }
   std::printf("floor/update: the share of an update that its matrix multiplies alone take (target >= 0.7)\n");
+  if (profiled > 0) count_ops(Method::Dpo, obs, act, hidden, layers, batch, profiled, last.update_s, last.floor_s);
   return 0;
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures for a batch folder written by `lwm batch` / `lwm report`:
 success per task and pipeline grouped by family (the paper's Fig. 3), and, where units have a
-learner, learning curves with a band over seeds (Fig. 6b)."""
+learner, learning curves (success and episode length) with a band over seeds (Fig. 5/6)."""
 import csv
 import glob
 import json
@@ -48,38 +48,58 @@ def success_figure(folder, rows):
 
 
 def curves_figure(folder):
-    curves = defaultdict(list)  # (task, pipeline) -> [[(steps, success)]]
+    """Success and mean episode length against environment steps, one column per task: learning
+    units as mean over seeds with a min-max band; units without a learner (the planner, lwm) as a
+    dashed line at their mean over seeds, for comparison (the paper's Fig. 5/6)."""
+    curves = defaultdict(list)  # (task, pipeline) -> [[(steps, success, length)]]
+    flat = defaultdict(list)  # (task, pipeline) -> [(success, length)]
     for path in glob.glob(os.path.join(folder, "**", "result.json"), recursive=True):
         with open(path) as f:
             r = json.load(f)
+        key = (r["unit"]["task"], r["unit"]["pipeline"])
         learning = r.get("learning")
         if learning and learning.get("curve"):
-            key = (r["unit"]["task"], r["unit"]["pipeline"])
-            curves[key].append([(c["env_steps"], c["success_rate"]) for c in learning["curve"]])
+            curves[key].append([(c["env_steps"], c["success_rate"], c["mean_length"]) for c in learning["curve"]])
+        else:
+            flat[key].append((r["summary"]["success_rate"], r["summary"]["mean_length"]))
     if not curves:
         return
     tasks = sorted({t for t, _ in curves})
-    fig, axes = plt.subplots(1, len(tasks), figsize=(4.5 * len(tasks), 3.8), squeeze=False)
-    for ax, task in zip(axes[0], tasks):
+    fig, axes = plt.subplots(2, len(tasks), figsize=(4.5 * len(tasks), 7.2), squeeze=False)
+    colors = {}
+    for col, task in enumerate(tasks):
+        top, bottom = axes[0][col], axes[1][col]
+        x_end = 1
         for (t, p), runs in sorted(curves.items()):
             if t != task:
                 continue
             n = min(len(c) for c in runs)
             steps = [runs[0][i][0] for i in range(n)]
-            vals = [[c[i][1] * 100 for c in runs] for i in range(n)]
-            mean = [sum(v) / len(v) for v in vals]
-            lo = [min(v) for v in vals]
-            hi = [max(v) for v in vals]
-            ax.plot(steps, mean, label=p)
-            ax.fill_between(steps, lo, hi, alpha=0.2)
-        ax.set_title(task)
-        ax.set_xlabel("environment steps")
-        ax.set_ylabel("success (%)")
-        ax.set_ylim(0, 105)
-        ax.legend()
+            x_end = max(x_end, steps[-1])
+            for ax, k, scale in ((top, 1, 100), (bottom, 2, 1)):
+                vals = [[c[i][k] * scale for c in runs] for i in range(n)]
+                mean = [sum(v) / len(v) for v in vals]
+                line = ax.plot(steps, mean, label=f"{p} ({len(runs)} seeds)", color=colors.get(p))[0]
+                colors[p] = line.get_color()
+                ax.fill_between(steps, [min(v) for v in vals], [max(v) for v in vals], alpha=0.2, color=colors[p])
+        for (t, p), units in sorted(flat.items()):
+            if t != task:
+                continue
+            for ax, k, scale in ((top, 0, 100), (bottom, 1, 1)):
+                m = sum(u[k] for u in units) / len(units) * scale
+                line = ax.axhline(m, ls="--", label=f"{p} ({len(units)} seeds)", color=colors.get(p))
+                colors[p] = line.get_color()
+        top.set_title(task)
+        top.set_ylabel("success (%)")
+        top.set_ylim(0, 105)
+        top.legend(fontsize=8)
+        bottom.set_xlabel("environment steps (planner demonstrations included)")
+        bottom.set_ylabel("mean episode length (steps)")
+        bottom.set_ylim(bottom=0)
+        bottom.legend(fontsize=8)
     fig.tight_layout()
     out = os.path.join(folder, "curves.png")
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=100)
     print("figure:", out)
 
 

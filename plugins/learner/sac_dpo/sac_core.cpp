@@ -5,6 +5,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <fstream>
@@ -31,6 +32,11 @@ void set_threads(int n) {
     if (f != nullptr) f(n);
     ::dlclose(h);
   }
+}
+
+void keep_freed_memory() {
+  ::mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 // ---- distribution maths ----

@@ -21,6 +21,10 @@ namespace lwm::sac {
 
 /// Threads of torch's intra-op pool and of OpenBLAS (process-wide).
 void set_threads(int n);
+/// Keeps freed memory in the process (glibc's mmap and trim thresholds, process-wide): libtorch
+/// frees every activation back to glibc, which unmapped them, and each update faulted the same
+/// pages in again (docs/learning.md, Throughput). Numerics are unaffected.
+void keep_freed_memory();
 
 // ---- distribution maths; every function sums over the last dimension ----
 

@@ -320,6 +320,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     return res;
   }
   set_threads(o.threads);
+  keep_freed_memory();
   const Method method = parse_method(o.method);
   const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : req.seed;
   Task& task = *req.task;

@@ -18,7 +18,7 @@ struct LearnerOptions {
   double gamma = 0.99, tau = 0.005;
   long learning_starts = 1000;         ///< learner steps with uniform random actions, no updates
   double utd = 1.0;                    ///< gradient updates per environment step (may be < 1)
-  double kl_weight = 1.0;              ///< γ of the paper's eq. 5 (the BC weight for method bc)
+  double kl_weight = 10.0;             ///< γ of the paper's eq. 5 (the BC weight for method bc)
   std::string kl_schedule = "constant";  ///< constant | linear-decay | gated
   long kl_decay_steps = 0;             ///< linear-decay: steps to reach 0 (0: the learner's budget)
   int bc_epochs = 1000;
