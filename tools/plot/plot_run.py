@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Draws one unit's result file: x-z projections of planned vs executed end-effector paths
-(the paper's Fig. 4/5 view) and per-episode lengths coloured by outcome."""
+(the paper's Fig. 4/5 view), per-episode lengths coloured by outcome and, for a unit with a
+learner, its learning curve (success and mean episode length of the learned policy against
+environment steps, the planner's own rates as dotted lines: the paper's Fig. 6)."""
 import argparse
 import json
 
@@ -25,7 +27,11 @@ def main():
         r["unit"]["task"], r["unit"]["pipeline"], r["unit"]["seed"],
         100 * s["success_rate"], s["mean_length"])
 
-    fig, (ax_path, ax_len) = plt.subplots(1, 2, figsize=(12, 4.8))
+    curve = (r.get("learning") or {}).get("curve") or []
+    if curve:
+        fig, (ax_path, ax_len, ax_learn) = plt.subplots(1, 3, figsize=(17, 4.8))
+    else:
+        fig, (ax_path, ax_len) = plt.subplots(1, 2, figsize=(12, 4.8))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for k, e in enumerate(eps[: args.episodes]):
         c = colors[k % len(colors)]
@@ -48,6 +54,26 @@ def main():
     ax_len.set_xlabel("episode")
     ax_len.set_ylabel("steps (green: success, red: failure, grey: error)")
     ax_len.set_title("episode length (dotted: horizon)")
+    if curve:
+        steps = [c["env_steps"] for c in curve]
+        ax_learn.plot(steps, [100 * c["success_rate"] for c in curve], "o-", color="tab:green",
+                      label="learned policy: success %")
+        ax_learn.axhline(100 * s["success_rate"], color="tab:green", ls=":", lw=1, label="planner: success %")
+        ax_learn.set_ylim(-5, 105)
+        ax_learn.set_xlabel("environment steps (planner demonstrations included)")
+        ax_learn.set_ylabel("success (%)")
+        ax_steps = ax_learn.twinx()
+        ax_steps.plot(steps, [c["mean_length"] for c in curve], "s-", color="tab:blue",
+                      label="learned policy: mean length")
+        ax_steps.axhline(s["mean_length"], color="tab:blue", ls=":", lw=1, label="planner: mean length")
+        ax_steps.set_ylim(0, 1.15 * max([c["mean_length"] for c in curve] + [s["mean_length"]]))
+        ax_steps.set_ylabel("mean episode length (steps)")
+        lines = ax_learn.get_legend_handles_labels()
+        more = ax_steps.get_legend_handles_labels()
+        ax_learn.legend(lines[0] + more[0], lines[1] + more[1], loc="center right", fontsize=8)
+        last = curve[-1]
+        ax_learn.set_title("learning curve: %.0f%% success, length %.1f at %d steps" % (
+            100 * last["success_rate"], last["mean_length"], last["env_steps"]))
     fig.suptitle(title + "\nworld model: " + r["program"]["world_model"], fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
