@@ -2,6 +2,8 @@
 // while the episode runs across the base task's reference path. Before it appears the path is
 // clear in the FCL mirror; after it appears the same sweep hits it. Without feedback the episodes
 // fail; with feedback/fcl (which re-sweeps when the scene changes) and replan/ompl they succeed.
+// Also the paper's Fig. 1a: a straight-line program on maze/paper fails without feedback and
+// reaches the goal in every episode with it.
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/plugin_host.hpp>
@@ -181,5 +183,18 @@ TEST(Dynamic, WithoutTheResweepTheObstacleIsNoticedOnlyOnContact) {
     EXPECT_EQ(early.kind, "collision");
     EXPECT_TRUE(late.kind == "jam" || late.kind == "stall") << late.kind;
     EXPECT_GT(late.step, early.step);
+  }
+}
+
+TEST(Dynamic, MazeStraightLineProgramReachesTheGoalOnlyWithFeedback) {
+  const std::string programs = "world_model.programs=" + std::string(LWM_ASSET_DIR) + "/programs-straight";
+  const lwm::RunReport without = run("lwm", "maze/paper", 8, {programs});
+  const lwm::RunReport with = run("lwm-feedback", "maze/paper", 8, {programs});
+  ASSERT_EQ(without.episodes.size(), 8u);
+  ASSERT_EQ(with.episodes.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_FALSE(without.episodes[i].success) << "episode " << i << ": the obstacle cells (1,2), (2,2) block the line";
+    EXPECT_TRUE(with.episodes[i].success) << "episode " << i;
+    EXPECT_GE(with.episodes[i].replans_ok, 1) << "episode " << i << ": the sweep must catch the line before it runs";
   }
 }
