@@ -57,4 +57,11 @@ bool Params::flag(const std::string& key) const {
   throw Error("parameter '" + key + "': '" + v + "' is not a boolean (true/false)");
 }
 
+std::string base_task_name(const std::string& name) {
+  static const std::string kDynamic = "-dynamic";
+  const bool dynamic = name.size() > kDynamic.size() &&
+                       name.compare(name.size() - kDynamic.size(), kDynamic.size(), kDynamic) == 0;
+  return dynamic ? name.substr(0, name.size() - kDynamic.size()) : name;
+}
+
 }  // namespace lwm

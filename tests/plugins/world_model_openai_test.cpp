@@ -535,6 +535,33 @@ TEST(WorldModelOpenai, FewShotShowsOtherTasksProgramsNeverTheTasksOwn) {
   EXPECT_LACKS(user_of(3), "another task");
 }
 
+TEST(WorldModelOpenai, FewShotForADynamicVariantNeverShowsItsBaseTasksProgram) {
+  // metaworld/reach-dynamic is served reach.lua by world_model/reference (docs/dynamic.md): as an
+  // example it would hand the model the answer.
+  const fs::path programs = temp_dir("programs-dynamic");
+  fs::create_directories(programs / "metaworld");
+  std::ofstream(programs / "metaworld" / "reach.lua") << "-- BASE PROGRAM of reach\n";
+  std::ofstream(programs / "metaworld" / "push.lua") << "-- program of push\n";
+  std::ofstream(programs / "metaworld" / "push-dynamic.lua") << "-- program of push-dynamic\n";
+  FakeChatServer server;
+  for (int i = 0; i < 2; ++i) server.push(FakeChatServer::ok(fenced(kProgram)));
+  auto user_of = [&](int index) {
+    return json::parse(server.seen()[index].body)["messages"][1]["content"].get<std::string>();
+  };
+  lwm::ProgramRequest dynamic = request();
+  dynamic.task.name = "reach-dynamic";
+  ASSERT_TRUE(model(server, {{"programs", programs.string()}, {"few_shot", "5"}})->propose(dynamic).ok);
+  const std::string shown = user_of(0);
+  EXPECT_LACKS(shown, "BASE PROGRAM");
+  EXPECT_LACKS(shown, "metaworld/reach:");
+  EXPECT_HAS(shown, "another task, metaworld/push:\n```lua\n-- program of push");
+  EXPECT_HAS(shown, "metaworld/push-dynamic:");  // another task's variant is another task
+  // The base task itself still sees the variants of other tasks, and never its own program.
+  ASSERT_TRUE(model(server, {{"programs", programs.string()}, {"few_shot", "5"}})->propose(request()).ok);
+  EXPECT_LACKS(user_of(1), "BASE PROGRAM");
+  EXPECT_HAS(user_of(1), "metaworld/push-dynamic:");
+}
+
 TEST(WorldModelOpenai, DirectPromptWrapsAJsonWaypointListIntoAProgram) {
   FakeChatServer server;
   server.push(FakeChatServer::ok("Here you go:\n```json\n[[[0.0, 0.6, 0.2], [0.1, 0.7, 0.06], [-0.1, 0.8, 0.2], 0],\n"

@@ -37,6 +37,11 @@ struct TaskSpec {
   std::string full_name() const { return family + "/" + name; }
 };
 
+/// The task a dynamic-environment variant `<base>-dynamic` (docs/dynamic.md) varies: `<base>`;
+/// any other name as it is. The variant asks its program what the base task asks, so a world
+/// model serves it the base's reference program and never shows that one as another task's.
+std::string base_task_name(const std::string& name);
+
 /// One environment step.
 struct StepResult {
   Eigen::VectorXd obs;

@@ -148,6 +148,7 @@ std::string to_string(PromptVariant v) {
 std::vector<FewShot> choose_few_shot(const fs::path& programs, const TaskSpec& task, int count) {
   std::vector<FewShot> out;
   if (count <= 0) return out;
+  const std::string own_base = base_task_name(task.name);
   std::vector<std::string> families;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(programs, ec))
@@ -163,7 +164,8 @@ std::vector<FewShot> choose_few_shot(const fs::path& programs, const TaskSpec& t
         names.push_back(e.path().stem().string());
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) {
-      if (family == task.family && name == task.name) continue;  // never the task's own
+      // Never the task's own, nor the base task's that a -dynamic variant is served.
+      if (family == task.family && (name == task.name || name == own_base)) continue;
       out.push_back({family + "/" + name, read_program(programs / family / (name + ".lua"))});
       if (static_cast<int>(out.size()) == count) return out;
     }

@@ -34,8 +34,9 @@ struct FewShot {
   std::string source;
 };
 
-/// Up to `count` reference programs from `<programs>/<family>/<name>.lua`, never the task's own:
-/// the task's family first, then the other families, each sorted by name.
+/// Up to `count` reference programs from `<programs>/<family>/<name>.lua`, never the task's own
+/// (nor, for a `<base>-dynamic` task, the base's: lwm::base_task_name): the task's family first,
+/// then the other families, each sorted by name.
 std::vector<FewShot> choose_few_shot(const std::filesystem::path& programs, const TaskSpec& task,
                                      int count);
 

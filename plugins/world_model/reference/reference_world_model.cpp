@@ -2,6 +2,7 @@
 // assets/programs/<family>/<task>.lua, so the whole loop runs with no network.
 #include <lwm/error.hpp>
 #include <lwm/stage.hpp>
+#include <lwm/task.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -54,11 +55,9 @@ class ReferenceWorldModel final : public lwm::WorldModel {
   /// (docs/dynamic.md), its base task's: the variant changes the scene while the episode runs,
   /// not what the program is asked.
   std::string program_name(const std::string& family, const std::string& task) const {
-    static const std::string kDynamic = "-dynamic";
-    const bool dynamic = task.size() > kDynamic.size() &&
-                         task.compare(task.size() - kDynamic.size(), kDynamic.size(), kDynamic) == 0;
-    if (!dynamic || fs::exists(programs_ / family / (task + ".lua"))) return task;
-    return task.substr(0, task.size() - kDynamic.size());
+    const std::string base = lwm::base_task_name(task);
+    if (base == task || fs::exists(programs_ / family / (task + ".lua"))) return task;
+    return base;
   }
 
  private:
