@@ -293,6 +293,9 @@ const PickCase kPickCases[] = {
     {"can", {0.1, 0.28, 0}, {0.295, 0.525, 0}, M_PI, 0.03},
 };
 
+// gtest prints the case by its object's name, not as raw bytes.
+void PrintTo(const PickCase& c, std::ostream* os) { *os << c.object; }
+
 class PickPlace : public ::testing::TestWithParam<PickCase> {};
 
 void teleport(lwm::Task& task, const std::string& body, const Vec3& pos) {
