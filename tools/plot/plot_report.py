@@ -66,36 +66,33 @@ def curves_figure(folder):
         return
     tasks = sorted({t for t, _ in curves})
     fig, axes = plt.subplots(2, len(tasks), figsize=(4.5 * len(tasks), 7.2), squeeze=False)
-    colors = {}
+    pipelines = sorted({p for _, p in curves} | {p for _, p in flat})
+    colors = {p: f"C{i}" for i, p in enumerate(pipelines)}  # one colour per pipeline in every panel
     for col, task in enumerate(tasks):
         top, bottom = axes[0][col], axes[1][col]
-        x_end = 1
         for (t, p), runs in sorted(curves.items()):
             if t != task:
                 continue
             n = min(len(c) for c in runs)
             steps = [runs[0][i][0] for i in range(n)]
-            x_end = max(x_end, steps[-1])
             for ax, k, scale in ((top, 1, 100), (bottom, 2, 1)):
                 vals = [[c[i][k] * scale for c in runs] for i in range(n)]
                 mean = [sum(v) / len(v) for v in vals]
-                line = ax.plot(steps, mean, label=f"{p} ({len(runs)} seeds)", color=colors.get(p))[0]
-                colors[p] = line.get_color()
+                ax.plot(steps, mean, label=f"{p} ({len(runs)} seeds)", color=colors[p])
                 ax.fill_between(steps, [min(v) for v in vals], [max(v) for v in vals], alpha=0.2, color=colors[p])
         for (t, p), units in sorted(flat.items()):
             if t != task:
                 continue
             for ax, k, scale in ((top, 0, 100), (bottom, 1, 1)):
                 m = sum(u[k] for u in units) / len(units) * scale
-                line = ax.axhline(m, ls="--", label=f"{p} ({len(units)} seeds)", color=colors.get(p))
-                colors[p] = line.get_color()
+                ax.axhline(m, ls="--", label=f"{p} ({len(units)} seeds)", color=colors[p])
         top.set_title(task)
         top.set_ylabel("success (%)")
         top.set_ylim(0, 105)
         top.legend(fontsize=8)
         bottom.set_xlabel("environment steps (planner demonstrations included)")
-        bottom.set_ylabel("mean episode length (steps)")
-        bottom.set_ylim(bottom=0)
+        bottom.set_ylabel("mean episode length (steps, log scale)")
+        bottom.set_yscale("log")  # planner-length episodes (tens of steps) and horizon-long ones (500)
         bottom.legend(fontsize=8)
     fig.tight_layout()
     out = os.path.join(folder, "curves.png")
