@@ -164,18 +164,25 @@ int main(int argc, char** argv) {
       }
     }
     if (rows.empty()) throw std::runtime_error("no task matches '" + filter + "'");
-    double min_ratio = 1e9, log_sum = 0, min_rate = 1e18;
-    for (const Row& r : rows) {
-      min_ratio = std::min(min_ratio, r.task_rate / r.bare_rate);
-      log_sum += std::log(r.task_rate / r.bare_rate);
-      min_rate = std::min(min_rate, r.task_rate);
+    std::printf("\n%d episodes per task; task = plugin step (controller, obs, reward, success),\n"
+                "bare = Bullet stepping the same scene with the same substeps, robot servo-driven along the task's motion.\n\n",
+                episodes);
+    std::printf("%-10s %5s %22s %15s %12s\n", "family", "tasks", "task env steps/s", "ratio geo-mean", "lowest ratio");
+    for (std::size_t i = 0; i < rows.size();) {
+      const std::string family = rows[i].task.substr(0, rows[i].task.find('/'));
+      double lo = 1e18, hi = 0, log_sum = 0, min_ratio = 1e9;
+      std::size_t n = 0;
+      for (; i < rows.size() && rows[i].task.rfind(family + "/", 0) == 0; ++i, ++n) {
+        const double ratio = rows[i].task_rate / rows[i].bare_rate;
+        lo = std::min(lo, rows[i].task_rate);
+        hi = std::max(hi, rows[i].task_rate);
+        log_sum += std::log(ratio);
+        min_ratio = std::min(min_ratio, ratio);
+      }
+      std::printf("%-10s %5zu %10.0f - %-9.0f %15.3f %12.3f", family.c_str(), n, lo, hi, std::exp(log_sum / n), min_ratio);
+      if (family == "metaworld") std::printf("   slowest %.1fx Meta-World's ~450 steps/s on one core", lo / 450.0);
+      std::printf("\n");
     }
-    std::printf("\n%zu tasks, %d episodes each; task = plugin step (controller, obs, reward, success),\n"
-                "bare = Bullet stepping the same scene with the same substeps, robot servo-driven along the task's motion.\n",
-                rows.size(), episodes);
-    std::printf("ratio task/bare: geometric mean %.3f, lowest %.3f\n", std::exp(log_sum / rows.size()), min_ratio);
-    std::printf("slowest task: %.0f env steps/s (%.1fx the ~450 steps/s reported for Meta-World on one core)\n",
-                min_rate, min_rate / 450.0);
     if (!csv.empty()) {
       std::ofstream out(csv);
       out << "task,task_steps_per_s,bare_steps_per_s,ratio,reset_ms,physics_faults\n";
