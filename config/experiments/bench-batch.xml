@@ -4,5 +4,5 @@
   <task name="metaworld/reach"/>
   <pipeline name="lwm"/>
   <seeds first="0" count="8"/>
-  <set key="run.episodes" value="40"/>
+  <set key="run.episodes" value="200"/>
 </experiment>
