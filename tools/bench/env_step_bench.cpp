@@ -1,12 +1,13 @@
 // lwm_bench: env steps per second of every task of every family (each loaded through its
 // plugin, as the runner does), next to a bare Bullet world stepping the same scene with the same
-// substeps, measured in the same run and interleaved episode by episode so that machine load
-// hits both alike. The bare world is the task's own scene description rebuilt outside the task:
+// substeps, measured in the same run and interleaved step by step so that machine load hits
+// both alike. The bare world is the task's own scene description rebuilt outside the task:
 // each episode it starts from the task's state after reset (joint positions, free-body poses),
 // and every step its robot joints are servo-driven to where the task's robot is after the same
 // step, so that both worlds make the same motion and solve the same contacts. The bare world has
-// no controller (IK, Jacobians), no observation, no reward and no success rule. Prints both rates
-// per task and their ratio.
+// no controller (IK, Jacobians), no observation, no reward and no success rule; bodies the task
+// moves itself (an obstacle that appears, the maze's agent) stay where they started. Prints both
+// rates per task, their ratio, and a summary per family.
 //
 //   lwm_bench [--tasks SUBSTRING] [--episodes N] [--steps N] [--csv FILE]
 #include <lwm/physics.hpp>
