@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -68,9 +69,12 @@ namespace {
 
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+/// Episode paths are most of a result file: they are written to 0.1 mm, enough for figures, so
+/// that a batch of hundreds of units stays small enough to commit.
 json path(const std::vector<Vec3>& p) {
+  auto mm10 = [](double x) { return std::round(x * 1e4) / 1e4; };
   json a = json::array();
-  for (const auto& v : p) a.push_back(vec(v));
+  for (const auto& v : p) a.push_back(json::array({mm10(v.x()), mm10(v.y()), mm10(v.z())}));
   return a;
 }
 
@@ -192,7 +196,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                   {"replan_cache_hits", s.replan_cache_hits}};
   j["started_at"] = r.started_at;
   j["wall_s"] = r.wall_s;
-  write_file_atomically(file, j.dump(1) + "\n");
+  write_file_atomically(file, j.dump() + "\n");  // compact: see path()
 }
 
 }  // namespace lwm
