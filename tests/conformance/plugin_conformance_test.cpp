@@ -10,12 +10,11 @@
 
 #include <random>
 
+#include "support/plugins.hpp"
+
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 bool implements(const std::string& kind, lwm::Plugin* p) {
   if (kind == "family") return dynamic_cast<lwm::TaskFamily*>(p) != nullptr;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "support/plugins.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -28,10 +30,7 @@ const char* kGood = R"(<?xml version="1.0"?>
 </pipeline>
 )";
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 std::string replace(std::string s, const std::string& a, const std::string& b) {
   s.replace(s.find(a), a.size(), b);

@@ -14,15 +14,14 @@
 
 #include <algorithm>
 
+#include "support/plugins.hpp"
+
 namespace fs = std::filesystem;
 using lwm::Vec3;
 
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 const std::vector<std::string> kVariants = {
     "metaworld/reach-dynamic",      "metaworld/push-dynamic",           "metaworld/pick-place-dynamic",

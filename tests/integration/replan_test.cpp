@@ -14,6 +14,8 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "support/plugins.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -43,10 +45,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
 end
 )";
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 bool have_reach_wall() {
   auto names = host().create<lwm::TaskFamily>("family", "metaworld")->task_names();

@@ -10,15 +10,14 @@
 
 #include <algorithm>
 
+#include "support/plugins.hpp"
+
 using lwm::Action;
 using lwm::Vec3;
 
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 std::shared_ptr<lwm::FeedbackMonitor> monitor(const std::map<std::string, std::string>& params = {}) {
   return host().create<lwm::FeedbackMonitor>("feedback", "fcl", params);

@@ -10,14 +10,13 @@
 #include <algorithm>
 #include <deque>
 
+#include "support/plugins.hpp"
+
 using lwm::Vec3;
 
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 // Waypoint lists as Lua programs: over the wall, and straight through it.
 const char* kOver = R"(

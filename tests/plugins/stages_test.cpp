@@ -7,15 +7,14 @@
 
 #include <cmath>
 
+#include "support/plugins.hpp"
+
 using lwm::Action;
 using lwm::Vec3;
 
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 /// Target point moved by 1 cm per unit action, 4th channel = gripper (Meta-World style).
 class DeltaModel : public lwm::ActionModel {

@@ -13,14 +13,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/plugins.hpp"
+
 namespace {
 
 using lwm::Vec3;
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 /// A task of each family, and its action space's dimension (task-suites.md A.1, B.1, C.1).
 struct Row {

@@ -14,20 +14,15 @@
 
 #include <cmath>
 
+#include "support/plugins.hpp"
+
 namespace {
 
 using lwm::Vec3;
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
-std::unique_ptr<lwm::Task> make(const std::string& name) {
-  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
-  keep.push_back(host().create<lwm::TaskFamily>("family", "kitchen"));
-  return keep.back()->make_task(name);
-}
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("kitchen/" + name); }
 
 /// Franka Kitchen's OBS_ELEMENT_INDICES (full qpos) and OBS_ELEMENT_GOALS (task-suites.md C.2).
 struct Case {
@@ -62,39 +57,7 @@ double rule_error(const Case& c, const Eigen::VectorXd& obs) {
   return std::sqrt(sum);
 }
 
-lwm::Stages reference_pipeline() {
-  lwm::Stages s;
-  s.world_model = host().create<lwm::WorldModel>("world_model", "reference");
-  s.codespace = host().create<lwm::CodeSpace>("codespace", "lua");
-  s.upsample = host().create<lwm::Upsampler>("upsample", "linear");
-  s.action = host().create<lwm::ActionPlanner>("action", "newton");
-  return s;
-}
-
-/// Forwards to a task and keeps every step of the current episode.
-class Recorder final : public lwm::Task {
- public:
-  explicit Recorder(lwm::Task& t) : t_(t) {}
-  const lwm::TaskSpec& spec() const override { return t_.spec(); }
-  Eigen::VectorXd reset(std::uint64_t seed) override {
-    steps.clear();
-    initial = t_.reset(seed);
-    return initial;
-  }
-  lwm::StepResult step(const lwm::Action& a) override {
-    steps.push_back(t_.step(a));
-    return steps.back();
-  }
-  lwm::State state() const override { return t_.state(); }
-  const lwm::ActionModel& action_model() const override { return t_.action_model(); }
-  const lwm::PhysicsWorld* physics() const override { return t_.physics(); }
-
-  Eigen::VectorXd initial;
-  std::vector<lwm::StepResult> steps;
-
- private:
-  lwm::Task& t_;
-};
+using lwm_test::Recorder;
 
 class Kitchen : public ::testing::TestWithParam<Case> {};
 
@@ -260,7 +223,7 @@ TEST_P(Kitchen, ReferenceProgramSucceedsAndSuccessIsTheJointErrorRule) {
   Recorder rec(*task);
   lwm::RunConfig run;
   run.seed = 21;
-  lwm::EpisodeRunner runner(rec, reference_pipeline(), run);
+  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
   const lwm::ProgramRecord& program = runner.prepare();
   ASSERT_TRUE(program.ok) << program.error;
   int successes = 0;

@@ -11,21 +11,16 @@
 #include <cmath>
 #include <random>
 
+#include "support/plugins.hpp"
+
 namespace {
 
 using lwm::Vec3;
 
 constexpr double kCell = 0.1;
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
 
-std::unique_ptr<lwm::Task> make(const std::string& name) {
-  static std::shared_ptr<lwm::TaskFamily> family = host().create<lwm::TaskFamily>("family", "maze");
-  return family->make_task(name);
-}
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("maze/" + name); }
 
 Eigen::VectorXd act(double x, double y) {
   Eigen::VectorXd a(2);

@@ -14,20 +14,14 @@
 #include <functional>
 #include <limits>
 
+#include "support/plugins.hpp"
+
 namespace {
 
 using lwm::Vec3;
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
 
-std::unique_ptr<lwm::Task> make(const std::string& name) {
-  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
-  keep.push_back(host().create<lwm::TaskFamily>("family", "metaworld"));
-  return keep.back()->make_task(name);
-}
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
 
 /// What a test knows of a task, written from task-suites.md A.3 and the scene files, not from the
 /// task's code.
@@ -109,44 +103,7 @@ std::vector<Case> cases() {
   return c;
 }
 
-/// Forwards to a task and keeps what every step of the current episode returned.
-class Recorder final : public lwm::Task {
- public:
-  explicit Recorder(lwm::Task& t) : t_(t) {}
-  const lwm::TaskSpec& spec() const override { return t_.spec(); }
-  Eigen::VectorXd reset(std::uint64_t seed) override {
-    steps.clear();
-    states.clear();
-    initial = t_.reset(seed);
-    start = t_.state();
-    return initial;
-  }
-  lwm::StepResult step(const lwm::Action& a) override {
-    steps.push_back(t_.step(a));
-    states.push_back(t_.state());
-    return steps.back();
-  }
-  lwm::State state() const override { return t_.state(); }
-  const lwm::ActionModel& action_model() const override { return t_.action_model(); }
-  const lwm::PhysicsWorld* physics() const override { return t_.physics(); }
-
-  Eigen::VectorXd initial;
-  lwm::State start;
-  std::vector<lwm::StepResult> steps;
-  std::vector<lwm::State> states;
-
- private:
-  lwm::Task& t_;
-};
-
-lwm::Stages reference_pipeline() {
-  lwm::Stages s;
-  s.world_model = host().create<lwm::WorldModel>("world_model", "reference");
-  s.codespace = host().create<lwm::CodeSpace>("codespace", "lua");
-  s.upsample = host().create<lwm::Upsampler>("upsample", "linear");
-  s.action = host().create<lwm::ActionPlanner>("action", "newton");
-  return s;
-}
+using lwm_test::Recorder;
 
 class Articulated : public ::testing::TestWithParam<Case> {};
 
@@ -214,7 +171,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
   Recorder rec(*task);
   lwm::RunConfig run;
   run.seed = 11;
-  lwm::EpisodeRunner runner(rec, reference_pipeline(), run);
+  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
   const lwm::ProgramRecord& program = runner.prepare();
   ASSERT_TRUE(program.ok) << program.error;
   int successes = 0;

@@ -11,18 +11,12 @@
 #include <cmath>
 #include <functional>
 
+#include "support/plugins.hpp"
+
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
 
-std::unique_ptr<lwm::Task> make(const std::string& name) {
-  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
-  keep.push_back(host().create<lwm::TaskFamily>("family", "metaworld"));
-  return keep.back()->make_task(name);
-}
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
 
 // Tests construct states by teleporting free bodies; the task's world is otherwise read-only.
 lwm::PhysicsWorld& world_of(lwm::Task& task) {

@@ -8,17 +8,14 @@
 
 #include <algorithm>
 
+#include "support/plugins.hpp"
+
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
+using lwm_test::host;
 
 std::unique_ptr<lwm::Task> reach(const std::map<std::string, std::string>& params = {}) {
-  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;  // families outlive their tasks
-  keep.push_back(host().create<lwm::TaskFamily>("family", "metaworld", params));
-  return keep.back()->make_task("reach");
+  return lwm_test::make_task("metaworld/reach", params);
 }
 
 // The scripted policy: move the commanded tcp straight at the goal, at most 1 cm per axis per

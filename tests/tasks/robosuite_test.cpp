@@ -14,53 +14,16 @@
 #include <cmath>
 #include <functional>
 
+#include "support/plugins.hpp"
+
 namespace {
 
 using lwm::Vec3;
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h({LWM_PLUGIN_DIR});
-  return h;
-}
 
-std::unique_ptr<lwm::Task> make(const std::string& name) {
-  static std::vector<std::shared_ptr<lwm::TaskFamily>> keep;
-  keep.push_back(host().create<lwm::TaskFamily>("family", "robosuite"));
-  return keep.back()->make_task(name);
-}
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("robosuite/" + name); }
 
-/// Forwards to a task and keeps what every step of the current episode returned.
-class Recorder final : public lwm::Task {
- public:
-  explicit Recorder(lwm::Task& t) : t_(t) {}
-  const lwm::TaskSpec& spec() const override { return t_.spec(); }
-  Eigen::VectorXd reset(std::uint64_t seed) override {
-    steps.clear();
-    states.clear();
-    actions.clear();
-    initial = t_.reset(seed);
-    start = t_.state();
-    return initial;
-  }
-  lwm::StepResult step(const lwm::Action& a) override {
-    actions.push_back(a);
-    steps.push_back(t_.step(a));
-    states.push_back(t_.state());
-    return steps.back();
-  }
-  lwm::State state() const override { return t_.state(); }
-  const lwm::ActionModel& action_model() const override { return t_.action_model(); }
-  const lwm::PhysicsWorld* physics() const override { return t_.physics(); }
-
-  Eigen::VectorXd initial;
-  lwm::State start;
-  std::vector<lwm::Action> actions;
-  std::vector<lwm::StepResult> steps;
-  std::vector<lwm::State> states;
-
- private:
-  lwm::Task& t_;
-};
+using lwm_test::Recorder;
 
 // Tests construct states by teleporting bodies and joints; the task's world is otherwise
 // read-only.
@@ -80,15 +43,6 @@ double yaw_of(const Eigen::Quaterniond& q) {
   return std::atan2(r(1, 0), r(0, 0));
 }
 
-lwm::Stages reference_pipeline() {
-  lwm::Stages s;
-  s.world_model = host().create<lwm::WorldModel>("world_model", "reference");
-  s.codespace = host().create<lwm::CodeSpace>("codespace", "lua");
-  s.upsample = host().create<lwm::Upsampler>("upsample", "linear");
-  s.action = host().create<lwm::ActionPlanner>("action", "newton");
-  return s;
-}
-
 // Runs `episodes` episodes of the lwm pipeline with the shipped program and calls `check` on
 // every recorded episode.
 void run_reference(const std::string& name, int episodes, std::uint64_t seed,
@@ -97,7 +51,7 @@ void run_reference(const std::string& name, int episodes, std::uint64_t seed,
   Recorder rec(*task);
   lwm::RunConfig run;
   run.seed = seed;
-  lwm::EpisodeRunner runner(rec, reference_pipeline(), run);
+  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
   const lwm::ProgramRecord& program = runner.prepare();
   ASSERT_TRUE(program.ok) << program.error;
   for (int ep = 0; ep < episodes; ++ep) {
