@@ -54,6 +54,61 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
+/// made): once the controller commands it (it has "reached" it in controller space; the arm
+/// follows) and the gripper has settled, or after run.substate_steps.
+bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunConfig& run) {
+  const ActionModel& model = task.action_model();
+  const Vec3 commanded = model.predict_tcp(Action::Zero(model.dim()));
+  const bool at_ee = (commanded - target.ee).norm() <= run.advance_tolerance;
+  const bool at_grip = std::abs(task.state().gripper - target.gripper) < 0.15 || steps_on >= 10;
+  return (at_ee && at_grip) || steps_on >= run.substate_steps;
+}
+
+class RunnerOracle final : public PlannerOracle {
+ public:
+  RunnerOracle(Task& task, Stages stages, RunConfig run, std::shared_ptr<TrajectoryFn> fn)
+      : task_(task), stages_(std::move(stages)), run_(run), fn_(std::move(fn)) {}
+
+  bool begin_episode() override {
+    subs_.clear();
+    i_ = 0;
+    steps_on_ = 0;
+    try {
+      CallResult call = fn_->call(task_.state());
+      if (call.ok) subs_ = stages_.upsample->upsample(call.waypoints);
+    } catch (const std::exception&) {
+      subs_.clear();
+    }
+    return !subs_.empty();
+  }
+  std::optional<Action> action() override {
+    if (subs_.empty()) return std::nullopt;
+    try {
+      return stages_.action->plan(task_.action_model(), task_.state(), subs_[i_]);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  void stepped() override {
+    if (subs_.empty()) return;
+    ++steps_on_;
+    if (i_ + 1 < subs_.size() && moves_on(task_, subs_[i_], steps_on_, run_)) {
+      ++i_;
+      steps_on_ = 0;
+    }
+  }
+
+ private:
+  Task& task_;
+  Stages stages_;
+  RunConfig run_;
+  std::shared_ptr<TrajectoryFn> fn_;
+  Trajectory subs_;
+  std::size_t i_ = 0;
+  int steps_on_ = 0;
+};
+
 }  // namespace
 
 EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions) {
@@ -211,18 +266,10 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
           }
         }
       }
-      // Move on once the controller commands the sub-state (it has "reached" it in controller
-      // space; the arm follows) and the gripper has settled, or after substate_steps.
       ++steps_on;
-      if (i + 1 < subs.size()) {
-        const ActionModel& now = task_.action_model();
-        const Vec3 commanded = now.predict_tcp(Action::Zero(now.dim()));
-        const bool at_ee = (commanded - target.ee).norm() <= run_.advance_tolerance;
-        const bool at_grip = std::abs(s.gripper - target.gripper) < 0.15 || steps_on >= 10;
-        if ((at_ee && at_grip) || steps_on >= run_.substate_steps) {
-          ++i;
-          steps_on = 0;
-        }
+      if (i + 1 < subs.size() && moves_on(task_, target, steps_on, run_)) {
+        ++i;
+        steps_on = 0;
       }
     }
     if (rec.success) rec.status = "success";
@@ -234,6 +281,11 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
   }
   rec.wall_s = seconds_since(t0);
   return rec;
+}
+
+std::shared_ptr<PlannerOracle> EpisodeRunner::oracle() const {
+  if (!fn_) return nullptr;
+  return std::make_shared<RunnerOracle>(task_, stages_, run_, fn_);
 }
 
 }  // namespace lwm

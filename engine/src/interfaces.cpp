@@ -21,6 +21,7 @@ CodeSpace::~CodeSpace() = default;
 Upsampler::~Upsampler() = default;
 ActionPlanner::~ActionPlanner() = default;
 Learner::~Learner() = default;
+PlannerOracle::~PlannerOracle() = default;
 FeedbackMonitor::~FeedbackMonitor() = default;
 Replanner::~Replanner() = default;
 

@@ -47,6 +47,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
   const bool learn = config.stages.count("learner") != 0;
   std::vector<EpisodeTransitions> demonstrations;
   long used = 0;
+  std::shared_ptr<PlannerOracle> oracle;
   if (config.stages.count("world_model")) {
     Stages stages;
     make("world_model", stages.world_model);
@@ -64,6 +65,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
       used += report.episodes.back().length;
       if (options.on_episode) options.on_episode(report.episodes.back());
     }
+    if (learn) oracle = runner.oracle();
   }
   if (learn) {
     std::shared_ptr<Learner> learner;
@@ -71,6 +73,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     LearnRequest req;
     req.task = task.get();
     req.demonstrations = std::move(demonstrations);
+    req.oracle = oracle;
     req.budget = config.run_config.budget;
     req.used = used;
     req.seed = config.run_config.seed;

@@ -193,6 +193,61 @@ TEST(EpisodeRunner, WorldModelFailureMakesEveryEpisodeAProgramError) {
   EXPECT_NE(e.feedback.find("no model"), std::string::npos);
 }
 
+TEST(PlannerOracle, DrivingTheTaskWithItsActionsRepeatsThePlannersEpisode) {
+  Fixture f;
+  auto r = f.runner();
+  r.prepare();
+  lwm::EpisodeTransitions recorded;
+  const auto e = r.run_episode(0, &recorded);
+  ASSERT_EQ(e.status, "success");
+  auto oracle = r.oracle();
+  ASSERT_NE(oracle, nullptr);
+  f.task.reset(lwm::episode_seed(f.run.seed, 0));
+  ASSERT_TRUE(oracle->begin_episode());
+  for (const auto& t : recorded) {
+    const std::optional<Action> a = oracle->action();
+    ASSERT_TRUE(a.has_value());
+    EXPECT_EQ(*a, t.action);
+    f.task.step(*a);
+    oracle->stepped();
+  }
+}
+
+TEST(PlannerOracle, LabelsTheStatesOfAnotherDriverAndFailsSoftly) {
+  Fixture f;
+  auto r = f.runner();
+  r.prepare();
+  auto oracle = r.oracle();
+  f.task.reset(lwm::episode_seed(f.run.seed, 0));
+  ASSERT_TRUE(oracle->begin_episode());
+  // Someone else drives the tool away from the plan (along -y); the oracle's label steers back.
+  Action away = Action::Zero(4);
+  away[1] = -1;
+  for (int k = 0; k < 30; ++k) {
+    f.task.step(away);
+    oracle->stepped();
+  }
+  const std::optional<Action> label = oracle->action();
+  ASSERT_TRUE(label.has_value());
+  EXPECT_GT((*label)[1], 0.5) << "toward the plan, which runs at y >= 0";
+  // A program failing on this episode's state leaves the oracle without a plan, not throwing.
+  f.cs->fn->fail_on = {f.cs->fn->calls};
+  f.task.reset(lwm::episode_seed(f.run.seed, 1));
+  EXPECT_FALSE(oracle->begin_episode());
+  EXPECT_FALSE(oracle->action().has_value());
+  oracle->stepped();
+  f.cs->fn->throw_on = {f.cs->fn->calls};
+  EXPECT_FALSE(oracle->begin_episode());
+}
+
+TEST(PlannerOracle, NoCompiledProgramNoOracle) {
+  Fixture f;
+  f.wm->ok = false;
+  auto r = f.runner();
+  r.prepare();
+  EXPECT_EQ(r.oracle(), nullptr);
+}
+
 TEST(EpisodeRunner, EpisodeSeedsAreDistinctAndStable) {
   std::set<std::uint64_t> seen;
   for (int i = 0; i < 1000; ++i) seen.insert(lwm::episode_seed(1, i));

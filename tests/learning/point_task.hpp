@@ -18,6 +18,7 @@ class PointTask : public Task, public ActionModel {
     spec_.action_high = Eigen::VectorXd::Constant(2, 1.0);
   }
   long steps_taken = 0;  ///< every step() since construction, episodes of all kinds
+  int episode_steps() const { return t_; }
   const TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t seed) override {
     std::mt19937_64 rng(seed);
@@ -80,6 +81,29 @@ class PointTask : public Task, public ActionModel {
   TaskSpec spec_;
   Eigen::Vector2d p_ = Eigen::Vector2d::Zero(), g_ = Eigen::Vector2d::Zero();
   int t_ = 0;
+};
+
+/// The scripted expert as a planner oracle, with state of its own as the planner has (the
+/// sub-state it is on): for the first 5 steps of an episode it asks for half speed.
+class PointOracle final : public PlannerOracle {
+ public:
+  explicit PointOracle(const PointTask& task) : task_(task) {}
+  int begins = 0;
+  int out_of_step = 0;  ///< labels asked for while the oracle was not following the episode
+  bool begin_episode() override {
+    ++begins;
+    steps_ = 0;
+    return true;
+  }
+  std::optional<Action> action() override {
+    if (steps_ != task_.episode_steps()) ++out_of_step;
+    return task_.expert_action() * (steps_ < 5 ? 0.5 : 1.0);
+  }
+  void stepped() override { ++steps_; }
+
+ private:
+  const PointTask& task_;
+  int steps_ = 0;
 };
 
 }  // namespace lwm::test

@@ -30,9 +30,12 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-LearnerOptions small(const std::string& method) {
+/// "sac", "dpo", "bc", or "dpo-dagger" (dpo with the point task's oracle relabelling).
+LearnerOptions small(const std::string& variant) {
+  const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
+  o.dagger = variant == "dpo-dagger";
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;
@@ -72,6 +75,13 @@ class Resume : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   const LearnerOptions o = small(GetParam());
+  // With dagger, every request gets an oracle on its own task.
+  std::vector<std::shared_ptr<lwm::test::PointOracle>> oracles;
+  auto request = [&](lwm::test::PointTask& task, std::vector<lwm::EpisodeTransitions> demos, const fs::path& dir) {
+    lwm::LearnRequest r = ::request(task, std::move(demos), dir);
+    if (o.dagger) r.oracle = oracles.emplace_back(std::make_shared<lwm::test::PointOracle>(task));
+    return r;
+  };
   lwm::test::PointTask demo_task;
   const bool demos = GetParam() != "sac";
   auto make_demos = [&] { return demos ? demo_task.demonstrations(3, 100) : std::vector<lwm::EpisodeTransitions>{}; };
@@ -116,12 +126,25 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   }
   EXPECT_EQ(resumed.stats, whole.stats);
   EXPECT_EQ(resumed.stats.at("replay_mismatches"), 0.0);
+  if (o.dagger) {
+    // Every learner step was labelled, and every training episode had a plan.
+    EXPECT_EQ(whole.stats.at("labelled_states"), static_cast<double>(whole.env_steps - again.used));
+    EXPECT_GE(whole.stats.at("oracle_plans"), whole.stats.at("train_episodes"));
+    EXPECT_LE(whole.stats.at("oracle_plans"), whole.stats.at("train_episodes") + 1);
+    // The oracle followed every episode, also across evaluations and the resume.
+    for (const auto& oracle : oracles) EXPECT_EQ(oracle->out_of_step, 0);
+  }
   expect_same_actor(resumed.policy_file, whole.policy_file);
   fs::remove_all(whole_dir);
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc"));
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   LearnerOptions o = small("dpo");
@@ -202,7 +225,8 @@ TEST(Learner, OptionsAreChecked) {
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"target_entropy", "auto"},
-      {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},        {"actor_from_expert", "true"},
+      {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
+      {"actor_from_expert", "true"}, {"dagger", "false"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

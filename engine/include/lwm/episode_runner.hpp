@@ -77,6 +77,9 @@ class EpisodeRunner {
   /// Runs one episode with the compiled program (prepare() first). With `transitions`, also
   /// records every step for the replay buffers.
   EpisodeRecord run_episode(int index, EpisodeTransitions* transitions = nullptr);
+  /// The compiled program, upsampler and action planner as an oracle on the runner's task
+  /// (no feedback or replanning); null when there is no compiled program.
+  std::shared_ptr<PlannerOracle> oracle() const;
 
  private:
   Task& task_;

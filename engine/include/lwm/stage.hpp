@@ -107,8 +107,26 @@ struct LearningCurvePoint {
   double success_rate = 0.0, mean_return = 0.0, mean_length = 0.0;
 };
 
+/// The planner as an oracle for the learner (DAgger-style relabelling): whoever drives the task,
+/// it follows along and says what the planner would do in the task's current state. One episode
+/// at a time, on the learner's task; not thread-safe.
+class PlannerOracle {
+ public:
+  virtual ~PlannerOracle();
+  /// Right after the task's reset: calls the program on the task's state and upsamples the
+  /// waypoints. False when there is no plan for this state (action() is then empty).
+  virtual bool begin_episode() = 0;
+  /// The planner's action in the task's current state, toward the sub-state it is on.
+  virtual std::optional<Action> action() = 0;
+  /// After every task step: moves on to the next sub-state by the episode runner's rule.
+  virtual void stepped() = 0;
+};
+
 struct LearnRequest {
   Task* task = nullptr;  ///< to interact with and to evaluate on
+  /// The planner (program, upsampler, action planner) as an oracle on `task`; null when the
+  /// pipeline has no planner stages or the program did not compile.
+  std::shared_ptr<PlannerOracle> oracle;
   /// The planner's executed episodes (the paper's D_p); empty for learning from scratch.
   std::vector<EpisodeTransitions> demonstrations;
   long budget = 0;             ///< environment steps in all, demonstrations included

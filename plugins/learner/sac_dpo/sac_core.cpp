@@ -281,6 +281,7 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   critic_opt_ = std::make_unique<torch::optim::Adam>(critic->parameters(), torch::optim::AdamOptions(c.lr));
   alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha},
                                                     torch::optim::AdamOptions(c.lr));
+  expert_opt_ = std::make_unique<torch::optim::Adam>(expert->parameters(), torch::optim::AdamOptions(c.lr));
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
@@ -289,7 +290,7 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
   const long n = demos.size();
   if (n == 0 || epochs <= 0) return 0.0;
   const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
-  torch::optim::Adam opt(expert->parameters(), torch::optim::AdamOptions(config_.lr));
+  torch::optim::Adam& opt = *expert_opt_;
   double last = 0.0;
   for (int e = 0; e < epochs; ++e) {
     const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
@@ -309,6 +310,15 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
     last = sum / static_cast<double>(seen);
   }
   return last;
+}
+
+double Agent::expert_step(const Batch& labelled, double action_clip) {
+  auto [mu, log_std] = expert->forward(labelled.obs);
+  const torch::Tensor nll = -gaussian_log_prob(atanh_clipped(labelled.act, action_clip), mu, log_std).mean();
+  expert_opt_->zero_grad();
+  nll.backward();
+  expert_opt_->step();
+  return nll.item<double>();
 }
 
 double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
@@ -442,6 +452,7 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
+  optimizer("expert_opt", *expert_opt_);
   ar.write("log_alpha", log_alpha.detach().clone(), true);
   ar.write("rng", gen.get_state(), true);
 }
@@ -465,6 +476,7 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
+  optimizer("expert_opt", *expert_opt_);
   torch::Tensor la, rng;
   ar.read("log_alpha", la, true);
   {

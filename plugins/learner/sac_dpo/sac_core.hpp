@@ -157,6 +157,9 @@ class Agent {
   /// (the tanh Jacobian term is constant in the parameters), Adam at the agent's lr, minibatches
   /// of `batch` drawn as shuffled epochs. Returns the mean negative log-likelihood of the last epoch.
   double train_expert(const Batch& demos, int epochs, int batch, double action_clip);
+  /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
+  /// an expert that keeps learning from relabelled states. Returns the batch's NLL.
+  double expert_step(const Batch& labelled, double action_clip);
   /// The actor starts as a copy of the expert: the same μ; its log σ maps the same raw output
   /// through the actor's own bounds.
   void actor_from_expert();
@@ -189,7 +192,7 @@ class Agent {
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi, bool gated,
                             double& active);
   AgentConfig config_;
-  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_;
+  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
 };
 
 /// Converts Eigen observations/actions to a float32 row tensor.

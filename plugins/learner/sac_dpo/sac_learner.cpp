@@ -20,7 +20,7 @@ namespace {
 // the fixed evaluation set, both functions of the run seed only.
 constexpr int kTrainSeedBase = 1000000;
 constexpr int kEvalSeedBase = 2000000;
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-1";
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-2";
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {
@@ -28,6 +28,7 @@ struct Env {
   Eigen::VectorXd low, high;
   int horizon = 0;
   bool terminate_on_success = true;
+  PlannerOracle* oracle = nullptr;  ///< set with dagger: follows the learner's training episodes
 
   Eigen::VectorXd to_box(const Eigen::VectorXd& a) const {
     return low + (a.array() + 1.0).matrix().cwiseProduct(high - low) * 0.5;
@@ -56,6 +57,8 @@ struct LoopState {
   Eigen::VectorXd obs;
   long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
   double bc_nll = 0, warmup_loss = 0;
+  double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
+  long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -95,7 +98,11 @@ LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, in
 void restore_episode(const Env& env, std::uint64_t seed, LoopState& st) {
   if (!st.in_episode) return;
   Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
-  for (const auto& a : st.actions) obs = env.task.step(env.to_box(a)).obs;
+  if (env.oracle != nullptr) env.oracle->begin_episode();
+  for (const auto& a : st.actions) {
+    obs = env.task.step(env.to_box(a)).obs;
+    if (env.oracle != nullptr) env.oracle->stepped();
+  }
   if (obs.size() != st.obs.size() || obs != st.obs) {
     ++st.replay_mismatches;
     st.obs = obs;
@@ -119,17 +126,19 @@ Eigen::VectorXd row(const torch::Tensor& t, long i) {
 }
 
 void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, const ReplayBuffer& d,
-                     const ReplayBuffer& dp, const LoopState& st, int act_dim) {
+                     const ReplayBuffer& dp, const ReplayBuffer& labelled, const LoopState& st, int act_dim) {
   torch::serialize::OutputArchive ar;
   ar.write("format", c10::IValue(std::string(kCheckpointFormat)));
   ar.write("fingerprint", c10::IValue(fp));
-  torch::serialize::OutputArchive a, b, c;
+  torch::serialize::OutputArchive a, b, c, e;
   agent.save(a);
   d.save(b);
   dp.save(c);
+  labelled.save(e);
   ar.write("agent", a);
   ar.write("replay", b);
   ar.write("planned", c);
+  ar.write("labelled", e);
   auto integer = [&](const char* k, long v) { ar.write(k, c10::IValue(static_cast<int64_t>(v))); };
   auto real = [&](const char* k, double v) { ar.write(k, c10::IValue(v)); };
   integer("step", st.step);
@@ -147,6 +156,8 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   real("target_entropy", st.target_entropy);
   real("warmup_loss", st.warmup_loss);
   integer("warmup_updates", st.warmup_updates);
+  real("expert_nll", st.expert_nll);
+  integer("oracle_plans", st.oracle_plans);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -165,7 +176,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
 }
 
 void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, ReplayBuffer& d, ReplayBuffer& dp,
-                     LoopState& st) {
+                     ReplayBuffer& labelled, LoopState& st) {
   torch::serialize::InputArchive ar;
   ar.load_from(file.string());
   c10::IValue v;
@@ -175,13 +186,15 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   if (v.toStringRef() != fp)
     throw Error("the checkpoint " + file.string() + " was written under another configuration; it has\n  " +
                 v.toStringRef() + "\nthis run has\n  " + fp);
-  torch::serialize::InputArchive a, b, c;
+  torch::serialize::InputArchive a, b, c, e;
   ar.read("agent", a);
   ar.read("replay", b);
   ar.read("planned", c);
+  ar.read("labelled", e);
   agent.load(a);
   d.load(b);
   dp.load(c);
+  labelled.load(e);
   auto integer = [&](const char* k) {
     ar.read(k, v);
     return static_cast<long>(v.toInt());
@@ -205,6 +218,8 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.target_entropy = real("target_entropy");
   st.warmup_loss = real("warmup_loss");
   st.warmup_updates = integer("warmup_updates");
+  st.expert_nll = real("expert_nll");
+  st.oracle_plans = integer("oracle_plans");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -258,6 +273,7 @@ LearnerOptions parse_options(const Params& p) {
   o.log_std_max = p.num("log_std_max");
   o.expert_log_std_min = p.num("expert_log_std_min");
   o.actor_from_expert = p.flag("actor_from_expert");
+  o.dagger = p.flag("dagger");
   o.terminate_on_success = p.flag("terminate_on_success");
   o.success_is_terminal = p.flag("success_is_terminal");
   o.bc_action_clip = p.num("bc_action_clip");
@@ -307,7 +323,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
-    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
+    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert << " dagger=" << o.dagger
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
   return s.str();
@@ -357,6 +373,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   Agent agent(ac);
   ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
   ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
+  // With dagger, D_p plus the planner's labels of the learner's states: what π^E keeps learning.
+  const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
+  if (dagger) env.oracle = req.oracle.get();
+  ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
 
   std::ostringstream fps;
   fps << fingerprint(o) << " task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
@@ -376,7 +396,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   st.target_entropy = ac.target_entropy;
   bool resumed = false;
   if (req.resume && checkpoints && fs::exists(ckpt)) {
-    load_checkpoint(ckpt, fp, agent, replay, planned, st);
+    load_checkpoint(ckpt, fp, agent, replay, planned, labelled, st);
     agent.set_target_entropy(st.target_entropy);
     resumed = true;
     restore_episode(env, seed, st);
@@ -390,6 +410,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         const bool nb = !bootstraps(t, o.success_is_terminal);
         planned.add(t.obs, a, t.reward, t.next_obs, nb);
         replay.add(t.obs, a, t.reward, t.next_obs, nb);
+        if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (planned.size() > 0 && demo_steps > 0) {
       if (method != Method::Sac) {
@@ -431,6 +452,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.ep_return = 0;
       st.ep_length = 0;
       st.actions.clear();
+      if (dagger && req.oracle->begin_episode()) ++st.oracle_plans;
     }
     Eigen::VectorXd a;
     if (st.step < o.learning_starts) {
@@ -439,7 +461,13 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     } else {
       a = agent.act(st.obs, false);
     }
+    if (dagger) {
+      // The planner's action here is the label; only the state and the label are used.
+      if (const std::optional<Action> label = req.oracle->action())
+        labelled.add(st.obs, env.to_unit(*label), 0.0, st.obs, true);
+    }
     const StepResult r = task.step(env.to_box(a));
+    if (dagger) req.oracle->stepped();
     ++st.ep_length;
     Transition t;
     t.terminated = r.terminated || r.physics_fault || (r.success && o.terminate_on_success);
@@ -465,6 +493,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         Batch demos;
         if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
+        if (dagger) st.expert_nll = agent.expert_step(labelled.sample(o.batch, agent.gen), o.bc_action_clip);
         ++st.updates;
         st.credit -= 1.0;
       }
@@ -476,12 +505,12 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       restore_episode(env, seed, st);
     }
     if (checkpoints && (st.step == learner_budget || (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0)))
-      save_checkpoint(ckpt, fp, agent, replay, planned, st, act_dim);
+      save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     if (req.progress && (st.step % every == 0 || st.step == learner_budget)) req.progress(total, req.budget, status());
   }
 
   if (checkpoints) {
-    if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, st, act_dim);
+    if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     res.policy_file = req.checkpoint_dir / kPolicyFile;
     export_actor(*agent.actor, ac, env.low, env.high, res.policy_file);
   }
@@ -506,6 +535,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
                {"train_success_rate",
                 st.episodes_done > 0 ? static_cast<double>(st.train_successes) / st.episodes_done : 0.0},
                {"replay_mismatches", static_cast<double>(st.replay_mismatches)}};
+  if (dagger) {
+    res.stats["labelled_states"] = static_cast<double>(labelled.size() - demo_steps);
+    res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);
+    res.stats["expert_nll"] = st.expert_nll;
+  }
   if (method == Method::Sac) {
     res.stats.erase("kl");
     res.stats.erase("reg_active");

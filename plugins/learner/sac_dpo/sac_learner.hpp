@@ -35,6 +35,9 @@ struct LearnerOptions {
   double log_std_min = -5.0, log_std_max = 2.0;
   double expert_log_std_min = -2.0;    ///< floor of the expert's log σ
   bool actor_from_expert = true;       ///< dpo/bc with demonstrations: the actor starts as π^E
+  /// dpo/bc with a planner oracle: the planner labels every state the learner visits (DAgger), and
+  /// π^E takes one BC step on D_p plus the labels per update.
+  bool dagger = false;
   bool terminate_on_success = true;    ///< the learner's own and evaluation episodes stop at success
   bool success_is_terminal = false;    ///< no bootstrapping after a success-ended step
   double bc_action_clip = 0.995;       ///< demonstration actions clipped to ±this before atanh
