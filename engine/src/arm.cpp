@@ -3,10 +3,27 @@
 #include <lwm/error.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lwm {
 
 Controller::~Controller() = default;
+
+Action Controller::run_step(PhysicsWorld& world, const Action& action, const std::string& task,
+                            const std::function<void()>& after_physics_step) {
+  const int n = dim();
+  if (action.size() != n)
+    throw Error(task + ": actions have " + std::to_string(n) + " values, got " + std::to_string(action.size()));
+  Action a = action;
+  for (int i = 0; i < n; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
+  apply(a);
+  for (int k = 0; k < substeps(); ++k) {
+    substep(k);
+    world.step();
+    if (after_physics_step) after_physics_step();
+  }
+  return a;
+}
 
 Arm::Arm(PhysicsWorld& world, const std::vector<Body>& links, ArmSpec spec)
     : world_(&world),

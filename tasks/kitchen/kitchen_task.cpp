@@ -231,17 +231,7 @@ Eigen::VectorXd KitchenTask::reset(std::uint64_t seed) {
 }
 
 StepResult KitchenTask::step(const Action& action) {
-  const int dim = controller_->dim();
-  if (action.size() != dim)
-    throw Error("kitchen/" + element_.name + ": actions have " + std::to_string(dim) +
-                " values, got " + std::to_string(action.size()));
-  Action a = action;
-  for (int i = 0; i < dim; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
-  controller_->apply(a);
-  for (int k = 0; k < kFrameSkip; ++k) {
-    controller_->substep(k);
-    world_->step();
-  }
+  controller_->run_step(*world_, action, "kitchen/" + element_.name);
   ++steps_;
   StepResult r;
   r.truncated = steps_ >= kHorizon;

@@ -226,16 +226,7 @@ Eigen::VectorXd SawyerXyzTask::reset(std::uint64_t seed) {
 }
 
 StepResult SawyerXyzTask::step(const Action& action) {
-  if (action.size() != 4)
-    throw Error("metaworld/" + config_.name + ": actions have 4 values, got " +
-                std::to_string(action.size()));
-  Action a = action;
-  for (int i = 0; i < 4; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
-  controller_->apply(a);
-  for (int k = 0; k < kFrameSkip; ++k) {
-    controller_->substep(k);
-    world_->step();
-  }
+  const Action a = controller_->run_step(*world_, action, "metaworld/" + config_.name);
   ++steps_;
   StepResult r;
   r.truncated = steps_ >= kHorizon;

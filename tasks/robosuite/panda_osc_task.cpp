@@ -215,17 +215,8 @@ Eigen::VectorXd PandaOscTask::reset(std::uint64_t seed) {
 }
 
 StepResult PandaOscTask::step(const Action& action) {
-  if (action.size() != 7)
-    throw Error("robosuite/" + config_.name + ": actions have 7 values, got " +
-                std::to_string(action.size()));
-  Action a = action;
-  for (int i = 0; i < 7; ++i) a[i] = std::isfinite(a[i]) ? std::clamp(a[i], -1.0, 1.0) : 0.0;
-  controller_->apply(a);
-  for (int k = 0; k < kSubsteps; ++k) {
-    controller_->substep(k);
-    world_->step();
-    after_physics_step();
-  }
+  const Action a = controller_->run_step(*world_, action, "robosuite/" + config_.name,
+                                         [this] { after_physics_step(); });
   ++steps_;
   StepResult r;
   r.truncated = steps_ >= kHorizon;

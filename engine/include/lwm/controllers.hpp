@@ -3,11 +3,13 @@
 // Each one is also the task's ActionModel (task.hpp): a one-step model from an action to where
 // the tool centre point will be commanded, and its analytic Jacobian, for the action planner.
 //
-// Use per control step:  apply(a)  then for k in 0..n-1 { substep(k); world.step(); }.
+// Use per control step:  apply(a)  then for k in 0..n-1 { substep(k); world.step(); },
+// which is what run_step() does.
 #include <lwm/kinematics.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +77,13 @@ class Controller : public ActionModel {
   /// Before physics step k of `substeps()`.
   virtual void substep(int k) = 0;
   virtual int substeps() const = 0;
+
+  /// One control step of a task: `action` (non-finite entries become 0) clipped to [-1, 1] and
+  /// applied, then substeps() steps of `world`, each after substep(k) and followed by
+  /// `after_physics_step` when given. Returns the clipped action. Throws lwm::Error naming
+  /// `task` when the action does not have dim() values.
+  Action run_step(PhysicsWorld& world, const Action& action, const std::string& task,
+                  const std::function<void()>& after_physics_step = {});
 };
 
 /// Meta-World style: a target point for the hand moves by clip(a, -1, 1) * scale per step,
