@@ -149,6 +149,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   LearnerOptions o = small("dpo");
   o.kl_schedule = "gated";
+  o.normalise_obs = true;
   lwm::test::PointTask task;
   const fs::path dir = fresh_dir("export");
   lwm::LearnRequest r = request(task, task.demonstrations(4, 200), dir);
@@ -170,8 +171,15 @@ TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   std::ifstream in(res.policy_file, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto d = torch::pickle_load(bytes).toGenericDict();
-  EXPECT_EQ(d.at("format").toStringRef(), "lwm-actor-1");
+  EXPECT_EQ(d.at("format").toStringRef(), "lwm-actor-2");
   EXPECT_EQ(d.at("obs_dim").toInt(), 4);
+  // The demonstrations' statistics: positions and goals spread over [-1, 1], so the scale is
+  // about 1/0.58 and not the identity.
+  const torch::Tensor scale = d.at("obs_scale").toTensor();
+  EXPECT_EQ(scale.sizes(), (std::vector<int64_t>{4}));
+  EXPECT_GT(scale.min().item<float>(), 1.2f);
+  EXPECT_LT(scale.max().item<float>(), 3.0f);
+  EXPECT_GT(d.at("obs_mean").toTensor().abs().max().item<float>(), 0.0f);
   EXPECT_EQ(d.at("act_dim").toInt(), 2);
   const auto state = d.at("state_dict").toGenericDict();
   EXPECT_EQ(state.at("net.0.weight").toTensor().sizes(), (std::vector<int64_t>{32, 4}));
@@ -226,7 +234,7 @@ TEST(Learner, OptionsAreChecked) {
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"target_entropy", "auto"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

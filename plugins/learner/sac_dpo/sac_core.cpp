@@ -119,10 +119,12 @@ void init_mlp(torch::nn::Sequential& net, at::Generator& gen) {
 GaussianActorImpl::GaussianActorImpl(int obs_dim, int act_dim_, int hidden, int layers, double lo, double hi)
     : act_dim(act_dim_), log_std_min(lo), log_std_max(hi) {
   net = register_module("net", make_mlp(obs_dim, 2 * act_dim, hidden, layers));
+  obs_mean = register_buffer("obs_mean", torch::zeros({obs_dim}));
+  obs_scale = register_buffer("obs_scale", torch::ones({obs_dim}));
 }
 
 std::pair<torch::Tensor, torch::Tensor> GaussianActorImpl::forward(const torch::Tensor& obs) {
-  const torch::Tensor out = net->forward(obs);
+  const torch::Tensor out = net->forward((obs - obs_mean) * obs_scale);
   torch::Tensor mu = out.narrow(-1, 0, act_dim);
   // A smooth squash into [min, max] keeps gradients alive at the bounds (a clamp would not).
   torch::Tensor log_std =
@@ -133,10 +135,12 @@ std::pair<torch::Tensor, torch::Tensor> GaussianActorImpl::forward(const torch::
 TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers) {
   q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers));
   q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers));
+  obs_mean = register_buffer("obs_mean", torch::zeros({obs_dim}));
+  obs_scale = register_buffer("obs_scale", torch::ones({obs_dim}));
 }
 
 std::pair<torch::Tensor, torch::Tensor> TwinCriticImpl::forward(const torch::Tensor& obs, const torch::Tensor& act) {
-  const torch::Tensor x = torch::cat({obs, act}, -1);
+  const torch::Tensor x = torch::cat({(obs - obs_mean) * obs_scale, act}, -1);
   return {q1->forward(x).squeeze(-1), q2->forward(x).squeeze(-1)};
 }
 
@@ -328,6 +332,14 @@ double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
   return sum / samples;
 }
 
+void Agent::set_obs_normaliser(const torch::Tensor& obs, double std_floor) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor mean = obs.mean(0);
+  const torch::Tensor scale = 1.0 / obs.std(0, /*unbiased=*/false).clamp_min(std_floor);
+  for (auto* m : {&actor->obs_mean, &expert->obs_mean, &critic->obs_mean, &critic_target->obs_mean}) m->copy_(mean);
+  for (auto* s : {&actor->obs_scale, &expert->obs_scale, &critic->obs_scale, &critic_target->obs_scale}) s->copy_(scale);
+}
+
 void Agent::actor_from_expert() {
   torch::NoGradGuard no_grad;
   const auto src = expert->parameters();
@@ -494,7 +506,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   c10::Dict<std::string, torch::Tensor> state;
   for (const auto& p : actor.named_parameters()) state.insert(p.key(), p.value().detach().clone());
   c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
-  d.insert("format", std::string("lwm-actor-1"));
+  d.insert("format", std::string("lwm-actor-2"));
   d.insert("obs_dim", static_cast<int64_t>(c.obs_dim));
   d.insert("act_dim", static_cast<int64_t>(c.act_dim));
   d.insert("hidden", static_cast<int64_t>(c.hidden));
@@ -504,6 +516,8 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("action_low", torch::from_blob(const_cast<double*>(low.data()), {low.size()}, torch::kFloat64).clone());
   d.insert("action_high", torch::from_blob(const_cast<double*>(high.data()), {high.size()}, torch::kFloat64).clone());
   d.insert("state_dict", state);
+  d.insert("obs_mean", actor.obs_mean.detach().clone());
+  d.insert("obs_scale", actor.obs_scale.detach().clone());
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   std::filesystem::path tmp = file;
@@ -522,13 +536,15 @@ GaussianActor import_actor(const std::filesystem::path& file) {
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const c10::IValue v = torch::pickle_load(bytes);
   const auto d = v.toGenericDict();
-  if (d.at("format").toStringRef() != "lwm-actor-1") throw Error(file.string() + " is not an lwm actor");
+  if (d.at("format").toStringRef() != "lwm-actor-2") throw Error(file.string() + " is not an lwm actor (lwm-actor-2)");
   GaussianActor actor(static_cast<int>(d.at("obs_dim").toInt()), static_cast<int>(d.at("act_dim").toInt()),
                       static_cast<int>(d.at("hidden").toInt()), static_cast<int>(d.at("layers").toInt()),
                       d.at("log_std_min").toDouble(), d.at("log_std_max").toDouble());
   const auto state = d.at("state_dict").toGenericDict();
   torch::NoGradGuard no_grad;
   for (auto& p : actor->named_parameters()) p.value().copy_(state.at(p.key()).toTensor());
+  actor->obs_mean.copy_(d.at("obs_mean").toTensor());
+  actor->obs_scale.copy_(d.at("obs_scale").toTensor());
   return actor;
 }
 

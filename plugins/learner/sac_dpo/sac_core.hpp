@@ -68,6 +68,7 @@ struct GaussianActorImpl : torch::nn::Module {
   GaussianActorImpl(int obs_dim, int act_dim, int hidden, int layers, double log_std_min, double log_std_max);
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs);
   torch::nn::Sequential net{nullptr};
+  torch::Tensor obs_mean, obs_scale;  ///< buffers: the net sees (obs − obs_mean) · obs_scale
   int act_dim;
   double log_std_min, log_std_max;
 };
@@ -79,6 +80,7 @@ struct TwinCriticImpl : torch::nn::Module {
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs, const torch::Tensor& act);
   torch::Tensor min_q(const torch::Tensor& obs, const torch::Tensor& act);
   torch::nn::Sequential q1{nullptr}, q2{nullptr};
+  torch::Tensor obs_mean, obs_scale;  ///< buffers: the nets see (obs − obs_mean) · obs_scale
 };
 TORCH_MODULE(TwinCritic);
 
@@ -163,6 +165,9 @@ class Agent {
   /// The actor starts as a copy of the expert: the same μ; its log σ maps the same raw output
   /// through the actor's own bounds.
   void actor_from_expert();
+  /// Every network (actor, expert, critics) standardises its observations by the mean and
+  /// standard deviation (at least `std_floor`) of the rows of `obs`, from then on.
+  void set_obs_normaliser(const torch::Tensor& obs, double std_floor);
 
   /// One critic step on `batch` (TD targets from the target critic and the current actor).
   double critic_step(const Batch& batch);
@@ -198,8 +203,9 @@ class Agent {
 /// Converts Eigen observations/actions to a float32 row tensor.
 torch::Tensor to_tensor(const Eigen::VectorXd& v);
 
-/// The actor as a plain dict for Python: {"format", "obs_dim", "act_dim", "hidden", "layers",
-/// "log_std_min", "log_std_max", "action_low", "action_high", "state_dict": {name: tensor}},
+/// The actor as a plain dict for Python: {"format": "lwm-actor-2", "obs_dim", "act_dim", "hidden",
+/// "layers", "log_std_min", "log_std_max", "action_low", "action_high", "obs_mean", "obs_scale",
+/// "state_dict": {name: tensor}} (the net's input is (obs − obs_mean) · obs_scale),
 /// written with torch::pickle_save (Python: torch.load(path)).
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
                   const Eigen::VectorXd& action_high, const std::filesystem::path& file);

@@ -58,5 +58,7 @@ LWM_PLUGIN(SacDpoLearner, "learner", "sac_dpo", "1.0.0",
            {"terminate_on_success", "bool", "true", "the learner's own and evaluation episodes end at the first success"},
            {"success_is_terminal", "bool", "false", "a success-ended step is terminal for the TD target (default: bootstrap, the task goes on after success)"},
            {"dagger", "bool", "false", "dpo/bc: the planner relabels every state the learner visits, and the expert keeps learning from D_p plus those labels (one BC step per update)"},
+           {"normalise_obs", "bool", "true", "with demonstrations: every network standardises observations by the mean and std of D_p (BC from raw observations failed on drawer-open, docs/learning.md)"},
+           {"obs_std_floor", "double", "0.01", "normalise_obs: the smallest std used (constant dimensions)"},
            {"bc_action_clip", "double", "0.995", "demonstration actions are clipped to +-this before atanh (BC targets)"},
            {"buffer_size", "int", "1000000", "replay buffer capacity (transitions)"});

@@ -274,6 +274,8 @@ LearnerOptions parse_options(const Params& p) {
   o.expert_log_std_min = p.num("expert_log_std_min");
   o.actor_from_expert = p.flag("actor_from_expert");
   o.dagger = p.flag("dagger");
+  o.normalise_obs = p.flag("normalise_obs");
+  o.obs_std_floor = p.num("obs_std_floor");
   o.terminate_on_success = p.flag("terminate_on_success");
   o.success_is_terminal = p.flag("success_is_terminal");
   o.bc_action_clip = p.num("bc_action_clip");
@@ -311,6 +313,7 @@ LearnerOptions parse_options(const Params& p) {
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
+  need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
   return o;
 }
 
@@ -323,7 +326,8 @@ std::string fingerprint(const LearnerOptions& o) {
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
-    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert << " dagger=" << o.dagger
+    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
+    << " dagger=" << o.dagger << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
   return s.str();
@@ -413,6 +417,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (planned.size() > 0 && demo_steps > 0) {
+      if (o.normalise_obs) agent.set_obs_normaliser(planned.all().obs, o.obs_std_floor);
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(planned.all(), o.bc_epochs, o.batch, o.bc_action_clip);
         if (o.actor_from_expert) agent.actor_from_expert();
