@@ -59,6 +59,6 @@ LWM_PLUGIN(SacDpoLearner, "learner", "sac_dpo", "1.0.0",
            {"success_is_terminal", "bool", "false", "a success-ended step is terminal for the TD target (default: bootstrap, the task goes on after success)"},
            {"dagger", "bool", "false", "dpo/bc: the planner relabels every state the learner visits, and the expert keeps learning from D_p plus those labels (one BC step per update)"},
            {"normalise_obs", "bool", "true", "with demonstrations: every network standardises observations by the mean and std of D_p (BC from raw observations failed on drawer-open, docs/learning.md)"},
-           {"obs_std_floor", "double", "0.01", "normalise_obs: the smallest std used (constant dimensions)"},
+           {"obs_std_floor", "double", "0.2", "normalise_obs: the smallest std used; smaller floors amplify dimensions that barely vary in D_p (0.01 and 0.05 cost reach 10-30 % after BC, docs/learning.md)"},
            {"bc_action_clip", "double", "0.995", "demonstration actions are clipped to +-this before atanh (BC targets)"},
            {"buffer_size", "int", "1000000", "replay buffer capacity (transitions)"});

@@ -41,7 +41,7 @@ struct LearnerOptions {
   /// With demonstrations: every network standardises observations by D_p's mean and standard
   /// deviation, floored at obs_std_floor.
   bool normalise_obs = true;
-  double obs_std_floor = 0.01;
+  double obs_std_floor = 0.2;
   bool terminate_on_success = true;    ///< the learner's own and evaluation episodes stop at success
   bool success_is_terminal = false;    ///< no bootstrapping after a success-ended step
   double bc_action_clip = 0.995;       ///< demonstration actions clipped to ±this before atanh
