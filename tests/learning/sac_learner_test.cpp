@@ -232,7 +232,7 @@ TEST(Learner, OptionsAreChecked) {
       {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
-      {"seed", "-1"},              {"alpha_init", "1"},         {"target_entropy", "auto"},
+      {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
       {"actor_from_expert", "true"}, {"dagger", "false"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},

@@ -112,6 +112,30 @@ TEST(EntropyCoefficient, RisesWhenEntropyIsBelowTargetAndFallsAbove) {
   }
 }
 
+TEST(EntropyCoefficient, AlphaMaxCapsARunaway) {
+  // An entropy target no policy meets: α rises at every update, up to alpha_max when it is set.
+  auto alpha_after = [](double alpha_max) {
+    AgentConfig c;
+    c.obs_dim = 4;
+    c.act_dim = 2;
+    c.hidden = 16;
+    c.method = Method::Sac;
+    c.alpha_init = 0.4;
+    c.alpha_max = alpha_max;
+    c.target_entropy = 100.0;
+    c.lr = 0.05;
+    c.seed = 5;
+    Agent agent(c);
+    ReplayBuffer buf(4, 2, 16);
+    for (int i = 0; i < 16; ++i)
+      buf.add(Eigen::VectorXd::Constant(4, 0.1 * i), Eigen::VectorXd::Zero(2), 1.0, Eigen::VectorXd::Zero(4), false);
+    for (int k = 0; k < 30; ++k) agent.update(buf.all(), nullptr, 0.0, false);
+    return agent.alpha();
+  };
+  EXPECT_GT(alpha_after(0.0), 0.6) << "uncapped, alpha runs away";
+  EXPECT_NEAR(alpha_after(0.5), 0.5, 1e-5) << "capped at alpha_max";
+}
+
 TEST(TdTarget, BootstrapsThroughTruncationNotThroughTermination) {
   const torch::Tensor r = torch::tensor({1.0f, 1.0f, 1.0f});
   const torch::Tensor nb = torch::tensor({0.0f, 1.0f, 0.0f});

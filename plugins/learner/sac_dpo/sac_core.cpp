@@ -424,6 +424,10 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   alpha_opt_->zero_grad();
   a_loss.backward();
   alpha_opt_->step();
+  if (config_.alpha_max > 0) {
+    torch::NoGradGuard no_grad;
+    log_alpha.clamp_max_(std::log(config_.alpha_max));
+  }
 
   polyak_update(*critic_target, *critic, config_.tau);
 

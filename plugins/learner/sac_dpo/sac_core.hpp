@@ -134,6 +134,7 @@ struct AgentConfig {
   int hidden = 256, layers = 2;
   double lr = 3e-4, gamma = 0.99, tau = 0.005;
   double alpha_init = 1.0;
+  double alpha_max = 0.0;       ///< > 0: the tuned α never exceeds it
   double target_entropy = 0.0;  ///< usually −act_dim
   double log_std_min = -5.0, log_std_max = 2.0;
   /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;

@@ -268,6 +268,7 @@ LearnerOptions parse_options(const Params& p) {
   o.threads = static_cast<int>(p.integer("threads"));
   o.seed = p.integer("seed");
   o.alpha_init = p.num("alpha_init");
+  o.alpha_max = p.num("alpha_max");
   o.target_entropy = p.str("target_entropy");
   o.log_std_min = p.num("log_std_min");
   o.log_std_max = p.num("log_std_max");
@@ -299,6 +300,7 @@ LearnerOptions parse_options(const Params& p) {
   need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
+  need(o.alpha_max >= 0, "alpha_max must be >= 0 (0: no cap)");
   if (o.target_entropy != "auto" && o.target_entropy != "expert") {
     std::size_t used = 0;
     bool ok = true;
@@ -325,6 +327,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
+    << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
@@ -367,6 +370,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.gamma = o.gamma;
   ac.tau = o.tau;
   ac.alpha_init = o.alpha_init;
+  ac.alpha_max = o.alpha_max;
   ac.target_entropy = o.target_entropy == "auto" || o.target_entropy == "expert" ? -static_cast<double>(act_dim)
                                                                                 : std::stod(o.target_entropy);
   ac.log_std_min = o.log_std_min;

@@ -29,6 +29,7 @@ struct LearnerOptions {
   int threads = 1;
   long seed = -1;                      ///< -1: the run seed
   double alpha_init = 1.0;
+  double alpha_max = 0.0;              ///< > 0: a cap on the tuned entropy coefficient
   /// "auto" (−dim A), "expert" (the BC expert's mean entropy on D_p; auto without demonstrations)
   /// or a number.
   std::string target_entropy = "auto";
