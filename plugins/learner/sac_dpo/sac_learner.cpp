@@ -421,14 +421,15 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (planned.size() > 0 && demo_steps > 0) {
-      if (o.normalise_obs) agent.set_obs_normaliser(planned.all().obs, o.obs_std_floor);
+      const Batch demos = planned.all();
+      if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
-        st.bc_nll = agent.train_expert(planned.all(), o.bc_epochs, o.batch, o.bc_action_clip);
+        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
         if (o.actor_from_expert) agent.actor_from_expert();
         if (o.target_entropy == "expert") {
           // π is held near π^E by the KL; an entropy target the expert cannot meet would make
           // α grow without bound and drown the reward in the soft values (docs/learning.md).
-          st.target_entropy = agent.expert_entropy(planned.all().obs, 4);
+          st.target_entropy = agent.expert_entropy(demos.obs, 4);
           agent.set_target_entropy(st.target_entropy);
         }
       }
@@ -461,7 +462,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.ep_return = 0;
       st.ep_length = 0;
       st.actions.clear();
-      if (dagger && req.oracle->begin_episode()) ++st.oracle_plans;
+      if (dagger && env.oracle->begin_episode()) ++st.oracle_plans;
     }
     Eigen::VectorXd a;
     if (st.step < o.learning_starts) {
@@ -472,11 +473,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     }
     if (dagger) {
       // The planner's action here is the label; only the state and the label are used.
-      if (const std::optional<Action> label = req.oracle->action())
+      if (const std::optional<Action> label = env.oracle->action())
         labelled.add(st.obs, env.to_unit(*label), 0.0, st.obs, true);
     }
     const StepResult r = task.step(env.to_box(a));
-    if (dagger) req.oracle->stepped();
+    if (dagger) env.oracle->stepped();
     ++st.ep_length;
     Transition t;
     t.terminated = r.terminated || r.physics_fault || (r.success && o.terminate_on_success);
