@@ -86,6 +86,78 @@ void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, d
   }
 }
 
+void polyak_update(torch::Tensor& target, const torch::Tensor& source, double tau) {
+  torch::NoGradGuard no_grad;
+  if (!target.sizes().equals(source.sizes())) throw Error("polyak_update: the tensors have different layouts");
+  if (tau >= 1.0) target.copy_(source);
+  else target.mul_(1.0 - tau).add_(source, tau);
+}
+
+torch::Tensor flatten_parameters(const std::vector<torch::Tensor>& params) {
+  torch::NoGradGuard no_grad;
+  long total = 0;
+  for (const auto& p : params) total += p.numel();
+  torch::Tensor flat = torch::empty({total}, torch::kFloat32);
+  long offset = 0;
+  for (const auto& p : params) {
+    const long n = p.numel();
+    flat.narrow(0, offset, n).copy_(p.reshape({n}));
+    const_cast<torch::Tensor&>(p).set_(flat.storage(), offset, p.sizes(), p.contiguous().strides());
+    offset += n;
+  }
+  return flat;
+}
+
+FlatAdam::FlatAdam(std::vector<torch::Tensor> params, double lr) : params_(std::move(params)), lr_(lr) {
+  flatten();
+  exp_avg_ = torch::zeros_like(value_);
+  exp_avg_sq_ = torch::zeros_like(value_);
+}
+
+void FlatAdam::flatten() {
+  value_ = flatten_parameters(params_);
+  grad_ = torch::zeros_like(value_);
+  long offset = 0;
+  for (auto& p : params_) {
+    const long n = p.numel();
+    p.mutable_grad() = grad_.narrow(0, offset, n).view(p.sizes());
+    offset += n;
+  }
+}
+
+void FlatAdam::zero_grad() { grad_.zero_(); }
+
+void FlatAdam::step() {
+  torch::NoGradGuard no_grad;
+  constexpr double beta1 = 0.9, beta2 = 0.999, eps = 1e-8;
+  ++steps_;
+  const double bias_correction1 = 1.0 - std::pow(beta1, static_cast<double>(steps_));
+  const double bias_correction2 = 1.0 - std::pow(beta2, static_cast<double>(steps_));
+  exp_avg_.mul_(beta1).add_(grad_, 1.0 - beta1);
+  exp_avg_sq_.mul_(beta2).addcmul_(grad_, grad_, 1.0 - beta2);
+  const torch::Tensor denom = (exp_avg_sq_.sqrt() / std::sqrt(bias_correction2)).add_(eps);
+  value_.addcdiv_(exp_avg_, denom, -lr_ / bias_correction1);
+}
+
+void FlatAdam::save(torch::serialize::OutputArchive& ar) const {
+  ar.write("steps", c10::IValue(steps_));
+  ar.write("exp_avg", exp_avg_, true);
+  ar.write("exp_avg_sq", exp_avg_sq_, true);
+}
+
+void FlatAdam::load(torch::serialize::InputArchive& ar) {
+  c10::IValue v;
+  ar.read("steps", v);
+  steps_ = v.toInt();
+  torch::Tensor m, s;
+  ar.read("exp_avg", m, true);
+  ar.read("exp_avg_sq", s, true);
+  if (!m.sizes().equals(exp_avg_.sizes()) || !s.sizes().equals(exp_avg_sq_.sizes()))
+    throw Error("checkpoint: an optimiser's state has another size than its parameters");
+  exp_avg_.copy_(m);
+  exp_avg_sq_.copy_(s);
+}
+
 bool bootstraps(const Transition& t, bool success_is_terminal) {
   if (!t.terminated) return true;
   return t.success && !success_is_terminal;
@@ -98,7 +170,7 @@ torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers) {
   int width = in;
   for (int l = 0; l < layers; ++l) {
     net->push_back(torch::nn::Linear(width, hidden));
-    net->push_back(torch::nn::ReLU());
+    net->push_back(torch::nn::ReLU(torch::nn::ReLUOptions().inplace(true)));
     width = hidden;
   }
   net->push_back(torch::nn::Linear(width, out));
@@ -280,12 +352,12 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   init_mlp(critic->q2, gen);
   polyak_update(*critic_target, *critic, 1.0);
   for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
+  critic_target_flat_ = flatten_parameters(critic_target->parameters());
   log_alpha = torch::full({1}, std::log(c.alpha_init)).set_requires_grad(true);
-  actor_opt_ = std::make_unique<torch::optim::Adam>(actor->parameters(), torch::optim::AdamOptions(c.lr));
-  critic_opt_ = std::make_unique<torch::optim::Adam>(critic->parameters(), torch::optim::AdamOptions(c.lr));
-  alpha_opt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha},
-                                                    torch::optim::AdamOptions(c.lr));
-  expert_opt_ = std::make_unique<torch::optim::Adam>(expert->parameters(), torch::optim::AdamOptions(c.lr));
+  actor_opt_ = std::make_unique<FlatAdam>(actor->parameters(), c.lr);
+  critic_opt_ = std::make_unique<FlatAdam>(critic->parameters(), c.lr);
+  alpha_opt_ = std::make_unique<FlatAdam>(std::vector<torch::Tensor>{log_alpha}, c.lr);
+  expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), c.lr);
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
@@ -294,7 +366,7 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
   const long n = demos.size();
   if (n == 0 || epochs <= 0) return 0.0;
   const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
-  torch::optim::Adam& opt = *expert_opt_;
+  FlatAdam& opt = *expert_opt_;
   double last = 0.0;
   for (int e = 0; e < epochs; ++e) {
     const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
@@ -429,7 +501,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
     log_alpha.clamp_max_(std::log(config_.alpha_max));
   }
 
-  polyak_update(*critic_target, *critic, config_.tau);
+  polyak_update(critic_target_flat_, critic_opt_->flat(), config_.tau);
 
   st.actor_loss = loss.item<double>();
   st.alpha = alpha.item<double>();
@@ -456,7 +528,7 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
     m.save(sub);
     ar.write(key, sub);
   };
-  auto optimizer = [&](const char* key, torch::optim::Optimizer& o) {
+  auto optimizer = [&](const char* key, const FlatAdam& o) {
     torch::serialize::OutputArchive sub;
     o.save(sub);
     ar.write(key, sub);
@@ -479,7 +551,7 @@ void Agent::load(torch::serialize::InputArchive& ar) {
     ar.read(key, sub);
     m.load(sub);
   };
-  auto optimizer = [&](const char* key, torch::optim::Optimizer& o) {
+  auto optimizer = [&](const char* key, FlatAdam& o) {
     torch::serialize::InputArchive sub;
     ar.read(key, sub);
     o.load(sub);
@@ -489,6 +561,9 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   module("critic", *critic);
   module("critic_target", *critic_target);
   for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
+  // Module::load gave every parameter a new storage: gather them into flat buffers again.
+  critic_target_flat_ = flatten_parameters(critic_target->parameters());
+  for (FlatAdam* o : {actor_opt_.get(), critic_opt_.get(), expert_opt_.get()}) o->flatten();
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);

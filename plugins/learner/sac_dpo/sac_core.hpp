@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace lwm::sac {
 
@@ -48,6 +49,35 @@ torch::Tensor td_target(const torch::Tensor& reward, const torch::Tensor& no_boo
 torch::Tensor alpha_loss(const torch::Tensor& log_alpha, const torch::Tensor& log_prob, double target_entropy);
 /// target ← (1 − τ)·target + τ·source, parameter by parameter (the modules share a layout).
 void polyak_update(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+/// The same on two flat parameter tensors (flatten_parameters) of one layout: two ops in all.
+void polyak_update(torch::Tensor& target, const torch::Tensor& source, double tau);
+
+/// Makes every tensor of `params` a view of one new contiguous float32 tensor (their values kept)
+/// and returns it, so that element-wise work over all of them is one op. Module::load replaces a
+/// parameter's storage; flatten again after it.
+torch::Tensor flatten_parameters(const std::vector<torch::Tensor>& params);
+
+/// Adam with PyTorch's defaults (β 0.9 and 0.999, ε 1e-8, no weight decay) and the arithmetic of
+/// torch::optim::Adam, run over flattened parameters: their gradients are views of one buffer
+/// too, so a step is 8 ops whatever the number of parameter tensors (torch::optim::Adam runs 8
+/// per tensor, plus 2 per tensor to zero the gradients).
+class FlatAdam {
+ public:
+  FlatAdam(std::vector<torch::Tensor> params, double lr);
+  void zero_grad();
+  void step();
+  /// Flattens the parameters again (after Module::load replaced their storage).
+  void flatten();
+  const torch::Tensor& flat() const { return value_; }
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
+
+ private:
+  std::vector<torch::Tensor> params_;
+  torch::Tensor value_, grad_, exp_avg_, exp_avg_sq_;
+  double lr_;
+  std::int64_t steps_ = 0;
+};
 
 /// Whether the TD target of a recorded transition bootstraps from its next observation: a
 /// horizon cut does; a task termination or a physics fault does not; an episode ended by the
@@ -198,7 +228,8 @@ class Agent {
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi, bool gated,
                             double& active);
   AgentConfig config_;
-  std::unique_ptr<torch::optim::Adam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
+  std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
+  torch::Tensor critic_target_flat_;
 };
 
 /// Converts Eigen observations/actions to a float32 row tensor.

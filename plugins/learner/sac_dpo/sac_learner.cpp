@@ -20,7 +20,7 @@ namespace {
 // the fixed evaluation set, both functions of the run seed only.
 constexpr int kTrainSeedBase = 1000000;
 constexpr int kEvalSeedBase = 2000000;
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-2";
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-3";
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {
