@@ -240,6 +240,11 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v) {
 
 // ---- replay buffers ----
 
+Batch concat(const Batch& a, const Batch& b) {
+  return {torch::cat({a.obs, b.obs}), torch::cat({a.act, b.act}), torch::cat({a.reward, b.reward}),
+          torch::cat({a.next_obs, b.next_obs}), torch::cat({a.no_bootstrap, b.no_bootstrap})};
+}
+
 ReplayBuffer::ReplayBuffer(int obs_dim, int act_dim, long capacity)
     : obs_dim_(obs_dim), act_dim_(act_dim), capacity_(capacity) {
   if (capacity < 1) throw Error("replay buffer: capacity must be at least 1");

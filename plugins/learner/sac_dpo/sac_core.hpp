@@ -130,6 +130,9 @@ struct Batch {
   long size() const { return obs.defined() ? obs.size(0) : 0; }
 };
 
+/// The rows of `a` followed by those of `b`.
+Batch concat(const Batch& a, const Batch& b);
+
 /// A ring buffer of transitions in preallocated float32 tensors.
 class ReplayBuffer {
  public:

@@ -20,6 +20,7 @@ namespace {
 // the fixed evaluation set, both functions of the run seed only.
 constexpr int kTrainSeedBase = 1000000;
 constexpr int kEvalSeedBase = 2000000;
+constexpr int kNoisyDemoSeedBase = 3000000;
 constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-3";
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
@@ -59,6 +60,7 @@ struct LoopState {
   double bc_nll = 0, warmup_loss = 0;
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
+  long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -158,6 +160,8 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("warmup_updates", st.warmup_updates);
   real("expert_nll", st.expert_nll);
   integer("oracle_plans", st.oracle_plans);
+  integer("noisy_demo_steps", st.noisy_demo_steps);
+  integer("noisy_labels", st.noisy_labels);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -220,6 +224,8 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.warmup_updates = integer("warmup_updates");
   st.expert_nll = real("expert_nll");
   st.oracle_plans = integer("oracle_plans");
+  st.noisy_demo_steps = integer("noisy_demo_steps");
+  st.noisy_labels = integer("noisy_labels");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -235,6 +241,46 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
     const Eigen::VectorXd r = row(t, i);
     st.curve.push_back({static_cast<long>(r[0]), r[1], r[2], r[3]});
   }
+}
+
+/// Noise-injected demonstrations: `episodes` episodes (at most `max_steps` steps in all) in which
+/// the planner drives with N(0, noise²) added to its normalised actions. Every executed transition
+/// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
+/// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
+/// Returns the environment steps used.
+long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
+                          double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          ReplayBuffer& labels) {
+  long steps = 0;
+  for (int e = 0; e < episodes && steps < max_steps; ++e) {
+    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + e));
+    if (!oracle.begin_episode()) continue;
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
+    bool success = false;
+    for (long len = 1; steps < max_steps; ++len) {
+      const std::optional<Action> clean = oracle.action();
+      if (!clean) break;
+      const Eigen::VectorXd label = env.to_unit(*clean);
+      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
+      const Eigen::VectorXd a =
+          (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
+      const StepResult r = env.task.step(env.to_box(a));
+      oracle.stepped();
+      ++steps;
+      Transition t;
+      t.terminated = r.terminated || r.physics_fault || (r.success && env.terminate_on_success);
+      t.truncated = r.truncated || (env.horizon > 0 && len >= env.horizon);
+      t.success = r.success;
+      replay.add(obs, a, r.reward, r.obs, !bootstraps(t, success_is_terminal));
+      labelled.emplace_back(obs, label);
+      obs = r.obs;
+      success = success || r.success;
+      if (env.ends(r, len)) break;
+    }
+    if (success)
+      for (const auto& [o, l] : labelled) labels.add(o, l, 0.0, o, true);
+  }
+  return steps;
 }
 
 std::string number(double v) {
@@ -275,6 +321,8 @@ LearnerOptions parse_options(const Params& p) {
   o.expert_log_std_min = p.num("expert_log_std_min");
   o.actor_from_expert = p.flag("actor_from_expert");
   o.dagger = p.flag("dagger");
+  o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
+  o.demo_noise = p.num("demo_noise");
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
   o.terminate_on_success = p.flag("terminate_on_success");
@@ -316,6 +364,7 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
+  need(o.noisy_demos >= 0 && o.demo_noise >= 0, "noisy_demos and demo_noise must be >= 0");
   return o;
 }
 
@@ -330,7 +379,8 @@ std::string fingerprint(const LearnerOptions& o) {
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
-    << " dagger=" << o.dagger << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
+    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " demo_noise=" << number(o.demo_noise)
+    << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
   return s.str();
@@ -385,6 +435,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   if (dagger) env.oracle = req.oracle.get();
   ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
+  const bool noisy = o.noisy_demos > 0 && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
+  ReplayBuffer noisy_labels(obs_dim, act_dim, noisy ? std::max(1L, learner_budget) : 1);
 
   std::ostringstream fps;
   fps << fingerprint(o) << " task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
@@ -420,8 +472,14 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         replay.add(t.obs, a, t.reward, t.next_obs, nb);
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
+    if (noisy) {
+      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.demo_noise, learner_budget,
+                                     o.success_is_terminal, replay, noisy_labels);
+      st.noisy_demo_steps = st.step;
+      st.noisy_labels = noisy_labels.size();
+    }
     if (planned.size() > 0 && demo_steps > 0) {
-      const Batch demos = planned.all();
+      const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
@@ -440,7 +498,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         ++st.warmup_updates;
       }
     }
-    st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, req.used));
+    st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, req.used + st.step));
   }
 
   const long every = o.progress_every > 0 ? o.progress_every : std::max(1L, learner_budget / 200);
@@ -549,6 +607,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["labelled_states"] = static_cast<double>(labelled.size() - demo_steps);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);
     res.stats["expert_nll"] = st.expert_nll;
+  }
+  if (noisy) {
+    res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
+    res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
   }
   if (method == Method::Sac) {
     res.stats.erase("kl");

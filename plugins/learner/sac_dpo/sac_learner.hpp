@@ -39,6 +39,12 @@ struct LearnerOptions {
   /// dpo/bc with a planner oracle: the planner labels every state the learner visits (DAgger), and
   /// π^E takes one BC step on D_p plus the labels per update.
   bool dagger = false;
+  /// dpo/bc with a planner oracle: before BC, this many extra episodes in which the planner drives
+  /// with Gaussian noise (std demo_noise, in the normalised action box) on its actions. Their
+  /// states, labelled with the planner's clean action there, join D_p for BC (noise-injected
+  /// demonstrations, as DART does); their steps count against the budget.
+  int noisy_demos = 0;
+  double demo_noise = 0.3;
   /// With demonstrations: every network standardises observations by D_p's mean and standard
   /// deviation, floored at obs_std_floor.
   bool normalise_obs = true;
