@@ -30,12 +30,14 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// "sac", "dpo", "bc", or "dpo-dagger" (dpo with the point task's oracle relabelling).
+/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
+/// "dpo-noisy" (dpo with noise-injected oracle demonstrations).
 LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
+  if (variant == "dpo-noisy") o.noisy_demos = 3;
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;
@@ -75,11 +77,11 @@ class Resume : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   const LearnerOptions o = small(GetParam());
-  // With dagger, every request gets an oracle on its own task.
+  // With dagger or noisy demonstrations, every request gets an oracle on its own task.
   std::vector<std::shared_ptr<lwm::test::PointOracle>> oracles;
   auto request = [&](lwm::test::PointTask& task, std::vector<lwm::EpisodeTransitions> demos, const fs::path& dir) {
     lwm::LearnRequest r = ::request(task, std::move(demos), dir);
-    if (o.dagger) r.oracle = oracles.emplace_back(std::make_shared<lwm::test::PointOracle>(task));
+    if (o.dagger || o.noisy_demos > 0) r.oracle = oracles.emplace_back(std::make_shared<lwm::test::PointOracle>(task));
     return r;
   };
   lwm::test::PointTask demo_task;
@@ -134,12 +136,13 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
     // The oracle followed every episode, also across evaluations and the resume.
     for (const auto& oracle : oracles) EXPECT_EQ(oracle->out_of_step, 0);
   }
+  if (o.noisy_demos > 0) EXPECT_GT(whole.stats.at("noisy_demo_steps"), 0.0);
   expect_same_actor(resumed.policy_file, whole.policy_file);
   fs::remove_all(whole_dir);
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger"),
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -203,6 +206,34 @@ TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   EXPECT_TRUE(torch::equal(mu_a, mu_b));
   EXPECT_TRUE(torch::equal(ls_a, ls_b));
   fs::remove_all(dir);
+}
+
+TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget) {
+  auto run = [](double noise) {
+    LearnerOptions o = small("dpo-noisy");
+    o.noisy_demos = 4;
+    o.demo_noise = noise;
+    o.checkpoint_every = 0;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("noisy"));
+    auto oracle = std::make_shared<lwm::test::PointOracle>(task);
+    r.oracle = oracle;
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    EXPECT_EQ(oracle->begins, 4) << "one plan per noisy episode; the learner's own episodes need none";
+    EXPECT_EQ(oracle->out_of_step, 0);
+    EXPECT_EQ(res.env_steps, r.budget);  // the noisy episodes' steps came out of the budget
+    fs::remove_all(r.checkpoint_dir);
+    return res;
+  };
+  const lwm::LearnResult mild = run(0.2);
+  const double steps = mild.stats.at("noisy_demo_steps"), labels = mild.stats.at("noisy_labels");
+  EXPECT_GT(steps, 4.0);
+  EXPECT_EQ(labels, steps) << "the expert reaches the goal through mild noise: every state is kept";
+  EXPECT_EQ(run(0.2).stats, mild.stats);  // deterministic
+  // Under noise that swamps the expert's action, episodes fail, and their labels are dropped.
+  const lwm::LearnResult wild = run(20.0);
+  EXPECT_LT(wild.stats.at("noisy_labels"), wild.stats.at("noisy_demo_steps"));
 }
 
 TEST(Learner, RefusesToResumeUnderAnotherConfiguration) {
