@@ -5,12 +5,15 @@
      run.budget (demonstration steps count against it). The entropy target is the expert's own
      entropy: with -dim(A) the KL and the entropy bonus pull against each other and alpha runs away
      (docs/learning.md). 20 demonstrations: with 10, BC alone reached 90-100 % on reach, with
-     20 100 % on three seeds (docs/learning.md). -->
+     20 100 % on three seeds (docs/learning.md). 40 more planner episodes with noise (std 0.1) on
+     the planner's actions, labelled with its clean actions, join the expert's data (DART-style):
+     BC alone on push went from 5 % to 90 % (docs/learning.md). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
   <codespace plugin="lua"/>
   <upsample plugin="linear" max_step="0.01"/>
   <action plugin="newton"/>
-  <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"/>
+  <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
+           noisy_demos="40" demo_noise="0.1"/>
 </pipeline>
