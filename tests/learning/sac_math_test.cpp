@@ -92,6 +92,33 @@ TEST(Polyak, MovesTargetTowardsSourceByTau) {
   EXPECT_THROW(polyak_update(*a, *c, 0.5), lwm::Error);
 }
 
+TEST(FlatAdam, StepsExactlyAsTorchAdamAndKeepsTheModulesParametersLive) {
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(3);
+  torch::nn::Sequential a = make_mlp(5, 2, 16, 2), b = make_mlp(5, 2, 16, 2);
+  init_mlp(a, gen);
+  polyak_update(*b, *a, 1.0);
+  torch::optim::Adam reference(a->parameters(), torch::optim::AdamOptions(1e-2));
+  FlatAdam flat(b->parameters(), 1e-2);
+  EXPECT_EQ(flat.flat().numel(), (5 * 16 + 16) + (16 * 16 + 16) + (16 * 2 + 2));
+  const torch::Tensor x = torch::randn({32, 5}, gen), y = torch::randn({32, 2}, gen);
+  for (int step = 0; step < 25; ++step) {
+    reference.zero_grad();
+    torch::mse_loss(a->forward(x), y).backward();
+    reference.step();
+    flat.zero_grad();
+    torch::mse_loss(b->forward(x), y).backward();
+    flat.step();
+  }
+  const auto pa = a->parameters(), pb = b->parameters();
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << "parameter " << i;
+  // The module's parameters are views of the flat tensor: a change through one is seen by the other.
+  {
+    torch::NoGradGuard g;
+    flat.flat().zero_();
+  }
+  for (const auto& p : b->parameters()) EXPECT_EQ(p.abs().sum().item<double>(), 0.0);
+}
+
 TEST(EntropyCoefficient, RisesWhenEntropyIsBelowTargetAndFallsAbove) {
   const double target = -2.0;  // −dim A for two action dimensions
   for (double entropy : {-5.0, 1.0}) {
