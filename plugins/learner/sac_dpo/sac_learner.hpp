@@ -44,7 +44,7 @@ struct LearnerOptions {
   /// states, labelled with the planner's clean action there, join D_p for BC (noise-injected
   /// demonstrations, as DART does); their steps count against the budget.
   int noisy_demos = 0;
-  double demo_noise = 0.3;
+  double demo_noise = 0.1;
   /// With demonstrations: every network standardises observations by D_p's mean and standard
   /// deviation, floored at obs_std_floor.
   bool normalise_obs = true;
