@@ -38,6 +38,15 @@ struct Env {
     Eigen::VectorXd y = (2.0 * a - low - high).cwiseQuotient(high - low);
     return y.cwiseMax(-1.0).cwiseMin(1.0);
   }
+  /// How a step that made an episode `length` long is recorded: an end by success (with
+  /// terminate_on_success) or a physics fault terminates it, the horizon truncates it.
+  Transition recorded(const StepResult& r, long length) const {
+    Transition t;
+    t.terminated = r.terminated || r.physics_fault || (r.success && terminate_on_success);
+    t.truncated = r.truncated || (horizon > 0 && length >= horizon);
+    t.success = r.success;
+    return t;
+  }
   bool ends(const StepResult& r, long length) const {
     return r.terminated || r.truncated || r.physics_fault || (horizon > 0 && length >= horizon) ||
            (r.success && terminate_on_success);
@@ -267,11 +276,7 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
-      Transition t;
-      t.terminated = r.terminated || r.physics_fault || (r.success && env.terminate_on_success);
-      t.truncated = r.truncated || (env.horizon > 0 && len >= env.horizon);
-      t.success = r.success;
-      replay.add(obs, a, r.reward, r.obs, !bootstraps(t, success_is_terminal));
+      replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
       labelled.emplace_back(obs, label);
       obs = r.obs;
       success = success || r.success;
@@ -537,11 +542,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     const StepResult r = task.step(env.to_box(a));
     if (dagger) env.oracle->stepped();
     ++st.ep_length;
-    Transition t;
-    t.terminated = r.terminated || r.physics_fault || (r.success && o.terminate_on_success);
-    t.truncated = r.truncated || (env.horizon > 0 && st.ep_length >= env.horizon);
-    t.success = r.success;
-    replay.add(st.obs, a, r.reward, r.obs, !bootstraps(t, o.success_is_terminal));
+    replay.add(st.obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
     st.actions.push_back(a);
     st.obs = r.obs;
     st.ep_return += r.reward;
