@@ -114,6 +114,25 @@ std::string write_report(const fs::path& folder, const std::vector<ReportRow>& r
         << r.return_std << "," << r.llm_calls << "," << r.cache_hits << "," << r.replans << "," << r.wall_s
         << "\n";
   }
+  // Mean over tasks (each task's mean over seeds weighs the same), per family and over all.
+  std::map<std::pair<std::string, std::string>, std::vector<const ReportRow*>> by_family;
+  for (const auto& r : rows) {
+    by_family[{r.task.substr(0, r.task.find('/')), r.pipeline}].push_back(&r);
+    by_family[{"all", r.pipeline}].push_back(&r);
+  }
+  md << "\n| family | pipeline | tasks | success, mean over tasks | mean length, mean over tasks |\n";
+  md << "|---|---|---|---|---|\n";
+  for (const auto& [key, group] : by_family) {
+    double success = 0, length = 0;
+    for (const ReportRow* r : group) {
+      success += r->success_mean;
+      length += r->length_mean;
+    }
+    const double n = static_cast<double>(group.size());
+    md.precision(1);
+    md << "| " << key.first << " | " << key.second << " | " << group.size() << " | " << 100 * success / n << " % | "
+       << length / n << " |\n";
+  }
   write_file_atomically(folder / "report.md", md.str());
   write_file_atomically(folder / "report.csv", csv.str());
   return md.str();

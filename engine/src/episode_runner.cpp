@@ -98,6 +98,11 @@ class RunnerOracle final : public PlannerOracle {
       steps_on_ = 0;
     }
   }
+  std::vector<Vec3> planned() const override {
+    std::vector<Vec3> out;
+    for (const auto& w : subs_) out.push_back(w.ee);
+    return out;
+  }
 
  private:
   Task& task_;

@@ -178,9 +178,17 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                        {"success_rate", c.success_rate},
                        {"mean_return", c.mean_return},
                        {"mean_length", c.mean_length}});
+    json traces = json::array();
+    for (const auto& t : l.traces)
+      traces.push_back({{"seed", t.seed},
+                        {"success", t.success},
+                        {"path", path(t.path)},
+                        {"planned", path(t.planned)},
+                        {"planner_path", path(t.planner_path)},
+                        {"planner_success", t.planner_success}});
     j["learning"] = {{"ok", l.ok},           {"error", l.error},     {"env_steps", l.env_steps},
                      {"updates", l.updates}, {"curve", curve},       {"policy_file", l.policy_file.string()},
-                     {"stats", l.stats}};
+                     {"stats", l.stats},     {"traces", traces}};
   }
   j["summary"] = {{"episodes", s.episodes},
                   {"successes", s.successes},

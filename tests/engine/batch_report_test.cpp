@@ -1,6 +1,7 @@
 // lwm report's aggregation: seeds of one (task, pipeline) merged into mean ± sample std, a
 // learning unit reported by its last evaluation, the replanner's LLM calls and cache hits added to
-// the first program's, failed units counted, and a failed unit that a rerun completed not counted.
+// the first program's, failed units counted, and a failed unit that a rerun completed not counted;
+// the Markdown's means over tasks per family.
 #include <lwm/batch.hpp>
 
 #include <gtest/gtest.h>
@@ -70,7 +71,13 @@ TEST(BatchReport, MergesSeedsAddsReplannerCallsAndReportsLearnersByTheirLastEval
   EXPECT_DOUBLE_EQ(dpo.success_mean, 0.9);  // the last evaluation, not the planner's episodes
   EXPECT_DOUBLE_EQ(dpo.length_mean, 30);
 
-  const std::string md = lwm::write_report(dir, rows);
-  EXPECT_NE(md.find("metaworld/reach"), std::string::npos);
+  // A second task: the means over tasks weigh each task's mean the same.
+  write(dir / "b/lwm/seed-0/result.json", planner_result("metaworld/push", 0.25, 50, 1, 0, 0));
+  write(dir / "c/lwm/seed-0/result.json", planner_result("maze/paper", 1.0, 10, 1, 0, 0));
+  const std::string md = lwm::write_report(dir, lwm::collect_report(dir));
+  EXPECT_NE(md.find("| metaworld/reach | lwm | 3 | 75.0 ± 25.0 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("| metaworld | lwm | 2 | 50.0 % | 40.0 |"), std::string::npos) << md;  // (75 + 25) / 2
+  EXPECT_NE(md.find("| all | lwm | 3 | 66.7 % | 30.0 |"), std::string::npos) << md;        // (75 + 25 + 100) / 3
+  EXPECT_NE(md.find("| metaworld | lwm-dpo | 1 | 90.0 % | 30.0 |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(dir / "report.csv"));
 }

@@ -40,7 +40,13 @@ class PointTask : public Task, public ActionModel {
     r.truncated = t_ >= spec_.horizon;
     return r;
   }
-  State state() const override { return State{}; }
+  /// ee = (x, y, 0) of the point, obj = the goal.
+  State state() const override {
+    State s;
+    s.ee = Vec3(p_.x(), p_.y(), 0.0);
+    s.obj = Vec3(g_.x(), g_.y(), 0.0);
+    return s;
+  }
   const ActionModel& action_model() const override { return *this; }
   int dim() const override { return 2; }
   Vec3 predict_tcp(const Action&) const override { return Vec3::Zero(); }
@@ -93,6 +99,7 @@ class PointOracle final : public PlannerOracle {
   bool begin_episode() override {
     ++begins;
     steps_ = 0;
+    plan_ = {task_.state().ee, task_.state().obj};
     return true;
   }
   std::optional<Action> action() override {
@@ -100,10 +107,13 @@ class PointOracle final : public PlannerOracle {
     return task_.expert_action() * (steps_ < 5 ? 0.5 : 1.0);
   }
   void stepped() override { ++steps_; }
+  /// Two sub-states: the start and the goal.
+  std::vector<Vec3> planned() const override { return plan_; }
 
  private:
   const PointTask& task_;
   int steps_ = 0;
+  std::vector<Vec3> plan_;
 };
 
 }  // namespace lwm::test

@@ -128,6 +128,11 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   }
   EXPECT_EQ(resumed.stats, whole.stats);
   EXPECT_EQ(resumed.stats.at("replay_mismatches"), 0.0);
+  ASSERT_EQ(resumed.traces.size(), whole.traces.size());
+  for (std::size_t i = 0; i < whole.traces.size(); ++i) {
+    EXPECT_EQ(resumed.traces[i].path, whole.traces[i].path);
+    EXPECT_EQ(resumed.traces[i].planner_path, whole.traces[i].planner_path);
+  }
   if (o.dagger) {
     // Every learner step was labelled, and every training episode had a plan.
     EXPECT_EQ(whole.stats.at("labelled_states"), static_cast<double>(whole.env_steps - again.used));
@@ -136,7 +141,9 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
     // The oracle followed every episode, also across evaluations and the resume.
     for (const auto& oracle : oracles) EXPECT_EQ(oracle->out_of_step, 0);
   }
-  if (o.noisy_demos > 0) EXPECT_GT(whole.stats.at("noisy_demo_steps"), 0.0);
+  if (o.noisy_demos > 0) {
+    EXPECT_GT(whole.stats.at("noisy_demo_steps"), 0.0);
+  }
   expect_same_actor(resumed.policy_file, whole.policy_file);
   fs::remove_all(whole_dir);
   fs::remove_all(broken_dir);
@@ -220,7 +227,8 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
     r.oracle = oracle;
     const lwm::LearnResult res = learn(o, r);
     EXPECT_TRUE(res.ok) << res.error;
-    EXPECT_EQ(oracle->begins, 4) << "one plan per noisy episode; the learner's own episodes need none";
+    EXPECT_EQ(oracle->begins, 4 + o.trace_episodes)
+        << "one plan per noisy episode and per traced episode; the learner's own episodes need none";
     EXPECT_EQ(oracle->out_of_step, 0);
     EXPECT_EQ(res.env_steps, r.budget);  // the noisy episodes' steps came out of the budget
     fs::remove_all(r.checkpoint_dir);
@@ -234,6 +242,46 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
   // Under noise that swamps the expert's action, episodes fail, and their labels are dropped.
   const lwm::LearnResult wild = run(20.0);
   EXPECT_LT(wild.stats.at("noisy_labels"), wild.stats.at("noisy_demo_steps"));
+}
+
+TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
+  LearnerOptions o = small("dpo");
+  o.trace_episodes = 2;
+  o.checkpoint_every = 0;
+  lwm::test::PointTask demo_task, task;
+  lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("traces"));
+  r.oracle = std::make_shared<lwm::test::PointOracle>(task);
+  const lwm::LearnResult res = learn(o, r);
+  ASSERT_TRUE(res.ok) << res.error;
+  ASSERT_EQ(res.traces.size(), 2u);
+  EXPECT_NE(res.traces[0].seed, res.traces[1].seed);
+  for (const lwm::PolicyTrace& t : res.traces) {
+    // One point per step after the reset's, from one start: the planner's plan, its run and the policy's.
+    ASSERT_GE(t.path.size(), 2u);
+    ASSERT_EQ(t.planned.size(), 2u);
+    ASSERT_GE(t.planner_path.size(), 2u);
+    EXPECT_EQ(t.path.front(), t.planned.front());
+    EXPECT_EQ(t.planner_path.front(), t.planned.front());
+    EXPECT_LE(static_cast<int>(t.path.size()) - 1, task.spec().horizon);
+    // The scripted expert reaches its goal (the plan's last sub-state) and the episode stops there.
+    EXPECT_TRUE(t.planner_success);
+    EXPECT_LT((t.planner_path.back() - t.planned.back()).norm(), 0.1);
+    EXPECT_EQ(t.success, (t.path.back() - t.planned.back()).norm() < 0.1);
+  }
+  // Without a planner there is only the policy's path.
+  lwm::test::PointTask bare;
+  o = small("sac");
+  o.checkpoint_every = 0;
+  lwm::LearnRequest s = request(bare, {}, fresh_dir("traces-sac"));
+  s.budget = 80;
+  const lwm::LearnResult sac = learn(o, s);
+  ASSERT_TRUE(sac.ok) << sac.error;
+  ASSERT_EQ(sac.traces.size(), 1u);
+  EXPECT_FALSE(sac.traces[0].path.empty());
+  EXPECT_TRUE(sac.traces[0].planned.empty());
+  EXPECT_TRUE(sac.traces[0].planner_path.empty());
+  fs::remove_all(r.checkpoint_dir);
+  fs::remove_all(s.checkpoint_dir);
 }
 
 TEST(Learner, RefusesToResumeUnderAnotherConfiguration) {
@@ -265,7 +313,7 @@ TEST(Learner, OptionsAreChecked) {
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"demo_noise_gripper", "-1"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

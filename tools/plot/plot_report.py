@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Figures for a batch folder written by `lwm batch` / `lwm report`:
-success per task and pipeline grouped by family (the paper's Fig. 3), and, where units have a
-learner, learning curves (success and episode length) with a band over seeds (Fig. 5/6)."""
+success per task and pipeline grouped by family (the paper's Fig. 3: success.png), mean return
+and length of the planner against LWM-DPO (Fig. 6a: reward-length.png), and, where units have a
+learner, learning curves with a band over seeds (Fig. 6b: curves.png) and the x-z paths of the
+planner and the learned policies from one start (Fig. 4/5: paths.png)."""
 import csv
 import glob
 import json
@@ -13,49 +15,147 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+
+def grid(n, columns):
+    """(rows, columns) of a grid for n panels at most `columns` wide."""
+    c = max(1, min(n, columns))
+    return (n + c - 1) // c, c
 
 
 def success_figure(folder, rows):
-    tasks = sorted({r["task"] for r in rows}, key=lambda t: (t.split("/")[0], t))
+    """Success after the budget per task and pipeline, one row of bars per family, with the
+    family's mean over its tasks at the right (the paper's Fig. 3)."""
     pipelines = sorted({r["pipeline"] for r in rows})
+    colors = {p: f"C{i}" for i, p in enumerate(pipelines)}
     by = {(r["task"], r["pipeline"]): r for r in rows}
+    order = {"metaworld": 0, "robosuite": 1, "kitchen": 2}  # the paper's order; other families after
+    families = sorted({r["task"].split("/")[0] for r in rows}, key=lambda f: (order.get(f, 3), f))
+    widest = max(len({r["task"] for r in rows if r["task"].startswith(f + "/")}) for f in families)
+    fig, axes = plt.subplots(len(families), 1, figsize=(max(7, 0.75 * (widest + 1) * max(1, len(pipelines)) / 2 + 2),
+                                                         3.3 * len(families)), squeeze=False)
     width = 0.8 / max(1, len(pipelines))
-    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(tasks) * max(1, len(pipelines)) + 2), 4.5))
-    for k, p in enumerate(pipelines):
-        xs, ys, es = [], [], []
-        for i, t in enumerate(tasks):
-            r = by.get((t, p))
-            if r is None:
-                continue
-            xs.append(i + (k - (len(pipelines) - 1) / 2) * width)
-            ys.append(100 * float(r["success_mean"]))
-            es.append(100 * float(r["success_std"]))
-        ax.bar(xs, ys, width, yerr=es, capsize=2, label=p)
-    families = [t.split("/")[0] for t in tasks]
-    for i in range(1, len(tasks)):
-        if families[i] != families[i - 1]:
-            ax.axvline(i - 0.5, color="k", lw=0.6)
-    ax.set_xticks(range(len(tasks)))
-    ax.set_xticklabels([t.split("/")[1] for t in tasks], rotation=45, ha="right")
-    ax.set_ylabel("success (%), mean ± std over seeds")
-    ax.set_ylim(0, 105)
-    ax.set_title("success per task and pipeline (families separated by lines)")
-    ax.legend()
+    for ax, family in zip(axes[:, 0], families):
+        tasks = sorted({r["task"] for r in rows if r["task"].startswith(family + "/")})
+        for k, p in enumerate(pipelines):
+            xs, ys, es, means = [], [], [], []
+            for i, t in enumerate(tasks):
+                r = by.get((t, p))
+                if r is None:
+                    continue
+                xs.append(i + (k - (len(pipelines) - 1) / 2) * width)
+                ys.append(100 * float(r["success_mean"]))
+                es.append(100 * float(r["success_std"]))
+                means.append(ys[-1])
+            if means:  # the family's mean over the tasks this pipeline has
+                xs.append(len(tasks) + 0.5 + (k - (len(pipelines) - 1) / 2) * width)
+                ys.append(sum(means) / len(means))
+                es.append(0)
+            ax.bar(xs, ys, width, yerr=es, capsize=2, color=colors[p])
+        ax.axvline(len(tasks) - 0.25, color="k", lw=0.6)
+        ax.set_xticks(list(range(len(tasks))) + [len(tasks) + 0.5])
+        ax.set_xticklabels([t.split("/")[1] for t in tasks] + ["mean"], rotation=35, ha="right", fontsize=8)
+        ax.set_ylabel("success (%)")
+        ax.set_ylim(0, 105)
+        ax.set_xlim(-0.6, widest + 1.2)
+        ax.set_title(family, fontsize=10, loc="left")
+    axes[0][0].legend(handles=[Patch(color=colors[p], label=p) for p in pipelines], ncol=len(pipelines),
+                      loc="lower right", fontsize=8)
+    fig.suptitle("success per task after the budget, mean ± std over seeds", fontsize=10)
     fig.tight_layout()
     out = os.path.join(folder, "success.png")
     fig.savefig(out, dpi=110)
     print("figure:", out)
 
 
+def reward_length_figure(folder, rows):
+    """Mean return and mean episode length per task, the planner (lwm) against LWM-DPO (the
+    paper's Fig. 6a); only tasks that have both."""
+    by = {(r["task"], r["pipeline"]): r for r in rows}
+    pair = ("lwm", "lwm-dpo")
+    tasks = sorted(t for t in {r["task"] for r in rows} if all((t, p) in by for p in pair))
+    if not tasks:
+        return
+    fig, axes = plt.subplots(2, 1, figsize=(max(7, 0.45 * len(tasks) + 2), 7), sharex=True)
+    for ax, key, label in ((axes[0], "return", "mean return"), (axes[1], "length", "mean episode length (steps)")):
+        for k, p in enumerate(pair):
+            xs = [i + (k - 0.5) * 0.4 for i in range(len(tasks))]
+            ys = [float(by[(t, p)][key + "_mean"]) for t in tasks]
+            es = [float(by[(t, p)][key + "_std"]) for t in tasks]
+            ax.bar(xs, ys, 0.4, yerr=es, capsize=2, label=p, color=f"C{k}")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    axes[1].set_xticks(range(len(tasks)))
+    axes[1].set_xticklabels(tasks, rotation=40, ha="right", fontsize=8)
+    fig.suptitle("the planner (lwm) and the policy distilled from it (lwm-dpo), mean ± std over seeds", fontsize=10)
+    fig.tight_layout()
+    out = os.path.join(folder, "reward-length.png")
+    fig.savefig(out, dpi=110)
+    print("figure:", out)
+
+
+def results(folder):
+    for path in sorted(glob.glob(os.path.join(folder, "**", "result.json"), recursive=True)):
+        with open(path) as f:
+            yield json.load(f)
+
+
+def paths_figure(folder):
+    """x-z end-effector paths from one start per task (the first traced evaluation start of the
+    lowest seed): the planner's sub-states, the planner executing them, and each learned policy
+    (the paper's Fig. 4/5)."""
+    traces = {}  # task -> seed -> pipeline -> trace
+    for r in results(folder):
+        for t in ((r.get("learning") or {}).get("traces") or [])[:1]:
+            traces.setdefault(r["unit"]["task"], {}).setdefault(r["unit"]["seed"], {})[r["unit"]["pipeline"]] = t
+    if not traces:
+        return
+    tasks = sorted(traces)
+    pipelines = sorted({p for by_seed in traces.values() for by_p in by_seed.values() for p in by_p})
+    colors = {p: f"C{i + 1}" for i, p in enumerate(pipelines)}
+    nrows, ncols = grid(len(tasks), 6)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(3.6 * ncols, 3.4 * nrows), squeeze=False)
+    for ax in axes.flat[len(tasks):]:
+        ax.axis("off")
+    for ax, task in zip(axes.flat, tasks):
+        seed = min(traces[task])
+        by_p = traces[task][seed]
+        planner = next((t for t in by_p.values() if t["planned"]), None)
+        if planner is not None:
+            ax.plot([q[0] for q in planner["planned"]], [q[2] for q in planner["planned"]], "k--", lw=0.8, marker=".",
+                    ms=3, label="planned sub-states")
+            ax.plot([q[0] for q in planner["planner_path"]], [q[2] for q in planner["planner_path"]], color="0.55",
+                    lw=2, label="planner (lwm) %s" % ("success" if planner["planner_success"] else "failure"))
+        for p in pipelines:
+            t = by_p.get(p)
+            if t is None:
+                continue
+            ax.plot([q[0] for q in t["path"]], [q[2] for q in t["path"]], color=colors[p], lw=1.2,
+                    label="%s %s" % (p, "success" if t["success"] else "failure"))
+        start = next(iter(by_p.values()))["path"][0]
+        ax.plot(start[0], start[2], "ko", ms=4)
+        ax.set_title("%s (seed %s)" % (task, seed), fontsize=8)
+        ax.set_xlabel("x (m)", fontsize=7)
+        ax.set_ylabel("z (m)", fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.legend(fontsize=6, loc="best")
+    fig.suptitle("end-effector paths from one evaluation start, x-z projection (o: start)", fontsize=10)
+    fig.tight_layout()
+    out = os.path.join(folder, "paths.png")
+    fig.savefig(out, dpi=100)
+    print("figure:", out)
+
+
 def curves_figure(folder):
-    """Success and mean episode length against environment steps, one column per task: learning
-    units as mean over seeds with a min-max band; units without a learner (the planner, lwm) as a
-    dashed line at their mean over seeds, for comparison (the paper's Fig. 5/6)."""
+    """Success and mean episode length against environment steps, one pair of panels per task
+    (at most 8 tasks to a row): learning units as mean over seeds with a min-max band; units
+    without a learner (the planner, lwm) as a dashed line at their mean over seeds, for
+    comparison (the paper's Fig. 6b)."""
     curves = defaultdict(list)  # (task, pipeline) -> [[(steps, success, length)]]
     flat = defaultdict(list)  # (task, pipeline) -> [(success, length)]
-    for path in glob.glob(os.path.join(folder, "**", "result.json"), recursive=True):
-        with open(path) as f:
-            r = json.load(f)
+    for r in results(folder):
         key = (r["unit"]["task"], r["unit"]["pipeline"])
         learning = r.get("learning")
         if learning and learning.get("curve"):
@@ -65,11 +165,15 @@ def curves_figure(folder):
     if not curves:
         return
     tasks = sorted({t for t, _ in curves})
-    fig, axes = plt.subplots(2, len(tasks), figsize=(4.5 * len(tasks), 7.2), squeeze=False)
+    blocks, ncols = grid(len(tasks), 8)
+    fig, axes = plt.subplots(2 * blocks, ncols, figsize=(4.5 * ncols, 7.2 * blocks), squeeze=False)
     pipelines = sorted({p for _, p in curves} | {p for _, p in flat})
     colors = {p: f"C{i}" for i, p in enumerate(pipelines)}  # one colour per pipeline in every panel
-    for col, task in enumerate(tasks):
-        top, bottom = axes[0][col], axes[1][col]
+    for i in range(len(tasks), blocks * ncols):
+        axes[2 * (i // ncols)][i % ncols].axis("off")
+        axes[2 * (i // ncols) + 1][i % ncols].axis("off")
+    for i, task in enumerate(tasks):
+        top, bottom = axes[2 * (i // ncols)][i % ncols], axes[2 * (i // ncols) + 1][i % ncols]
         for (t, p), runs in sorted(curves.items()):
             if t != task:
                 continue
@@ -108,7 +212,9 @@ def main():
         rows = list(csv.DictReader(f))
     if rows:
         success_figure(folder, rows)
+        reward_length_figure(folder, rows)
     curves_figure(folder)
+    paths_figure(folder)
 
 
 if __name__ == "__main__":

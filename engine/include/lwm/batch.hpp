@@ -93,7 +93,8 @@ struct ReportRow {
 /// shards included, and aggregates them per (task, pipeline). A unit with a learner reports its
 /// final evaluation; a planner-only unit its episodes.
 std::vector<ReportRow> collect_report(const std::filesystem::path& batch_folder);
-/// Writes report.md and report.csv into the folder; returns the Markdown.
+/// Writes report.md (the rows, then each pipeline's mean over tasks per family and over all) and
+/// report.csv (the rows) into the folder; returns the Markdown.
 std::string write_report(const std::filesystem::path& batch_folder, const std::vector<ReportRow>& rows);
 
 }  // namespace lwm

@@ -120,6 +120,8 @@ class PlannerOracle {
   virtual std::optional<Action> action() = 0;
   /// After every task step: moves on to the next sub-state by the episode runner's rule.
   virtual void stepped() = 0;
+  /// The end-effector positions of this episode's sub-states (empty without a plan).
+  virtual std::vector<Vec3> planned() const = 0;
 };
 
 struct LearnRequest {
@@ -138,6 +140,17 @@ struct LearnRequest {
   std::function<void(long steps, long budget, const std::string& status)> progress;
 };
 
+/// One episode of the trained policy from a fixed start, next to the planner's from the same
+/// start: the end-effector paths the paper draws in x–z (its Fig. 4/5).
+struct PolicyTrace {
+  std::uint64_t seed = 0;          ///< the task's reset seed
+  bool success = false;            ///< the deterministic policy's episode
+  std::vector<Vec3> path;          ///< its tool-centre point, from the reset on
+  std::vector<Vec3> planned;       ///< the planner's sub-states for this start (empty without a planner)
+  std::vector<Vec3> planner_path;  ///< the planner executing them from the same start
+  bool planner_success = false;
+};
+
 struct LearnResult {
   bool ok = false;
   std::string error;
@@ -145,6 +158,7 @@ struct LearnResult {
   long env_steps = 0, updates = 0;
   std::filesystem::path policy_file;        ///< the exported actor (loadable by Python PyTorch)
   std::map<std::string, double> stats;      ///< final losses, entropy coefficient, ...
+  std::vector<PolicyTrace> traces;          ///< after training, on the first evaluation starts
 };
 
 /// Slot "learner": trains a policy from demonstrations and its own interaction.
