@@ -289,44 +289,27 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
-/// The noise std of each action channel for noisy demonstrations: `gripper_noise` (when >= 0) on
-/// the channels ActionModel::set_gripper writes, `noise` on the others.
-Eigen::VectorXd demo_noise_per_channel(const Task& task, double noise, double gripper_noise) {
-  const ActionModel& model = task.action_model();
-  Eigen::VectorXd sigma = Eigen::VectorXd::Constant(model.dim(), noise);
-  if (gripper_noise < 0) return sigma;
-  Action open = Action::Zero(model.dim()), closed = Action::Zero(model.dim());
-  model.set_gripper(open, 0.0);
-  model.set_gripper(closed, 1.0);
-  for (int k = 0; k < model.dim(); ++k)
-    if (open[k] != closed[k]) sigma[k] = gripper_noise;
-  return sigma;
-}
-
 /// Noise-injected demonstrations: `episodes` episodes (at most `max_steps` steps in all) in which
-/// the planner drives with N(0, σ²) added to its normalised actions (σ per channel, above). Every
-/// executed transition goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
+/// the planner drives with N(0, noise²) added to its normalised actions. Every executed transition
+/// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          double noise, double gripper_noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
                           ReplayBuffer& labels) {
   long steps = 0;
   for (int e = 0; e < episodes && steps < max_steps; ++e) {
     Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + e));
     if (!oracle.begin_episode()) continue;
-    const Eigen::VectorXd sigma = demo_noise_per_channel(env.task, noise, gripper_noise);
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
     for (long len = 1; steps < max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
-      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64);
+      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
       const Eigen::VectorXd a =
-          (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size()).cwiseProduct(sigma))
-              .cwiseMax(-1.0)
-              .cwiseMin(1.0);
+          (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
@@ -382,7 +365,6 @@ LearnerOptions parse_options(const Params& p) {
   o.dagger = p.flag("dagger");
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
   o.demo_noise = p.num("demo_noise");
-  o.demo_noise_gripper = p.num("demo_noise_gripper");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -442,7 +424,6 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " demo_noise=" << number(o.demo_noise)
-    << " demo_noise_gripper=" << number(o.demo_noise_gripper)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -536,8 +517,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (noisy) {
-      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.demo_noise,
-                                     o.demo_noise_gripper, learner_budget,
+      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.demo_noise, learner_budget,
                                      o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();

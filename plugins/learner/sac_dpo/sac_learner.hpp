@@ -45,8 +45,6 @@ struct LearnerOptions {
   /// demonstrations, as DART does); their steps count against the budget.
   int noisy_demos = 0;
   double demo_noise = 0.1;
-  /// The noise std on the gripper channel(s) (those ActionModel::set_gripper writes); < 0: demo_noise.
-  double demo_noise_gripper = -1.0;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
