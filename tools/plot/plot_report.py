@@ -18,6 +18,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
 
+def save(fig, folder, name, dpi):
+    fig.tight_layout()
+    out = os.path.join(folder, name)
+    fig.savefig(out, dpi=dpi)
+    print("figure:", out)
+
+
 def grid(n, columns):
     """(rows, columns) of a grid for n panels at most `columns` wide."""
     c = max(1, min(n, columns))
@@ -63,10 +70,7 @@ def success_figure(folder, rows):
     axes[0][0].legend(handles=[Patch(color=colors[p], label=p) for p in pipelines], ncol=len(pipelines),
                       loc="lower right", fontsize=8)
     fig.suptitle("success per task after the budget, mean ± std over seeds", fontsize=10)
-    fig.tight_layout()
-    out = os.path.join(folder, "success.png")
-    fig.savefig(out, dpi=110)
-    print("figure:", out)
+    save(fig, folder, "success.png", 110)
 
 
 def reward_length_figure(folder, rows):
@@ -89,10 +93,7 @@ def reward_length_figure(folder, rows):
     axes[1].set_xticks(range(len(tasks)))
     axes[1].set_xticklabels(tasks, rotation=40, ha="right", fontsize=8)
     fig.suptitle("the planner (lwm) and the policy distilled from it (lwm-dpo), mean ± std over seeds", fontsize=10)
-    fig.tight_layout()
-    out = os.path.join(folder, "reward-length.png")
-    fig.savefig(out, dpi=110)
-    print("figure:", out)
+    save(fig, folder, "reward-length.png", 110)
 
 
 def results(folder):
@@ -142,10 +143,7 @@ def paths_figure(folder):
         ax.set_aspect("equal", adjustable="datalim")
         ax.legend(fontsize=6, loc="best")
     fig.suptitle("end-effector paths from one evaluation start, x-z projection (o: start)", fontsize=10)
-    fig.tight_layout()
-    out = os.path.join(folder, "paths.png")
-    fig.savefig(out, dpi=100)
-    print("figure:", out)
+    save(fig, folder, "paths.png", 100)
 
 
 def curves_figure(folder):
@@ -198,10 +196,7 @@ def curves_figure(folder):
         bottom.set_ylabel("mean episode length (steps, log scale)")
         bottom.set_yscale("log")  # planner-length episodes (tens of steps) and horizon-long ones (500)
         bottom.legend(fontsize=8)
-    fig.tight_layout()
-    out = os.path.join(folder, "curves.png")
-    fig.savefig(out, dpi=100)
-    print("figure:", out)
+    save(fig, folder, "curves.png", 100)
 
 
 def main():
