@@ -162,3 +162,28 @@ TEST(Batch, BadShardAndUnknownTaskPatternAreClearErrors) {
   EXPECT_NE(read_text(dir / "log3").find("bad2.xml:3: pipelin: unknown element; did you mean 'pipeline'?"), std::string::npos)
       << read_text(dir / "log3");
 }
+
+TEST(Batch, ReportDrawsTheFiguresOfLearningUnits) {
+  // A planner unit and a learning unit of one task, as `lwm run` writes them: `lwm report` draws
+  // the Fig. 3, 6a, 6b and 4/5 views (success, reward-length, curves, paths).
+  const fs::path dir = scratch_dir("batch", "figures");
+  auto unit = [&](const std::string& pipeline, const json& learning) {
+    json j = {{"unit", {{"task", "metaworld/reach"}, {"pipeline", pipeline}, {"seed", 0}}},
+              {"program", {{"llm_calls", 0}, {"cache_hits", 0}}},
+              {"summary", {{"success_rate", 1.0}, {"mean_length", 25.0}, {"mean_return", 120.0}}},
+              {"wall_s", 1.0}};
+    if (!learning.is_null()) j["learning"] = learning;
+    fs::create_directories(dir / "b" / pipeline);
+    std::ofstream(dir / "b" / pipeline / "result.json") << j.dump();
+  };
+  const json path = json::array({json::array({0.0, 0.6, 0.2}), json::array({0.01, 0.6, 0.22})});
+  unit("lwm", json());
+  unit("lwm-dpo", {{"curve", json::array({{{"env_steps", 500}, {"success_rate", 0.9}, {"mean_length", 30.0}, {"mean_return", 100.0}},
+                                          {{"env_steps", 1000}, {"success_rate", 1.0}, {"mean_length", 23.0}, {"mean_return", 118.0}}})},
+                   {"traces", json::array({{{"seed", 7}, {"success", true}, {"path", path}, {"planned", path},
+                                            {"planner_path", path}, {"planner_success", true}}})}});
+  ASSERT_EQ(run_lwm("report " + (dir / "b").string(), dir / "log"), 0) << read_text(dir / "log");
+  for (const char* f : {"report.md", "success.png", "reward-length.png", "curves.png", "paths.png"})
+    EXPECT_TRUE(fs::exists(dir / "b" / f)) << f << "\n" << read_text(dir / "log");
+  EXPECT_NE(read_text(dir / "b" / "report.md").find("| metaworld | lwm-dpo | 1 | 100.0 % | 23.0 |"), std::string::npos);
+}
