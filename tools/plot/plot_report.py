@@ -19,7 +19,7 @@ from matplotlib.patches import Patch  # noqa: E402
 
 
 def save(fig, folder, name, dpi):
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.96))  # room for the suptitle
     out = os.path.join(folder, name)
     fig.savefig(out, dpi=dpi)
     print("figure:", out)
@@ -67,8 +67,8 @@ def success_figure(folder, rows):
         ax.set_ylim(0, 105)
         ax.set_xlim(-0.6, widest + 1.2)
         ax.set_title(family, fontsize=10, loc="left")
-    axes[0][0].legend(handles=[Patch(color=colors[p], label=p) for p in pipelines], ncol=len(pipelines),
-                      loc="lower right", fontsize=8)
+    fig.legend(handles=[Patch(color=colors[p], label=p) for p in pipelines], ncol=len(pipelines),
+               loc="upper right", fontsize=8)
     fig.suptitle("success per task after the budget, mean ± std over seeds", fontsize=10)
     save(fig, folder, "success.png", 110)
 
