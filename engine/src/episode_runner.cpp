@@ -54,6 +54,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The end-effector positions of a plan's sub-states.
+std::vector<Vec3> ee_path(const Trajectory& subs) {
+  std::vector<Vec3> out;
+  out.reserve(subs.size());
+  for (const auto& w : subs) out.push_back(w.ee);
+  return out;
+}
+
 /// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
 /// made): once the controller commands it (it has "reached" it in controller space; the arm
 /// follows) and the gripper has settled, or after run.substate_steps.
@@ -98,11 +106,7 @@ class RunnerOracle final : public PlannerOracle {
       steps_on_ = 0;
     }
   }
-  std::vector<Vec3> planned() const override {
-    std::vector<Vec3> out;
-    for (const auto& w : subs_) out.push_back(w.ee);
-    return out;
-  }
+  std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
  private:
   Task& task_;
@@ -167,7 +171,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
             fr.replan_ok = true;
             ++rec.replans_ok;
             fr.waypoints = static_cast<int>(waypoints.size());
-            for (const auto& w : subs) fr.plan.push_back(w.ee);
+            fr.plan = ee_path(subs);
             if (result.fn) {
               fn_ = result.fn;  // later episodes use the repaired program too
               current_ = result.program;
@@ -228,7 +232,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       return rec;
     }
     rec.substates = static_cast<int>(subs.size());
-    for (const auto& w : subs) rec.planned.push_back(w.ee);
+    rec.planned = ee_path(subs);
     check_plan();
 
     const int horizon = task_.spec().horizon;

@@ -167,11 +167,14 @@ def curves_figure(folder):
     fig, axes = plt.subplots(2 * blocks, ncols, figsize=(4.5 * ncols, 7.2 * blocks), squeeze=False)
     pipelines = sorted({p for _, p in curves} | {p for _, p in flat})
     colors = {p: f"C{i}" for i, p in enumerate(pipelines)}  # one colour per pipeline in every panel
-    for i in range(len(tasks), blocks * ncols):
-        axes[2 * (i // ncols)][i % ncols].axis("off")
-        axes[2 * (i // ncols) + 1][i % ncols].axis("off")
-    for i, task in enumerate(tasks):
-        top, bottom = axes[2 * (i // ncols)][i % ncols], axes[2 * (i // ncols) + 1][i % ncols]
+    def panels(slot):  # the success and length axes of the slot-th task
+        return axes[2 * (slot // ncols)][slot % ncols], axes[2 * (slot // ncols) + 1][slot % ncols]
+
+    for slot in range(len(tasks), blocks * ncols):
+        for ax in panels(slot):
+            ax.axis("off")
+    for slot, task in enumerate(tasks):
+        top, bottom = panels(slot)
         for (t, p), runs in sorted(curves.items()):
             if t != task:
                 continue

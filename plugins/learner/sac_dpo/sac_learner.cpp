@@ -76,25 +76,36 @@ struct LoopState {
   std::vector<LearningCurvePoint> curve;
 };
 
+/// One episode of the deterministic policy tanh(μ) from the reset with `reset_seed`; with `path`,
+/// the tool-centre point after the reset and after every step is appended to it.
+struct PolicyEpisode {
+  bool success = false;
+  double ret = 0;
+  long length = 0;
+};
+PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, std::vector<Vec3>* path) {
+  PolicyEpisode ep;
+  Eigen::VectorXd obs = env.task.reset(reset_seed);
+  if (path != nullptr) path->push_back(env.task.state().ee);
+  for (;;) {
+    const StepResult r = env.task.step(env.to_box(agent.act(obs, true)));
+    if (path != nullptr) path->push_back(env.task.state().ee);
+    ep.ret += r.reward;
+    ++ep.length;
+    ep.success = ep.success || r.success;
+    obs = r.obs;
+    if (env.ends(r, ep.length)) return ep;
+  }
+}
+
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps) {
   LearningCurvePoint p;
   p.env_steps = env_steps;
   for (int i = 0; i < episodes; ++i) {
-    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kEvalSeedBase + i));
-    bool success = false;
-    double ret = 0;
-    long len = 0;
-    for (;;) {
-      const StepResult r = env.task.step(env.to_box(agent.act(obs, true)));
-      ret += r.reward;
-      ++len;
-      success = success || r.success;
-      obs = r.obs;
-      if (env.ends(r, len)) break;
-    }
-    p.success_rate += success ? 1.0 : 0.0;
-    p.mean_return += ret;
-    p.mean_length += static_cast<double>(len);
+    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, kEvalSeedBase + i), nullptr);
+    p.success_rate += ep.success ? 1.0 : 0.0;
+    p.mean_return += ep.ret;
+    p.mean_length += static_cast<double>(ep.length);
   }
   if (episodes > 0) {
     p.success_rate /= episodes;
@@ -113,27 +124,21 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
   for (int i = 0; i < episodes; ++i) {
     PolicyTrace tr;
     tr.seed = episode_seed(seed, kEvalSeedBase + i);
-    Eigen::VectorXd obs = env.task.reset(tr.seed);
-    tr.path.push_back(env.task.state().ee);
-    for (long len = 1;; ++len) {
-      const StepResult r = env.task.step(env.to_box(agent.act(obs, true)));
-      tr.path.push_back(env.task.state().ee);
-      tr.success = tr.success || r.success;
-      obs = r.obs;
-      if (env.ends(r, len)) break;
-    }
-    env.task.reset(tr.seed);
-    if (oracle != nullptr && oracle->begin_episode()) {
-      tr.planned = oracle->planned();
-      tr.planner_path.push_back(env.task.state().ee);
-      for (long len = 1;; ++len) {
-        const std::optional<Action> a = oracle->action();
-        if (!a) break;
-        const StepResult r = env.task.step(*a);
-        oracle->stepped();
+    tr.success = run_policy(agent, env, tr.seed, &tr.path).success;
+    if (oracle != nullptr) {
+      env.task.reset(tr.seed);
+      if (oracle->begin_episode()) {
+        tr.planned = oracle->planned();
         tr.planner_path.push_back(env.task.state().ee);
-        tr.planner_success = tr.planner_success || r.success;
-        if (env.ends(r, len)) break;
+        for (long len = 1;; ++len) {
+          const std::optional<Action> a = oracle->action();
+          if (!a) break;
+          const StepResult r = env.task.step(*a);
+          oracle->stepped();
+          tr.planner_path.push_back(env.task.state().ee);
+          tr.planner_success = tr.planner_success || r.success;
+          if (env.ends(r, len)) break;
+        }
       }
     }
     out.push_back(std::move(tr));
