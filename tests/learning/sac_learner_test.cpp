@@ -312,6 +312,7 @@ TEST(Learner, OptionsAreChecked) {
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
+      {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
       {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
@@ -330,4 +331,11 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["target_entropy"] = "-3";
   EXPECT_EQ(parse_options(lwm::Params(v)).kl_schedule, "linear-decay");
+  v["entropy"] = "tsallis";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["entropy"] = "gaussian";
+  v["target_entropy"] = "expert-batch";
+  EXPECT_EQ(parse_options(lwm::Params(v)).entropy, "gaussian");
+  v["method"] = "sac";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "expert-batch needs the expert of dpo";
 }

@@ -163,6 +163,100 @@ TEST(EntropyCoefficient, AlphaMaxCapsARunaway) {
   EXPECT_NEAR(alpha_after(0.5), 0.5, 1e-5) << "capped at alpha_max";
 }
 
+namespace {
+
+/// Sets the bias of the log σ half of a policy's last layer, so that σ sits at one of its bounds.
+void set_log_std_bias(GaussianActor& policy, double bias) {
+  torch::NoGradGuard no_grad;
+  auto* last = policy->net->children().back()->as<torch::nn::Linear>();
+  last->weight.narrow(0, policy->act_dim, policy->act_dim).zero_();
+  last->bias.narrow(0, policy->act_dim, policy->act_dim).fill_(bias);
+}
+
+/// log α after one update of a dpo agent (Gaussian entropy) whose actor's and expert's log σ
+/// sit near a bound of their squash (log σ biases of ±6), with a fixed target `fixed_target`.
+double log_alpha_after(bool expert_batch_target, double actor_bias, double expert_bias, double fixed_target) {
+  AgentConfig c;
+  c.obs_dim = 3;
+  c.act_dim = 2;
+  c.hidden = 16;
+  c.method = Method::Dpo;
+  c.gaussian_entropy = true;
+  c.expert_batch_target = expert_batch_target;
+  c.target_entropy = fixed_target;
+  c.seed = 9;
+  Agent agent(c);
+  set_log_std_bias(agent.actor, actor_bias);
+  set_log_std_bias(agent.expert, expert_bias);
+  ReplayBuffer buf(3, 2, 64);
+  for (int i = 0; i < 64; ++i)
+    buf.add(Eigen::VectorXd::Constant(3, 0.01 * i), Eigen::VectorXd::Zero(2), 1.0, Eigen::VectorXd::Zero(3), false);
+  agent.update(buf.all(), nullptr, 1.0, false);
+  return agent.log_alpha.item<double>();
+}
+
+}  // namespace
+
+TEST(EntropyCoefficient, ExpertBatchTargetIsTheExpertsEntropyAtTheSampledStates) {
+  // Actor wide (log σ near 2), expert narrow (near −2): the actor is above the expert's entropy,
+  // so α falls, although the fixed target (100) alone would make it rise. And the reverse.
+  EXPECT_GT(log_alpha_after(false, 6.0, -6.0, 100.0), 0.0);
+  EXPECT_LT(log_alpha_after(true, 6.0, -6.0, 100.0), 0.0);
+  EXPECT_LT(log_alpha_after(false, -6.0, 6.0, -100.0), 0.0);
+  EXPECT_GT(log_alpha_after(true, -6.0, 6.0, -100.0), 0.0);
+}
+
+TEST(EntropyCoefficient, GaussianEntropyIgnoresTheSquashAndSquashedEntropyCountsIt) {
+  // A saturated actor (|μ| large): its Gaussian entropy is Σ(log σ + ½ log 2πe) whatever μ is;
+  // the squashed policy's is far lower (the tanh Jacobian), which is what makes α run away.
+  for (bool gaussian : {true, false}) {
+    AgentConfig c;
+    c.obs_dim = 3;
+    c.act_dim = 2;
+    c.hidden = 16;
+    c.method = Method::Sac;
+    c.gaussian_entropy = gaussian;
+    c.target_entropy = -2;
+    c.seed = 4;
+    Agent agent(c);
+    set_log_std_bias(agent.actor, 0.0);  // log σ at the middle of [−5, 2]
+    {
+      torch::NoGradGuard no_grad;
+      auto* last = agent.actor->net->children().back()->as<torch::nn::Linear>();
+      last->weight.narrow(0, 0, 2).zero_();
+      last->bias.narrow(0, 0, 2).fill_(8.0);  // μ = 8: tanh saturated
+    }
+    ReplayBuffer buf(3, 2, 256);
+    for (int i = 0; i < 256; ++i)
+      buf.add(Eigen::VectorXd::Constant(3, 0.001 * i), Eigen::VectorXd::Zero(2), 1.0, Eigen::VectorXd::Zero(3), false);
+    const double log_std = -5.0 + 0.5 * 7.0 * (std::tanh(0.0) + 1.0);
+    const double gaussian_entropy = 2 * (log_std + 0.5 * std::log(2 * M_PI * M_E));
+    const double entropy = agent.update(buf.all(), nullptr, 0.0, false).entropy;
+    if (gaussian) EXPECT_NEAR(entropy, gaussian_entropy, 0.25);
+    else EXPECT_LT(entropy, gaussian_entropy - 20.0);  // log(1 − tanh²8) ≈ −14.6 per dimension
+  }
+}
+
+TEST(TdTarget, WithoutTheEntropyBackupTargetsDoNotDependOnAlpha) {
+  auto target = [](bool backup, double alpha) {
+    AgentConfig c;
+    c.obs_dim = 4;
+    c.act_dim = 2;
+    c.hidden = 16;
+    c.alpha_init = alpha;
+    c.backup_entropy = backup;
+    c.seed = 3;
+    Agent agent(c);
+    ReplayBuffer buf(4, 2, 8);
+    buf.add(Eigen::VectorXd::Constant(4, 0.1), Eigen::VectorXd::Zero(2), 2.0, Eigen::VectorXd::Constant(4, 0.7), false);
+    return agent.td_targets(buf.all())[0].item<float>();
+  };
+  EXPECT_EQ(target(false, 0.1), target(false, 10.0));
+  EXPECT_NE(target(true, 0.1), target(true, 10.0));
+  EXPECT_EQ(target(false, 0.1) - target(true, 0.1) > 0, target(true, 10.0) < target(true, 0.1))
+      << "the backup adds -alpha log pi, one sign for both alphas";
+}
+
 TEST(TdTarget, BootstrapsThroughTruncationNotThroughTermination) {
   const torch::Tensor r = torch::tensor({1.0f, 1.0f, 1.0f});
   const torch::Tensor nb = torch::tensor({0.0f, 1.0f, 0.0f});

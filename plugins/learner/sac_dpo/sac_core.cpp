@@ -405,7 +405,7 @@ double Agent::expert_step(const Batch& labelled, double action_clip) {
 double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
   torch::NoGradGuard no_grad;
   double sum = 0;
-  for (int i = 0; i < samples; ++i) sum -= sample_policy(expert, obs, gen).log_prob.mean().item<double>();
+  for (int i = 0; i < samples; ++i) sum -= entropy_log_prob(sample_policy(expert, obs, gen)).mean().item<double>();
   return sum / samples;
 }
 
@@ -424,10 +424,15 @@ void Agent::actor_from_expert() {
   for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
 }
 
+torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
+  return config_.gaussian_entropy ? gaussian_log_prob(pi.u, pi.mu, pi.log_std) : pi.log_prob;
+}
+
 torch::Tensor Agent::td_targets(const Batch& b) {
   torch::NoGradGuard no_grad;
   const PolicySample next = sample_policy(actor, b.next_obs, gen);
-  const torch::Tensor v = critic_target->min_q(b.next_obs, next.action) - log_alpha.exp() * next.log_prob;
+  torch::Tensor v = critic_target->min_q(b.next_obs, next.action);
+  if (config_.backup_entropy) v = v - log_alpha.exp() * entropy_log_prob(next);
   return td_target(b.reward, b.no_bootstrap, v, config_.gamma);
 }
 
@@ -441,14 +446,19 @@ double Agent::critic_step(const Batch& b) {
   return loss.item<double>();
 }
 
-torch::Tensor Agent::regulariser(const Batch& b, const Batch* demos, const PolicySample& pi, bool gated,
-                                 double& active) {
+std::pair<torch::Tensor, torch::Tensor> Agent::expert_at(const Batch& b) {
+  torch::NoGradGuard no_grad;
+  return expert->forward(b.obs);
+}
+
+torch::Tensor Agent::regulariser(const Batch& b, const Batch* demos, const PolicySample& pi,
+                                 const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active) {
   active = 1.0;
   if (config_.method == Method::Dpo) {
-    torch::Tensor mu_e, log_std_e, mask;
+    const auto& [mu_e, log_std_e] = expert_pi;
+    torch::Tensor mask;
     {
       torch::NoGradGuard no_grad;
-      std::tie(mu_e, log_std_e) = expert->forward(b.obs);
       if (gated) {
         // On where the critic prefers the expert's mean action to the actor's (a Q-filter).
         mask = (critic->min_q(b.obs, torch::tanh(mu_e)) >= critic->min_q(b.obs, torch::tanh(pi.mu.detach())))
@@ -483,10 +493,13 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   const PolicySample pi = sample_policy(actor, b.obs, gen);
   const torch::Tensor q = critic->min_q(b.obs, pi.action);
   const torch::Tensor alpha = log_alpha.exp().detach();
-  torch::Tensor loss = (alpha * pi.log_prob - q).mean();
+  const torch::Tensor log_prob = entropy_log_prob(pi);
+  torch::Tensor loss = (alpha * log_prob - q).mean();
+  std::pair<torch::Tensor, torch::Tensor> expert_pi;
+  if (config_.method == Method::Dpo) expert_pi = expert_at(b);
   if (config_.method != Method::Sac) {
     double active = 1.0;
-    const torch::Tensor reg = regulariser(b, demos, pi, gated, active);
+    const torch::Tensor reg = regulariser(b, demos, pi, expert_pi, gated, active);
     st.reg = reg.item<double>();
     st.reg_active = active;
     if (gated && active > 0) st.reg /= active;  // the mean over the samples that were let through
@@ -497,7 +510,22 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   actor_opt_->step();
   for (auto& p : critic->parameters()) p.set_requires_grad(true);
 
-  const torch::Tensor a_loss = alpha_loss(log_alpha, pi.log_prob.detach(), config_.target_entropy);
+  torch::Tensor a_loss;
+  if (config_.expert_batch_target && config_.method == Method::Dpo) {
+    torch::Tensor expert_log_prob;
+    {
+      torch::NoGradGuard no_grad;
+      const auto& [mu_e, log_std_e] = expert_pi;
+      // Gaussian: the expert's entropy in closed form; squashed: one sample of it.
+      expert_log_prob = config_.gaussian_entropy
+                            ? -(log_std_e + (0.5 + kHalfLog2Pi)).sum(-1)
+                            : squashed_log_prob(mu_e + torch::exp(log_std_e) * torch::randn(mu_e.sizes(), gen), mu_e,
+                                                log_std_e);
+    }
+    a_loss = -(log_alpha * (log_prob.detach() - expert_log_prob)).mean();
+  } else {
+    a_loss = alpha_loss(log_alpha, log_prob.detach(), config_.target_entropy);
+  }
   alpha_opt_->zero_grad();
   a_loss.backward();
   alpha_opt_->step();
@@ -510,7 +538,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 
   st.actor_loss = loss.item<double>();
   st.alpha = alpha.item<double>();
-  st.entropy = -pi.log_prob.mean().item<double>();
+  st.entropy = -log_prob.mean().item<double>();
   st.q = q.mean().item<double>();
   return st;
 }

@@ -173,6 +173,16 @@ struct AgentConfig {
   /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;
   /// the KL then pulls π's σ there too, which must not fight the entropy target (docs/learning.md).
   double expert_log_std_min = -2.0;
+  /// Whose entropy the entropy terms (TD target, actor loss, α loss, the `expert` target) measure:
+  /// false, the squashed policy's (standard SAC); true, the pre-tanh Gaussian's, which does not
+  /// fall without bound as the actor saturates its actions (docs/learning.md).
+  bool gaussian_entropy = false;
+  /// dpo: the α loss aims each sample's entropy at the expert's entropy at the same state (the σ
+  /// that the KL asks for there) instead of the fixed target_entropy.
+  bool expert_batch_target = false;
+  /// The TD target includes the entropy bonus −α log π(a'|s') (soft values, standard SAC). Without
+  /// it the critic learns the plain Q of the policy, on the reward's scale whatever α is.
+  bool backup_entropy = true;
   Method method = Method::Dpo;
   std::uint64_t seed = 0;
 };
@@ -228,8 +238,12 @@ class Agent {
   at::Generator gen;
 
  private:
-  torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi, bool gated,
-                            double& active);
+  /// log π of a sample as the entropy terms measure it (AgentConfig::gaussian_entropy).
+  torch::Tensor entropy_log_prob(const PolicySample& pi) const;
+  /// The expert's pre-tanh Gaussian at the batch's states (no gradient).
+  std::pair<torch::Tensor, torch::Tensor> expert_at(const Batch& batch);
+  torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi,
+                            const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active);
   AgentConfig config_;
   std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
   torch::Tensor critic_target_flat_;

@@ -363,6 +363,8 @@ LearnerOptions parse_options(const Params& p) {
   o.alpha_init = p.num("alpha_init");
   o.alpha_max = p.num("alpha_max");
   o.target_entropy = p.str("target_entropy");
+  o.entropy = p.str("entropy");
+  o.backup_entropy = p.flag("backup_entropy");
   o.log_std_min = p.num("log_std_min");
   o.log_std_max = p.num("log_std_max");
   o.expert_log_std_min = p.num("expert_log_std_min");
@@ -397,7 +399,8 @@ LearnerOptions parse_options(const Params& p) {
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
   need(o.alpha_max >= 0, "alpha_max must be >= 0 (0: no cap)");
-  if (o.target_entropy != "auto" && o.target_entropy != "expert") {
+  need(o.target_entropy != "expert-batch" || o.method == "dpo", "target_entropy 'expert-batch' needs method dpo");
+  if (o.target_entropy != "auto" && o.target_entropy != "expert" && o.target_entropy != "expert-batch") {
     std::size_t used = 0;
     bool ok = true;
     try {
@@ -405,8 +408,10 @@ LearnerOptions parse_options(const Params& p) {
     } catch (const std::exception&) {
       ok = false;
     }
-    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto', 'expert' or a number");
+    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto', 'expert', 'expert-batch' or a number");
   }
+  need(o.entropy == "squashed" || o.entropy == "gaussian",
+       "entropy '" + o.entropy + "' is not one of squashed, gaussian");
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
@@ -426,7 +431,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " alpha_max=" << number(o.alpha_max)
-    << " target_entropy=" << o.target_entropy << " log_std=" << number(o.log_std_min) << ","
+    << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " demo_noise=" << number(o.demo_noise)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
@@ -470,11 +475,14 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.tau = o.tau;
   ac.alpha_init = o.alpha_init;
   ac.alpha_max = o.alpha_max;
-  ac.target_entropy = o.target_entropy == "auto" || o.target_entropy == "expert" ? -static_cast<double>(act_dim)
-                                                                                : std::stod(o.target_entropy);
+  const bool named_target = o.target_entropy == "auto" || o.target_entropy == "expert" || o.target_entropy == "expert-batch";
+  ac.target_entropy = named_target ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
+  ac.expert_batch_target = o.target_entropy == "expert-batch";
   ac.log_std_min = o.log_std_min;
   ac.log_std_max = o.log_std_max;
   ac.expert_log_std_min = o.expert_log_std_min;
+  ac.gaussian_entropy = o.entropy == "gaussian";
+  ac.backup_entropy = o.backup_entropy;
   ac.method = method;
   ac.seed = seed;
   Agent agent(ac);
@@ -533,7 +541,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
         if (o.actor_from_expert) agent.actor_from_expert();
-        if (o.target_entropy == "expert") {
+        if (o.target_entropy == "expert" || o.target_entropy == "expert-batch") {
           // π is held near π^E by the KL; an entropy target the expert cannot meet would make
           // α grow without bound and drown the reward in the soft values (docs/learning.md).
           st.target_entropy = agent.expert_entropy(demos.obs, 4);

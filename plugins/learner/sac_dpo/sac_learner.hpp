@@ -33,6 +33,10 @@ struct LearnerOptions {
   /// "auto" (−dim A), "expert" (the BC expert's mean entropy on D_p; auto without demonstrations)
   /// or a number.
   std::string target_entropy = "auto";
+  /// "squashed" (the tanh-squashed policy's, standard SAC) or "gaussian" (the pre-tanh Gaussian's):
+  /// what the entropy terms and the `expert` target measure.
+  std::string entropy = "squashed";
+  bool backup_entropy = true;          ///< the TD target includes −α log π (soft values)
   double log_std_min = -5.0, log_std_max = 2.0;
   double expert_log_std_min = -2.0;    ///< floor of the expert's log σ
   bool actor_from_expert = true;       ///< dpo/bc with demonstrations: the actor starts as π^E
