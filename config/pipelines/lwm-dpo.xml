@@ -7,7 +7,11 @@
      (docs/learning.md). 20 demonstrations: with 10, BC alone reached 90-100 % on reach, with
      20 100 % on three seeds (docs/learning.md). 40 more planner episodes with noise (std 0.1) on
      the planner's actions, labelled with its clean actions, join the expert's data (DART-style):
-     BC alone on push went from 5 % to 90 % (docs/learning.md). -->
+     BC alone on push went from 5 % to 90 % (docs/learning.md). The actor's log sigma floor is
+     the expert's (-2): below it the critic's gradient collapsed sigma, the KL grew to 2-4 and
+     alpha ran away; and the critic learns plain Q values (no entropy backup), so a large alpha
+     cannot drown the reward. With both, push went from 83 % to 97 % and pick-place from 30 % to
+     53 % (3 seeds, docs/learning.md). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -15,5 +19,5 @@
   <upsample plugin="linear" max_step="0.01"/>
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
-           noisy_demos="40" demo_noise="0.1"/>
+           noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"/>
 </pipeline>

@@ -5,7 +5,7 @@
 // --profile updates) and prices them at the cost of one op call. Timings are CPU time of the thread.
 //
 //   lwm_bench_sac [--hidden 256] [--layers 2] [--batch 256] [--obs 39] [--act 4] [--threads 1]
-//                 [--seconds 4] [--profile 200]
+//                 [--seconds 4] [--rounds 4] [--profile 200]
 #include "sac_core.hpp"
 
 #include <torch/csrc/autograd/profiler_legacy.h>
@@ -132,15 +132,21 @@ struct Setup {
   long batch;
 };
 
-Measured measure(Method method, long obs, long act, long hidden, int layers, long batch, double seconds) {
+/// The update's time is the best of `rounds` rounds of seconds/rounds each (the mean per update
+/// within a round), as the floor's is the best of three trials per shape: other work on the
+/// machine only ever adds time, to either column.
+Measured measure(Method method, long obs, long act, long hidden, int layers, long batch, double seconds, int rounds) {
   Setup setup(method, obs, act, hidden, layers, batch);
-  long n = 0;
-  const double t0 = cpu_now();
-  do {
-    for (int i = 0; i < 10; ++i) setup.update();
-    n += 10;
-  } while (seconds_since(t0) < seconds);
-  Measured m{seconds_since(t0) / n, 0, 0, 0};
+  Measured m{1e30, 0, 0, 0};
+  for (int r = 0; r < rounds; ++r) {
+    long n = 0;
+    const double t0 = cpu_now();
+    do {
+      for (int i = 0; i < 10; ++i) setup.update();
+      n += 10;
+    } while (seconds_since(t0) < seconds / rounds);
+    m.update_s = std::min(m.update_s, seconds_since(t0) / n);
+  }
   for (const auto& [shape, count] : update_gemms(obs, act, hidden, layers, batch, method == Method::Dpo)) {
     m.floor_s += count * time_mm(shape);
     m.gflop += count * shape.flops() / 1e9;
@@ -204,6 +210,7 @@ int main(int argc, char** argv) {
   long hidden = 256, batch = 256, obs = 39, act = 4;
   int layers = 2, threads = 1;
   double seconds = 4;
+  int rounds = 4;
   int profiled = 200;
   bool flush = false;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -216,6 +223,7 @@ int main(int argc, char** argv) {
     else if (k == "--act") act = std::atol(v);
     else if (k == "--threads") threads = std::atoi(v);
     else if (k == "--seconds") seconds = std::atof(v);
+    else if (k == "--rounds") rounds = std::max(1, std::atoi(v));
     else if (k == "--profile") profiled = std::atoi(v);
     else if (k == "--flush-denormal") flush = std::atoi(v) != 0;
     else {
@@ -239,7 +247,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|\n");
   Measured last{};
   for (Method m : {Method::Sac, Method::Dpo}) {
-    const Measured r = measure(m, obs, act, hidden, layers, batch, seconds);
+    const Measured r = measure(m, obs, act, hidden, layers, batch, seconds, rounds);
     std::printf("| %s | %.1f | %.2f | %d | %.3f | %.2f | %.1f | %.2f |\n", method_name(m).c_str(), 1.0 / r.update_s,
                 1e3 * r.update_s, r.gemms, r.gflop, 1e3 * r.floor_s, r.gflop / r.floor_s, r.floor_s / r.update_s);
     std::fflush(stdout);
