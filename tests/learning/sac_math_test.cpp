@@ -173,18 +173,24 @@ void set_log_std_bias(GaussianActor& policy, double bias) {
   last->bias.narrow(0, policy->act_dim, policy->act_dim).fill_(bias);
 }
 
-/// log α after one update of a dpo agent (Gaussian entropy) whose actor's and expert's log σ
-/// sit near a bound of their squash (log σ biases of ±6), with a fixed target `fixed_target`.
-double log_alpha_after(bool expert_batch_target, double actor_bias, double expert_bias, double fixed_target) {
+/// A small agent: 3-D observations, 2-D actions, 16 hidden units.
+AgentConfig small_config(Method method, std::uint64_t seed) {
   AgentConfig c;
   c.obs_dim = 3;
   c.act_dim = 2;
   c.hidden = 16;
-  c.method = Method::Dpo;
+  c.method = method;
+  c.seed = seed;
+  return c;
+}
+
+/// log α after one update of a dpo agent (Gaussian entropy) whose actor's and expert's log σ
+/// sit near a bound of their squash (log σ biases of ±6), with a fixed target `fixed_target`.
+double log_alpha_after(bool expert_batch_target, double actor_bias, double expert_bias, double fixed_target) {
+  AgentConfig c = small_config(Method::Dpo, 9);
   c.gaussian_entropy = true;
   c.expert_batch_target = expert_batch_target;
   c.target_entropy = fixed_target;
-  c.seed = 9;
   Agent agent(c);
   set_log_std_bias(agent.actor, actor_bias);
   set_log_std_bias(agent.expert, expert_bias);
@@ -210,14 +216,9 @@ TEST(EntropyCoefficient, GaussianEntropyIgnoresTheSquashAndSquashedEntropyCounts
   // A saturated actor (|μ| large): its Gaussian entropy is Σ(log σ + ½ log 2πe) whatever μ is;
   // the squashed policy's is far lower (the tanh Jacobian), which is what makes α run away.
   for (bool gaussian : {true, false}) {
-    AgentConfig c;
-    c.obs_dim = 3;
-    c.act_dim = 2;
-    c.hidden = 16;
-    c.method = Method::Sac;
+    AgentConfig c = small_config(Method::Sac, 4);
     c.gaussian_entropy = gaussian;
     c.target_entropy = -2;
-    c.seed = 4;
     Agent agent(c);
     set_log_std_bias(agent.actor, 0.0);  // log σ at the middle of [−5, 2]
     {
