@@ -240,22 +240,20 @@ TEST(EntropyCoefficient, GaussianEntropyIgnoresTheSquashAndSquashedEntropyCounts
 
 TEST(TdTarget, WithoutTheEntropyBackupTargetsDoNotDependOnAlpha) {
   auto target = [](bool backup, double alpha) {
-    AgentConfig c;
-    c.obs_dim = 4;
-    c.act_dim = 2;
-    c.hidden = 16;
+    AgentConfig c = small_config(Method::Dpo, 3);
     c.alpha_init = alpha;
     c.backup_entropy = backup;
-    c.seed = 3;
     Agent agent(c);
-    ReplayBuffer buf(4, 2, 8);
-    buf.add(Eigen::VectorXd::Constant(4, 0.1), Eigen::VectorXd::Zero(2), 2.0, Eigen::VectorXd::Constant(4, 0.7), false);
-    return agent.td_targets(buf.all())[0].item<float>();
+    ReplayBuffer buf(3, 2, 8);
+    buf.add(Eigen::VectorXd::Constant(3, 0.1), Eigen::VectorXd::Zero(2), 2.0, Eigen::VectorXd::Constant(3, 0.7), false);
+    return static_cast<double>(agent.td_targets(buf.all())[0].item<float>());
   };
-  EXPECT_EQ(target(false, 0.1), target(false, 10.0));
-  EXPECT_NE(target(true, 0.1), target(true, 10.0));
-  EXPECT_EQ(target(false, 0.1) - target(true, 0.1) > 0, target(true, 10.0) < target(true, 0.1))
-      << "the backup adds -alpha log pi, one sign for both alphas";
+  const double plain = target(false, 0.1);
+  EXPECT_EQ(plain, target(false, 10.0));
+  // With the backup the target is plain − γ·α·log π(a'|s'), the same sample for both α: linear in α.
+  const double bonus_small = target(true, 0.1) - plain, bonus_large = target(true, 10.0) - plain;
+  EXPECT_NE(bonus_small, 0.0);
+  EXPECT_NEAR(bonus_large, 100.0 * bonus_small, 1e-3 * std::abs(bonus_large) + 1e-4);
 }
 
 TEST(TdTarget, BootstrapsThroughTruncationNotThroughTermination) {
