@@ -11,7 +11,9 @@
      the expert's (-2): below it the critic's gradient collapsed sigma, the KL grew to 2-4 and
      alpha ran away; and the critic learns plain Q values (no entropy backup), so a large alpha
      cannot drown the reward. With both, push went from 83 % to 97 % and pick-place from 30 % to
-     53 % (3 seeds, docs/learning.md). -->
+     53 % (3 seeds, docs/learning.md). Two gradient updates per environment step (utd 2) took
+     pick-place from 53 % to 100 % on 3 seeds, with shorter episodes than the planner's
+     (docs/learning.md, "Two updates per environment step"). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -19,5 +21,6 @@
   <upsample plugin="linear" max_step="0.01"/>
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
-           noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"/>
+           noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"
+           utd="2"/>
 </pipeline>
