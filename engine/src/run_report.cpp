@@ -70,11 +70,25 @@ namespace {
 json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 /// Episode paths are most of a result file: they are written to 0.1 mm, enough for figures, so
-/// that a batch of hundreds of units stays small enough to commit.
+/// that a batch of hundreds of units stays small enough to commit. Trace actions and gripper
+/// closures are written to the same four decimals.
+double round4(double x) { return std::round(x * 1e4) / 1e4; }
+
 json path(const std::vector<Vec3>& p) {
-  auto mm10 = [](double x) { return std::round(x * 1e4) / 1e4; };
   json a = json::array();
-  for (const auto& v : p) a.push_back(json::array({mm10(v.x()), mm10(v.y()), mm10(v.z())}));
+  for (const auto& v : p) a.push_back(json::array({round4(v.x()), round4(v.y()), round4(v.z())}));
+  return a;
+}
+
+json rounded(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(round4(x));
+  return a;
+}
+
+json rounded(const std::vector<Action>& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(rounded(std::vector<double>(x.data(), x.data() + x.size())));
   return a;
 }
 
@@ -183,8 +197,12 @@ void write_result_file(const fs::path& file, const RunReport& r) {
       traces.push_back({{"seed", t.seed},
                         {"success", t.success},
                         {"path", path(t.path)},
+                        {"gripper", rounded(t.gripper)},
+                        {"actions", rounded(t.actions)},
                         {"planned", path(t.planned)},
                         {"planner_path", path(t.planner_path)},
+                        {"planner_gripper", rounded(t.planner_gripper)},
+                        {"planner_actions", rounded(t.planner_actions)},
                         {"planner_success", t.planner_success}});
     j["learning"] = {{"ok", l.ok},           {"error", l.error},     {"env_steps", l.env_steps},
                      {"updates", l.updates}, {"curve", curve},       {"policy_file", l.policy_file.string()},

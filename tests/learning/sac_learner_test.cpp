@@ -267,6 +267,20 @@ TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
     EXPECT_TRUE(t.planner_success);
     EXPECT_LT((t.planner_path.back() - t.planned.back()).norm(), 0.1);
     EXPECT_EQ(t.success, (t.path.back() - t.planned.back()).norm() < 0.1);
+    // Each run records its gripper closure per point and its actions per step, and replaying the
+    // actions from the start gives back its path.
+    ASSERT_EQ(t.actions.size() + 1, t.path.size());
+    ASSERT_EQ(t.gripper.size(), t.path.size());
+    ASSERT_EQ(t.planner_actions.size() + 1, t.planner_path.size());
+    ASSERT_EQ(t.planner_gripper.size(), t.planner_path.size());
+    for (const auto* run : {&t.actions, &t.planner_actions}) {
+      const std::vector<lwm::Vec3>& path = run == &t.actions ? t.path : t.planner_path;
+      task.reset(t.seed);
+      for (std::size_t i = 0; i < run->size(); ++i) {
+        task.step((*run)[i]);
+        EXPECT_EQ(task.state().ee, path[i + 1]) << "step " << i;
+      }
+    }
   }
   // Without a planner there is only the policy's path.
   lwm::test::PointTask bare;

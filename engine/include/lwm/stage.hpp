@@ -146,8 +146,12 @@ struct PolicyTrace {
   std::uint64_t seed = 0;          ///< the task's reset seed
   bool success = false;            ///< the deterministic policy's episode
   std::vector<Vec3> path;          ///< its tool-centre point, from the reset on
+  std::vector<double> gripper;     ///< its gripper closure (State::gripper), from the reset on
+  std::vector<Action> actions;     ///< its actions, in the task's action box (one per step)
   std::vector<Vec3> planned;       ///< the planner's sub-states for this start (empty without a planner)
   std::vector<Vec3> planner_path;  ///< the planner executing them from the same start
+  std::vector<double> planner_gripper;
+  std::vector<Action> planner_actions;
   bool planner_success = false;
 };
 

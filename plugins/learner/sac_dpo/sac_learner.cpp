@@ -83,13 +83,20 @@ struct PolicyEpisode {
   double ret = 0;
   long length = 0;
 };
-PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, std::vector<Vec3>* path) {
+PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace) {
   PolicyEpisode ep;
   Eigen::VectorXd obs = env.task.reset(reset_seed);
-  if (path != nullptr) path->push_back(env.task.state().ee);
+  auto record = [&](const Action* a) {
+    if (trace == nullptr) return;
+    if (a != nullptr) trace->actions.push_back(*a);
+    trace->path.push_back(env.task.state().ee);
+    trace->gripper.push_back(env.task.state().gripper);
+  };
+  record(nullptr);
   for (;;) {
-    const StepResult r = env.task.step(env.to_box(agent.act(obs, true)));
-    if (path != nullptr) path->push_back(env.task.state().ee);
+    const Action a = env.to_box(agent.act(obs, true));
+    const StepResult r = env.task.step(a);
+    record(&a);
     ep.ret += r.reward;
     ++ep.length;
     ep.success = ep.success || r.success;
@@ -124,18 +131,21 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
   for (int i = 0; i < episodes; ++i) {
     PolicyTrace tr;
     tr.seed = episode_seed(seed, kEvalSeedBase + i);
-    tr.success = run_policy(agent, env, tr.seed, &tr.path).success;
+    tr.success = run_policy(agent, env, tr.seed, &tr).success;
     if (oracle != nullptr) {
       env.task.reset(tr.seed);
       if (oracle->begin_episode()) {
         tr.planned = oracle->planned();
         tr.planner_path.push_back(env.task.state().ee);
+        tr.planner_gripper.push_back(env.task.state().gripper);
         for (long len = 1;; ++len) {
           const std::optional<Action> a = oracle->action();
           if (!a) break;
           const StepResult r = env.task.step(*a);
           oracle->stepped();
+          tr.planner_actions.push_back(*a);
           tr.planner_path.push_back(env.task.state().ee);
+          tr.planner_gripper.push_back(env.task.state().gripper);
           tr.planner_success = tr.planner_success || r.success;
           if (env.ends(r, len)) break;
         }
