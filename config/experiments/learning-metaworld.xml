@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- docs/learning.md (issue 6): LWM-DPO against the planner alone (LWM) and SAC from scratch on
      six Meta-World tasks, 10k environment steps (planner demonstrations included), three seeds.
-     Every method sees 20 planner episodes (lwm: its measured episodes; lwm-dpo: its
-     demonstrations). Units are task-major; learning-reach.xml is its reach part. -->
+     lwm-dpo learns from 20 planner episodes (its demonstrations). Units are task-major;
+     learning-reach.xml is its reach part. -->
 <experiment name="learning-metaworld">
   <task name="metaworld/reach"/>
   <task name="metaworld/push"/>
@@ -15,5 +15,11 @@
   <pipeline name="sac"/>
   <seeds first="0" count="3"/>
   <set key="run.episodes" value="20"/>
+  <!-- Ten evaluation episodes are too few to tell 90 % from 100 %: push's lwm-dpo units gave
+       100, 100 and 90 % on ten starts and 91, 89 and 97 % on a hundred (docs/learning.md). So
+       the final evaluation of lwm-dpo covers 100 starts, and the planner is measured on 100
+       episodes. sac keeps ten (it is at 0 % on four of the six tasks). -->
+  <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo"/>
+  <set key="run.episodes" value="100" pipeline="lwm"/>
   <limits unit_timeout_s="7200"/>
 </experiment>

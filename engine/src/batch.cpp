@@ -51,6 +51,7 @@ Experiment load_experiment(const fs::path& file) {
                       "the root element must be <experiment>");
   Experiment e;
   e.file = path;
+  std::vector<int> set_lines;  // of e.sets, for errors
   e.name = root->Attribute("name") ? root->Attribute("name") : file.stem().string();
   const std::vector<std::string> elements = {"task", "pipeline", "seeds", "set", "limits", "doc"};
   for (const auto* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
@@ -74,7 +75,11 @@ Experiment load_experiment(const fs::path& file) {
       }
     } else if (tag == "set") {
       if (!*attr(el, "key")) throw ConfigError(path, line, "set.key", "<set> needs key=\"SLOT.PARAM\" and value");
-      e.sets.push_back(std::string(attr(el, "key")) + "=" + attr(el, "value"));
+      ExperimentSet s{std::string(attr(el, "key")) + "=" + attr(el, "value"), {}};
+      std::istringstream in(attr(el, "pipeline"));
+      for (std::string p; in >> p;) s.pipelines.push_back(p);
+      set_lines.push_back(line);
+      e.sets.push_back(std::move(s));
     } else if (tag == "limits") {
       try {
         e.unit_timeout_s = std::stod(attr(el, "unit_timeout_s"));
@@ -89,7 +94,23 @@ Experiment load_experiment(const fs::path& file) {
   if (e.tasks.empty()) throw ConfigError(path, 0, "task", "an experiment needs at least one <task>");
   if (e.pipelines.empty()) throw ConfigError(path, 0, "pipeline", "an experiment needs at least one <pipeline>");
   if (e.seeds.empty()) e.seeds.push_back(0);
+  for (std::size_t i = 0; i < e.sets.size(); ++i)
+    for (const auto& p : e.sets[i].pipelines)
+      if (std::find(e.pipelines.begin(), e.pipelines.end(), p) == e.pipelines.end()) {
+        const std::string hint = closest_name(p, e.pipelines);
+        throw ConfigError(path, set_lines[i], "set.pipeline",
+                          "'" + p + "' is not one of the experiment's pipelines" +
+                              (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+      }
   return e;
+}
+
+std::vector<std::string> Experiment::sets_for(const std::string& pipeline) const {
+  std::vector<std::string> out;
+  for (const auto& s : sets)
+    if (s.pipelines.empty() || std::find(s.pipelines.begin(), s.pipelines.end(), pipeline) != s.pipelines.end())
+      out.push_back(s.assignment);
+  return out;
 }
 
 std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {

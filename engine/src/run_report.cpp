@@ -191,7 +191,8 @@ void write_result_file(const fs::path& file, const RunReport& r) {
       curve.push_back({{"env_steps", c.env_steps},
                        {"success_rate", c.success_rate},
                        {"mean_return", c.mean_return},
-                       {"mean_length", c.mean_length}});
+                       {"mean_length", c.mean_length},
+                       {"episodes", c.episodes}});
     json traces = json::array();
     for (const auto& t : l.traces)
       traces.push_back({{"seed", t.seed},

@@ -244,6 +244,37 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
   EXPECT_LT(wild.stats.at("noisy_labels"), wild.stats.at("noisy_demo_steps"));
 }
 
+TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
+  lwm::test::PointTask demo_task;
+  auto run = [&](int final_episodes, const std::string& dir) {
+    LearnerOptions o = small("dpo");
+    o.final_eval_episodes = final_episodes;
+    o.checkpoint_every = 0;
+    lwm::test::PointTask task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir(dir));
+    lwm::LearnResult res = learn(o, r);
+    fs::remove_all(r.checkpoint_dir);
+    return res;
+  };
+  const lwm::LearnResult plain = run(0, "final-eval-plain"), wide = run(7, "final-eval-wide");
+  ASSERT_TRUE(plain.ok) << plain.error;
+  ASSERT_TRUE(wide.ok) << wide.error;
+  ASSERT_EQ(plain.curve.size(), wide.curve.size());
+  ASSERT_GE(plain.curve.size(), 2u);
+  for (std::size_t i = 0; i + 1 < plain.curve.size(); ++i) {
+    EXPECT_EQ(wide.curve[i].episodes, 3);
+    EXPECT_EQ(wide.curve[i].success_rate, plain.curve[i].success_rate);
+    EXPECT_EQ(wide.curve[i].mean_return, plain.curve[i].mean_return) << "evaluation " << i;
+  }
+  EXPECT_EQ(plain.curve.back().episodes, 3);
+  EXPECT_EQ(wide.curve.back().episodes, 7);
+  EXPECT_EQ(wide.updates, plain.updates);
+  EXPECT_EQ(wide.stats, plain.stats);
+  // The wider evaluation's success count is a whole number of its 7 episodes.
+  const double successes = wide.curve.back().success_rate * 7.0;
+  EXPECT_NEAR(successes, std::round(successes), 1e-9);
+}
+
 TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
   LearnerOptions o = small("dpo");
   o.trace_episodes = 2;
@@ -324,7 +355,7 @@ TEST(Learner, OptionsAreChecked) {
       {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
       {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
-      {"eval_episodes", "10"},     {"checkpoint_every", "1000"}, {"threads", "1"},
+      {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},

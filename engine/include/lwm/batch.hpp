@@ -19,14 +19,23 @@
 
 namespace lwm {
 
+/// One <set>: an override for every unit, or, with pipeline="a b", for the units of those
+/// pipelines only (e.g. learner settings next to a pipeline without a learner).
+struct ExperimentSet {
+  std::string assignment;              ///< "SLOT.PARAM=VALUE"
+  std::vector<std::string> pipelines;  ///< as written in <pipeline name>; empty: all
+};
+
 struct Experiment {
   std::string name;
   std::string file;
   std::vector<std::string> tasks;      ///< patterns as written
   std::vector<std::string> pipelines;  ///< names or paths as written
   std::vector<std::uint64_t> seeds;
-  std::vector<std::string> sets;       ///< "SLOT.PARAM=VALUE"
+  std::vector<ExperimentSet> sets;
   double unit_timeout_s = 0;           ///< 0: none
+  /// The "SLOT.PARAM=VALUE" overrides that apply to units of `pipeline`, in file order.
+  std::vector<std::string> sets_for(const std::string& pipeline) const;
 };
 
 struct Unit {

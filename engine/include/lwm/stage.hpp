@@ -105,6 +105,7 @@ using EpisodeTransitions = std::vector<Transition>;
 struct LearningCurvePoint {
   long env_steps = 0;  ///< environment steps used so far, demonstrations included
   double success_rate = 0.0, mean_return = 0.0, mean_length = 0.0;
+  int episodes = 0;    ///< evaluation episodes the means are over
 };
 
 /// The planner as an oracle for the learner (DAgger-style relabelling): whoever drives the task,

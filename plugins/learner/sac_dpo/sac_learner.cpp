@@ -108,6 +108,7 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps) {
   LearningCurvePoint p;
   p.env_steps = env_steps;
+  p.episodes = episodes;
   for (int i = 0; i < episodes; ++i) {
     const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, kEvalSeedBase + i), nullptr);
     p.success_rate += ep.success ? 1.0 : 0.0;
@@ -367,6 +368,7 @@ LearnerOptions parse_options(const Params& p) {
   o.critic_warmup_steps = p.integer("critic_warmup_steps");
   o.eval_every = p.integer("eval_every");
   o.eval_episodes = static_cast<int>(p.integer("eval_episodes"));
+  o.final_eval_episodes = static_cast<int>(p.integer("final_eval_episodes"));
   o.checkpoint_every = p.integer("checkpoint_every");
   o.threads = static_cast<int>(p.integer("threads"));
   o.seed = p.integer("seed");
@@ -404,7 +406,8 @@ LearnerOptions parse_options(const Params& p) {
        "kl_schedule '" + o.kl_schedule + "' is not one of constant, linear-decay, gated");
   need(o.kl_decay_steps >= 0, "kl_decay_steps must be >= 0");
   need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0, "bc_epochs and critic_warmup_steps must be >= 0");
-  need(o.eval_every >= 0 && o.eval_episodes >= 0, "eval_every and eval_episodes must be >= 0");
+  need(o.eval_every >= 0 && o.eval_episodes >= 0 && o.final_eval_episodes >= 0,
+       "eval_every, eval_episodes and final_eval_episodes must be >= 0");
   need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
@@ -439,7 +442,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " learning_starts=" << o.learning_starts << " utd=" << number(o.utd) << " kl_weight=" << number(o.kl_weight)
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
-    << " eval_episodes=" << o.eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
+    << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
@@ -474,6 +477,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   long demo_steps = 0;
   for (const auto& ep : req.demonstrations) demo_steps += static_cast<long>(ep.size());
   const long learner_budget = std::max(0L, req.budget - req.used);
+  const int final_episodes = o.final_eval_episodes > 0 ? o.final_eval_episodes : o.eval_episodes;
 
   AgentConfig ac;
   ac.obs_dim = obs_dim;
@@ -565,7 +569,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         ++st.warmup_updates;
       }
     }
-    st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, req.used + st.step));
+    st.curve.push_back(evaluate(agent, env, seed, learner_budget == 0 ? final_episodes : o.eval_episodes,
+                                req.used + st.step));
   }
 
   const long every = o.progress_every > 0 ? o.progress_every : std::max(1L, learner_budget / 200);
@@ -632,7 +637,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
 
     const long total = req.used + st.step;
     if (st.step == learner_budget || (o.eval_every > 0 && total % o.eval_every == 0)) {
-      st.curve.push_back(evaluate(agent, env, seed, o.eval_episodes, total));
+      st.curve.push_back(evaluate(agent, env, seed, st.step == learner_budget ? final_episodes : o.eval_episodes, total));
       restore_episode(env, seed, st);
     }
     if (checkpoints && (st.step == learner_budget || (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0)))

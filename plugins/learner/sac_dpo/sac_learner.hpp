@@ -25,6 +25,7 @@ struct LearnerOptions {
   long critic_warmup_steps = 1000;
   long eval_every = 1000;              ///< environment steps between evaluations (0: first and last only)
   int eval_episodes = 10;
+  int final_eval_episodes = 0;         ///< the last evaluation's episodes (0: eval_episodes)
   long checkpoint_every = 1000;        ///< learner steps between checkpoints (0: only at the end)
   int threads = 1;
   long seed = -1;                      ///< -1: the run seed
