@@ -64,12 +64,13 @@ std::vector<Vec3> ee_path(const Trajectory& subs) {
 
 /// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
 /// made): once the controller commands it (it has "reached" it in controller space; the arm
-/// follows) and the gripper has settled, or after run.substate_steps.
+/// follows) and the gripper has settled (within 0.15 of its closure, or after run.gripper_steps),
+/// or after run.substate_steps.
 bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunConfig& run) {
   const ActionModel& model = task.action_model();
   const Vec3 commanded = model.predict_tcp(Action::Zero(model.dim()));
   const bool at_ee = (commanded - target.ee).norm() <= run.advance_tolerance;
-  const bool at_grip = std::abs(task.state().gripper - target.gripper) < 0.15 || steps_on >= 10;
+  const bool at_grip = std::abs(task.state().gripper - target.gripper) < 0.15 || steps_on >= run.gripper_steps;
   return (at_ee && at_grip) || steps_on >= run.substate_steps;
 }
 

@@ -25,7 +25,7 @@ namespace {
 
 const std::vector<std::string> kRunKeys = {"episodes",          "seed",          "budget",
                                            "terminate_on_success", "advance_tolerance",
-                                           "substate_steps",   "max_replans"};
+                                           "substate_steps",   "gripper_steps",     "max_replans"};
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   std::string c = closest_name(word, candidates);
@@ -210,6 +210,7 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     else if (key == "seed") r.seed = parse_run_number<std::uint64_t>(key, s);
     else if (key == "budget") r.budget = parse_run_number<long>(key, s);
     else if (key == "substate_steps") r.substate_steps = parse_run_number<int>(key, s);
+    else if (key == "gripper_steps") r.gripper_steps = parse_run_number<int>(key, s);
     else if (key == "max_replans") r.max_replans = parse_run_number<int>(key, s);
     else if (key == "advance_tolerance") {
       try {
@@ -227,6 +228,7 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
   }
   if (r.episodes < 1) throw ConfigError(file, 0, "run.episodes", "must be at least 1");
   if (r.substate_steps < 1) throw ConfigError(file, 0, "run.substate_steps", "must be at least 1");
+  if (r.gripper_steps < 1) throw ConfigError(file, 0, "run.gripper_steps", "must be at least 1");
   if (r.max_replans < 0) throw ConfigError(file, 0, "run.max_replans", "must be at least 0");
   auto where = [&](const std::string& slot) -> const Setting& { return c.stages.at(slot).where; };
   if (c.stages.count("replan") && !c.stages.count("feedback"))
@@ -265,6 +267,7 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
   *std::to_chars(tol, tol + sizeof tol - 1, r.advance_tolerance).ptr = '\0';  // shortest exact form
   run->SetAttribute("advance_tolerance", tol);
   run->SetAttribute("substate_steps", r.substate_steps);
+  run->SetAttribute("gripper_steps", r.gripper_steps);
   run->SetAttribute("max_replans", r.max_replans);
   root->InsertEndChild(run);
   for (const auto& slot : stage_slots()) {

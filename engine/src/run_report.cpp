@@ -126,6 +126,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
               {"terminate_on_success", r.run.terminate_on_success},
               {"advance_tolerance", r.run.advance_tolerance},
               {"substate_steps", r.run.substate_steps},
+              {"gripper_steps", r.run.gripper_steps},
               {"max_replans", r.run.max_replans}};
   json plugins = json::array();
   for (const auto& [slot, p] : r.plugins) {

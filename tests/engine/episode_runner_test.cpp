@@ -77,6 +77,7 @@ struct FixedWorldModel : lwm::WorldModel {
 struct StraightFn : lwm::TrajectoryFn {
   int calls = 0;
   std::set<int> throw_on, fail_on;
+  double hold_gripper = -1.0;  // >= 0: first hold the start at this closure (the point task's stays 0)
   lwm::CallResult call(const lwm::State& s) override {
     int k = calls++;
     if (throw_on.count(k)) throw std::runtime_error("boom in call " + std::to_string(k));
@@ -89,6 +90,10 @@ struct StraightFn : lwm::TrajectoryFn {
     lwm::Waypoint a = s, b = s;
     b.ee = s.goal;
     r.waypoints = {a, b};
+    if (hold_gripper >= 0) {
+      r.waypoints.insert(r.waypoints.begin(), a);
+      r.waypoints.front().gripper = hold_gripper;
+    }
     return r;
   }
 };
@@ -155,6 +160,26 @@ TEST(EpisodeRunner, WithoutEarlyTerminationSuccessIsJudgedAtTheEnd) {
   auto e = r.run_episode(0);
   EXPECT_EQ(e.length, 100);
   EXPECT_TRUE(e.success);
+}
+
+TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps) {
+  auto length = [](double hold_gripper, int gripper_steps) {
+    Fixture f;
+    f.cs->fn->hold_gripper = hold_gripper;
+    f.run.gripper_steps = gripper_steps;
+    auto r = f.runner();
+    EXPECT_TRUE(r.prepare().ok);
+    const auto e = r.run_episode(0);
+    EXPECT_TRUE(e.success);
+    return e.length;
+  };
+  // The program holds the start for 10 sub-states (the fake upsampler's), then goes to the goal.
+  // Held at the closure the gripper has, each takes one step; at a closure of 1, which it never
+  // reaches, each takes gripper_steps.
+  const int reached = length(0.0, 5);
+  EXPECT_EQ(length(0.0, 3), reached);
+  EXPECT_EQ(length(1.0, 5), reached + 10 * 4);
+  EXPECT_EQ(length(1.0, 3), reached + 10 * 2);
 }
 
 TEST(EpisodeRunner, ProgramFailureAndStageThrowAreRecordedAndTheRunGoesOn) {

@@ -130,6 +130,7 @@ TEST(Pipeline, MalformedOverridesAreErrors) {
   EXPECT_THROW(lwm::apply_overrides(c, {"acton=newton"}, {}), lwm::ConfigError);
   EXPECT_THROW(lwm::apply_overrides(c, {}, {"max_step=3"}), lwm::ConfigError);
   EXPECT_THROW(lwm::apply_overrides(c, {}, {"feedback.x=3"}), lwm::ConfigError);
+  EXPECT_EQ(config_error(kGood, {}, {"run.gripper_steps=0"}).key, "run.gripper_steps");
   auto e = config_error(kGood, {}, {"upsample.max_stp=0.1"});
   EXPECT_EQ(e.file, "--set");
   EXPECT_NE(std::string(e.what()).find("did you mean 'max_step'"), std::string::npos) << e.what();

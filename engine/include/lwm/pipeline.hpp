@@ -47,6 +47,9 @@ struct RunConfig {
   bool terminate_on_success = true;  ///< end an episode at the first step whose success holds
   double advance_tolerance = 0.004;  ///< m: a sub-state counts as reached within this distance
   int substate_steps = 25;           ///< steps spent at most on one sub-state before moving on
+  /// steps a sub-state waits at most for the gripper to come within 0.15 of its closure (pads
+  /// that stop on an object never reach a closure of 1)
+  int gripper_steps = 10;
   int max_replans = 3;               ///< replanner calls per episode at most (feedback pipelines)
 };
 
