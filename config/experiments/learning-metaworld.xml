@@ -17,9 +17,9 @@
   <set key="run.episodes" value="20"/>
   <!-- Ten evaluation episodes are too few to tell 90 % from 100 %: push's lwm-dpo units gave
        100, 100 and 90 % on ten starts and 91, 89 and 97 % on a hundred (docs/learning.md). So
-       the final evaluation of lwm-dpo covers 100 starts, and the planner is measured on 100
-       episodes. sac keeps ten (it is at 0 % on four of the six tasks). -->
-  <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo"/>
+       the final evaluation of the learners covers 100 starts, and the planner is measured on
+       100 episodes. -->
+  <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo sac"/>
   <set key="run.episodes" value="100" pipeline="lwm"/>
   <limits unit_timeout_s="7200"/>
 </experiment>
