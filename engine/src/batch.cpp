@@ -51,7 +51,6 @@ Experiment load_experiment(const fs::path& file) {
                       "the root element must be <experiment>");
   Experiment e;
   e.file = path;
-  std::vector<int> set_lines;  // of e.sets, for errors
   e.name = root->Attribute("name") ? root->Attribute("name") : file.stem().string();
   const std::vector<std::string> elements = {"task", "pipeline", "seeds", "set", "limits", "doc"};
   for (const auto* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
@@ -75,10 +74,9 @@ Experiment load_experiment(const fs::path& file) {
       }
     } else if (tag == "set") {
       if (!*attr(el, "key")) throw ConfigError(path, line, "set.key", "<set> needs key=\"SLOT.PARAM\" and value");
-      ExperimentSet s{std::string(attr(el, "key")) + "=" + attr(el, "value"), {}};
+      ExperimentSet s{std::string(attr(el, "key")) + "=" + attr(el, "value"), {}, line};
       std::istringstream in(attr(el, "pipeline"));
       for (std::string p; in >> p;) s.pipelines.push_back(p);
-      set_lines.push_back(line);
       e.sets.push_back(std::move(s));
     } else if (tag == "limits") {
       try {
@@ -94,11 +92,11 @@ Experiment load_experiment(const fs::path& file) {
   if (e.tasks.empty()) throw ConfigError(path, 0, "task", "an experiment needs at least one <task>");
   if (e.pipelines.empty()) throw ConfigError(path, 0, "pipeline", "an experiment needs at least one <pipeline>");
   if (e.seeds.empty()) e.seeds.push_back(0);
-  for (std::size_t i = 0; i < e.sets.size(); ++i)
-    for (const auto& p : e.sets[i].pipelines)
+  for (const auto& s : e.sets)
+    for (const auto& p : s.pipelines)
       if (std::find(e.pipelines.begin(), e.pipelines.end(), p) == e.pipelines.end()) {
         const std::string hint = closest_name(p, e.pipelines);
-        throw ConfigError(path, set_lines[i], "set.pipeline",
+        throw ConfigError(path, s.line, "set.pipeline",
                           "'" + p + "' is not one of the experiment's pipelines" +
                               (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
       }

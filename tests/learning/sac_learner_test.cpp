@@ -304,12 +304,13 @@ TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
     ASSERT_EQ(t.gripper.size(), t.path.size());
     ASSERT_EQ(t.planner_actions.size() + 1, t.planner_path.size());
     ASSERT_EQ(t.planner_gripper.size(), t.planner_path.size());
-    for (const auto* run : {&t.actions, &t.planner_actions}) {
-      const std::vector<lwm::Vec3>& path = run == &t.actions ? t.path : t.planner_path;
+    const std::pair<const std::vector<lwm::Action>*, const std::vector<lwm::Vec3>*> runs[] = {
+        {&t.actions, &t.path}, {&t.planner_actions, &t.planner_path}};
+    for (const auto& [actions, path] : runs) {
       task.reset(t.seed);
-      for (std::size_t i = 0; i < run->size(); ++i) {
-        task.step((*run)[i]);
-        EXPECT_EQ(task.state().ee, path[i + 1]) << "step " << i;
+      for (std::size_t i = 0; i < actions->size(); ++i) {
+        task.step((*actions)[i]);
+        EXPECT_EQ(task.state().ee, (*path)[i + 1]) << "step " << i;
       }
     }
   }

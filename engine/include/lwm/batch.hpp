@@ -24,6 +24,7 @@ namespace lwm {
 struct ExperimentSet {
   std::string assignment;              ///< "SLOT.PARAM=VALUE"
   std::vector<std::string> pipelines;  ///< as written in <pipeline name>; empty: all
+  int line = 0;                        ///< in the experiment file, for errors
 };
 
 struct Experiment {

@@ -83,20 +83,24 @@ struct PolicyEpisode {
   double ret = 0;
   long length = 0;
 };
+/// Appends the task's tool-centre point and gripper closure to a trace's path.
+void record_point(const Task& task, std::vector<Vec3>& path, std::vector<double>& gripper) {
+  const State s = task.state();
+  path.push_back(s.ee);
+  gripper.push_back(s.gripper);
+}
+
 PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace) {
   PolicyEpisode ep;
   Eigen::VectorXd obs = env.task.reset(reset_seed);
-  auto record = [&](const Action* a) {
-    if (trace == nullptr) return;
-    if (a != nullptr) trace->actions.push_back(*a);
-    trace->path.push_back(env.task.state().ee);
-    trace->gripper.push_back(env.task.state().gripper);
-  };
-  record(nullptr);
+  if (trace != nullptr) record_point(env.task, trace->path, trace->gripper);
   for (;;) {
     const Action a = env.to_box(agent.act(obs, true));
     const StepResult r = env.task.step(a);
-    record(&a);
+    if (trace != nullptr) {
+      trace->actions.push_back(a);
+      record_point(env.task, trace->path, trace->gripper);
+    }
     ep.ret += r.reward;
     ++ep.length;
     ep.success = ep.success || r.success;
@@ -137,16 +141,14 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
       env.task.reset(tr.seed);
       if (oracle->begin_episode()) {
         tr.planned = oracle->planned();
-        tr.planner_path.push_back(env.task.state().ee);
-        tr.planner_gripper.push_back(env.task.state().gripper);
+        record_point(env.task, tr.planner_path, tr.planner_gripper);
         for (long len = 1;; ++len) {
           const std::optional<Action> a = oracle->action();
           if (!a) break;
           const StepResult r = env.task.step(*a);
           oracle->stepped();
           tr.planner_actions.push_back(*a);
-          tr.planner_path.push_back(env.task.state().ee);
-          tr.planner_gripper.push_back(env.task.state().gripper);
+          record_point(env.task, tr.planner_path, tr.planner_gripper);
           tr.planner_success = tr.planner_success || r.success;
           if (env.ends(r, len)) break;
         }
