@@ -49,7 +49,6 @@ Arm::Arm(PhysicsWorld& world, const std::vector<Body>& links, ArmSpec spec)
     if (id < 0) throw Error("arm: no finger joint '" + name + "' in the world");
     if (!world.joint(id).limited) throw Error("arm: finger joint '" + name + "' needs limits");
     fingers_.push_back(id);
-    finger_target_.push_back(world.joint_position(id));
   }
   if (spec_.rest.size() == 0) spec_.rest = Eigen::VectorXd::Zero(dof());
   if (spec_.rest.size() != dof())
@@ -94,10 +93,8 @@ double Arm::finger_position(int i, double closure) const {
 
 void Arm::place(const Eigen::VectorXd& q, double closure) {
   for (int i = 0; i < dof(); ++i) world_->set_joint_state(joints_[i], q[i], 0.0);
-  for (std::size_t i = 0; i < fingers_.size(); ++i) {
-    finger_target_[i] = finger_position(static_cast<int>(i), closure);
-    world_->set_joint_state(fingers_[i], finger_target_[i], 0.0);
-  }
+  for (std::size_t i = 0; i < fingers_.size(); ++i)
+    world_->set_joint_state(fingers_[i], finger_position(static_cast<int>(i), closure), 0.0);
   command(q, Eigen::VectorXd::Zero(dof()));
   command_fingers(closure);
 }
@@ -109,17 +106,9 @@ void Arm::command(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
 }
 
 void Arm::command_fingers(double closure) {
-  const double dt = world_->options().dt;
-  for (std::size_t i = 0; i < fingers_.size(); ++i) {
-    const Joint& j = world_->joint(fingers_[i]);
-    const double own = (j.upper - world_->joint_position(fingers_[i])) / (j.upper - j.lower);
-    const bool short_of = spec_.squeeze && closure - own > 0.02;
-    const double want = finger_position(static_cast<int>(i), short_of ? 1.0 : closure);
-    double& target = finger_target_[i];
-    if (spec_.finger_speed > 0) target += std::clamp(want - target, -spec_.finger_speed * dt, spec_.finger_speed * dt);
-    else target = want;
-    world_->set_joint_servo(fingers_[i], target, 0.0, spec_.finger_force, spec_.servo_gain);
-  }
+  for (std::size_t i = 0; i < fingers_.size(); ++i)
+    world_->set_joint_servo(fingers_[i], finger_position(static_cast<int>(i), closure), 0.0,
+                            spec_.finger_force, spec_.servo_gain);
 }
 
 void Arm::command_finger_positions(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {

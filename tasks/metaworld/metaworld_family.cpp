@@ -102,9 +102,6 @@ class MetaWorldFamily final : public TaskFamily {
   MetaWorldFamily(const Params& params, const HostContext& host) {
     options_.assets = host.assets;
     options_.partially_observable = params.flag("partially_observable");
-    options_.finger_speed = params.num("finger_speed");
-    options_.squeeze = params.flag("squeeze");
-    if (options_.finger_speed < 0) throw Error("metaworld: finger_speed must be >= 0");
   }
 
   std::vector<std::string> task_names() const override {
@@ -141,8 +138,4 @@ class MetaWorldFamily final : public TaskFamily {
 LWM_PLUGIN(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
            "Meta-World manipulation tasks on a Sawyer-like arm with end-effector delta actions",
            {"partially_observable", "bool", "false",
-            "zero the goal in observations (Meta-World's ML benchmark mode)"},
-           {"finger_speed", "double", "0",
-            "m/s: the claws' servo targets move toward a commanded closure at most this fast (0: at once)"},
-           {"squeeze", "bool", "false",
-            "a claw short of the commanded closure by more than 0.02 squeezes at full force"})
+            "zero the goal in observations (Meta-World's ML benchmark mode)"})

@@ -34,8 +34,6 @@ struct DynamicObstacle {
 struct FamilyOptions {
   std::filesystem::path assets;
   bool partially_observable = false;  ///< zero the goal in observations (Meta-World ML mode)
-  double finger_speed = 0.0;          ///< m/s, ArmSpec::finger_speed of the claws (0: unlimited)
-  bool squeeze = false;               ///< ArmSpec::squeeze for the claws
   /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
   std::function<DynamicObstacle()> dynamic;
 };

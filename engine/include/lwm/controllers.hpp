@@ -26,14 +26,6 @@ struct ArmSpec {
   double finger_force = 40.0;        ///< N, per finger
   double force_scale = 1.0;          ///< arm servo force = scale * URDF effort
   double servo_gain = 0.5;           ///< fraction of joint error removed per physics step
-  /// m/s: how fast a finger's servo target moves toward a commanded closure (0: it jumps there,
-  /// and the servo closes the finger as fast as finger_force allows).
-  double finger_speed = 0.0;
-  /// A commanded closure more than 0.02 beyond a finger's own closes that finger at full force
-  /// (its servo aims at the closed end), as a stiff position servo would against a rigid object;
-  /// without it, the squeeze on an object depends on how far past it the command lies (Bullet's
-  /// soft contacts let the pads sink in until the servo's error is small).
-  bool squeeze = false;
 };
 
 /// The arm of one robot: its kinematic chain (base -> hand), joints and fingers in a world.
@@ -60,8 +52,6 @@ class Arm {
   void place(const Eigen::VectorXd& q, double closure = 0.0);
   /// Servo targets for one physics step.
   void command(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
-  /// Finger servo targets for one physics step: the closure's positions, or with
-  /// spec.finger_speed a step toward them.
   void command_fingers(double closure);
   void command_finger_positions(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   double finger_position(int i, double closure) const;  ///< joint value for a closure
@@ -73,7 +63,6 @@ class Arm {
   Vec3 tcp_offset_ = Vec3::Zero();
   std::vector<int> joints_, fingers_;
   std::vector<double> effort_;
-  std::vector<double> finger_target_;  ///< the fingers' servo targets (finger_speed)
   int hand_body_ = -1, tcp_body_ = -1;
 };
 
