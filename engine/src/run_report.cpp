@@ -200,10 +200,12 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                         {"success", t.success},
                         {"path", path(t.path)},
                         {"gripper", rounded(t.gripper)},
+                        {"object", path(t.object)},
                         {"actions", rounded(t.actions)},
                         {"planned", path(t.planned)},
                         {"planner_path", path(t.planner_path)},
                         {"planner_gripper", rounded(t.planner_gripper)},
+                        {"planner_object", path(t.planner_object)},
                         {"planner_actions", rounded(t.planner_actions)},
                         {"planner_success", t.planner_success}});
     j["learning"] = {{"ok", l.ok},           {"error", l.error},     {"env_steps", l.env_steps},

@@ -298,19 +298,25 @@ TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
     EXPECT_TRUE(t.planner_success);
     EXPECT_LT((t.planner_path.back() - t.planned.back()).norm(), 0.1);
     EXPECT_EQ(t.success, (t.path.back() - t.planned.back()).norm() < 0.1);
-    // Each run records its gripper closure per point and its actions per step, and replaying the
-    // actions from the start gives back its path.
+    // Each run records its gripper closure and object position per point and its actions per
+    // step, and replaying the actions from the start gives back its path.
     ASSERT_EQ(t.actions.size() + 1, t.path.size());
     ASSERT_EQ(t.gripper.size(), t.path.size());
+    ASSERT_EQ(t.object.size(), t.path.size());
     ASSERT_EQ(t.planner_actions.size() + 1, t.planner_path.size());
     ASSERT_EQ(t.planner_gripper.size(), t.planner_path.size());
-    const std::pair<const std::vector<lwm::Action>*, const std::vector<lwm::Vec3>*> runs[] = {
-        {&t.actions, &t.path}, {&t.planner_actions, &t.planner_path}};
-    for (const auto& [actions, path] : runs) {
+    ASSERT_EQ(t.planner_object.size(), t.planner_path.size());
+    struct Run {
+      const std::vector<lwm::Action>& actions;
+      const std::vector<lwm::Vec3>& path;
+      const std::vector<lwm::Vec3>& object;
+    };
+    for (const Run& run : {Run{t.actions, t.path, t.object}, Run{t.planner_actions, t.planner_path, t.planner_object}}) {
       task.reset(t.seed);
-      for (std::size_t i = 0; i < actions->size(); ++i) {
-        task.step((*actions)[i]);
-        EXPECT_EQ(task.state().ee, (*path)[i + 1]) << "step " << i;
+      for (std::size_t i = 0; i < run.actions.size(); ++i) {
+        task.step(run.actions[i]);
+        EXPECT_EQ(task.state().ee, run.path[i + 1]) << "step " << i;
+        EXPECT_EQ(task.state().obj, run.object[i + 1]) << "step " << i;
       }
     }
   }

@@ -148,10 +148,12 @@ struct PolicyTrace {
   bool success = false;            ///< the deterministic policy's episode
   std::vector<Vec3> path;          ///< its tool-centre point, from the reset on
   std::vector<double> gripper;     ///< its gripper closure (State::gripper), from the reset on
+  std::vector<Vec3> object;        ///< the task's object (State::obj), from the reset on
   std::vector<Action> actions;     ///< its actions, in the task's action box (one per step)
   std::vector<Vec3> planned;       ///< the planner's sub-states for this start (empty without a planner)
   std::vector<Vec3> planner_path;  ///< the planner executing them from the same start
   std::vector<double> planner_gripper;
+  std::vector<Vec3> planner_object;
   std::vector<Action> planner_actions;
   bool planner_success = false;
 };

@@ -83,23 +83,25 @@ struct PolicyEpisode {
   double ret = 0;
   long length = 0;
 };
-/// Appends the task's tool-centre point and gripper closure to a trace's path.
-void record_point(const Task& task, std::vector<Vec3>& path, std::vector<double>& gripper) {
+/// Appends the task's tool-centre point, gripper closure and object position to a trace's run.
+void record_point(const Task& task, std::vector<Vec3>& path, std::vector<double>& gripper,
+                  std::vector<Vec3>& object) {
   const State s = task.state();
   path.push_back(s.ee);
   gripper.push_back(s.gripper);
+  object.push_back(s.obj);
 }
 
 PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace) {
   PolicyEpisode ep;
   Eigen::VectorXd obs = env.task.reset(reset_seed);
-  if (trace != nullptr) record_point(env.task, trace->path, trace->gripper);
+  if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
     const Action a = env.to_box(agent.act(obs, true));
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {
       trace->actions.push_back(a);
-      record_point(env.task, trace->path, trace->gripper);
+      record_point(env.task, trace->path, trace->gripper, trace->object);
     }
     ep.ret += r.reward;
     ++ep.length;
@@ -141,14 +143,14 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
       env.task.reset(tr.seed);
       if (oracle->begin_episode()) {
         tr.planned = oracle->planned();
-        record_point(env.task, tr.planner_path, tr.planner_gripper);
+        record_point(env.task, tr.planner_path, tr.planner_gripper, tr.planner_object);
         for (long len = 1;; ++len) {
           const std::optional<Action> a = oracle->action();
           if (!a) break;
           const StepResult r = env.task.step(*a);
           oracle->stepped();
           tr.planner_actions.push_back(*a);
-          record_point(env.task, tr.planner_path, tr.planner_gripper);
+          record_point(env.task, tr.planner_path, tr.planner_gripper, tr.planner_object);
           tr.planner_success = tr.planner_success || r.success;
           if (env.ends(r, len)) break;
         }
