@@ -7,13 +7,6 @@
 
 namespace lwm {
 
-namespace {
-/// m: how far a self-locking finger may be pushed open (the lock follows it closed).
-constexpr double kLockSlack = 0.0005;
-/// m/s: a self-locking finger locks where it stands once it moves slower than this.
-constexpr double kLockStill = 0.02;
-}  // namespace
-
 Controller::~Controller() = default;
 
 Action Controller::run_step(PhysicsWorld& world, const Action& action, const std::string& task,
@@ -56,7 +49,6 @@ Arm::Arm(PhysicsWorld& world, const std::vector<Body>& links, ArmSpec spec)
     if (id < 0) throw Error("arm: no finger joint '" + name + "' in the world");
     if (!world.joint(id).limited) throw Error("arm: finger joint '" + name + "' needs limits");
     fingers_.push_back(id);
-    lock_.push_back(world.joint(id).upper);
   }
   if (spec_.rest.size() == 0) spec_.rest = Eigen::VectorXd::Zero(dof());
   if (spec_.rest.size() != dof())
@@ -100,11 +92,6 @@ double Arm::finger_position(int i, double closure) const {
 }
 
 void Arm::place(const Eigen::VectorXd& q, double closure) {
-  for (std::size_t i = 0; i < fingers_.size(); ++i) {
-    const Joint& j = world_->joint(fingers_[i]);
-    if (spec_.self_locking && lock_[i] != j.upper) world_->set_joint_limits(fingers_[i], j.lower, j.upper);
-    lock_[i] = j.upper;
-  }
   for (int i = 0; i < dof(); ++i) world_->set_joint_state(joints_[i], q[i], 0.0);
   for (std::size_t i = 0; i < fingers_.size(); ++i)
     world_->set_joint_state(fingers_[i], finger_position(static_cast<int>(i), closure), 0.0);
@@ -119,18 +106,9 @@ void Arm::command(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
 }
 
 void Arm::command_fingers(double closure) {
-  for (std::size_t i = 0; i < fingers_.size(); ++i) {
-    const double want = finger_position(static_cast<int>(i), closure);
-    if (spec_.self_locking) {
-      const Joint& j = world_->joint(fingers_[i]);
-      const double q = world_->joint_position(fingers_[i]);
-      const bool still = std::abs(world_->joint_velocity(fingers_[i])) < kLockStill;
-      const double lock = want > q + kLockSlack ? j.upper : still ? std::min(lock_[i], q + kLockSlack) : lock_[i];
-      if (lock != lock_[i]) world_->set_joint_limits(fingers_[i], j.lower, lock);
-      lock_[i] = lock;
-    }
-    world_->set_joint_servo(fingers_[i], want, 0.0, spec_.finger_force, spec_.servo_gain);
-  }
+  for (std::size_t i = 0; i < fingers_.size(); ++i)
+    world_->set_joint_servo(fingers_[i], finger_position(static_cast<int>(i), closure), 0.0,
+                            spec_.finger_force, spec_.servo_gain);
 }
 
 void Arm::command_finger_positions(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {

@@ -62,42 +62,16 @@ std::vector<Vec3> ee_path(const Trajectory& subs) {
   return out;
 }
 
-/// Whether the controller already commands `target`'s position (it has "reached" it in controller
-/// space; the arm follows).
-bool at_hand(const Task& task, const Waypoint& target, const RunConfig& run) {
+/// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
+/// made): once the controller commands it (it has "reached" it in controller space; the arm
+/// follows) and the gripper has settled (within 0.15 of its closure, or after run.gripper_steps),
+/// or after run.substate_steps.
+bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunConfig& run) {
   const ActionModel& model = task.action_model();
   const Vec3 commanded = model.predict_tcp(Action::Zero(model.dim()));
-  return (commanded - target.ee).norm() <= run.advance_tolerance;
-}
-
-/// Whether the gripper is within 0.15 of `target`'s closure.
-bool at_grip(const Task& task, const Waypoint& target) { return std::abs(task.state().gripper - target.gripper) < 0.15; }
-
-/// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
-/// made): once the hand is there and the gripper has settled (at its closure, or after
-/// run.gripper_steps), or after run.substate_steps.
-bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunConfig& run) {
-  const bool settled = at_grip(task, target) || steps_on >= run.gripper_steps;
-  return (at_hand(task, target, run) && settled) || steps_on >= run.substate_steps;
-}
-
-/// The gripper counts as stopped when its closure changed by less than this over a step.
-constexpr double kGripperStill = 0.005;
-/// The closure change before the first step of an episode: not still.
-constexpr double kNoChangeYet = 1.0;
-
-/// Whether the step about to be made on subs[i], after `steps_on` steps on it, only waits
-/// (Transition::idle): the hand is there, and has been for a step (or the sub-state holds the
-/// previous one's position), and the gripper is at its closure or has stopped short of it (its
-/// closure changed by `closure_change` over the last step, with the same closure asked).
-bool idles(const Task& task, const Trajectory& subs, std::size_t i, int steps_on, double closure_change,
-           const RunConfig& run) {
-  const Waypoint& w = subs[i];
-  const bool same_place = i > 0 && (subs[i - 1].ee - w.ee).norm() <= 1e-9;
-  if (!at_hand(task, w, run) || (steps_on == 0 && !same_place)) return false;
-  if (at_grip(task, w)) return true;
-  const bool same_ask = steps_on > 0 || subs[i - 1].gripper == w.gripper;
-  return same_ask && std::abs(closure_change) < kGripperStill;
+  const bool at_ee = (commanded - target.ee).norm() <= run.advance_tolerance;
+  const bool at_grip = std::abs(task.state().gripper - target.gripper) < 0.15 || steps_on >= run.gripper_steps;
+  return (at_ee && at_grip) || steps_on >= run.substate_steps;
 }
 
 class RunnerOracle final : public PlannerOracle {
@@ -109,8 +83,6 @@ class RunnerOracle final : public PlannerOracle {
     subs_.clear();
     i_ = 0;
     steps_on_ = 0;
-    closure_ = task_.state().gripper;
-    closure_change_ = kNoChangeYet;
     try {
       CallResult call = fn_->call(task_.state());
       if (call.ok) subs_ = stages_.upsample->upsample(call.waypoints);
@@ -129,17 +101,11 @@ class RunnerOracle final : public PlannerOracle {
   }
   void stepped() override {
     if (subs_.empty()) return;
-    const double closure = task_.state().gripper;
-    closure_change_ = closure - closure_;
-    closure_ = closure;
     ++steps_on_;
     if (i_ + 1 < subs_.size() && moves_on(task_, subs_[i_], steps_on_, run_)) {
       ++i_;
       steps_on_ = 0;
     }
-  }
-  bool idle() const override {
-    return !subs_.empty() && idles(task_, subs_, i_, steps_on_, closure_change_, run_);
   }
   std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
@@ -151,7 +117,6 @@ class RunnerOracle final : public PlannerOracle {
   Trajectory subs_;
   std::size_t i_ = 0;
   int steps_on_ = 0;
-  double closure_ = 0.0, closure_change_ = 0.0;
 };
 
 }  // namespace
@@ -274,19 +239,16 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     const int horizon = task_.spec().horizon;
     std::size_t i = 0;
     int steps_on = 0;
-    double closure_change = kNoChangeYet;
     rec.status = "failure";
     for (int t = 0; t < horizon; ++t) {
       const Waypoint& target = subs[i];
       const ActionModel& model = task_.action_model();
-      const bool idle = transitions != nullptr && idles(task_, subs, i, steps_on, closure_change, run_);
       Action a = stages_.action->plan(model, s, target);
       StepResult r = task_.step(a);
       if (transitions != nullptr)
         transitions->push_back({obs, a, r.obs, r.reward,
                                 r.terminated || r.physics_fault || (r.success && run_.terminate_on_success),
-                                r.truncated || t + 1 == horizon, r.success, idle});
-      closure_change = task_.state().gripper - s.gripper;
+                                r.truncated || t + 1 == horizon, r.success});
       obs = r.obs;
       ++rec.length;
       rec.ret += r.reward;

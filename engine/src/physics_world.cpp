@@ -89,13 +89,6 @@ class NearJointLimit final : public btMultiBodyJointLimitConstraint {
   NearJointLimit(btMultiBody* mb, int link, double lower, double upper)
       : btMultiBodyJointLimitConstraint(mb, link, lower, upper), lower_(lower), upper_(upper) {}
 
-  void set_bounds(double lower, double upper) {
-    lower_ = lower;
-    upper_ = upper;
-    setLowerBound(lower);
-    setUpperBound(upper);
-  }
-
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
     const double q = m_bodyA->getJointPos(m_linkA), v = m_bodyA->getJointVel(m_linkA);
@@ -229,7 +222,6 @@ struct PhysicsWorld::Impl {
     std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
     std::vector<btRigidBody*> node_rigid;                         // per node (rigid kind)
     std::vector<btMultiBodyJointMotor*> servo;                    // per joint
-    std::vector<NearJointLimit*> limit;                           // per joint (null: unlimited)
     std::vector<Eigen::Isometry3d> fixed_world;  // per node: where a fixed root stands now
     btAlignedObjectArray<btQuaternion> scratch_q;
     btAlignedObjectArray<btVector3> scratch_v, scratch_v2;
@@ -465,7 +457,6 @@ struct PhysicsWorld::Impl {
     b->fixed_world.clear();
     for (const Node& nd : nodes) b->fixed_world.push_back(nd.world);
     b->servo.assign(joints.size(), nullptr);
-    b->limit.assign(joints.size(), nullptr);
 
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       const Node& nd = nodes[k];
@@ -594,7 +585,6 @@ struct PhysicsWorld::Impl {
     const Joint& jt = bodies[joints[j].body]->joint;
     if (jt.limited) {
       auto c = std::make_unique<NearJointLimit>(mb, nd.link, jt.lower, jt.upper);
-      b->limit[j] = c.get();
       b->world.addMultiBodyConstraint(c.get());
       b->constraints.push_back(std::move(c));
     }
@@ -903,13 +893,6 @@ void PhysicsWorld::set_joint_servo(int id, double position, double velocity, dou
   m->setPositionTarget(position, std::clamp(gain, 0.0, 1.0));
   m->setVelocityTarget(velocity, 1.0);
   m->setMaxAppliedImpulse(std::max(0.0, max_force) * impl_->opt.dt);
-}
-
-void PhysicsWorld::set_joint_limits(int id, double lower, double upper) {
-  impl_->check_joint(id);
-  NearJointLimit* l = impl_->b->limit[id];
-  if (l == nullptr) throw Error("physics: joint " + std::to_string(id) + " has no limits to move");
-  l->set_bounds(lower, upper);
 }
 
 void PhysicsWorld::clear_joint_servo(int id) {

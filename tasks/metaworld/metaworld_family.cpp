@@ -102,7 +102,6 @@ class MetaWorldFamily final : public TaskFamily {
   MetaWorldFamily(const Params& params, const HostContext& host) {
     options_.assets = host.assets;
     options_.partially_observable = params.flag("partially_observable");
-    options_.self_locking = params.flag("self_locking");
   }
 
   std::vector<std::string> task_names() const override {
@@ -139,5 +138,4 @@ class MetaWorldFamily final : public TaskFamily {
 LWM_PLUGIN(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
            "Meta-World manipulation tasks on a Sawyer-like arm with end-effector delta actions",
            {"partially_observable", "bool", "false",
-            "zero the goal in observations (Meta-World's ML benchmark mode)"},
-           {"self_locking", "bool", "false", "the claws cannot be pushed open while they close or hold"})
+            "zero the goal in observations (Meta-World's ML benchmark mode)"})

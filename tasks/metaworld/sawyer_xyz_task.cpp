@@ -69,7 +69,6 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // the light box jitter out of the pads (docs/metaworld.md). Meta-World's kp=400 position
   // actuators squeeze harder, but MuJoCo's soft contacts take that without jitter.
   arm.finger_force = 60.0;
-  arm.self_locking = family_.self_locking;
   arm.rest = sawyer_seed();
   {
     Arm probe(*world_, robot.links, arm);

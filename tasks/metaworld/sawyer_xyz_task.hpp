@@ -34,7 +34,6 @@ struct DynamicObstacle {
 struct FamilyOptions {
   std::filesystem::path assets;
   bool partially_observable = false;  ///< zero the goal in observations (Meta-World ML mode)
-  bool self_locking = false;          ///< ArmSpec::self_locking for the claws
   /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
   std::function<DynamicObstacle()> dynamic;
 };

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <set>
 
 using lwm::Action;
@@ -23,22 +22,16 @@ class PointTask : public lwm::Task, public lwm::ActionModel {
   }
   int fault_at = -1;   // step at which the physics "blows up"
   int steps = 0;
-  // The gripper's closure moves toward the commanded one by at most grip_rate per step (0: it
-  // never moves) and stops at grip_stop, as pads stop on an object.
-  double grip_rate = 0.0, grip_stop = 1.0;
   const lwm::TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t seed) override {
     steps = 0;
     target_ = tcp_ = Vec3::Zero();
-    grip_ = 0.0;
     goal_ = Vec3(0.1 + 0.001 * static_cast<double>(seed % 50), 0.05, 0);
     return Eigen::VectorXd::Zero(3);
   }
   lwm::StepResult step(const Action& a) override {
     target_ += 0.01 * a.head<3>().cwiseMax(-1).cwiseMin(1);
     tcp_ += 0.5 * (target_ - tcp_);
-    const double asked = std::min(0.5 * (a[3] + 1.0), grip_stop);
-    grip_ += std::clamp(asked - grip_, -grip_rate, grip_rate);
     ++steps;
     lwm::StepResult r;
     r.success = (tcp_ - goal_).norm() < 0.005;
@@ -51,7 +44,6 @@ class PointTask : public lwm::Task, public lwm::ActionModel {
     lwm::State s;
     s.ee = tcp_;
     s.goal = goal_;
-    s.gripper = grip_;
     return s;
   }
   const lwm::ActionModel& action_model() const override { return *this; }
@@ -67,7 +59,6 @@ class PointTask : public lwm::Task, public lwm::ActionModel {
  private:
   lwm::TaskSpec spec_;
   Vec3 target_, tcp_, goal_;
-  double grip_ = 0.0;
 };
 
 struct FixedWorldModel : lwm::WorldModel {
@@ -189,41 +180,6 @@ TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps)
   EXPECT_EQ(length(0.0, 3), reached);
   EXPECT_EQ(length(1.0, 5), reached + 10 * 4);
   EXPECT_EQ(length(1.0, 3), reached + 10 * 2);
-}
-
-TEST(EpisodeRunner, StepsThatOnlyWaitOutAStepCountAreMarkedIdleAndTheOracleAgrees) {
-  Fixture f;
-  f.task.grip_rate = 0.2;  // closes in steps of 0.2 and stops at 0.5, on an "object"
-  f.task.grip_stop = 0.5;
-  f.cs->fn->hold_gripper = 1.0;
-  f.run.gripper_steps = 6;
-  auto r = f.runner();
-  ASSERT_TRUE(r.prepare().ok);
-  lwm::EpisodeTransitions recorded;
-  const auto e = r.run_episode(0, &recorded);
-  ASSERT_EQ(e.status, "success");
-  // The 10 start sub-states ask for closure 1 and take 6 steps each. On the first, the gripper
-  // closes for three steps (0.2, 0.4, 0.5), and one more shows it stopped: those 4 steps act.
-  // From then on, to the end of the 10th, the runner only waits out gripper_steps. The 11th
-  // sub-state, still at the start, asks for closure 0: two steps open the gripper (0.3, 0.1),
-  // and the steps to the goal act, but for the last: the goal is commanded, and the lagging tool
-  // gets there.
-  std::vector<bool> expected(recorded.size(), false);
-  for (int t = 4; t < 60; ++t) expected[t] = true;
-  expected.back() = true;
-  std::vector<bool> idle;
-  for (const auto& t : recorded) idle.push_back(t.idle);
-  for (std::size_t k = 0; k < idle.size(); ++k) EXPECT_EQ(idle[k], expected[k]) << "step " << k;
-  // The oracle, driven with the same actions, says the same.
-  auto oracle = r.oracle();
-  f.task.reset(lwm::episode_seed(f.run.seed, 0));
-  ASSERT_TRUE(oracle->begin_episode());
-  for (std::size_t k = 0; k < recorded.size(); ++k) {
-    EXPECT_EQ(oracle->idle(), recorded[k].idle) << "step " << k;
-    ASSERT_EQ(*oracle->action(), recorded[k].action) << "step " << k;
-    f.task.step(recorded[k].action);
-    oracle->stepped();
-  }
 }
 
 TEST(EpisodeRunner, ProgramFailureAndStageThrowAreRecordedAndTheRunGoesOn) {

@@ -107,8 +107,6 @@ class PointOracle final : public PlannerOracle {
     return task_.expert_action() * (steps_ < 5 ? 0.5 : 1.0);
   }
   void stepped() override { ++steps_; }
-  /// Never only waits: it always heads for the goal.
-  bool idle() const override { return false; }
   /// Two sub-states: the start and the goal.
   std::vector<Vec3> planned() const override { return plan_; }
 

@@ -244,68 +244,6 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
   EXPECT_LT(wild.stats.at("noisy_labels"), wild.stats.at("noisy_demo_steps"));
 }
 
-TEST(RelabelIdle, AnIdleRunTakesTheArmOfTheNextActingLabelAndKeepsItsGrip) {
-  // (arm x, arm y, gripper): close and wait, then drag holding; the episode ends waiting.
-  std::vector<Eigen::VectorXd> labels;
-  for (const auto& l : std::vector<std::vector<double>>{
-           {1, 0, -1}, {0, 0, 1}, {0, 0, 1}, {0.5, 0.5, 0.2}, {0, 0, 0.2}, {0, 0, 0.2}})
-    labels.push_back(Eigen::Map<const Eigen::VectorXd>(l.data(), 3));
-  const std::vector<bool> idle{false, true, true, false, true, true};
-  const std::vector<Eigen::VectorXd> before = labels;
-  EXPECT_EQ(relabel_idle(labels, idle, {false, false, true}), 2);
-  EXPECT_EQ(labels[0], before[0]);
-  EXPECT_EQ(labels[1], Eigen::Vector3d(0.5, 0.5, 1));
-  EXPECT_EQ(labels[2], Eigen::Vector3d(0.5, 0.5, 1));
-  for (int t = 3; t < 6; ++t) EXPECT_EQ(labels[t], before[t]) << "the run that ends the episode keeps its labels";
-}
-
-TEST(RelabelIdle, TheGrippersComponentsAreTheOnesSetGripperWrites) {
-  struct Claw : lwm::test::PointTask {
-    int dim() const override { return 3; }
-    void set_gripper(lwm::Action& a, double closure) const override { a[2] = 2 * closure - 1; }
-  };
-  EXPECT_EQ(gripper_components(Claw{}), (std::vector<bool>{false, false, true}));
-  EXPECT_EQ(gripper_components(lwm::test::PointTask{}), (std::vector<bool>{false, false}));
-}
-
-TEST(Learner, RelabelIdleChangesTheExpertsLabelsOnlyWhereThePlannerWaited) {
-  lwm::test::PointTask demo_task;
-  const std::vector<lwm::EpisodeTransitions> plain = demo_task.demonstrations(3, 100);
-  // The same demonstrations with two steps of one episode made a wait: "stay" labels, idle. The
-  // expert heads straight for the goal, so the next step's label is what they had before.
-  std::vector<lwm::EpisodeTransitions> waiting = plain;
-  std::size_t longest = 0;
-  for (std::size_t e = 1; e < plain.size(); ++e)
-    if (plain[e].size() > plain[longest].size()) longest = e;
-  ASSERT_GE(plain[longest].size(), 4u);
-  for (int t : {1, 2}) {
-    waiting[longest][t].idle = true;
-    waiting[longest][t].action.setZero();
-  }
-  waiting[(longest + 1) % 3].back().idle = true;  // ends its episode: kept
-  auto run = [](std::vector<lwm::EpisodeTransitions> demos, bool relabel) {
-    LearnerOptions o = small("dpo");
-    o.relabel_idle = relabel;
-    o.checkpoint_every = 0;
-    lwm::test::PointTask task;
-    lwm::LearnRequest r = request(task, std::move(demos), fresh_dir("relabel"));
-    const lwm::LearnResult res = learn(o, r);
-    EXPECT_TRUE(res.ok) << res.error;
-    fs::remove_all(r.checkpoint_dir);
-    return res;
-  };
-  const lwm::LearnResult stay = run(waiting, false), relabelled = run(waiting, true);
-  const lwm::LearnResult straight = run(plain, false), unchanged = run(plain, true);
-  EXPECT_EQ(relabelled.stats.at("relabelled_labels"), 2.0);
-  EXPECT_EQ(unchanged.stats.at("relabelled_labels"), 0.0);
-  EXPECT_NE(stay.stats.at("bc_nll"), straight.stats.at("bc_nll"));
-  EXPECT_EQ(relabelled.stats.at("bc_nll"), straight.stats.at("bc_nll")) << "the stays became the next step's label";
-  EXPECT_EQ(unchanged.stats.at("bc_nll"), straight.stats.at("bc_nll"));
-  ASSERT_EQ(unchanged.curve.size(), straight.curve.size());
-  for (std::size_t k = 0; k < straight.curve.size(); ++k)
-    EXPECT_EQ(unchanged.curve[k].mean_return, straight.curve[k].mean_return);
-}
-
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {
@@ -428,7 +366,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"relabel_idle", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

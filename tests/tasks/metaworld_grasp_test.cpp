@@ -115,45 +115,6 @@ TEST(MetaWorldGrasp, OpeningTheClawsDropsThePuck) {
   EXPECT_NEAR(task->state().obj.z(), 0.02, 0.003) << "fell back onto the table";
 }
 
-// A settled grasp (closed for 10 steps, as the runner waits), then a drag along +y (the claws'
-// axis) that stops dead after 4 cm, waits 3 steps and goes on: the largest offset of the puck
-// from the tool-centre point along y.
-double lag_through_a_brake(lwm::Task& task, std::uint64_t seed) {
-  task.reset(seed);
-  const lwm::Vec3 obj0 = task.state().obj, grasp = obj0 + lwm::Vec3(0, 0, 0.005);
-  go(task, obj0 + lwm::Vec3(0, 0, 0.1), 0.0, 20);
-  go(task, grasp, 0.0, 15);
-  go(task, grasp, 1.0, 10);
-  double lag = 0.0;
-  auto watch = [&](const lwm::Vec3& to, int steps) {
-    for (int t = 0; t < steps; ++t) {
-      step_towards(task, to, 1.0);
-      const lwm::State s = task.state();
-      lag = std::max(lag, std::abs(s.obj.y() - s.ee.y()));
-    }
-  };
-  watch(grasp + lwm::Vec3(0, 0.04, 0), 7);
-  watch(grasp + lwm::Vec3(0, 0.08, 0), 8);
-  return lag;
-}
-
-TEST(MetaWorldGrasp, SelfLockingClawsHoldThePuckThroughABrakeAlongTheirAxis) {
-  // Along the claws' axis only their servos hold the puck (pad friction acts across it), and a
-  // hand that stops dead there pushes them open. self_locking claws cannot be pushed open.
-  auto plain = make("push");
-  auto locking = lwm_test::make_task("metaworld/push", {{"self_locking", "true"}});
-  double worst_plain = 0.0;
-  for (std::uint64_t seed = 0; seed < 10; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    EXPECT_LT(lag_through_a_brake(*locking, seed), 0.005);
-    worst_plain = std::max(worst_plain, lag_through_a_brake(*plain, seed));
-  }
-  EXPECT_GT(worst_plain, 0.01) << "without the option some puck is lost: the test brakes hard enough";
-  // Asked to open, the locked claws let go.
-  go(*locking, locking->state().ee, 0.0, 10);
-  EXPECT_LT(locking->state().gripper, 0.1);
-}
-
 // Success rules: the object put at distances just inside and just outside each task's radius
 // from its goal, then one step with the gripper open and the hand away.
 struct Rule {

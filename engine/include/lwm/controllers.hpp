@@ -26,9 +26,6 @@ struct ArmSpec {
   double finger_force = 40.0;        ///< N, per finger
   double force_scale = 1.0;          ///< arm servo force = scale * URDF effort
   double servo_gain = 0.5;           ///< fraction of joint error removed per physics step
-  /// The fingers cannot be pushed open: while a finger is commanded at least as closed as it
-  /// is, its opening limit follows it closed (a ratchet, as a self-locking drive holds).
-  bool self_locking = false;
 };
 
 /// The arm of one robot: its kinematic chain (base -> hand), joints and fingers in a world.
@@ -66,7 +63,6 @@ class Arm {
   Vec3 tcp_offset_ = Vec3::Zero();
   std::vector<int> joints_, fingers_;
   std::vector<double> effort_;
-  std::vector<double> lock_;  ///< self_locking: each finger's opening limit now
   int hand_body_ = -1, tcp_body_ = -1;
 };
 

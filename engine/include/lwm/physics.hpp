@@ -95,9 +95,6 @@ class PhysicsWorld {
   void set_joint_servo(int id, double position, double velocity, double max_force,
                        double gain = 0.5);
   void clear_joint_servo(int id);
-  /// Moves a limited joint's limits (the URDF's are Joint::lower, upper); throws for a joint
-  /// without limits.
-  void set_joint_limits(int id, double lower, double upper);
   /// Generalised force added every step (explicit), on top of springs and damping.
   void set_joint_torque(int id, double torque);
 

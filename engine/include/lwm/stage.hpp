@@ -98,11 +98,6 @@ struct Transition {
   bool terminated = false;  ///< the task itself ended: no bootstrapping from next_obs
   bool truncated = false;   ///< the horizon cut the episode: bootstrap through it
   bool success = false;     ///< the task's success rule held after this step
-  /// The planner only waited on this step: its hand was at the sub-state and its gripper at the
-  /// closure or stopped short of it, so the runner's step counts, not the state, kept it there
-  /// (run.gripper_steps; see EpisodeRunner). The label of such a step says "stay" in a state where
-  /// the planner, a few steps later, says "go".
-  bool idle = false;
 };
 using EpisodeTransitions = std::vector<Transition>;
 
@@ -126,8 +121,6 @@ class PlannerOracle {
   virtual std::optional<Action> action() = 0;
   /// After every task step: moves on to the next sub-state by the episode runner's rule.
   virtual void stepped() = 0;
-  /// Whether action() in the current state only waits (Transition::idle).
-  virtual bool idle() const = 0;
   /// The end-effector positions of this episode's sub-states (empty without a plan).
   virtual std::vector<Vec3> planned() const = 0;
 };

@@ -70,7 +70,6 @@ struct LoopState {
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
-  long relabelled = 0;                          ///< relabel_idle: noisy_demos' BC labels replaced
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -229,7 +228,6 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("oracle_plans", st.oracle_plans);
   integer("noisy_demo_steps", st.noisy_demo_steps);
   integer("noisy_labels", st.noisy_labels);
-  integer("relabelled", st.relabelled);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -294,7 +292,6 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.oracle_plans = integer("oracle_plans");
   st.noisy_demo_steps = integer("noisy_demo_steps");
   st.noisy_labels = integer("noisy_labels");
-  st.relabelled = integer("relabelled");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -312,57 +309,24 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
-}  // namespace
-
-long relabel_idle(std::vector<Eigen::VectorXd>& labels, const std::vector<bool>& idle,
-                  const std::vector<bool>& gripper) {
-  long replaced = 0;
-  const Eigen::VectorXd* next = nullptr;
-  for (std::size_t t = labels.size(); t-- > 0;) {
-    if (!idle[t]) {
-      next = &labels[t];
-      continue;
-    }
-    if (next == nullptr) continue;
-    for (Eigen::Index k = 0; k < labels[t].size(); ++k)
-      if (!gripper[static_cast<std::size_t>(k)]) labels[t][k] = (*next)[k];
-    ++replaced;
-  }
-  return replaced;
-}
-
-std::vector<bool> gripper_components(const ActionModel& model) {
-  Action open = Action::Zero(model.dim()), closed = Action::Zero(model.dim());
-  model.set_gripper(open, 0.0);
-  model.set_gripper(closed, 1.0);
-  std::vector<bool> out;
-  for (Eigen::Index k = 0; k < open.size(); ++k) out.push_back(open[k] != closed[k]);
-  return out;
-}
-
-namespace {
-
 /// Noise-injected demonstrations: `episodes` episodes (at most `max_steps` steps in all) in which
 /// the planner drives with N(0, noise²) added to its normalised actions. Every executed transition
 /// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
-/// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds); with
-/// `relabel`, idle ones relabelled, counted in `relabelled`. Returns the environment steps used.
+/// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
+/// Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          double noise, long max_steps, bool success_is_terminal, bool relabel, ReplayBuffer& replay,
-                          ReplayBuffer& labels, long& relabelled) {
-  const std::vector<bool> gripper = gripper_components(env.task.action_model());
+                          double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          ReplayBuffer& labels) {
   long steps = 0;
   for (int e = 0; e < episodes && steps < max_steps; ++e) {
     Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + e));
     if (!oracle.begin_episode()) continue;
-    std::vector<Eigen::VectorXd> states, clean_labels;
-    std::vector<bool> idle;
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
     for (long len = 1; steps < max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
-      idle.push_back(oracle.idle());
       const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
       const Eigen::VectorXd a =
           (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
@@ -370,15 +334,13 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
       oracle.stepped();
       ++steps;
       replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
-      states.push_back(obs);
-      clean_labels.push_back(label);
+      labelled.emplace_back(obs, label);
       obs = r.obs;
       success = success || r.success;
       if (env.ends(r, len)) break;
     }
-    if (!success) continue;
-    if (relabel) relabelled += relabel_idle(clean_labels, idle, gripper);
-    for (std::size_t t = 0; t < states.size(); ++t) labels.add(states[t], clean_labels[t], 0.0, states[t], true);
+    if (success)
+      for (const auto& [o, l] : labelled) labels.add(o, l, 0.0, o, true);
   }
   return steps;
 }
@@ -426,7 +388,6 @@ LearnerOptions parse_options(const Params& p) {
   o.dagger = p.flag("dagger");
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
   o.demo_noise = p.num("demo_noise");
-  o.relabel_idle = p.flag("relabel_idle");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -490,7 +451,6 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " demo_noise=" << number(o.demo_noise)
-    << " relabel_idle=" << o.relabel_idle
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -567,23 +527,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     return o.kl_weight * std::max(0.0, 1.0 - static_cast<double>(step) / horizon);
   };
 
-  // BC's labels of D_p: the planner's actions, idle ones relabelled with relabel_idle.
-  ReplayBuffer demo_labels(obs_dim, act_dim, std::max(1L, demo_steps));
-  const std::vector<bool> gripper = gripper_components(task.action_model());
-  long relabelled = 0;
-  for (const auto& ep : req.demonstrations) {
-    std::vector<Eigen::VectorXd> labels;
-    std::vector<bool> idle;
-    for (const auto& t : ep) {
-      if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
-        throw Error("a demonstration transition has other sizes than the task's observation and action");
-      labels.push_back(env.to_unit(t.action));
-      idle.push_back(t.idle);
-    }
-    if (o.relabel_idle) relabelled += relabel_idle(labels, idle, gripper);
-    for (std::size_t k = 0; k < ep.size(); ++k) demo_labels.add(ep[k].obs, labels[k], 0.0, ep[k].obs, true);
-  }
-
   LoopState st;
   st.target_entropy = ac.target_entropy;
   bool resumed = false;
@@ -596,6 +539,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     // D_p and D start with the planner's transitions (actions clipped as the task clips them).
     for (const auto& ep : req.demonstrations)
       for (const auto& t : ep) {
+        if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
+          throw Error("a demonstration transition has other sizes than the task's observation and action");
         const Eigen::VectorXd a = env.to_unit(t.action);
         const bool nb = !bootstraps(t, o.success_is_terminal);
         planned.add(t.obs, a, t.reward, t.next_obs, nb);
@@ -604,12 +549,12 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       }
     if (noisy) {
       st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.demo_noise, learner_budget,
-                                     o.success_is_terminal, o.relabel_idle, replay, noisy_labels, st.relabelled);
+                                     o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }
     if (planned.size() > 0 && demo_steps > 0) {
-      const Batch demos = noisy_labels.size() > 0 ? concat(demo_labels.all(), noisy_labels.all()) : demo_labels.all();
+      const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
@@ -686,7 +631,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       while (st.credit >= 1.0) {
         const Batch b = replay.sample(o.batch, agent.gen);
         Batch demos;
-        if (method == Method::Bc && demo_labels.size() > 0 && demo_steps > 0) demos = demo_labels.sample(o.batch, agent.gen);
+        if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
         if (dagger) st.expert_nll = agent.expert_step(labelled.sample(o.batch, agent.gen), o.bc_action_clip);
         ++st.updates;
@@ -740,7 +685,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
   }
-  if (o.relabel_idle) res.stats["relabelled_labels"] = static_cast<double>(relabelled + st.relabelled);
   if (method == Method::Sac) {
     res.stats.erase("kl");
     res.stats.erase("reg_active");

@@ -50,10 +50,6 @@ struct LearnerOptions {
   /// demonstrations, as DART does); their steps count against the budget.
   int noisy_demos = 0;
   double demo_noise = 0.1;
-  /// dpo/bc: in the BC labels of steps on which the planner only waited (Transition::idle,
-  /// PlannerOracle::idle), the arm's part becomes that of the first step after them on which the
-  /// planner acts (relabel_idle below). D and the critic's warm-up keep the executed actions.
-  bool relabel_idle = false;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
@@ -67,15 +63,6 @@ struct LearnerOptions {
   long buffer_size = 1000000;
   int progress_every = 0;              ///< learner steps between progress calls (0: about 1/200 of the budget)
 };
-
-/// In one episode's labels, each run of idle steps takes the arm's part (the components that are
-/// not `gripper`'s) of the label of the first step after the run that is not idle; the gripper's
-/// part stays, the grip it was waiting on. A run that ends the episode keeps its labels. Returns
-/// the labels changed.
-long relabel_idle(std::vector<Eigen::VectorXd>& labels, const std::vector<bool>& idle,
-                  const std::vector<bool>& gripper);
-/// Which of the action's components set_gripper writes.
-std::vector<bool> gripper_components(const ActionModel& model);
 
 /// Reads and checks the plugin's parameters; throws lwm::Error naming a bad one.
 LearnerOptions parse_options(const Params& params);
