@@ -216,9 +216,11 @@ TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
 }
 
 TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget) {
-  auto run = [](double noise) {
+  // Returns the result and the number of noisy episodes run (plans made, less the traced ones).
+  auto run = [](double noise, int episodes = 4, long step_cap = 0) {
     LearnerOptions o = small("dpo-noisy");
-    o.noisy_demos = 4;
+    o.noisy_demos = episodes;
+    o.noisy_demo_budget = step_cap;
     o.demo_noise = noise;
     o.checkpoint_every = 0;
     lwm::test::PointTask demo_task, task;
@@ -227,21 +229,35 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
     r.oracle = oracle;
     const lwm::LearnResult res = learn(o, r);
     EXPECT_TRUE(res.ok) << res.error;
-    EXPECT_EQ(oracle->begins, 4 + o.trace_episodes)
-        << "one plan per noisy episode and per traced episode; the learner's own episodes need none";
+    if (episodes > 0 && step_cap == 0) {
+      EXPECT_EQ(oracle->begins, episodes + o.trace_episodes)
+          << "one plan per noisy episode and per traced episode; the learner's own episodes need none";
+    }
     EXPECT_EQ(oracle->out_of_step, 0);
     EXPECT_EQ(res.env_steps, r.budget);  // the noisy episodes' steps came out of the budget
     fs::remove_all(r.checkpoint_dir);
-    return res;
+    return std::make_pair(res, oracle->begins - o.trace_episodes);
   };
-  const lwm::LearnResult mild = run(0.2);
+  const lwm::LearnResult mild = run(0.2).first;
   const double steps = mild.stats.at("noisy_demo_steps"), labels = mild.stats.at("noisy_labels");
   EXPECT_GT(steps, 4.0);
   EXPECT_EQ(labels, steps) << "the expert reaches the goal through mild noise: every state is kept";
-  EXPECT_EQ(run(0.2).stats, mild.stats);  // deterministic
+  EXPECT_EQ(run(0.2).first.stats, mild.stats);  // deterministic
   // Under noise that swamps the expert's action, episodes fail, and their labels are dropped.
-  const lwm::LearnResult wild = run(20.0);
+  const lwm::LearnResult wild = run(20.0).first;
   EXPECT_LT(wild.stats.at("noisy_labels"), wild.stats.at("noisy_demo_steps"));
+
+  // A step cap instead of a count: episodes start until the cap is reached, and the last one ends
+  // on its own. So the capped run is the count-limited run of as many episodes, and one episode
+  // fewer stays below the cap.
+  const long cap = static_cast<long>(steps) + 1;  // more than four mild episodes take
+  const auto [capped, n] = run(0.2, 0, cap);
+  EXPECT_GT(n, 4);
+  EXPECT_GE(capped.stats.at("noisy_demo_steps"), static_cast<double>(cap));
+  EXPECT_EQ(run(0.2, n).first.stats, capped.stats);
+  EXPECT_LT(run(0.2, n - 1).first.stats.at("noisy_demo_steps"), static_cast<double>(cap));
+  // With both limits, the first one reached ends the noisy episodes.
+  EXPECT_EQ(run(0.2, 2, cap).second, 2);
 }
 
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
@@ -366,7 +382,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

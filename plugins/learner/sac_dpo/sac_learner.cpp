@@ -315,11 +315,14 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          long step_cap, double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
                           ReplayBuffer& labels) {
   long steps = 0;
-  for (int e = 0; e < episodes && steps < max_steps; ++e) {
-    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + e));
+  // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
+  const long last = episodes > 0 ? episodes : max_steps;
+  const long cap = step_cap > 0 ? std::min(step_cap, max_steps) : max_steps;
+  for (long e = 0; e < last && steps < cap; ++e) {
+    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(e)));
     if (!oracle.begin_episode()) continue;
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
@@ -387,6 +390,7 @@ LearnerOptions parse_options(const Params& p) {
   o.actor_from_expert = p.flag("actor_from_expert");
   o.dagger = p.flag("dagger");
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
+  o.noisy_demo_budget = p.integer("noisy_demo_budget");
   o.demo_noise = p.num("demo_noise");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
@@ -434,7 +438,8 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
-  need(o.noisy_demos >= 0 && o.demo_noise >= 0, "noisy_demos and demo_noise must be >= 0");
+  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0,
+       "noisy_demos, noisy_demo_budget and demo_noise must be >= 0");
   need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
   return o;
 }
@@ -450,7 +455,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
-    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " demo_noise=" << number(o.demo_noise)
+    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -510,7 +515,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   if (dagger) env.oracle = req.oracle.get();
   ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
-  const bool noisy = o.noisy_demos > 0 && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
+  const bool noisy = (o.noisy_demos > 0 || o.noisy_demo_budget > 0) && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   ReplayBuffer noisy_labels(obs_dim, act_dim, noisy ? std::max(1L, learner_budget) : 1);
 
   std::ostringstream fps;
@@ -548,7 +553,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (noisy) {
-      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.demo_noise, learner_budget,
+      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise,
+                                     learner_budget,
                                      o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();

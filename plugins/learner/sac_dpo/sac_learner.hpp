@@ -47,8 +47,11 @@ struct LearnerOptions {
   /// dpo/bc with a planner oracle: before BC, this many extra episodes in which the planner drives
   /// with Gaussian noise (std demo_noise, in the normalised action box) on its actions. Their
   /// states, labelled with the planner's clean action there, join D_p for BC (noise-injected
-  /// demonstrations, as DART does); their steps count against the budget.
+  /// demonstrations, as DART does); their steps count against the budget. noisy_demo_budget caps
+  /// their steps: no episode starts once that many have been used (the last one runs to its end).
+  /// Either limit may be 0 (none of that kind); with both 0 there are no noisy episodes.
   int noisy_demos = 0;
+  long noisy_demo_budget = 0;
   double demo_noise = 0.1;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
