@@ -78,6 +78,9 @@ bool combine_friction(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, i
     return info->friction[info->pick(index)];
   };
   cp.m_combinedFriction = std::max(friction(w0, index0), friction(w1, index1));
+  const btCollisionObject *a = w0->getCollisionObject(), *b = w1->getCollisionObject();
+  cp.m_combinedSpinningFriction = std::max(a->getSpinningFriction(), b->getSpinningFriction());
+  cp.m_combinedRollingFriction = std::max(a->getRollingFriction(), b->getRollingFriction());
   cp.m_combinedRestitution = 0;
   return true;
 }
@@ -244,6 +247,9 @@ struct PhysicsWorld::Impl {
 
   Impl(const SceneDesc& s, const PhysicsOptions& o) : scene(s), opt(o) {
     if (!(opt.dt > 0)) throw Error("physics: dt must be > 0");
+    if (!(opt.contact_erp > 0 && opt.contact_erp <= 1)) throw Error("physics: contact_erp must be in (0, 1]");
+    if (!(opt.torsional_friction >= 0 && opt.rolling_friction >= 0))
+      throw Error("physics: torsional_friction and rolling_friction must be >= 0");
     plan();
     rebuild();
   }
@@ -437,6 +443,8 @@ struct PhysicsWorld::Impl {
     col->setUserIndex(k);
     col->setFriction(nd.collider.friction.empty() ? 1.0 : nd.collider.friction[0]);
     col->setRestitution(0);
+    col->setSpinningFriction(opt.torsional_friction);
+    col->setRollingFriction(opt.rolling_friction);
     col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
     // A contact point within its friction cone keeps its anchor instead of being re-made each
     // step, so static friction holds without creep (grasped objects stay put between pads).
@@ -452,6 +460,7 @@ struct PhysicsWorld::Impl {
     b->world.setGravity(bt(scene.gravity));
     btContactSolverInfo& info = b->world.getSolverInfo();
     info.m_numIterations = opt.solver_iterations;
+    info.m_erp2 = opt.contact_erp;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // determinism
     b->node_rigid.assign(nodes.size(), nullptr);
     b->fixed_world.clear();

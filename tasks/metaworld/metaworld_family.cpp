@@ -102,6 +102,12 @@ class MetaWorldFamily final : public TaskFamily {
   MetaWorldFamily(const Params& params, const HostContext& host) {
     options_.assets = host.assets;
     options_.partially_observable = params.flag("partially_observable");
+    options_.torsional_friction = params.num("torsional_friction");
+    options_.rolling_friction = params.num("rolling_friction");
+    options_.contact_erp = params.num("contact_erp");
+    if (!(options_.contact_erp > 0 && options_.contact_erp <= 1)) throw Error("metaworld: contact_erp must be in (0, 1]");
+    if (!(options_.torsional_friction >= 0 && options_.rolling_friction >= 0))
+      throw Error("metaworld: torsional_friction and rolling_friction must be >= 0");
   }
 
   std::vector<std::string> task_names() const override {
@@ -138,4 +144,12 @@ class MetaWorldFamily final : public TaskFamily {
 LWM_PLUGIN(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
            "Meta-World manipulation tasks on a Sawyer-like arm with end-effector delta actions",
            {"partially_observable", "bool", "false",
-            "zero the goal in observations (Meta-World's ML benchmark mode)"})
+            "zero the goal in observations (Meta-World's ML benchmark mode)"},
+           {"torsional_friction", "double", "0",
+            "m: contacts resist spinning about their normal with up to this times the normal force "
+            "(soft-finger pads; MuJoCo's torsional friction)"},
+           {"rolling_friction", "double", "0",
+            "m: contacts resist rolling with up to this times the normal force (MuJoCo's rolling friction; "
+            "Bullet needs it above 0 for the torsional friction of two free bodies)"},
+           {"contact_erp", "double", "0.2",
+            "fraction of a contact's penetration removed per physics step (Bullet's erp2), with velocity"})

@@ -295,3 +295,62 @@ TEST(PhysicsWorld, MimicJointFollowsItsLeaderOnlyWhenEnforced) {
       EXPECT_LT(w.joint_position(left), 0.01) << "an undriven claw is left behind";
   }
 }
+
+TEST(PhysicsWorld, TorsionalAndRollingFrictionStopABallOnItsContact) {
+  // A ball touches the table at one point, which resists neither spinning about the normal nor
+  // rolling; a contact patch (torsional_friction, rolling_friction) does.
+  const char* kBall = R"(<scene name="b">
+  <body name="table" pos="0 0 0"><geom type="box" size="0.5 0.5 0.02" pos="0 0 -0.02"/></body>
+  <body name="ball" pos="0 0 0.03" mass="0.2"><joint type="free"/><geom type="sphere" size="0.03"/></body>
+</scene>)";
+  // The ball's spin about z and its speed after 0.5 s, from a spin of 10 rad/s about z or a
+  // roll at 0.3 m/s along x.
+  auto after = [&](double torsional, double rolling, bool roll) {
+    lwm::PhysicsOptions o;
+    o.torsional_friction = torsional;
+    o.rolling_friction = rolling;
+    lwm::PhysicsWorld w(scene(kBall), o);
+    const int ball = w.body_id("ball");
+    w.step(200);
+    const lwm::Pose p = w.body_pose(ball);
+    if (roll) w.set_body_pose(ball, p, lwm::Vec3(0.3, 0, 0), lwm::Vec3(0, 0.3 / 0.03, 0));
+    else w.set_body_pose(ball, p, lwm::Vec3::Zero(), lwm::Vec3(0, 0, 10));
+    w.step(200);
+    EXPECT_TRUE(w.healthy()) << w.fault();
+    EXPECT_NEAR(w.body_pose(ball).pos.z(), 0.03, 2e-3) << "still on the table";
+    return std::make_pair(w.body_angular_velocity(ball).z(), w.body_linear_velocity(ball).norm());
+  };
+  EXPECT_GT(after(0.0, 0.0, false).first, 9.0);
+  // 0.01 m x m g against I = 0.4 m r^2: 270 rad/s^2, so the spin stops within 0.04 s.
+  EXPECT_LT(std::abs(after(0.01, 1e-4, false).first), 0.1);
+  EXPECT_GT(after(0.0, 0.0, true).second, 0.29) << "a point contact rolls on";
+  // 0.003 m of rolling friction decelerates the ball by about 0.003 g / (1.4 r) = 0.7 m/s^2.
+  const double rolled = after(0.0, 0.003, true).second;
+  EXPECT_LT(rolled, 0.1);
+  lwm::PhysicsOptions bad;
+  bad.rolling_friction = -1;
+  EXPECT_THROW(lwm::PhysicsWorld(scene(kBall), bad), lwm::Error);
+}
+
+TEST(PhysicsWorld, ContactErpSetsHowFastAPenetrationIsPushedOut) {
+  // The puck starts 3 mm deep in the table; the solver pushes it out with a velocity of about
+  // contact_erp x depth / dt.
+  auto rise = [&](double erp) {
+    lwm::PhysicsOptions o;
+    o.contact_erp = erp;
+    lwm::PhysicsWorld w(scene(kTableAndPuck), o);
+    const int puck = w.body_id("puck");
+    lwm::Pose p = w.body_pose(puck);
+    p.pos = lwm::Vec3(0, 0.6, 0.017);
+    w.set_body_pose(puck, p);
+    w.step();
+    return w.body_linear_velocity(puck).z();
+  };
+  const double bullet_default = rise(0.2), low = rise(0.05);
+  EXPECT_NEAR(bullet_default, 0.2 * 0.003 / 0.0025, 0.1);
+  EXPECT_GT(low, 0.0);
+  EXPECT_LT(low, 0.5 * bullet_default);
+  lwm::PhysicsOptions bad;
+  bad.contact_erp = 0;
+  EXPECT_THROW(lwm::PhysicsWorld(scene(kTableAndPuck), bad), lwm::Error);
+}

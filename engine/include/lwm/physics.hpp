@@ -25,6 +25,19 @@ struct PhysicsOptions {
   /// (Bullet's friction anchors): static friction without creep, e.g. for objects held between
   /// finger pads. Off: every contact point is re-made each step.
   bool friction_anchors = false;
+  /// m: every contact resists spinning about its normal with a torque of up to this times its
+  /// normal force (a soft finger's contact patch; MuJoCo's second friction coefficient, 0.005 by
+  /// default there). 0: point contacts, which a body held between two pads can turn about freely
+  /// (Bullet's default).
+  double torsional_friction = 0.0;
+  /// m: contacts resist rolling with a torque of up to this times their normal force (MuJoCo's
+  /// third friction coefficient, 0.0001 by default there). Bullet applies the torsional friction
+  /// of a contact between two free bodies only where this is above 0.
+  double rolling_friction = 0.0;
+  /// Fraction of a contact's penetration that the solver removes per step (Bullet's erp2, 0.2 by
+  /// default). It removes it with velocity, so a body squeezed into another leaves at up to
+  /// contact_erp x depth / dt (0.2 x 2 mm / 2.5 ms = 0.16 m/s).
+  double contact_erp = 0.2;
 };
 
 /// A contact point of the last step, between two scene bodies.
