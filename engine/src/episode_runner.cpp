@@ -80,11 +80,6 @@ class RunnerOracle final : public PlannerOracle {
       : task_(task), stages_(std::move(stages)), run_(run), fn_(std::move(fn)) {}
 
   bool begin_episode() override {
-    const bool ok = replan();
-    first_ = ee_path(subs_);
-    return ok;
-  }
-  bool replan() override {
     subs_.clear();
     i_ = 0;
     steps_on_ = 0;
@@ -96,7 +91,6 @@ class RunnerOracle final : public PlannerOracle {
     }
     return !subs_.empty();
   }
-  const Waypoint* substate() const override { return subs_.empty() ? nullptr : &subs_[i_]; }
   std::optional<Action> action() override {
     if (subs_.empty()) return std::nullopt;
     try {
@@ -113,7 +107,7 @@ class RunnerOracle final : public PlannerOracle {
       steps_on_ = 0;
     }
   }
-  std::vector<Vec3> planned() const override { return first_; }
+  std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
  private:
   Task& task_;
@@ -121,7 +115,6 @@ class RunnerOracle final : public PlannerOracle {
   RunConfig run_;
   std::shared_ptr<TrajectoryFn> fn_;
   Trajectory subs_;
-  std::vector<Vec3> first_;  ///< the episode's first plan, for planned()
   std::size_t i_ = 0;
   int steps_on_ = 0;
 };

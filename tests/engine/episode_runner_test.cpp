@@ -265,34 +265,6 @@ TEST(PlannerOracle, LabelsTheStatesOfAnotherDriverAndFailsSoftly) {
   EXPECT_FALSE(oracle->begin_episode());
 }
 
-TEST(PlannerOracle, ReplansFromTheCurrentStateAndKeepsTheFirstPlanForTheRecord) {
-  Fixture f;
-  auto r = f.runner();
-  r.prepare();
-  auto oracle = r.oracle();
-  f.task.reset(lwm::episode_seed(f.run.seed, 0));
-  ASSERT_TRUE(oracle->begin_episode());
-  const std::vector<Vec3> first = oracle->planned();
-  ASSERT_NE(oracle->substate(), nullptr);
-  EXPECT_EQ(oracle->substate()->ee, first.front());
-  Action away = Action::Zero(4);
-  away[1] = -1;
-  for (int k = 0; k < 30; ++k) {
-    f.task.step(away);
-    oracle->stepped();
-  }
-  const int calls = f.cs->fn->calls;
-  ASSERT_TRUE(oracle->replan());
-  EXPECT_EQ(f.cs->fn->calls, calls + 1) << "the program is called again";
-  ASSERT_NE(oracle->substate(), nullptr);
-  EXPECT_TRUE(oracle->substate()->ee.isApprox(f.task.state().ee)) << "the new plan starts where the tool is now";
-  EXPECT_EQ(oracle->planned(), first) << "planned() keeps the episode's first plan";
-  f.cs->fn->fail_on = {f.cs->fn->calls};
-  EXPECT_FALSE(oracle->replan());
-  EXPECT_EQ(oracle->substate(), nullptr);
-  EXPECT_FALSE(oracle->action().has_value());
-}
-
 TEST(PlannerOracle, NoCompiledProgramNoOracle) {
   Fixture f;
   f.wm->ok = false;

@@ -109,24 +109,11 @@ class PointOracle final : public PlannerOracle {
   void stepped() override { ++steps_; }
   /// Two sub-states: the start and the goal.
   std::vector<Vec3> planned() const override { return plan_; }
-  /// Heading for the goal, where it predicts the object (the goal) `predicted_obj_offset` off.
-  const Waypoint* substate() const override {
-    sub_ = task_.state();
-    sub_.obj += predicted_obj_offset;
-    return &sub_;
-  }
-  bool replan() override {
-    ++replans;
-    return true;
-  }
-  Vec3 predicted_obj_offset = Vec3::Zero();
-  int replans = 0;
 
  private:
   const PointTask& task_;
   int steps_ = 0;
   std::vector<Vec3> plan_;
-  mutable Waypoint sub_;
 };
 
 }  // namespace lwm::test

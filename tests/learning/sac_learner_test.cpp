@@ -260,34 +260,6 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
   EXPECT_EQ(run(0.2, 2, cap).second, 2);
 }
 
-TEST(Learner, NoisyDemonstrationsReplanWhereTheObjectLeavesTheProgramsPrediction) {
-  // The oracle predicts the object `offset` m from where it is; with demo_replan_distance the
-  // planner plans again, at most demo_max_replans times per noisy episode.
-  auto run = [](double offset, double distance) {
-    LearnerOptions o = small("dpo-noisy");
-    o.noisy_demos = 4;
-    o.demo_replan_distance = distance;
-    o.demo_max_replans = 2;
-    o.checkpoint_every = 0;
-    lwm::test::PointTask demo_task, task;
-    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("replan"));
-    auto oracle = std::make_shared<lwm::test::PointOracle>(task);
-    oracle->predicted_obj_offset = lwm::Vec3(offset, 0.0, 0.0);
-    r.oracle = oracle;
-    const lwm::LearnResult res = learn(o, r);
-    EXPECT_TRUE(res.ok) << res.error;
-    EXPECT_EQ(res.stats.at("noisy_replans"), oracle->replans);
-    fs::remove_all(r.checkpoint_dir);
-    return oracle->replans;
-  };
-  EXPECT_EQ(run(0.0, 0.5), 0) << "the object is where the program says";
-  EXPECT_EQ(run(1.0, 0.0), 0) << "replanning is off";
-  EXPECT_EQ(run(0.4, 0.5), 0) << "within the distance";
-  const int replans = run(1.0, 0.5);
-  EXPECT_GT(replans, 4) << "more than one per episode";
-  EXPECT_LE(replans, 4 * 2) << "at most demo_max_replans per episode";
-}
-
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {
@@ -410,7 +382,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_replan_distance", "0"}, {"demo_max_replans", "3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

@@ -123,13 +123,6 @@ class PlannerOracle {
   virtual void stepped() = 0;
   /// The end-effector positions of this episode's sub-states (empty without a plan).
   virtual std::vector<Vec3> planned() const = 0;
-  /// The sub-state it is heading for: the program's prediction of the whole state there, the
-  /// object's position included (nullptr without a plan).
-  virtual const Waypoint* substate() const = 0;
-  /// Calls the program again on the task's current state and starts over on the sub-states of
-  /// that plan: Algorithm 1's replan with the same program. False when there is no plan for this
-  /// state. planned() keeps the first plan of the episode.
-  virtual bool replan() = 0;
 };
 
 struct LearnRequest {

@@ -21,7 +21,7 @@ namespace {
 constexpr int kTrainSeedBase = 1000000;
 constexpr int kEvalSeedBase = 2000000;
 constexpr int kNoisyDemoSeedBase = 3000000;
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-4";
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-3";
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {
@@ -69,8 +69,7 @@ struct LoopState {
   double bc_nll = 0, warmup_loss = 0;
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
-  /// noisy demonstrations: steps used, labels kept for BC, replans made
-  long noisy_demo_steps = 0, noisy_labels = 0, noisy_replans = 0;
+  long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -229,7 +228,6 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("oracle_plans", st.oracle_plans);
   integer("noisy_demo_steps", st.noisy_demo_steps);
   integer("noisy_labels", st.noisy_labels);
-  integer("noisy_replans", st.noisy_replans);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -294,7 +292,6 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.oracle_plans = integer("oracle_plans");
   st.noisy_demo_steps = integer("noisy_demo_steps");
   st.noisy_labels = integer("noisy_labels");
-  st.noisy_replans = integer("noisy_replans");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -317,48 +314,36 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
 /// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
-/// Runs the noisy demonstrations (LearnerOptions::noisy_demos) within max_steps; returns the steps
-/// used, and adds the replans made to `replans`.
-long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed,
-                          const LearnerOptions& o, long max_steps, ReplayBuffer& replay, ReplayBuffer& labels,
-                          long& replans) {
+long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
+                          long step_cap, double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          ReplayBuffer& labels) {
   long steps = 0;
   // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
-  const long last = o.noisy_demos > 0 ? o.noisy_demos : max_steps;
-  const long cap = o.noisy_demo_budget > 0 ? std::min(o.noisy_demo_budget, max_steps) : max_steps;
+  const long last = episodes > 0 ? episodes : max_steps;
+  const long cap = step_cap > 0 ? std::min(step_cap, max_steps) : max_steps;
   for (long e = 0; e < last && steps < cap; ++e) {
     Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(e)));
     if (!oracle.begin_episode()) continue;
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
-    int episode_replans = 0;
     for (long len = 1; steps < max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
-      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * o.demo_noise;
+      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
       const Eigen::VectorXd a =
           (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
-      replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), o.success_is_terminal));
+      replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
       labelled.emplace_back(obs, label);
       obs = r.obs;
       success = success || r.success;
       if (env.ends(r, len)) break;
-      // The object has left the program's prediction (a grip lost to the noise, a part knocked
-      // away): plan again from here, so that the labels show the recovery.
-      const Waypoint* sub = oracle.substate();
-      if (o.demo_replan_distance > 0 && episode_replans < o.demo_max_replans && sub != nullptr &&
-          (env.task.state().obj - sub->obj).norm() > o.demo_replan_distance) {
-        ++episode_replans;
-        if (!oracle.replan()) break;
-      }
     }
-    replans += episode_replans;
     if (success)
-      for (const auto& [x, l] : labelled) labels.add(x, l, 0.0, x, true);
+      for (const auto& [o, l] : labelled) labels.add(o, l, 0.0, o, true);
   }
   return steps;
 }
@@ -406,8 +391,6 @@ LearnerOptions parse_options(const Params& p) {
   o.dagger = p.flag("dagger");
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
   o.noisy_demo_budget = p.integer("noisy_demo_budget");
-  o.demo_replan_distance = p.num("demo_replan_distance");
-  o.demo_max_replans = static_cast<int>(p.integer("demo_max_replans"));
   o.demo_noise = p.num("demo_noise");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
@@ -455,9 +438,8 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
-  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_replan_distance >= 0 &&
-           o.demo_max_replans >= 0,
-       "noisy_demos, noisy_demo_budget, demo_noise, demo_replan_distance and demo_max_replans must be >= 0");
+  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0,
+       "noisy_demos, noisy_demo_budget and demo_noise must be >= 0");
   need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
   return o;
 }
@@ -474,7 +456,6 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
-    << " demo_replan_distance=" << number(o.demo_replan_distance) << " demo_max_replans=" << o.demo_max_replans
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -572,8 +553,9 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (noisy) {
-      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o, learner_budget, replay, noisy_labels,
-                                     st.noisy_replans);
+      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise,
+                                     learner_budget,
+                                     o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }
@@ -708,7 +690,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (noisy) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
-    res.stats["noisy_replans"] = static_cast<double>(st.noisy_replans);
   }
   if (method == Method::Sac) {
     res.stats.erase("kl");

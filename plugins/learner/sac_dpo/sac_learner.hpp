@@ -53,11 +53,6 @@ struct LearnerOptions {
   int noisy_demos = 0;
   long noisy_demo_budget = 0;
   double demo_noise = 0.1;
-  /// Noisy demonstrations: when the task's object is farther than this (m) from where the
-  /// program predicts it at the planner's sub-state, the planner plans again from the current
-  /// state, at most demo_max_replans times per episode (0: never).
-  double demo_replan_distance = 0.0;
-  int demo_max_replans = 3;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
