@@ -1,6 +1,7 @@
 // metaworld/reach through the family plugin, as the runner loads it: reset ranges, the 39-D
 // observation, determinism, the success rule and reward, and a scripted straight-line policy.
 #include <lwm/error.hpp>
+#include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/task.hpp>
 
@@ -193,5 +194,21 @@ TEST(MetaWorldReach, UnknownTaskNamesTheKnownOnes) {
     FAIL();
   } catch (const lwm::Error& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'reach'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MetaWorldReach, ContactPhysicsOptionsReachTheWorldAndBadOnesAreNamed) {
+  auto task = reach({{"torsional_friction", "0.015"}, {"rolling_friction", "0.0001"}, {"contact_erp", "0.1"}});
+  ASSERT_NE(task->physics(), nullptr);
+  const lwm::PhysicsOptions& o = task->physics()->options();
+  EXPECT_DOUBLE_EQ(o.torsional_friction, 0.015);
+  EXPECT_DOUBLE_EQ(o.rolling_friction, 0.0001);
+  EXPECT_DOUBLE_EQ(o.contact_erp, 0.1);
+  EXPECT_DOUBLE_EQ(reach()->physics()->options().contact_erp, 0.2) << "Bullet's own default";
+  try {
+    reach({{"contact_erp", "0"}});
+    FAIL() << "contact_erp 0 was accepted";
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_erp"), std::string::npos) << e.what();
   }
 }

@@ -309,8 +309,9 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
-/// Noise-injected demonstrations: `episodes` episodes (at most `max_steps` steps in all) in which
-/// the planner drives with N(0, noise²) added to its normalised actions. Every executed transition
+/// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
+/// `step_cap` steps are used (0: no cap) and cut at `max_steps` steps in all, in which the
+/// planner drives with N(0, noise²) added to its normalised actions. Every executed transition
 /// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
@@ -554,8 +555,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       }
     if (noisy) {
       st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise,
-                                     learner_budget,
-                                     o.success_is_terminal, replay, noisy_labels);
+                                     learner_budget, o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }
