@@ -325,8 +325,7 @@ TEST(PhysicsWorld, TorsionalAndRollingFrictionStopABallOnItsContact) {
   EXPECT_LT(std::abs(after(0.01, 1e-4, false).first), 0.1);
   EXPECT_GT(after(0.0, 0.0, true).second, 0.29) << "a point contact rolls on";
   // 0.003 m of rolling friction decelerates the ball by about 0.003 g / (1.4 r) = 0.7 m/s^2.
-  const double rolled = after(0.0, 0.003, true).second;
-  EXPECT_LT(rolled, 0.1);
+  EXPECT_LT(after(0.0, 0.003, true).second, 0.1);
   lwm::PhysicsOptions bad;
   bad.rolling_friction = -1;
   EXPECT_THROW(lwm::PhysicsWorld(scene(kBall), bad), lwm::Error);
