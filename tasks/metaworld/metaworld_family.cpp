@@ -102,12 +102,10 @@ class MetaWorldFamily final : public TaskFamily {
   MetaWorldFamily(const Params& params, const HostContext& host) {
     options_.assets = host.assets;
     options_.partially_observable = params.flag("partially_observable");
-    options_.torsional_friction = params.num("torsional_friction");
-    options_.rolling_friction = params.num("rolling_friction");
-    options_.contact_erp = params.num("contact_erp");
-    if (!(options_.contact_erp > 0 && options_.contact_erp <= 1)) throw Error("metaworld: contact_erp must be in (0, 1]");
-    if (!(options_.torsional_friction >= 0 && options_.rolling_friction >= 0))
-      throw Error("metaworld: torsional_friction and rolling_friction must be >= 0");
+    // Checked by the physics world, which names the option it rejects.
+    options_.physics.torsional_friction = params.num("torsional_friction");
+    options_.physics.rolling_friction = params.num("rolling_friction");
+    options_.physics.contact_erp = params.num("contact_erp");
   }
 
   std::vector<std::string> task_names() const override {

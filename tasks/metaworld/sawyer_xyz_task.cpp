@@ -49,7 +49,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
     add_obstacle_body();
   }
   const RobotRef& robot = scene_.robots.front();
-  PhysicsOptions physics;
+  PhysicsOptions physics = family_.physics;
   physics.dt = kTimestep;
   // The claws move as one (sawyer.urdf: l_close mimics r_close), as a real parallel gripper's
   // do; two independent force-limited claws let a squeezed object drift sideways in the hand.
@@ -57,9 +57,6 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // Grasped objects hold by static friction (pads 2, as in Meta-World); anchored contacts keep
   // it from creeping under the solver's iterations (a 10 g box was squeezed out otherwise).
   physics.friction_anchors = true;
-  physics.torsional_friction = family_.torsional_friction;
-  physics.rolling_friction = family_.rolling_friction;
-  physics.contact_erp = family_.contact_erp;
   world_ = std::make_unique<PhysicsWorld>(scene_, physics);
 
   ArmSpec arm = arm_spec(robot, "hand", "tcp");

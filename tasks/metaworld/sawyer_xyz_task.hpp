@@ -34,9 +34,9 @@ struct DynamicObstacle {
 struct FamilyOptions {
   std::filesystem::path assets;
   bool partially_observable = false;  ///< zero the goal in observations (Meta-World ML mode)
-  double torsional_friction = 0.0;    ///< PhysicsOptions::torsional_friction (m)
-  double rolling_friction = 0.0;      ///< PhysicsOptions::rolling_friction (m)
-  double contact_erp = 0.2;           ///< PhysicsOptions::contact_erp
+  /// The contact options every task's world starts from (torsional_friction, rolling_friction,
+  /// contact_erp); the task sets the rest.
+  PhysicsOptions physics;
   /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
   std::function<DynamicObstacle()> dynamic;
 };
