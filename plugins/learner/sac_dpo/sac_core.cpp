@@ -505,10 +505,6 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
     if (gated && active > 0) st.reg /= active;  // the mean over the samples that were let through
     if (reg_weight > 0) loss = loss + reg_weight * reg;
   }
-  if (config_.smooth_weight > 0) {
-    const torch::Tensor mu_next = actor->forward(b.next_obs).first;
-    loss = loss + config_.smooth_weight * (torch::tanh(pi.mu) - torch::tanh(mu_next)).pow(2).sum(-1).mean();
-  }
   actor_opt_->zero_grad();
   loss.backward();
   actor_opt_->step();

@@ -168,9 +168,6 @@ struct AgentConfig {
   double lr = 3e-4, gamma = 0.99, tau = 0.005;
   double alpha_init = 1.0;
   double alpha_max = 0.0;       ///< > 0: the tuned α never exceeds it
-  /// > 0: the actor loss adds smooth_weight·‖tanh μ(s) − tanh μ(s')‖² over the batch's transitions
-  /// (CAPS's temporal smoothness term).
-  double smooth_weight = 0.0;
   double target_entropy = 0.0;  ///< usually −act_dim
   double log_std_min = -5.0, log_std_max = 2.0;
   /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;

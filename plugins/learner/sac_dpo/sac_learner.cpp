@@ -382,7 +382,6 @@ LearnerOptions parse_options(const Params& p) {
   o.seed = p.integer("seed");
   o.alpha_init = p.num("alpha_init");
   o.alpha_max = p.num("alpha_max");
-  o.smooth_weight = p.num("smooth_weight");
   o.target_entropy = p.str("target_entropy");
   o.entropy = p.str("entropy");
   o.backup_entropy = p.flag("backup_entropy");
@@ -454,7 +453,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
-    << " alpha_max=" << number(o.alpha_max) << " smooth_weight=" << number(o.smooth_weight)
+    << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
@@ -500,7 +499,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.tau = o.tau;
   ac.alpha_init = o.alpha_init;
   ac.alpha_max = o.alpha_max;
-  ac.smooth_weight = o.smooth_weight;
   const bool named_target = o.target_entropy == "auto" || o.target_entropy == "expert" || o.target_entropy == "expert-batch";
   ac.target_entropy = named_target ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
   ac.expert_batch_target = o.target_entropy == "expert-batch";

@@ -31,7 +31,6 @@ struct LearnerOptions {
   long seed = -1;                      ///< -1: the run seed
   double alpha_init = 1.0;
   double alpha_max = 0.0;              ///< > 0: a cap on the tuned entropy coefficient
-  double smooth_weight = 0.0;          ///< > 0: the actor's temporal smoothness term (AgentConfig)
   /// "auto" (−dim A), "expert" (the BC expert's mean entropy on D_p; auto without demonstrations)
   /// or a number.
   std::string target_entropy = "auto";
