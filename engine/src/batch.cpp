@@ -74,9 +74,11 @@ Experiment load_experiment(const fs::path& file) {
       }
     } else if (tag == "set") {
       if (!*attr(el, "key")) throw ConfigError(path, line, "set.key", "<set> needs key=\"SLOT.PARAM\" and value");
-      ExperimentSet s{std::string(attr(el, "key")) + "=" + attr(el, "value"), {}, line};
+      ExperimentSet s{std::string(attr(el, "key")) + "=" + attr(el, "value"), {}, {}, line};
       std::istringstream in(attr(el, "pipeline"));
       for (std::string p; in >> p;) s.pipelines.push_back(p);
+      std::istringstream tasks(attr(el, "task"));
+      for (std::string t; tasks >> t;) s.tasks.push_back(t);
       e.sets.push_back(std::move(s));
     } else if (tag == "limits") {
       try {
@@ -103,11 +105,13 @@ Experiment load_experiment(const fs::path& file) {
   return e;
 }
 
-std::vector<std::string> Experiment::sets_for(const std::string& pipeline) const {
+std::vector<std::string> Experiment::sets_for(const std::string& task, const std::string& pipeline) const {
+  auto in = [](const std::vector<std::string>& scope, const std::string& name) {
+    return scope.empty() || std::find(scope.begin(), scope.end(), name) != scope.end();
+  };
   std::vector<std::string> out;
   for (const auto& s : sets)
-    if (s.pipelines.empty() || std::find(s.pipelines.begin(), s.pipelines.end(), pipeline) != s.pipelines.end())
-      out.push_back(s.assignment);
+    if (in(s.pipelines, pipeline) && in(s.tasks, task)) out.push_back(s.assignment);
   return out;
 }
 
@@ -140,6 +144,14 @@ std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
     }
   }
+  for (const auto& s : e.sets)
+    for (const auto& t : s.tasks)
+      if (std::find(tasks.begin(), tasks.end(), t) == tasks.end()) {
+        const std::string hint = closest_name(t, tasks);
+        throw ConfigError(e.file, s.line, "set.task",
+                          "'" + t + "' is not one of the experiment's tasks" +
+                              (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+      }
   std::vector<Unit> units;
   for (const auto& t : tasks)
     for (const auto& p : e.pipelines)

@@ -46,7 +46,7 @@ pid_t start_worker(const Experiment& e, const Unit& u, const BatchOptions& o, co
   if (!o.assets.empty()) args.insert(args.end(), {"--assets", o.assets});
   args.insert(args.end(), {"run", "--task", u.task, "--pipeline", pipeline_argument(e, u.pipeline),
                            "--seed", std::to_string(u.seed), "--out", dir.string(), "--quiet"});
-  for (const auto& s : e.sets_for(u.pipeline)) args.insert(args.end(), {"--set", s});
+  for (const auto& s : e.sets_for(u.task, u.pipeline)) args.insert(args.end(), {"--set", s});
   const std::string out = (dir / "stdout.log").string(), err = (dir / "stderr.log").string();
   const pid_t parent = ::getpid();
   pid_t pid = ::fork();

@@ -149,6 +149,27 @@ TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(Batch, ASetNamingTasksAppliesToTheirUnitsOnly) {
+  fs::path dir = scratch_dir("batch", "task-set");
+  const fs::path exp = dir / "exp.xml";
+  std::ofstream(exp) << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <task name=\"metaworld/push\"/>\n"
+                        "  <pipeline name=\"lwm\"/>\n  <set key=\"run.episodes\" value=\"2\"/>\n"
+                        "  <set key=\"run.episodes\" value=\"1\" task=\"metaworld/push\"/>\n</experiment>\n";
+  ASSERT_EQ(run_lwm("batch " + exp.string() + " -j 2 --out " + (dir / "out").string(), dir / "log"), 0) << read_text(dir / "log");
+  json reach = json::parse(read_text(dir / "out/metaworld-reach/lwm/seed-0/result.json"));
+  json push = json::parse(read_text(dir / "out/metaworld-push/lwm/seed-0/result.json"));
+  EXPECT_EQ(reach["summary"]["episodes"], 2);
+  EXPECT_EQ(push["summary"]["episodes"], 1);
+  // A task the experiment does not run (here matched by no <task>) names the file, line and key.
+  std::ofstream(dir / "bad.xml") << "<experiment>\n  <task name=\"metaworld/*\"/>\n  <pipeline name=\"lwm\"/>\n"
+                                    "  <set key=\"run.episodes\" value=\"2\" task=\"metaworld/psuh\"/>\n</experiment>\n";
+  EXPECT_NE(run_lwm("batch " + (dir / "bad.xml").string() + " --list", dir / "log2"), 0);
+  EXPECT_NE(read_text(dir / "log2").find("bad.xml:4: set.task: 'metaworld/psuh' is not one of the experiment's tasks; "
+                                         "did you mean 'metaworld/push'?"),
+            std::string::npos)
+      << read_text(dir / "log2");
+}
+
 TEST(Batch, ASetNamingPipelinesAppliesToTheirUnitsOnly) {
   fs::path dir = scratch_dir("batch", "scoped-set");
   fs::copy_file(fs::path(LWM_CONFIG_DIR) / "pipelines/lwm.xml", dir / "lwm-copy.xml", fs::copy_options::overwrite_existing);

@@ -24,6 +24,7 @@ namespace lwm {
 struct ExperimentSet {
   std::string assignment;              ///< "SLOT.PARAM=VALUE"
   std::vector<std::string> pipelines;  ///< as written in <pipeline name>; empty: all
+  std::vector<std::string> tasks;      ///< "family/task" names among the experiment's; empty: all
   int line = 0;                        ///< in the experiment file, for errors
 };
 
@@ -35,8 +36,9 @@ struct Experiment {
   std::vector<std::uint64_t> seeds;
   std::vector<ExperimentSet> sets;
   double unit_timeout_s = 0;           ///< 0: none
-  /// The "SLOT.PARAM=VALUE" overrides that apply to units of `pipeline`, in file order.
-  std::vector<std::string> sets_for(const std::string& pipeline) const;
+  /// The "SLOT.PARAM=VALUE" overrides that apply to the units of `task` ("family/task") and
+  /// `pipeline`, in file order.
+  std::vector<std::string> sets_for(const std::string& task, const std::string& pipeline) const;
 };
 
 struct Unit {
