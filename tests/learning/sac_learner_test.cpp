@@ -30,16 +30,14 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling),
-/// "dpo-noisy" (dpo with noise-injected oracle demonstrations) or "dpo-average" (dpo whose
-/// deterministic policy is the actor's Polyak average).
+/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
+/// "dpo-noisy" (dpo with noise-injected oracle demonstrations).
 LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
   if (variant == "dpo-noisy") o.noisy_demos = 3;
-  if (variant == "dpo-average") o.actor_average_tau = 0.05;
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;
@@ -151,7 +149,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-average"),
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -381,7 +379,7 @@ TEST(Learner, OptionsAreChecked) {
       {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"checkpoint_every", "1000"}, {"threads", "1"},
-      {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"actor_average_tau", "0"}, {"target_entropy", "auto"},
+      {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
       {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},

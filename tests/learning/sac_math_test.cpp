@@ -163,47 +163,6 @@ TEST(EntropyCoefficient, AlphaMaxCapsARunaway) {
   EXPECT_NEAR(alpha_after(0.5), 0.5, 1e-5) << "capped at alpha_max";
 }
 
-TEST(ActorAverage, FollowsTheActorByTauAndIsTheDeterministicPolicy) {
-  AgentConfig c;
-  c.obs_dim = 3;
-  c.act_dim = 2;
-  c.hidden = 16;
-  c.method = Method::Sac;
-  c.actor_average_tau = 0.25;
-  c.lr = 0.01;
-  c.seed = 4;
-  Agent agent(c);
-  ReplayBuffer buf(3, 2, 16);
-  for (int i = 0; i < 16; ++i)
-    buf.add(Eigen::Vector3d(0.1 * i, -0.05 * i, 1.0), Eigen::Vector2d(0.3, -0.1), 0.2 * i, Eigen::Vector3d::Zero(), false);
-  auto params = [](torch::nn::Module& m) {
-    std::vector<torch::Tensor> out;
-    for (const auto& p : m.parameters()) out.push_back(p.detach().clone());
-    return out;
-  };
-  const auto before = params(*agent.actor);
-  const auto avg_before = params(*agent.actor_average);
-  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_TRUE(torch::equal(before[i], avg_before[i])) << "starts as the actor";
-  agent.update(buf.all(), nullptr, 0.0, false);
-  const auto after = params(*agent.actor);
-  const auto avg_after = params(*agent.actor_average);
-  double moved = 0;
-  for (std::size_t i = 0; i < before.size(); ++i) {
-    EXPECT_TRUE(torch::allclose(avg_after[i], 0.75 * before[i] + 0.25 * after[i], 1e-5, 1e-6)) << "parameter " << i;
-    moved += (after[i] - before[i]).abs().sum().item<double>();
-  }
-  ASSERT_GT(moved, 0.0) << "the update moved the actor";
-  // Deterministic actions come from the average, sampled ones from the live actor.
-  const Eigen::VectorXd obs = Eigen::Vector3d(0.5, -0.2, 1.0);
-  torch::NoGradGuard no_grad;
-  const torch::Tensor x = to_tensor(obs).unsqueeze(0);
-  const Eigen::VectorXd a = agent.act(obs, true);
-  const torch::Tensor from_average = torch::tanh(agent.actor_average->forward(x).first).squeeze(0);
-  const torch::Tensor from_actor = torch::tanh(agent.actor->forward(x).first).squeeze(0);
-  for (int k = 0; k < 2; ++k) EXPECT_FLOAT_EQ(static_cast<float>(a[k]), from_average[k].item<float>());
-  EXPECT_FALSE(torch::allclose(from_average, from_actor));
-}
-
 namespace {
 
 /// Sets the bias of the log σ half of a policy's last layer, so that σ sits at one of its bounds.

@@ -363,19 +363,6 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   critic_opt_ = std::make_unique<FlatAdam>(critic->parameters(), c.lr);
   alpha_opt_ = std::make_unique<FlatAdam>(std::vector<torch::Tensor>{log_alpha}, c.lr);
   expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), c.lr);
-  start_average();
-}
-
-void Agent::start_average() {
-  if (config_.actor_average_tau <= 0) return;
-  torch::NoGradGuard no_grad;
-  const AgentConfig& c = config_;
-  actor_average = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
-  polyak_update(*actor_average, *actor, 1.0);
-  actor_average->obs_mean.copy_(actor->obs_mean);
-  actor_average->obs_scale.copy_(actor->obs_scale);
-  for (auto& p : actor_average->parameters()) p.set_requires_grad(false);
-  actor_average_flat_ = flatten_parameters(actor_average->parameters());
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
@@ -521,7 +508,6 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   actor_opt_->zero_grad();
   loss.backward();
   actor_opt_->step();
-  if (actor_average) polyak_update(actor_average_flat_, actor_opt_->flat(), config_.actor_average_tau);
   for (auto& p : critic->parameters()) p.set_requires_grad(true);
 
   torch::Tensor a_loss;
@@ -559,7 +545,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 
 Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
   torch::NoGradGuard no_grad;
-  auto [mu, log_std] = (deterministic ? policy() : *actor).forward(to_tensor(obs).unsqueeze(0));
+  auto [mu, log_std] = actor->forward(to_tensor(obs).unsqueeze(0));
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
   a = a.squeeze(0).contiguous();
@@ -584,7 +570,6 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
   module("expert", *expert);
   module("critic", *critic);
   module("critic_target", *critic_target);
-  if (actor_average) module("actor_average", *actor_average);
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
@@ -611,11 +596,6 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
   // Module::load gave every parameter a new storage: gather them into flat buffers again.
   critic_target_flat_ = flatten_parameters(critic_target->parameters());
-  if (actor_average) {
-    module("actor_average", *actor_average);
-    for (auto& p : actor_average->parameters()) p.set_requires_grad(false);
-    actor_average_flat_ = flatten_parameters(actor_average->parameters());
-  }
   for (FlatAdam* o : {actor_opt_.get(), critic_opt_.get(), expert_opt_.get()}) o->flatten();
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);

@@ -168,10 +168,6 @@ struct AgentConfig {
   double lr = 3e-4, gamma = 0.99, tau = 0.005;
   double alpha_init = 1.0;
   double alpha_max = 0.0;       ///< > 0: the tuned α never exceeds it
-  /// > 0: a Polyak average of the actor's parameters at this rate, updated after every actor step
-  /// (start_average() begins it); the deterministic policy (evaluation, traces, export) is the
-  /// average's, exploration stays the live actor's.
-  double actor_average_tau = 0.0;
   double target_entropy = 0.0;  ///< usually −act_dim
   double log_std_min = -5.0, log_std_max = 2.0;
   /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;
@@ -226,13 +222,7 @@ class Agent {
   /// `demos` is a batch from D_p (used by method bc).
   UpdateStats update(const Batch& batch, const Batch* demos, double reg_weight, bool gated);
 
-  /// The actor's average restarts from the actor's current parameters and observation buffers
-  /// (no-op without actor_average_tau).
-  void start_average();
-  /// The deterministic policy: the averaged actor when there is one, else the actor.
-  GaussianActorImpl& policy() { return actor_average ? *actor_average : *actor; }
-  /// Normalised action for one observation: tanh(μ) of policy() when deterministic, else a sample
-  /// of the live actor.
+  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample.
   Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
   double alpha() const;
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
@@ -243,7 +233,6 @@ class Agent {
   void load(torch::serialize::InputArchive& archive);
 
   GaussianActor actor{nullptr}, expert{nullptr};
-  GaussianActor actor_average{nullptr};  ///< with actor_average_tau > 0
   TwinCritic critic{nullptr}, critic_target{nullptr};
   torch::Tensor log_alpha;
   at::Generator gen;
@@ -257,7 +246,7 @@ class Agent {
                             const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active);
   AgentConfig config_;
   std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
-  torch::Tensor critic_target_flat_, actor_average_flat_;
+  torch::Tensor critic_target_flat_;
 };
 
 /// Converts Eigen observations/actions to a float32 row tensor.

@@ -382,7 +382,6 @@ LearnerOptions parse_options(const Params& p) {
   o.seed = p.integer("seed");
   o.alpha_init = p.num("alpha_init");
   o.alpha_max = p.num("alpha_max");
-  o.actor_average_tau = p.num("actor_average_tau");
   o.target_entropy = p.str("target_entropy");
   o.entropy = p.str("entropy");
   o.backup_entropy = p.flag("backup_entropy");
@@ -422,7 +421,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
   need(o.alpha_max >= 0, "alpha_max must be >= 0 (0: no cap)");
-  need(o.actor_average_tau >= 0 && o.actor_average_tau <= 1, "actor_average_tau must be in [0, 1] (0: no average)");
   need(o.target_entropy != "expert-batch" || o.method == "dpo", "target_entropy 'expert-batch' needs method dpo");
   if (o.target_entropy != "auto" && o.target_entropy != "expert" && o.target_entropy != "expert-batch") {
     std::size_t used = 0;
@@ -455,7 +453,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
-    << " alpha_max=" << number(o.alpha_max) << " actor_average_tau=" << number(o.actor_average_tau)
+    << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
@@ -501,7 +499,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.tau = o.tau;
   ac.alpha_init = o.alpha_init;
   ac.alpha_max = o.alpha_max;
-  ac.actor_average_tau = o.actor_average_tau;
   const bool named_target = o.target_entropy == "auto" || o.target_entropy == "expert" || o.target_entropy == "expert-batch";
   ac.target_entropy = named_target ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
   ac.expert_batch_target = o.target_entropy == "expert-batch";
@@ -582,7 +579,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         ++st.warmup_updates;
       }
     }
-    agent.start_average();  // from the actor SAC starts with (π^E's copy with demonstrations)
     st.curve.push_back(evaluate(agent, env, seed, learner_budget == 0 ? final_episodes : o.eval_episodes,
                                 req.used + st.step));
   }
@@ -662,7 +658,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (checkpoints) {
     if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     res.policy_file = req.checkpoint_dir / kPolicyFile;
-    export_actor(agent.policy(), ac, env.low, env.high, res.policy_file);
+    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file);
   }
   res.traces = trace_policy(agent, env, req.oracle.get(), seed, o.trace_episodes);
   res.ok = true;

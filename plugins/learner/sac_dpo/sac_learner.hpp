@@ -31,8 +31,6 @@ struct LearnerOptions {
   long seed = -1;                      ///< -1: the run seed
   double alpha_init = 1.0;
   double alpha_max = 0.0;              ///< > 0: a cap on the tuned entropy coefficient
-  /// > 0: the deterministic policy is a Polyak average of the actor at this rate (AgentConfig)
-  double actor_average_tau = 0.0;
   /// "auto" (−dim A), "expert" (the BC expert's mean entropy on D_p; auto without demonstrations)
   /// or a number.
   std::string target_entropy = "auto";
