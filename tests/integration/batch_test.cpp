@@ -149,47 +149,38 @@ TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-TEST(Batch, ASetNamingTasksAppliesToTheirUnitsOnly) {
-  fs::path dir = scratch_dir("batch", "task-set");
-  const fs::path exp = dir / "exp.xml";
-  std::ofstream(exp) << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <task name=\"metaworld/push\"/>\n"
-                        "  <pipeline name=\"lwm\"/>\n  <set key=\"run.episodes\" value=\"2\"/>\n"
-                        "  <set key=\"run.episodes\" value=\"1\" task=\"metaworld/push\"/>\n</experiment>\n";
-  ASSERT_EQ(run_lwm("batch " + exp.string() + " -j 2 --out " + (dir / "out").string(), dir / "log"), 0) << read_text(dir / "log");
-  json reach = json::parse(read_text(dir / "out/metaworld-reach/lwm/seed-0/result.json"));
-  json push = json::parse(read_text(dir / "out/metaworld-push/lwm/seed-0/result.json"));
-  EXPECT_EQ(reach["summary"]["episodes"], 2);
-  EXPECT_EQ(push["summary"]["episodes"], 1);
-  // A task the experiment does not run (here matched by no <task>) names the file, line and key.
-  std::ofstream(dir / "bad.xml") << "<experiment>\n  <task name=\"metaworld/*\"/>\n  <pipeline name=\"lwm\"/>\n"
-                                    "  <set key=\"run.episodes\" value=\"2\" task=\"metaworld/psuh\"/>\n</experiment>\n";
-  EXPECT_NE(run_lwm("batch " + (dir / "bad.xml").string() + " --list", dir / "log2"), 0);
-  EXPECT_NE(read_text(dir / "log2").find("bad.xml:4: set.task: 'metaworld/psuh' is not one of the experiment's tasks; "
-                                         "did you mean 'metaworld/push'?"),
-            std::string::npos)
-      << read_text(dir / "log2");
-}
-
-TEST(Batch, ASetNamingPipelinesAppliesToTheirUnitsOnly) {
+TEST(Batch, ASetNamingPipelinesOrTasksAppliesToTheirUnitsOnly) {
   fs::path dir = scratch_dir("batch", "scoped-set");
   fs::copy_file(fs::path(LWM_CONFIG_DIR) / "pipelines/lwm.xml", dir / "lwm-copy.xml", fs::copy_options::overwrite_existing);
   const fs::path exp = dir / "exp.xml";
-  std::ofstream(exp) << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <pipeline name=\"lwm\"/>\n"
-                        "  <pipeline name=\"lwm-copy.xml\"/>\n  <set key=\"run.episodes\" value=\"2\"/>\n"
-                        "  <set key=\"run.episodes\" value=\"3\" pipeline=\"lwm-copy.xml\"/>\n</experiment>\n";
+  std::ofstream(exp) << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <task name=\"metaworld/push\"/>\n"
+                        "  <pipeline name=\"lwm\"/>\n  <pipeline name=\"lwm-copy.xml\"/>\n"
+                        "  <set key=\"run.episodes\" value=\"2\"/>\n"
+                        "  <set key=\"run.episodes\" value=\"3\" pipeline=\"lwm-copy.xml\"/>\n"
+                        "  <set key=\"run.episodes\" value=\"1\" pipeline=\"lwm\" task=\"metaworld/push\"/>\n</experiment>\n";
   ASSERT_EQ(run_lwm("batch " + exp.string() + " -j 2 --out " + (dir / "out").string(), dir / "log"), 0) << read_text(dir / "log");
-  // The scoped set comes after run.episodes=2 and overrides it for lwm-copy's unit alone.
-  json plain = json::parse(read_text(dir / "out/metaworld-reach/lwm/seed-0/result.json"));
-  json copy = json::parse(read_text(dir / "out/metaworld-reach/lwm-copy/seed-0/result.json"));
-  EXPECT_EQ(plain["summary"]["episodes"], 2);
-  EXPECT_EQ(copy["summary"]["episodes"], 3);
-  // A pipeline the experiment does not run is an error that names the file, line and key.
+  // A scoped set comes after run.episodes=2 and overrides it for its units alone.
+  auto episodes = [&](const std::string& unit) {
+    return json::parse(read_text(dir / "out" / unit / "seed-0/result.json"))["summary"]["episodes"].get<int>();
+  };
+  EXPECT_EQ(episodes("metaworld-reach/lwm"), 2);
+  EXPECT_EQ(episodes("metaworld-reach/lwm-copy"), 3);
+  EXPECT_EQ(episodes("metaworld-push/lwm"), 1);
+  EXPECT_EQ(episodes("metaworld-push/lwm-copy"), 3);
+  // A pipeline or a task the experiment does not run is an error that names the file, line and key.
   std::ofstream(dir / "bad.xml") << "<experiment>\n  <task name=\"metaworld/reach\"/>\n  <pipeline name=\"lwm\"/>\n"
                                     "  <set key=\"learner.utd\" value=\"2\" pipeline=\"lwm-dop\"/>\n</experiment>\n";
   EXPECT_NE(run_lwm("batch " + (dir / "bad.xml").string(), dir / "log2"), 0);
   EXPECT_NE(read_text(dir / "log2").find("bad.xml:4: set.pipeline: 'lwm-dop' is not one of the experiment's pipelines"),
             std::string::npos)
       << read_text(dir / "log2");
+  std::ofstream(dir / "bad2.xml") << "<experiment>\n  <task name=\"metaworld/*\"/>\n  <pipeline name=\"lwm\"/>\n"
+                                     "  <set key=\"run.episodes\" value=\"2\" task=\"metaworld/psuh\"/>\n</experiment>\n";
+  EXPECT_NE(run_lwm("batch " + (dir / "bad2.xml").string() + " --list", dir / "log3"), 0);
+  EXPECT_NE(read_text(dir / "log3").find("bad2.xml:4: set.task: 'metaworld/psuh' is not one of the experiment's tasks; "
+                                         "did you mean 'metaworld/push'?"),
+            std::string::npos)
+      << read_text(dir / "log3");
 }
 
 TEST(Batch, BadShardAndUnknownTaskPatternAreClearErrors) {
