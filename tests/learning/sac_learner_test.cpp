@@ -30,19 +30,14 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling),
-/// "dpo-noisy" (dpo with noise-injected oracle demonstrations) or "dpo-select" (dpo keeping the
-/// best validated policy).
+/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
+/// "dpo-noisy" (dpo with noise-injected oracle demonstrations).
 LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
   if (variant == "dpo-noisy") o.noisy_demos = 3;
-  if (variant == "dpo-select") {
-    o.select = "best";
-    o.select_episodes = 2;
-  }
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;
@@ -154,7 +149,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-select"),
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -296,49 +291,6 @@ TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   EXPECT_NEAR(successes, std::round(successes), 1e-9);
 }
 
-TEST(Learner, SelectingTheBestPolicyChangesOnlyTheResult) {
-  lwm::test::PointTask demo_task;
-  auto run = [&](const std::string& select, const std::string& dir) {
-    LearnerOptions o = small("dpo");
-    o.select = select;
-    o.select_episodes = 3;
-    o.checkpoint_every = 0;
-    o.kl_weight = 0;  // so that SAC may wander off the expert and the best policy be an earlier one
-    lwm::test::PointTask task;
-    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir(dir));
-    lwm::LearnResult res = learn(o, r);
-    return res;
-  };
-  const lwm::LearnResult last = run("last", "select-last"), best = run("best", "select-best");
-  ASSERT_TRUE(last.ok) << last.error;
-  ASSERT_TRUE(best.ok) << best.error;
-  // Training is the same: every evaluation but the last, the updates and the training stats.
-  ASSERT_EQ(last.curve.size(), best.curve.size());
-  ASSERT_GE(last.curve.size(), 3u);
-  for (std::size_t i = 0; i + 1 < last.curve.size(); ++i)
-    EXPECT_EQ(best.curve[i].mean_return, last.curve[i].mean_return) << "evaluation " << i;
-  EXPECT_EQ(best.updates, last.updates);
-  EXPECT_EQ(best.stats.at("critic_loss"), last.stats.at("critic_loss"));
-  EXPECT_EQ(last.stats.count("selected_env_steps"), 0u);
-  // The result is the policy of one of the evaluation points: the last one's is the plain result,
-  // an earlier one's is that evaluation's policy, evaluated again on the final starts.
-  const double at = best.stats.at("selected_env_steps");
-  std::size_t k = last.curve.size();
-  for (std::size_t i = 0; i < last.curve.size(); ++i)
-    if (static_cast<double>(last.curve[i].env_steps) == at) k = i;
-  ASSERT_LT(k, last.curve.size()) << "selected at " << at;
-  EXPECT_GE(best.stats.at("selected_validation_success_rate"), 0.0);
-  if (k + 1 == last.curve.size()) {
-    EXPECT_EQ(best.curve.back().mean_return, last.curve.back().mean_return);
-    expect_same_actor(best.policy_file, last.policy_file);
-  } else {
-    // The final starts begin with the other evaluations' starts, which are as many here.
-    EXPECT_EQ(best.curve.back().mean_return, last.curve[k].mean_return);
-  }
-  fs::remove_all(fs::path(best.policy_file).parent_path());
-  fs::remove_all(fs::path(last.policy_file).parent_path());
-}
-
 TEST(Learner, TracesThePolicyAndThePlannerFromTheSameStarts) {
   LearnerOptions o = small("dpo");
   o.trace_episodes = 2;
@@ -426,7 +378,7 @@ TEST(Learner, OptionsAreChecked) {
       {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
       {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
       {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
-      {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"select", "last"}, {"select_episodes", "20"}, {"checkpoint_every", "1000"}, {"threads", "1"},
+      {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
@@ -454,12 +406,4 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_EQ(parse_options(lwm::Params(v)).entropy, "gaussian");
   v["method"] = "sac";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "expert-batch needs the expert of dpo";
-  v["method"] = "dpo";
-  v["select"] = "first";
-  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
-  v["select"] = "best";
-  v["select_episodes"] = "0";
-  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
-  v["select_episodes"] = "5";
-  EXPECT_EQ(parse_options(lwm::Params(v)).select, "best");
 }

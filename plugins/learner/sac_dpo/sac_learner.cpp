@@ -21,8 +21,7 @@ namespace {
 constexpr int kTrainSeedBase = 1000000;
 constexpr int kEvalSeedBase = 2000000;
 constexpr int kNoisyDemoSeedBase = 3000000;
-constexpr int kSelectSeedBase = 4000000;  ///< select best: the validation starts
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-4";
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-3";
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {
@@ -75,9 +74,6 @@ struct LoopState {
   long warmup_updates = 0;
   UpdateStats last;
   std::vector<LearningCurvePoint> curve;
-  /// select best: the best validation so far and a copy of the actor's tensors then.
-  LearningCurvePoint best;
-  std::vector<torch::Tensor> best_actor;
 };
 
 /// One episode of the deterministic policy tanh(μ) from the reset with `reset_seed`; with `path`,
@@ -115,13 +111,12 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   }
 }
 
-LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
-                            int seed_base = kEvalSeedBase) {
+LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps) {
   LearningCurvePoint p;
   p.env_steps = env_steps;
   p.episodes = episodes;
   for (int i = 0; i < episodes; ++i) {
-    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, seed_base + i), nullptr);
+    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, kEvalSeedBase + i), nullptr);
     p.success_rate += ep.success ? 1.0 : 0.0;
     p.mean_return += ep.ret;
     p.mean_length += static_cast<double>(ep.length);
@@ -132,29 +127,6 @@ LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, in
     p.mean_length /= episodes;
   }
   return p;
-}
-
-/// The actor's parameters and buffers, copied; copy_into writes such a copy back in place (the
-/// optimiser's flat buffers keep pointing at the same storage).
-std::vector<torch::Tensor> copy_of(torch::nn::Module& m) {
-  torch::NoGradGuard no_grad;
-  std::vector<torch::Tensor> v;
-  for (const auto& p : m.parameters()) v.push_back(p.detach().clone());
-  for (const auto& b : m.buffers()) v.push_back(b.detach().clone());
-  return v;
-}
-void copy_into(torch::nn::Module& m, const std::vector<torch::Tensor>& v) {
-  torch::NoGradGuard no_grad;
-  std::size_t i = 0;
-  for (auto& p : m.parameters()) p.copy_(v.at(i++));
-  for (auto& b : m.buffers()) b.copy_(v.at(i++));
-}
-
-/// More validation successes; as many in fewer steps; or as many in as many steps for more return.
-bool better(const LearningCurvePoint& a, const LearningCurvePoint& b) {
-  if (a.success_rate != b.success_rate) return a.success_rate > b.success_rate;
-  if (a.mean_length != b.mean_length) return a.mean_length < b.mean_length;
-  return a.mean_return > b.mean_return;
 }
 
 /// The trained policy's episodes from the first `episodes` evaluation starts, each next to the
@@ -266,13 +238,6 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   for (const auto& p : st.curve)
     curve.push_back(Eigen::Vector4d(static_cast<double>(p.env_steps), p.success_rate, p.mean_return, p.mean_length));
   ar.write("curve", rows(curve, 4), true);
-  const LearningCurvePoint& bp = st.best;
-  ar.write("best", torch::tensor({static_cast<double>(bp.env_steps), bp.success_rate, bp.mean_return, bp.mean_length},
-                                 torch::kFloat64),
-           true);
-  integer("best_tensors", static_cast<long>(st.best_actor.size()));
-  for (std::size_t i = 0; i < st.best_actor.size(); ++i)
-    ar.write("best_actor_" + std::to_string(i), st.best_actor[i], true);
   fs::create_directories(file.parent_path());
   fs::path tmp = file;
   tmp += ".tmp";
@@ -342,11 +307,6 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
     const Eigen::VectorXd r = row(t, i);
     st.curve.push_back({static_cast<long>(r[0]), r[1], r[2], r[3]});
   }
-  ar.read("best", t, true);
-  const double* bp = t.data_ptr<double>();
-  st.best = {static_cast<long>(bp[0]), bp[1], bp[2], bp[3]};
-  st.best_actor.resize(static_cast<std::size_t>(integer("best_tensors")));
-  for (std::size_t i = 0; i < st.best_actor.size(); ++i) ar.read("best_actor_" + std::to_string(i), st.best_actor[i], true);
 }
 
 /// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
@@ -417,8 +377,6 @@ LearnerOptions parse_options(const Params& p) {
   o.eval_every = p.integer("eval_every");
   o.eval_episodes = static_cast<int>(p.integer("eval_episodes"));
   o.final_eval_episodes = static_cast<int>(p.integer("final_eval_episodes"));
-  o.select = p.str("select");
-  o.select_episodes = static_cast<int>(p.integer("select_episodes"));
   o.checkpoint_every = p.integer("checkpoint_every");
   o.threads = static_cast<int>(p.integer("threads"));
   o.seed = p.integer("seed");
@@ -459,8 +417,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0, "bc_epochs and critic_warmup_steps must be >= 0");
   need(o.eval_every >= 0 && o.eval_episodes >= 0 && o.final_eval_episodes >= 0,
        "eval_every, eval_episodes and final_eval_episodes must be >= 0");
-  need(o.select == "last" || o.select == "best", "select '" + o.select + "' is not one of last, best");
-  need(o.select != "best" || o.select_episodes >= 1, "select best needs select_episodes >= 1");
   need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
   need(o.threads >= 1, "threads must be at least 1");
   need(o.alpha_init > 0, "alpha_init must be > 0");
@@ -496,8 +452,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " learning_starts=" << o.learning_starts << " utd=" << number(o.utd) << " kl_weight=" << number(o.kl_weight)
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
-    << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes
-    << " select=" << o.select << (o.select == "best" ? ",episodes=" + std::to_string(o.select_episodes) : "") << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
+    << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
@@ -580,16 +535,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
 
   LoopState st;
   st.target_entropy = ac.target_entropy;
-  // select best: the policy's validation at an evaluation point; keeps a copy of the best actor.
-  const bool select_best = o.select == "best";
-  auto validate = [&](long env_steps) {
-    if (!select_best) return;
-    const LearningCurvePoint v = evaluate(agent, env, seed, o.select_episodes, env_steps, kSelectSeedBase);
-    if (st.best_actor.empty() || better(v, st.best)) {
-      st.best = v;
-      st.best_actor = copy_of(*agent.actor);
-    }
-  };
   bool resumed = false;
   if (req.resume && checkpoints && fs::exists(ckpt)) {
     load_checkpoint(ckpt, fp, agent, replay, planned, labelled, st);
@@ -634,7 +579,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         ++st.warmup_updates;
       }
     }
-    validate(req.used + st.step);
     st.curve.push_back(evaluate(agent, env, seed, learner_budget == 0 ? final_episodes : o.eval_episodes,
                                 req.used + st.step));
   }
@@ -703,8 +647,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
 
     const long total = req.used + st.step;
     if (st.step == learner_budget || (o.eval_every > 0 && total % o.eval_every == 0)) {
-      validate(total);
-      if (select_best && st.step == learner_budget) copy_into(*agent.actor, st.best_actor);
       st.curve.push_back(evaluate(agent, env, seed, st.step == learner_budget ? final_episodes : o.eval_episodes, total));
       restore_episode(env, seed, st);
     }
@@ -748,11 +690,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (noisy) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
-  }
-  if (select_best) {
-    res.stats["selected_env_steps"] = static_cast<double>(st.best.env_steps);
-    res.stats["selected_validation_success_rate"] = st.best.success_rate;
-    res.stats["selected_validation_length"] = st.best.mean_length;
   }
   if (method == Method::Sac) {
     res.stats.erase("kl");

@@ -26,13 +26,6 @@ struct LearnerOptions {
   long eval_every = 1000;              ///< environment steps between evaluations (0: first and last only)
   int eval_episodes = 10;
   int final_eval_episodes = 0;         ///< the last evaluation's episodes (0: eval_episodes)
-  /// "last": the policy at the end of the budget is the result. "best": at every evaluation the
-  /// policy also runs from select_episodes validation starts (disjoint from the evaluation's), and
-  /// the one with the most validation successes (then the shortest mean length, then the highest
-  /// mean return) is the result:
-  /// the last evaluation, the export and the traces use it.
-  std::string select = "last";
-  int select_episodes = 20;
   long checkpoint_every = 1000;        ///< learner steps between checkpoints (0: only at the end)
   int threads = 1;
   long seed = -1;                      ///< -1: the run seed
