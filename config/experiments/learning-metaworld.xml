@@ -22,8 +22,9 @@
   <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo sac"/>
   <set key="run.episodes" value="100" pipeline="lwm"/>
   <!-- Push's lwm-dpo learns from 60 noise-injected planner episodes instead of the pipeline's 40:
-       93.5 % against 86.8 % over seeds 0-5. On pick-place, whose episodes are longer, 60 leave
-       SAC too few steps (17 % against 96 %), and on reach 40 fail less (docs/learning.md). -->
+       93.5 % against 86.8 % over seeds 0-5. Pick-place peaks at 40 (30: 87.8 %, 40: 93.5 %,
+       50: 52.2 % over seeds 0-5): its episodes are longer, and more of them leave SAC too few
+       steps. On reach 40 fail less than 60 (docs/learning.md). -->
   <set key="learner.noisy_demos" value="60" pipeline="lwm-dpo" task="metaworld/push"/>
   <limits unit_timeout_s="7200"/>
 </experiment>
