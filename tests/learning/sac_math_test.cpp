@@ -256,52 +256,6 @@ TEST(TdTarget, WithoutTheEntropyBackupTargetsDoNotDependOnAlpha) {
   EXPECT_NEAR(bonus_large, 100.0 * bonus_small, 1e-3 * std::abs(bonus_large) + 1e-4);
 }
 
-TEST(ReplayBuffer, NStepRowsSumDiscountedRewardsAndStopAtTheEpisodeEnd) {
-  // Two episodes: rewards 1, 2, 3 (the last step terminates), then 5, 7 (truncated, bootstraps).
-  ReplayBuffer buf(1, 1, 16, true);
-  const double g = 0.9;
-  auto obs = [](double v) { return Eigen::VectorXd::Constant(1, v); };
-  const double rewards[] = {1, 2, 3, 5, 7};
-  const bool ends[] = {false, false, true, false, false};
-  long earlier = 0;
-  for (int t = 0; t < 5; ++t) {
-    buf.add(obs(t), Eigen::VectorXd::Zero(1), rewards[t], obs(t + 1), ends[t]);
-    buf.extend_returns(earlier, 2, g);
-    earlier = t == 2 ? 0 : earlier + 1;  // the second episode starts at t = 3
-  }
-  const Batch b = buf.all();
-  const std::vector<float> reward(b.reward.data_ptr<float>(), b.reward.data_ptr<float>() + 5);
-  EXPECT_FLOAT_EQ(reward[0], 1 + 0.9f * 2);
-  EXPECT_FLOAT_EQ(reward[1], 2 + 0.9f * 3);
-  EXPECT_FLOAT_EQ(reward[2], 3);      // terminal: nothing after it
-  EXPECT_FLOAT_EQ(reward[3], 5 + 0.9f * 7);
-  EXPECT_FLOAT_EQ(reward[4], 7);      // nothing from the first episode leaks into the second
-  EXPECT_FLOAT_EQ(b.next_obs[0][0].item<float>(), 2);
-  EXPECT_FLOAT_EQ(b.next_obs[1][0].item<float>(), 3);
-  EXPECT_FLOAT_EQ(b.no_bootstrap[1].item<float>(), 1);  // it reaches the terminal step
-  EXPECT_FLOAT_EQ(b.no_bootstrap[3].item<float>(), 0);
-  EXPECT_FLOAT_EQ(b.discount[0].item<float>(), 0.81f);
-  EXPECT_FLOAT_EQ(b.discount[2].item<float>(), 0.9f);
-  EXPECT_FLOAT_EQ(b.discount[4].item<float>(), 0.9f);
-  // The agent's TD target uses the row's own discount, r + γ^k·(1 − no_bootstrap)·V: two agents
-  // of one seed draw the same a' and V, so on a 2-step row the bootstrap is 0.9 times that of
-  // the same row read as one step.
-  auto bootstrap = [&](bool as_one_step) {
-    AgentConfig c = small_config(Method::Sac, 5);
-    c.obs_dim = 1;
-    c.act_dim = 1;
-    c.gamma = g;
-    c.backup_entropy = false;
-    Agent agent(c);
-    Batch row = buf.gather(torch::tensor({0L}));
-    if (as_one_step) row.discount = torch::Tensor();
-    return static_cast<double>((agent.td_targets(row) - row.reward)[0].item<float>());
-  };
-  const double two = bootstrap(false), one = bootstrap(true);
-  EXPECT_NE(one, 0.0);
-  EXPECT_NEAR(two, 0.9 * one, 1e-5 * std::abs(one));
-}
-
 TEST(TdTarget, BootstrapsThroughTruncationNotThroughTermination) {
   const torch::Tensor r = torch::tensor({1.0f, 1.0f, 1.0f});
   const torch::Tensor nb = torch::tensor({0.0f, 1.0f, 0.0f});

@@ -7,7 +7,6 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -166,12 +165,11 @@ bool bootstraps(const Transition& t, bool success_is_terminal) {
 
 // ---- networks ----
 
-torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers, bool layer_norm) {
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers) {
   torch::nn::Sequential net;
   int width = in;
   for (int l = 0; l < layers; ++l) {
     net->push_back(torch::nn::Linear(width, hidden));
-    if (layer_norm) net->push_back(torch::nn::LayerNorm(torch::nn::LayerNormOptions({hidden})));
     net->push_back(torch::nn::ReLU(torch::nn::ReLUOptions().inplace(true)));
     width = hidden;
   }
@@ -206,9 +204,9 @@ std::pair<torch::Tensor, torch::Tensor> GaussianActorImpl::forward(const torch::
   return {mu, log_std};
 }
 
-TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers, bool layer_norm) {
-  q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers, layer_norm));
-  q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers, layer_norm));
+TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers) {
+  q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers));
+  q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers));
   obs_mean = register_buffer("obs_mean", torch::zeros({obs_dim}));
   obs_scale = register_buffer("obs_scale", torch::ones({obs_dim}));
 }
@@ -243,39 +241,18 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v) {
 // ---- replay buffers ----
 
 Batch concat(const Batch& a, const Batch& b) {
-  Batch c{torch::cat({a.obs, b.obs}), torch::cat({a.act, b.act}), torch::cat({a.reward, b.reward}),
+  return {torch::cat({a.obs, b.obs}), torch::cat({a.act, b.act}), torch::cat({a.reward, b.reward}),
           torch::cat({a.next_obs, b.next_obs}), torch::cat({a.no_bootstrap, b.no_bootstrap})};
-  if (a.discount.defined() && b.discount.defined()) c.discount = torch::cat({a.discount, b.discount});
-  return c;
 }
 
-ReplayBuffer::ReplayBuffer(int obs_dim, int act_dim, long capacity, bool multi_step)
-    : obs_dim_(obs_dim), act_dim_(act_dim), capacity_(capacity), multi_step_(multi_step) {
+ReplayBuffer::ReplayBuffer(int obs_dim, int act_dim, long capacity)
+    : obs_dim_(obs_dim), act_dim_(act_dim), capacity_(capacity) {
   if (capacity < 1) throw Error("replay buffer: capacity must be at least 1");
   obs_ = torch::zeros({capacity, obs_dim});
   act_ = torch::zeros({capacity, act_dim});
   reward_ = torch::zeros({capacity});
   next_obs_ = torch::zeros({capacity, obs_dim});
   no_bootstrap_ = torch::zeros({capacity});
-  if (multi_step) steps_ = torch::ones({capacity});
-}
-
-void ReplayBuffer::extend_returns(long earlier, int n, double gamma) {
-  if (!multi_step_) throw Error("replay buffer: extend_returns needs a multi_step buffer");
-  gamma_ = gamma;
-  const long last = (next_ - 1 + capacity_) % capacity_;
-  float* r = reward_.data_ptr<float>();
-  float* k = steps_.data_ptr<float>();
-  float* nb = no_bootstrap_.data_ptr<float>();
-  float* next = next_obs_.data_ptr<float>();
-  for (long j = 1; j < n && j <= earlier && j < size_; ++j) {
-    const long row = (last - j + capacity_) % capacity_;
-    if (k[row] != static_cast<float>(j)) break;  // cut short before (cannot happen within an episode)
-    r[row] += static_cast<float>(std::pow(gamma, static_cast<double>(j))) * r[last];
-    k[row] = static_cast<float>(j + 1);
-    nb[row] = nb[last];
-    std::copy(next + last * obs_dim_, next + (last + 1) * obs_dim_, next + row * obs_dim_);
-  }
 }
 
 void ReplayBuffer::add(const Eigen::VectorXd& obs, const Eigen::VectorXd& act, double reward,
@@ -295,16 +272,13 @@ void ReplayBuffer::add(const Eigen::VectorXd& obs, const Eigen::VectorXd& act, d
   for (int k = 0; k < act_dim_; ++k) a[k] = static_cast<float>(std::clamp(act[k], -1.0, 1.0));
   reward_.data_ptr<float>()[i] = static_cast<float>(reward);
   no_bootstrap_.data_ptr<float>()[i] = no_bootstrap ? 1.0f : 0.0f;
-  if (multi_step_) steps_.data_ptr<float>()[i] = 1.0f;
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
 }
 
 Batch ReplayBuffer::gather(const torch::Tensor& index) const {
-  Batch b{obs_.index_select(0, index), act_.index_select(0, index), reward_.index_select(0, index),
+  return {obs_.index_select(0, index), act_.index_select(0, index), reward_.index_select(0, index),
           next_obs_.index_select(0, index), no_bootstrap_.index_select(0, index)};
-  if (multi_step_) b.discount = torch::pow(gamma_, steps_.index_select(0, index));
-  return b;
 }
 
 Batch ReplayBuffer::sample(long n, at::Generator& gen) const {
@@ -313,10 +287,8 @@ Batch ReplayBuffer::sample(long n, at::Generator& gen) const {
 }
 
 Batch ReplayBuffer::all() const {
-  Batch b{obs_.narrow(0, 0, size_), act_.narrow(0, 0, size_), reward_.narrow(0, 0, size_),
+  return {obs_.narrow(0, 0, size_), act_.narrow(0, 0, size_), reward_.narrow(0, 0, size_),
           next_obs_.narrow(0, 0, size_), no_bootstrap_.narrow(0, 0, size_)};
-  if (multi_step_) b.discount = torch::pow(gamma_, steps_.narrow(0, 0, size_));
-  return b;
 }
 
 void ReplayBuffer::save(torch::serialize::OutputArchive& ar) const {
@@ -330,10 +302,6 @@ void ReplayBuffer::save(torch::serialize::OutputArchive& ar) const {
   ar.write("reward", reward_.narrow(0, 0, size_).clone(), true);
   ar.write("next_obs", next_obs_.narrow(0, 0, size_).clone(), true);
   ar.write("no_bootstrap", no_bootstrap_.narrow(0, 0, size_).clone(), true);
-  if (multi_step_) {
-    ar.write("steps", steps_.narrow(0, 0, size_).clone(), true);
-    ar.write("gamma", c10::IValue(gamma_));
-  }
 }
 
 void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
@@ -345,7 +313,7 @@ void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
   if (integer("obs_dim") != obs_dim_ || integer("act_dim") != act_dim_)
     throw Error("replay buffer: the checkpoint's buffer has other observation or action sizes");
   const long capacity = integer("capacity"), size = integer("size"), next = integer("next");
-  *this = ReplayBuffer(obs_dim_, act_dim_, capacity, multi_step_);
+  *this = ReplayBuffer(obs_dim_, act_dim_, capacity);
   size_ = size;
   next_ = next;
   auto fill = [&](const char* key, torch::Tensor& dst) {
@@ -358,11 +326,6 @@ void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
   fill("reward", reward_);
   fill("next_obs", next_obs_);
   fill("no_bootstrap", no_bootstrap_);
-  if (multi_step_) {
-    fill("steps", steps_);
-    ar.read("gamma", v);
-    gamma_ = v.toDouble();
-  }
 }
 
 // ---- the agent ----
@@ -386,8 +349,8 @@ std::string method_name(Method m) {
 Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl>(c.seed)), config_(c) {
   actor = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
   expert = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
-  critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_layer_norm);
-  critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_layer_norm);
+  critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
+  critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
   init_mlp(actor->net, gen);
   init_mlp(expert->net, gen);
   init_mlp(critic->q1, gen);
@@ -470,7 +433,6 @@ torch::Tensor Agent::td_targets(const Batch& b) {
   const PolicySample next = sample_policy(actor, b.next_obs, gen);
   torch::Tensor v = critic_target->min_q(b.next_obs, next.action);
   if (config_.backup_entropy) v = v - log_alpha.exp() * entropy_log_prob(next);
-  if (b.discount.defined()) return b.reward + b.discount * (1.0 - b.no_bootstrap) * v;  // n-step rows
   return td_target(b.reward, b.no_bootstrap, v, config_.gamma);
 }
 

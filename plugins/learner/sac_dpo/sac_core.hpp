@@ -87,9 +87,8 @@ bool bootstraps(const Transition& t, bool success_is_terminal);
 
 // ---- networks ----
 
-/// An MLP in → hidden (× layers, ReLU; with `layer_norm`, a LayerNorm before each ReLU) → out,
-/// registered as a Sequential.
-torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers, bool layer_norm = false);
+/// An MLP in → hidden (× layers, ReLU) → out, registered as a Sequential.
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers);
 /// Re-initialises every Linear of `net` from `gen` (PyTorch's default uniform ±1/√fan_in for
 /// weights and biases), so initial weights depend on the run seed only.
 void init_mlp(torch::nn::Sequential& net, at::Generator& gen);
@@ -107,7 +106,7 @@ TORCH_MODULE(GaussianActor);
 
 /// Two independent Q networks on concat(obs, action).
 struct TwinCriticImpl : torch::nn::Module {
-  TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers, bool layer_norm = false);
+  TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers);
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs, const torch::Tensor& act);
   torch::Tensor min_q(const torch::Tensor& obs, const torch::Tensor& act);
   torch::nn::Sequential q1{nullptr}, q2{nullptr};
@@ -128,9 +127,6 @@ PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::G
 
 struct Batch {
   torch::Tensor obs, act, reward, next_obs, no_bootstrap;  ///< float32; act normalised
-  /// n-step rows only (a buffer made with `multi_step`): γ^k for a row whose `reward` sums k steps
-  /// and whose `next_obs` is the observation after them; undefined for one-step rows (γ).
-  torch::Tensor discount;
   long size() const { return obs.defined() ? obs.size(0) : 0; }
 };
 
@@ -140,17 +136,10 @@ Batch concat(const Batch& a, const Batch& b);
 /// A ring buffer of transitions in preallocated float32 tensors.
 class ReplayBuffer {
  public:
-  /// With `multi_step`, rows also count their reward steps (extend_returns) and batches carry
-  /// their `discount`.
-  ReplayBuffer(int obs_dim, int act_dim, long capacity, bool multi_step = false);
+  ReplayBuffer(int obs_dim, int act_dim, long capacity);
   /// `act` is normalised to [-1, 1] (clipped here, as the task clips).
   void add(const Eigen::VectorXd& obs, const Eigen::VectorXd& act, double reward,
            const Eigen::VectorXd& next_obs, bool no_bootstrap);
-  /// n-step returns (multi_step buffers): after `add` of an episode's transition t, of which
-  /// `earlier` transitions of the same episode were added before, extends the rows of t − 1 …
-  /// t − n + 1 by it: their reward gains γ^j·r_t, and they take t's next observation and
-  /// bootstrap flag. So every row always holds a complete target of k ≤ n steps.
-  void extend_returns(long earlier, int n, double gamma);
   long size() const { return size_; }
   long capacity() const { return capacity_; }
   /// `n` transitions drawn uniformly with replacement.
@@ -164,10 +153,7 @@ class ReplayBuffer {
  private:
   int obs_dim_, act_dim_;
   long capacity_, size_ = 0, next_ = 0;
-  bool multi_step_ = false;
   torch::Tensor obs_, act_, reward_, next_obs_, no_bootstrap_;
-  torch::Tensor steps_;  ///< multi_step: reward steps of each row
-  double gamma_ = 0;     ///< multi_step: the γ of extend_returns, for the batches' discount
 };
 
 // ---- the agent ----
@@ -197,9 +183,6 @@ struct AgentConfig {
   /// The TD target includes the entropy bonus −α log π(a'|s') (soft values, standard SAC). Without
   /// it the critic learns the plain Q of the policy, on the reward's scale whatever α is.
   bool backup_entropy = true;
-  /// The critics' hidden layers are layer-normalised (as in RLPD), which bounds how far Q can
-  /// extrapolate to actions and states the data does not cover.
-  bool critic_layer_norm = false;
   Method method = Method::Dpo;
   std::uint64_t seed = 0;
 };

@@ -309,14 +309,6 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
-/// Adds an episode's transition to D; with n > 1 it also completes the n-step rows of the same
-/// episode's transitions before it (`earlier` of them were added).
-void record(ReplayBuffer& replay, const Eigen::VectorXd& obs, const Eigen::VectorXd& act, double reward,
-            const Eigen::VectorXd& next_obs, bool no_bootstrap, long earlier, int n, double gamma) {
-  replay.add(obs, act, reward, next_obs, no_bootstrap);
-  if (n > 1) replay.extend_returns(earlier, n, gamma);
-}
-
 /// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
 /// `step_cap` steps are used (0: no cap) and cut at `max_steps` steps in all, in which the
 /// planner drives with N(0, noise²) added to its normalised actions. Every executed transition
@@ -324,8 +316,8 @@ void record(ReplayBuffer& replay, const Eigen::VectorXd& obs, const Eigen::Vecto
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          long step_cap, double noise, long max_steps, bool success_is_terminal, int n_step,
-                          double gamma, ReplayBuffer& replay, ReplayBuffer& labels) {
+                          long step_cap, double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          ReplayBuffer& labels) {
   long steps = 0;
   // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
   const long last = episodes > 0 ? episodes : max_steps;
@@ -345,8 +337,7 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
-      record(replay, obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal), len - 1, n_step,
-             gamma);
+      replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
       labelled.emplace_back(obs, label);
       obs = r.obs;
       success = success || r.success;
@@ -394,8 +385,6 @@ LearnerOptions parse_options(const Params& p) {
   o.target_entropy = p.str("target_entropy");
   o.entropy = p.str("entropy");
   o.backup_entropy = p.flag("backup_entropy");
-  o.critic_layer_norm = p.flag("critic_layer_norm");
-  o.n_step = static_cast<int>(p.integer("n_step"));
   o.log_std_min = p.num("log_std_min");
   o.log_std_max = p.num("log_std_max");
   o.expert_log_std_min = p.num("expert_log_std_min");
@@ -421,7 +410,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.tau > 0 && o.tau <= 1, "tau must be in (0, 1]");
   need(o.learning_starts >= 0, "learning_starts must be >= 0");
   need(o.utd >= 0, "utd must be >= 0");
-  need(o.n_step >= 1, "n_step must be at least 1");
   need(o.kl_weight >= 0, "kl_weight must be >= 0");
   need(o.kl_schedule == "constant" || o.kl_schedule == "linear-decay" || o.kl_schedule == "gated",
        "kl_schedule '" + o.kl_schedule + "' is not one of constant, linear-decay, gated");
@@ -466,7 +454,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " alpha_max=" << number(o.alpha_max)
-    << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " critic_layer_norm=" << o.critic_layer_norm << " n_step=" << o.n_step << " log_std=" << number(o.log_std_min) << ","
+    << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
@@ -519,12 +507,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.expert_log_std_min = o.expert_log_std_min;
   ac.gaussian_entropy = o.entropy == "gaussian";
   ac.backup_entropy = o.backup_entropy;
-  ac.critic_layer_norm = o.critic_layer_norm;
   ac.method = method;
   ac.seed = seed;
   Agent agent(ac);
-  ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)),
-                      o.n_step > 1);
+  ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
   ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
   // With dagger, D_p plus the planner's labels of the learner's states: what π^E keeps learning.
   const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
@@ -557,21 +543,19 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     restore_episode(env, seed, st);
   } else {
     // D_p and D start with the planner's transitions (actions clipped as the task clips them).
-    for (const auto& ep : req.demonstrations) {
-      long earlier = 0;
+    for (const auto& ep : req.demonstrations)
       for (const auto& t : ep) {
         if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
           throw Error("a demonstration transition has other sizes than the task's observation and action");
         const Eigen::VectorXd a = env.to_unit(t.action);
         const bool nb = !bootstraps(t, o.success_is_terminal);
         planned.add(t.obs, a, t.reward, t.next_obs, nb);
-        record(replay, t.obs, a, t.reward, t.next_obs, nb, earlier++, o.n_step, o.gamma);
+        replay.add(t.obs, a, t.reward, t.next_obs, nb);
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
-    }
     if (noisy) {
       st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise,
-                                     learner_budget, o.success_is_terminal, o.n_step, o.gamma, replay, noisy_labels);
+                                     learner_budget, o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }
@@ -635,8 +619,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     const StepResult r = task.step(env.to_box(a));
     if (dagger) env.oracle->stepped();
     ++st.ep_length;
-    record(replay, st.obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal),
-           st.ep_length - 1, o.n_step, o.gamma);
+    replay.add(st.obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
     st.actions.push_back(a);
     st.obs = r.obs;
     st.ep_return += r.reward;
