@@ -54,6 +54,10 @@ std::vector<ReportRow> collect_report(const fs::path& folder) {
       continue;
     }
     Samples& s = groups[{j["unit"]["task"].get<std::string>(), j["unit"]["pipeline"].get<std::string>()}];
+    if (!learning_error(entry.path().parent_path()).empty()) {  // the planner's episodes are there, the unit's result is not
+      s.failed++;
+      continue;
+    }
     const json& l = j.contains("learning") ? j["learning"] : json();
     if (l.is_object() && !l["curve"].empty()) {
       const json& last = l["curve"].back();

@@ -1,7 +1,7 @@
 // lwm report's aggregation: seeds of one (task, pipeline) merged into mean ± sample std, a
 // learning unit reported by its last evaluation, the replanner's LLM calls and cache hits added to
-// the first program's, failed units counted, and a failed unit that a rerun completed not counted;
-// the Markdown's means over tasks per family.
+// the first program's, failed units counted (a failed learner too), and a failed unit that a rerun
+// completed not counted; the Markdown's means over tasks per family.
 #include <lwm/batch.hpp>
 
 #include <gtest/gtest.h>
@@ -48,6 +48,16 @@ TEST(BatchReport, MergesSeedsAddsReplannerCallsAndReportsLearnersByTheirLastEval
                                                 {{"success_rate", 0.9}, {"mean_length", 30}, {"mean_return", 9}}})}};
   write(dir / "a/lwm-dpo/seed-0/result.json", learner);
   write(dir / "a/lwm-dpo/seed-1/status.json", {{"task", "metaworld/reach"}, {"pipeline", "config/pipelines/lwm-dpo.xml"}});
+  // A learner that failed leaves a result file with the planner's episodes (100 % here) and its
+  // error: the unit failed, and its planner episodes are not the learner's result.
+  json broken = planner_result("metaworld/reach", 1.0, 25, 0, 0, 0);
+  broken["unit"]["pipeline"] = "lwm-dpo";
+  broken["format"] = "lwm-result-1";
+  broken["learning"] = {{"ok", false}, {"error", "learner/sac_dpo: sizes differ\nframe #0 ..."}, {"curve", json::array()}};
+  write(dir / "a/lwm-dpo/seed-2/result.json", broken);
+  EXPECT_FALSE(lwm::unit_complete(dir / "a/lwm-dpo/seed-2"));  // a rerun redoes it
+  EXPECT_EQ(lwm::learning_error(dir / "a/lwm-dpo/seed-2"), "learner/sac_dpo: sizes differ");
+  EXPECT_EQ(lwm::learning_error(dir / "a/lwm-dpo/seed-0"), "");
   // A unit that failed once and was completed by a rerun counts as complete, not failed.
   write(dir / "a/lwm/seed-2/status.json", {{"task", "metaworld/reach"}, {"pipeline", "lwm"}});
   write(dir / "a/lwm/seed-2/result.json", planner_result("metaworld/reach", 0.75, 30, 1, 0, 0));
@@ -67,7 +77,7 @@ TEST(BatchReport, MergesSeedsAddsReplannerCallsAndReportsLearnersByTheirLastEval
   EXPECT_DOUBLE_EQ(planner.wall_s, 4.5);
 
   EXPECT_EQ(dpo.units, 1);
-  EXPECT_EQ(dpo.failed_units, 1);
+  EXPECT_EQ(dpo.failed_units, 2);
   EXPECT_DOUBLE_EQ(dpo.success_mean, 0.9);  // the last evaluation, not the planner's episodes
   EXPECT_DOUBLE_EQ(dpo.length_mean, 30);
 

@@ -61,8 +61,12 @@ std::vector<Unit> shard_units(const std::vector<Unit>& units, int k, int n);
 /// Parses "K/N" with 0 <= K < N; throws lwm::Error otherwise.
 std::pair<int, int> parse_shard(const std::string& text);
 
-/// True when the unit folder holds a complete result file (written atomically by `lwm run`).
+/// True when the unit folder holds a complete result file (written atomically by `lwm run`). A
+/// result whose learner failed is not complete: it has the planner's episodes but no policy.
 bool unit_complete(const std::filesystem::path& unit_folder);
+/// The first line of the learner's error when the unit folder's result file says its learning
+/// failed, else "".
+std::string learning_error(const std::filesystem::path& unit_folder);
 
 /// How a batch runs its units.
 struct BatchOptions {
