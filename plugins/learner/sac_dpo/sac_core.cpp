@@ -425,14 +425,7 @@ void Agent::actor_from_expert() {
 }
 
 torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
-  if (config_.gaussian_entropy) return gaussian_log_prob(pi.u, pi.mu, pi.log_std);
-  if (config_.entropy_sigma_only) {
-    // The same value; the tanh term sees u through σ·ε only (u − μ = σ·ε), so the entropy's
-    // gradient cannot move μ.
-    const torch::Tensor u = pi.mu.detach() + (pi.u - pi.mu);
-    return gaussian_log_prob(pi.u, pi.mu, pi.log_std) - log1m_tanh_sq(u).sum(-1);
-  }
-  return pi.log_prob;
+  return config_.gaussian_entropy ? gaussian_log_prob(pi.u, pi.mu, pi.log_std) : pi.log_prob;
 }
 
 torch::Tensor Agent::td_targets(const Batch& b) {

@@ -177,9 +177,6 @@ struct AgentConfig {
   /// false, the squashed policy's (standard SAC); true, the pre-tanh Gaussian's, which does not
   /// fall without bound as the actor saturates its actions (docs/learning.md).
   bool gaussian_entropy = false;
-  /// The squashed entropy in the actor's loss reaches σ only: its tanh term, which pulls saturated
-  /// mean actions towards 0 with a force ∝ α, does not move μ (values are unchanged).
-  bool entropy_sigma_only = false;
   /// dpo: the α loss aims each sample's entropy at the expert's entropy at the same state (the σ
   /// that the KL asks for there) instead of the fixed target_entropy.
   bool expert_batch_target = false;

@@ -432,8 +432,8 @@ LearnerOptions parse_options(const Params& p) {
     }
     need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto', 'expert', 'expert-batch' or a number");
   }
-  need(o.entropy == "squashed" || o.entropy == "gaussian" || o.entropy == "squashed-sigma",
-       "entropy '" + o.entropy + "' is not one of squashed, gaussian, squashed-sigma");
+  need(o.entropy == "squashed" || o.entropy == "gaussian",
+       "entropy '" + o.entropy + "' is not one of squashed, gaussian");
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
@@ -506,7 +506,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.log_std_max = o.log_std_max;
   ac.expert_log_std_min = o.expert_log_std_min;
   ac.gaussian_entropy = o.entropy == "gaussian";
-  ac.entropy_sigma_only = o.entropy == "squashed-sigma";
   ac.backup_entropy = o.backup_entropy;
   ac.method = method;
   ac.seed = seed;
