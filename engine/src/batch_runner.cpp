@@ -169,8 +169,9 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
     } else if (!unit_complete(dir)) {
       out.status = "failed";
       out.detail = "exited without a complete result file";
-      if (const std::string e = learning_error(dir); !e.empty()) out.detail = "the learner failed: " + e;
     }
+    if (out.status == "failed")
+      if (const std::string e = learning_error(dir); !e.empty()) out.detail = "the learner failed: " + e;
     if (out.status != "done") {
       out.detail += "\nstderr (tail):\n" + tail_of(dir / "stderr.log");
       write_status(dir, out);

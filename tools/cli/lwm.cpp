@@ -181,7 +181,7 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   lwm::write_result_file(out / "result.json", report);
   std::printf("\nresult: %s\neffective pipeline: %s\n", (out / "result.json").c_str(),
               (out / "pipeline.xml").c_str());
-  return 0;
+  return report.learning && !report.learning->ok ? 1 : 0;  // the result file keeps the planner's episodes
 }
 
 struct BatchArgs {
