@@ -54,8 +54,8 @@ std::vector<ReportRow> collect_report(const fs::path& folder) {
       continue;
     }
     Samples& s = groups[{j["unit"]["task"].get<std::string>(), j["unit"]["pipeline"].get<std::string>()}];
-    if (!learning_error(entry.path().parent_path()).empty()) {  // the planner's episodes are there, the unit's result is not
-      s.failed++;
+    if (!learning_error(entry.path().parent_path()).empty()) {
+      s.failed++;  // its planner's episodes are there, its result (the policy's) is not
       continue;
     }
     const json& l = j.contains("learning") ? j["learning"] : json();

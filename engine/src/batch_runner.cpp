@@ -171,7 +171,7 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
       out.detail = "exited without a complete result file";
     }
     if (out.status == "failed")
-      if (const std::string e = learning_error(dir); !e.empty()) out.detail = "the learner failed: " + e;
+      if (const std::string why = learning_error(dir); !why.empty()) out.detail = "the learner failed: " + why;
     if (out.status != "done") {
       out.detail += "\nstderr (tail):\n" + tail_of(dir / "stderr.log");
       write_status(dir, out);
