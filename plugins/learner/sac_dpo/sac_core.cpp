@@ -492,7 +492,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   for (auto& p : critic->parameters()) p.set_requires_grad(false);
   const PolicySample pi = sample_policy(actor, b.obs, gen);
   const torch::Tensor q = critic->min_q(b.obs, pi.action);
-  const torch::Tensor alpha = log_alpha.exp().detach() * alpha_scale;
+  const torch::Tensor alpha = log_alpha.exp().detach();
   const torch::Tensor log_prob = entropy_log_prob(pi);
   torch::Tensor loss = (alpha * log_prob - q).mean();
   std::pair<torch::Tensor, torch::Tensor> expert_pi;

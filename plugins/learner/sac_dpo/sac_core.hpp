@@ -232,8 +232,6 @@ class Agent {
   void save(torch::serialize::OutputArchive& archive);
   void load(torch::serialize::InputArchive& archive);
 
-  /// Multiplies the tuned α in the actor's loss (a schedule set by the caller; 1: none).
-  double alpha_scale = 1.0;
   GaussianActor actor{nullptr}, expert{nullptr};
   TwinCritic critic{nullptr}, critic_target{nullptr};
   torch::Tensor log_alpha;

@@ -382,7 +382,6 @@ LearnerOptions parse_options(const Params& p) {
   o.seed = p.integer("seed");
   o.alpha_init = p.num("alpha_init");
   o.alpha_max = p.num("alpha_max");
-  o.alpha_decay_from = p.integer("alpha_decay_from");
   o.target_entropy = p.str("target_entropy");
   o.entropy = p.str("entropy");
   o.backup_entropy = p.flag("backup_entropy");
@@ -454,7 +453,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
-    << " alpha_max=" << number(o.alpha_max) << " alpha_decay_from=" << o.alpha_decay_from
+    << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
@@ -639,10 +638,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         const Batch b = replay.sample(o.batch, agent.gen);
         Batch demos;
         if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
-        const long now = req.used + st.step;
-        if (o.alpha_decay_from > 0 && now > o.alpha_decay_from && req.budget > o.alpha_decay_from)
-          agent.alpha_scale = std::max(0.0, static_cast<double>(req.budget - now) /
-                                                static_cast<double>(req.budget - o.alpha_decay_from));
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
         if (dagger) st.expert_nll = agent.expert_step(labelled.sample(o.batch, agent.gen), o.bc_action_clip);
         ++st.updates;

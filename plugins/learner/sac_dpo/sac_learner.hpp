@@ -38,7 +38,6 @@ struct LearnerOptions {
   /// what the entropy terms and the `expert` target measure.
   std::string entropy = "squashed";
   bool backup_entropy = true;          ///< the TD target includes −α log π (soft values)
-  long alpha_decay_from = 0;           ///< > 0: α in the actor loss falls linearly to 0 from this env step to the budget
   double log_std_min = -5.0, log_std_max = 2.0;
   double expert_log_std_min = -2.0;    ///< floor of the expert's log σ
   bool actor_from_expert = true;       ///< dpo/bc with demonstrations: the actor starts as π^E
