@@ -186,24 +186,19 @@ std::vector<Unit> shard_units(const std::vector<Unit>& units, int k, int n) {
   return out;
 }
 
-namespace {
-
-/// The first line of the learner's error in a parsed result whose learning failed, else "".
-std::string learning_error_of(const nlohmann::json& result) {
+std::string learning_error(const nlohmann::json& result) {
   if (!result.contains("learning") || result["learning"].value("ok", true)) return "";
   const std::string e = result["learning"].value("error", "");
   const std::string first = e.substr(0, e.find('\n'));
   return first.empty() ? "the learner failed" : first;
 }
 
-}  // namespace
-
 bool unit_complete(const fs::path& folder) {
   std::ifstream in(folder / "result.json");
   if (!in) return false;
   try {
     nlohmann::json j = nlohmann::json::parse(in);
-    return j.value("format", "") == "lwm-result-1" && j.contains("summary") && learning_error_of(j).empty();
+    return j.value("format", "") == "lwm-result-1" && j.contains("summary") && learning_error(j).empty();
   } catch (const std::exception&) {
     return false;
   }
@@ -212,7 +207,7 @@ bool unit_complete(const fs::path& folder) {
 std::string learning_error(const fs::path& folder) {
   std::ifstream in(folder / "result.json");
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  return j.is_discarded() ? "" : learning_error_of(j);
+  return j.is_discarded() ? "" : learning_error(j);
 }
 
 }  // namespace lwm

@@ -54,7 +54,7 @@ std::vector<ReportRow> collect_report(const fs::path& folder) {
       continue;
     }
     Samples& s = groups[{j["unit"]["task"].get<std::string>(), j["unit"]["pipeline"].get<std::string>()}];
-    if (!learning_error(entry.path().parent_path()).empty()) {
+    if (!learning_error(j).empty()) {
       s.failed++;  // its planner's episodes are there, its result (the policy's) is not
       continue;
     }

@@ -12,6 +12,8 @@
 //   </experiment>
 #include <lwm/plugin_host.hpp>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -64,8 +66,10 @@ std::pair<int, int> parse_shard(const std::string& text);
 /// True when the unit folder holds a complete result file (written atomically by `lwm run`). A
 /// result whose learner failed is not complete: it has the planner's episodes but no policy.
 bool unit_complete(const std::filesystem::path& unit_folder);
-/// The first line of the learner's error when the unit folder's result file says its learning
-/// failed, else "".
+/// The first line of the learner's error when a parsed result file says its learning failed,
+/// else "".
+std::string learning_error(const nlohmann::json& result);
+/// The same for the result file in a unit folder ("" when there is none or it does not parse).
 std::string learning_error(const std::filesystem::path& unit_folder);
 
 /// How a batch runs its units.
