@@ -390,7 +390,6 @@ LearnerOptions parse_options(const Params& p) {
   o.expert_log_std_min = p.num("expert_log_std_min");
   o.actor_from_expert = p.flag("actor_from_expert");
   o.dagger = p.flag("dagger");
-  o.self_imitation = p.flag("self_imitation");
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
   o.noisy_demo_budget = p.integer("noisy_demo_budget");
   o.demo_noise = p.num("demo_noise");
@@ -457,7 +456,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
-    << " dagger=" << o.dagger << " self_imitation=" << o.self_imitation << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
+    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -519,12 +518,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
   const bool noisy = (o.noisy_demos > 0 || o.noisy_demo_budget > 0) && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   ReplayBuffer noisy_labels(obs_dim, act_dim, noisy ? std::max(1L, learner_budget) : 1);
-  // With self_imitation, the expert's BC set (D_p and the noisy labels) and the policy's own
-  // successful training episodes, which the expert keeps learning from.
-  const bool sil = o.self_imitation && method != Method::Sac && demo_steps > 0;
-  ReplayBuffer bc_set(obs_dim, act_dim, sil ? demo_steps + learner_budget : 1);
-  ReplayBuffer own_successes(obs_dim, act_dim, sil ? std::max(1L, learner_budget) : 1);
-  std::vector<Eigen::VectorXd> ep_obs;  // this training episode's observations (self_imitation)
 
   std::ostringstream fps;
   fps << fingerprint(o) << " task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
@@ -569,14 +562,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     if (planned.size() > 0 && demo_steps > 0) {
       const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
-      if (sil) {
-        const torch::Tensor obs_rows = demos.obs.to(torch::kFloat64).contiguous(), act_rows = demos.act.to(torch::kFloat64).contiguous();
-        for (long k = 0; k < demos.size(); ++k) {
-          const Eigen::VectorXd ob = Eigen::Map<const Eigen::VectorXd>(obs_rows[k].data_ptr<double>(), obs_dim);
-          const Eigen::VectorXd ac_ = Eigen::Map<const Eigen::VectorXd>(act_rows[k].data_ptr<double>(), act_dim);
-          bc_set.add(ob, ac_, 0.0, ob, true);
-        }
-      }
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
         if (o.actor_from_expert) agent.actor_from_expert();
@@ -617,7 +602,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.ep_return = 0;
       st.ep_length = 0;
       st.actions.clear();
-      ep_obs.clear();
       if (dagger && env.oracle->begin_episode()) ++st.oracle_plans;
     }
     Eigen::VectorXd a;
@@ -637,7 +621,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     ++st.ep_length;
     replay.add(st.obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
     st.actions.push_back(a);
-    if (sil) ep_obs.push_back(st.obs);
     st.obs = r.obs;
     st.ep_return += r.reward;
     st.ep_success = st.ep_success || r.success;
@@ -646,8 +629,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       ++st.episode;
       ++st.episodes_done;
       st.train_successes += st.ep_success ? 1 : 0;
-      if (sil && st.ep_success && ep_obs.size() == st.actions.size())
-        for (std::size_t k = 0; k < ep_obs.size(); ++k) own_successes.add(ep_obs[k], st.actions[k], 0.0, ep_obs[k], true);
     }
     ++st.step;
 
@@ -659,9 +640,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
         if (dagger) st.expert_nll = agent.expert_step(labelled.sample(o.batch, agent.gen), o.bc_action_clip);
-        if (sil && own_successes.size() > 0)
-          st.expert_nll = agent.expert_step(concat(bc_set.sample(o.batch / 2, agent.gen), own_successes.sample(o.batch - o.batch / 2, agent.gen)),
-                                            o.bc_action_clip);
         ++st.updates;
         st.credit -= 1.0;
       }
@@ -707,10 +685,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (dagger) {
     res.stats["labelled_states"] = static_cast<double>(labelled.size() - demo_steps);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);
-    res.stats["expert_nll"] = st.expert_nll;
-  }
-  if (sil) {
-    res.stats["own_success_states"] = static_cast<double>(own_successes.size());
     res.stats["expert_nll"] = st.expert_nll;
   }
   if (noisy) {

@@ -44,9 +44,6 @@ struct LearnerOptions {
   /// dpo/bc with a planner oracle: the planner labels every state the learner visits (DAgger), and
   /// π^E takes one BC step on D_p plus the labels per update.
   bool dagger = false;
-  /// dpo/bc: the policy's successful training episodes join the expert's BC set, and the expert
-  /// keeps learning (one step per update, half of each batch from those episodes).
-  bool self_imitation = false;
   /// dpo/bc with a planner oracle: before BC, this many extra episodes in which the planner drives
   /// with Gaussian noise (std demo_noise, in the normalised action box) on its actions. Their
   /// states, labelled with the planner's clean action there, join D_p for BC (noise-injected
