@@ -68,6 +68,5 @@ LWM_PLUGIN(SacDpoLearner, "learner", "sac_dpo", "1.0.0",
            {"trace_episodes", "int", "1", "after training: the policy's end-effector paths from this many evaluation starts, next to the planner's from the same starts (the x-z figures)"},
            {"normalise_obs", "bool", "true", "with demonstrations: every network standardises observations by the mean and std of D_p (BC from raw observations failed on drawer-open, docs/learning.md)"},
            {"obs_std_floor", "double", "0.2", "normalise_obs: the smallest std used; smaller floors amplify dimensions that barely vary in D_p (0.01 and 0.05 cost reach 10-30 % after BC, docs/learning.md)"},
-           {"action_headroom", "double", "1", "the actor's [-1, 1] spans this many times the task's action box, which the task clips (> 1: the planner's saturated actions are not at tanh's flat ends)"},
            {"bc_action_clip", "double", "0.995", "demonstration actions are clipped to +-this before atanh (BC targets)"},
            {"buffer_size", "int", "1000000", "replay buffer capacity (transitions)"});

@@ -399,7 +399,6 @@ LearnerOptions parse_options(const Params& p) {
   o.terminate_on_success = p.flag("terminate_on_success");
   o.success_is_terminal = p.flag("success_is_terminal");
   o.bc_action_clip = p.num("bc_action_clip");
-  o.action_headroom = p.num("action_headroom");
   o.buffer_size = p.integer("buffer_size");
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw Error("learner/sac_dpo: " + what);
@@ -438,7 +437,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
-  need(o.action_headroom >= 1, "action_headroom must be >= 1");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
   need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0,
@@ -461,7 +459,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
-    << " bc_action_clip=" << number(o.bc_action_clip) << " action_headroom=" << number(o.action_headroom) << " buffer_size=" << o.buffer_size;
+    << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
   return s.str();
 }
 
@@ -482,11 +480,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (env.low.size() == 0) {
     env.low = Eigen::VectorXd::Constant(task.action_model().dim(), -1.0);
     env.high = Eigen::VectorXd::Constant(task.action_model().dim(), 1.0);
-  }
-  if (o.action_headroom != 1.0) {
-    const Eigen::VectorXd mid = 0.5 * (env.low + env.high), half = 0.5 * o.action_headroom * (env.high - env.low);
-    env.low = mid - half;
-    env.high = mid + half;
   }
   const int act_dim = static_cast<int>(env.low.size());
   const int obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());

@@ -62,9 +62,6 @@ struct LearnerOptions {
   double obs_std_floor = 0.2;
   bool terminate_on_success = true;    ///< the learner's own and evaluation episodes stop at success
   bool success_is_terminal = false;    ///< no bootstrapping after a success-ended step
-  /// The agent's [-1, 1] spans this many times the task's action box (the task clips): > 1 keeps
-  /// the planner's saturated actions off tanh's flat ends.
-  double action_headroom = 1.0;
   double bc_action_clip = 0.995;       ///< demonstration actions clipped to ±this before atanh
   long buffer_size = 1000000;
   int progress_every = 0;              ///< learner steps between progress calls (0: about 1/200 of the budget)
