@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -258,6 +259,127 @@ TEST(Learner, NoisyDemonstrationsAreLabelledByThePlannerAndCountAgainstTheBudget
   EXPECT_LT(run(0.2, n - 1).first.stats.at("noisy_demo_steps"), static_cast<double>(cap));
   // With both limits, the first one reached ends the noisy episodes.
   EXPECT_EQ(run(0.2, 2, cap).second, 2);
+}
+
+/// A point on a line with a gripper channel: action (move, grip), the move 0.1 per step towards
+/// x = 1 from 0; the grip does nothing but is recorded. Every episode's executed actions are kept.
+class LineWithGripper final : public lwm::Task, public lwm::ActionModel {
+ public:
+  LineWithGripper() {
+    spec_.family = "test";
+    spec_.name = "line-with-gripper";
+    spec_.horizon = 30;
+    spec_.action_low = Eigen::VectorXd::Constant(2, -1.0);
+    spec_.action_high = Eigen::VectorXd::Constant(2, 1.0);
+  }
+  std::vector<std::vector<Eigen::VectorXd>> episodes;  ///< executed actions, one list per reset
+  int t = 0;
+  const lwm::TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t) override {
+    x_ = 0;
+    t = 0;
+    episodes.emplace_back();
+    return obs();
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    episodes.back().push_back(a);
+    x_ += 0.1 * std::clamp(a[0], -1.0, 1.0);
+    ++t;
+    lwm::StepResult r;
+    r.obs = obs();
+    r.reward = -std::abs(1.0 - x_);
+    r.success = std::abs(1.0 - x_) < 0.05;
+    r.truncated = t >= spec_.horizon;
+    return r;
+  }
+  lwm::State state() const override {
+    lwm::State st;
+    st.ee = lwm::Vec3(x_, 0, 0);
+    return st;
+  }
+  const lwm::ActionModel& action_model() const override { return *this; }
+  int dim() const override { return 2; }
+  lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
+  Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 2); }
+  void set_gripper(lwm::Action& a, double closure) const override { a[1] = 2 * closure - 1; }
+
+ private:
+  Eigen::VectorXd obs() const { return (Eigen::VectorXd(2) << x_, static_cast<double>(t)).finished(); }
+  lwm::TaskSpec spec_;
+  double x_ = 0;
+};
+
+/// Full speed towards x = 1; the gripper opens for the first 3 steps of an episode, then closes.
+class LineOracle final : public lwm::PlannerOracle {
+ public:
+  explicit LineOracle(const LineWithGripper& task) : task_(task) {}
+  bool begin_episode() override { return true; }
+  std::optional<lwm::Action> action() override {
+    return (lwm::Action(2) << std::min(1.0, (1.0 - task_.state().ee.x()) / 0.1), task_.t < 3 ? -1.0 : 1.0).finished();
+  }
+  void stepped() override {}
+  std::vector<lwm::Vec3> planned() const override { return {}; }
+
+ private:
+  const LineWithGripper& task_;
+};
+
+TEST(Learner, DemoLagDelaysTheGripperOfEachNoisyEpisodeAndNothingElse) {
+  // Returns, for each noisy episode, the step at which its gripper closed.
+  auto closing_steps = [](int lag) {
+    LearnerOptions o = small("dpo-noisy");
+    o.noisy_demos = 8;
+    o.demo_noise = 0;
+    o.demo_lag = lag;
+    o.checkpoint_every = 0;
+    o.trace_episodes = 0;
+    LineWithGripper task;
+    lwm::LearnRequest r = request(task, {}, fresh_dir("lag"));
+    // Two planner episodes as demonstrations, recorded as the runner records them.
+    LineOracle oracle(task);
+    for (int e = 0; e < 2; ++e) {
+      lwm::EpisodeTransitions ep;
+      Eigen::VectorXd ob = task.reset(e);
+      for (bool done = false; !done;) {
+        const lwm::Action a = *oracle.action();
+        const lwm::StepResult s = task.step(a);
+        ep.push_back({ob, a, s.obs, s.reward, s.success, s.truncated, s.success});
+        ob = s.obs;
+        done = s.success || s.truncated;
+      }
+      r.used += static_cast<long>(ep.size());
+      r.demonstrations.push_back(std::move(ep));
+    }
+    r.oracle = std::make_shared<LineOracle>(task);
+    task.episodes.clear();
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    EXPECT_EQ(res.stats.at("noisy_labels"), res.stats.at("noisy_demo_steps")) << "every noisy episode succeeds";
+    fs::remove_all(r.checkpoint_dir);
+    // The learner's first reset only measures the observation; the noisy episodes follow it.
+    std::vector<int> closed_at;
+    for (int e = 1; e <= o.noisy_demos; ++e) {
+      const auto& acts = task.episodes.at(static_cast<std::size_t>(e));
+      EXPECT_EQ(acts.size(), 10u) << "the move is never delayed: ten full-speed steps";
+      int k = 0;
+      while (k < static_cast<int>(acts.size()) && acts[static_cast<std::size_t>(k)][1] < 0) ++k;
+      for (std::size_t i = 0; i < acts.size(); ++i) {
+        EXPECT_DOUBLE_EQ(acts[i][0], 1.0);
+        EXPECT_EQ(acts[i][1], static_cast<int>(i) < k ? -1.0 : 1.0) << "the gripper switches once";
+      }
+      closed_at.push_back(k);
+    }
+    return closed_at;
+  };
+  EXPECT_EQ(closing_steps(0), std::vector<int>(8, 3));
+  const std::vector<int> late = closing_steps(4);
+  EXPECT_EQ(late, closing_steps(4)) << "the lags are drawn from the learner's seed";
+  for (int k : late) {
+    EXPECT_GE(k, 3);
+    EXPECT_LE(k, 3 + 4);
+  }
+  EXPECT_GT(*std::max_element(late.begin(), late.end()), *std::min_element(late.begin(), late.end()))
+      << "each episode draws its own lag";
 }
 
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {

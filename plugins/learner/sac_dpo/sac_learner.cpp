@@ -309,14 +309,26 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
+/// The action channels that carry the gripper: those set_gripper writes.
+std::vector<int> gripper_channels(const ActionModel& model) {
+  Action open = Action::Zero(model.dim()), closed = Action::Zero(model.dim());
+  model.set_gripper(open, 0.0);
+  model.set_gripper(closed, 1.0);
+  std::vector<int> out;
+  for (int k = 0; k < model.dim(); ++k)
+    if (open[k] != closed[k]) out.push_back(k);
+  return out;
+}
+
 /// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
 /// `step_cap` steps are used (0: no cap) and cut at `max_steps` steps in all, in which the
-/// planner drives with N(0, noise²) added to its normalised actions. Every executed transition
+/// planner drives with N(0, noise²) added to its normalised actions, and with its gripper
+/// channels `lag` steps late (lag uniform in [0, max_lag] per episode). Every executed transition
 /// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
 /// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
 /// Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          long step_cap, double noise, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
+                          long step_cap, double noise, int max_lag, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
                           ReplayBuffer& labels) {
   long steps = 0;
   // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
@@ -327,13 +339,22 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
     if (!oracle.begin_episode()) continue;
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
+    // With a lag, the gripper's channels (those set_gripper writes) execute the label of `lag`
+    // steps before: the states of a gripper that acts late, labelled with when it should act.
+    const long lag = max_lag > 0 ? torch::randint(max_lag + 1, {1}, agent.gen, torch::kInt64).item<long>() : 0;
+    const std::vector<int> lagged = lag > 0 ? gripper_channels(env.task.action_model()) : std::vector<int>{};
     for (long len = 1; steps < max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
       const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
+      Eigen::VectorXd executed = label;
+      if (lag > 0 && !labelled.empty()) {  // before `lag` steps have passed, the first label holds
+        const std::size_t n = labelled.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;
+        for (int k : lagged) executed[k] = labelled[at].second[k];
+      }
       const Eigen::VectorXd a =
-          (label + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
+          (executed + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
@@ -393,6 +414,7 @@ LearnerOptions parse_options(const Params& p) {
   o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
   o.noisy_demo_budget = p.integer("noisy_demo_budget");
   o.demo_noise = p.num("demo_noise");
+  o.demo_lag = static_cast<int>(p.integer("demo_lag"));
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -439,8 +461,8 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
-  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0,
-       "noisy_demos, noisy_demo_budget and demo_noise must be >= 0");
+  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_lag >= 0,
+       "noisy_demos, noisy_demo_budget, demo_noise and demo_lag must be >= 0");
   need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
   return o;
 }
@@ -456,7 +478,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " alpha_max=" << number(o.alpha_max)
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
-    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise)
+    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -554,7 +576,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (noisy) {
-      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise,
+      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise, o.demo_lag,
                                      learner_budget, o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
