@@ -13,7 +13,11 @@
      cannot drown the reward. With both, push went from 83 % to 97 % and pick-place from 30 % to
      53 % (3 seeds, docs/learning.md). Two gradient updates per environment step (utd 2) took
      pick-place from 53 % to 100 % on 3 seeds, with shorter episodes than the planner's
-     (docs/learning.md, "Two updates per environment step"). -->
+     (docs/learning.md, "Two updates per environment step"). In the noisy episodes the gripper
+     acts up to 4 steps late (demo_lag), so that BC sees a hand at the grasp with its pads still
+     open, labelled "close": BC alone on pick-place went from 13 % to 82 % (docs/learning.md, "A
+     late gripper"). With that expert, alpha capped at 1 does better than a free alpha: 98 % on
+     pick-place and 97 % on push (3 seeds) against 95 and 96 %. -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -22,5 +26,5 @@
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
            noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"
-           utd="2"/>
+           utd="2" demo_lag="4" alpha_max="1"/>
 </pipeline>

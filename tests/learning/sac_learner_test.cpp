@@ -504,7 +504,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -526,6 +526,10 @@ TEST(Learner, OptionsAreChecked) {
   v["entropy"] = "gaussian";
   v["target_entropy"] = "expert-batch";
   EXPECT_EQ(parse_options(lwm::Params(v)).entropy, "gaussian");
+  v["demo_lag"] = "-1";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["demo_lag"] = "4";
+  EXPECT_EQ(parse_options(lwm::Params(v)).demo_lag, 4);
   v["method"] = "sac";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "expert-batch needs the expert of dpo";
 }
