@@ -53,8 +53,8 @@ struct LearnerOptions {
   int noisy_demos = 0;
   long noisy_demo_budget = 0;
   double demo_noise = 0.1;
-  /// noisy_demos: each episode's gripper executes the planner's gripper action from d steps before, d drawn
-  /// uniformly in [0, demo_lag] per episode (an actuation delay; the labels stay undelayed).
+  /// noisy_demos: each episode's gripper executes the planner's gripper action of d steps
+  /// before, d uniform in [0, demo_lag] per episode (the labels stay the current actions).
   int demo_lag = 0;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
