@@ -339,8 +339,7 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
     if (!oracle.begin_episode()) continue;
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
-    // With a lag, the gripper's channels (those set_gripper writes) execute the label of `lag`
-    // steps before: the states of a gripper that acts late, labelled with when it should act.
+    // A gripper that acts late, labelled with when it should act.
     const long lag = max_lag > 0 ? torch::randint(max_lag + 1, {1}, agent.gen, torch::kInt64).item<long>() : 0;
     const std::vector<int> lagged = lag > 0 ? gripper_channels(env.task.action_model()) : std::vector<int>{};
     for (long len = 1; steps < max_steps; ++len) {
@@ -349,7 +348,7 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
       const Eigen::VectorXd label = env.to_unit(*clean);
       const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
       Eigen::VectorXd executed = label;
-      if (lag > 0 && !labelled.empty()) {  // before `lag` steps have passed, the first label holds
+      if (!lagged.empty() && !labelled.empty()) {  // before `lag` steps have passed, the first label holds
         const std::size_t n = labelled.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;
         for (int k : lagged) executed[k] = labelled[at].second[k];
       }
