@@ -16,8 +16,9 @@
      (docs/learning.md, "Two updates per environment step"). In the noisy episodes the gripper
      acts up to 4 steps late (demo_lag), so that BC sees a hand at the grasp with its pads still
      open, labelled "close": BC alone on pick-place went from 13 % to 82 % (docs/learning.md, "A
-     late gripper"). With that expert, alpha capped at 1 does better than a free alpha: 98 % on
-     pick-place and 97 % on push (3 seeds) against 95 and 96 %. -->
+     late gripper"). With that expert, a capped alpha does better than a free one: capped at 0.3,
+     98 % on push and pick-place (3 seeds), against 96 and 95 % free and 97 and 98 % capped at 1,
+     and the other four tasks as good or better (docs/learning.md, "Alpha capped at 0.3"). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -26,5 +27,5 @@
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
            noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"
-           utd="2" demo_lag="4" alpha_max="1"/>
+           utd="2" demo_lag="4" alpha_max="0.3"/>
 </pipeline>
