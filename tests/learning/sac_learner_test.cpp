@@ -499,7 +499,7 @@ TEST(Learner, OptionsAreChecked) {
       {"lr", "3e-4"},              {"batch", "256"},            {"gamma", "0.99"},
       {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
       {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
-      {"bc_epochs", "200"},        {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
+      {"bc_epochs", "200"},        {"bc_weight_decay", "0"},    {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
       {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"checkpoint_every", "1000"}, {"threads", "1"},
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
@@ -530,6 +530,10 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["demo_lag"] = "4";
   EXPECT_EQ(parse_options(lwm::Params(v)).demo_lag, 4);
+  v["bc_weight_decay"] = "-0.1";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["bc_weight_decay"] = "0.5";
+  EXPECT_EQ(parse_options(lwm::Params(v)).bc_weight_decay, 0.5);
   v["method"] = "sac";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "expert-batch needs the expert of dpo";
 }

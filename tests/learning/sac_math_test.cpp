@@ -361,3 +361,32 @@ TEST(BehaviourCloning, FitsALinearExpert) {
   const torch::Tensor s = to_tensor(state()).unsqueeze(0);
   EXPECT_TRUE(torch::equal(agent.actor->forward(s).first, agent.expert->forward(s).first));
 }
+
+TEST(BehaviourCloning, WeightDecayShrinksTheExpert) {
+  // The same data and seed, with and without a decoupled weight decay: the decayed expert ends
+  // with a smaller weight norm, and a decay of 1/lr zeroes the parameters after each step.
+  ReplayBuffer demos(3, 2, 500);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    Eigen::VectorXd s(3);
+    for (int k = 0; k < 3; ++k) s[k] = u(rng);
+    demos.add(s, Eigen::Vector2d(0.6 * s[0] - 0.3 * s[2], 0.5 * s[1]), 0.0, s, false);
+  }
+  auto norm_after = [&](double weight_decay) {
+    AgentConfig c;
+    c.obs_dim = 3;
+    c.act_dim = 2;
+    c.hidden = 32;
+    c.lr = 1e-3;
+    c.seed = 4;
+    Agent agent(c);
+    agent.train_expert(demos.all(), 20, 100, 0.995, weight_decay);
+    double sq = 0;
+    for (const auto& t : agent.expert->parameters()) sq += t.pow(2).sum().item<double>();
+    return std::sqrt(sq);
+  };
+  const double plain = norm_after(0.0);
+  EXPECT_LT(norm_after(50.0), 0.9 * plain);
+  EXPECT_LT(norm_after(1.0 / 1e-3), 1e-6);
+}

@@ -367,7 +367,7 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
 
-double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip) {
+double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay) {
   const long n = demos.size();
   if (n == 0 || epochs <= 0) return 0.0;
   const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
@@ -385,6 +385,11 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
       opt.zero_grad();
       nll.backward();
       opt.step();
+      if (weight_decay > 0) {
+        torch::NoGradGuard no_grad;
+        torch::Tensor flat = opt.flat();
+        flat.mul_(1.0 - config_.lr * weight_decay);
+      }
       sum += nll.item<double>() * static_cast<double>(len);
       seen += len;
     }

@@ -201,8 +201,10 @@ class Agent {
 
   /// Behaviour cloning of the expert by maximum likelihood of the pre-tanh targets atanh(clip(a))
   /// (the tanh Jacobian term is constant in the parameters), Adam at the agent's lr, minibatches
-  /// of `batch` drawn as shuffled epochs. Returns the mean negative log-likelihood of the last epoch.
-  double train_expert(const Batch& demos, int epochs, int batch, double action_clip);
+  /// of `batch` drawn as shuffled epochs, each step followed by a decoupled weight decay
+  /// θ ← θ (1 − lr · weight_decay) (AdamW's). Returns the mean negative log-likelihood of the last
+  /// epoch.
+  double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0);
   /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
   /// an expert that keeps learning from relabelled states. Returns the batch's NLL.
   double expert_step(const Batch& labelled, double action_clip);

@@ -393,6 +393,7 @@ LearnerOptions parse_options(const Params& p) {
   o.kl_schedule = p.str("kl_schedule");
   o.kl_decay_steps = p.integer("kl_decay_steps");
   o.bc_epochs = static_cast<int>(p.integer("bc_epochs"));
+  o.bc_weight_decay = p.num("bc_weight_decay");
   o.critic_warmup_steps = p.integer("critic_warmup_steps");
   o.eval_every = p.integer("eval_every");
   o.eval_episodes = static_cast<int>(p.integer("eval_episodes"));
@@ -435,7 +436,8 @@ LearnerOptions parse_options(const Params& p) {
   need(o.kl_schedule == "constant" || o.kl_schedule == "linear-decay" || o.kl_schedule == "gated",
        "kl_schedule '" + o.kl_schedule + "' is not one of constant, linear-decay, gated");
   need(o.kl_decay_steps >= 0, "kl_decay_steps must be >= 0");
-  need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0, "bc_epochs and critic_warmup_steps must be >= 0");
+  need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0 && o.bc_weight_decay >= 0,
+       "bc_epochs, bc_weight_decay and critic_warmup_steps must be >= 0");
   need(o.eval_every >= 0 && o.eval_episodes >= 0 && o.final_eval_episodes >= 0,
        "eval_every, eval_episodes and final_eval_episodes must be >= 0");
   need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
@@ -471,7 +473,7 @@ std::string fingerprint(const LearnerOptions& o) {
   s << "method=" << o.method << " hidden=" << o.hidden << " layers=" << o.layers << " lr=" << number(o.lr)
     << " batch=" << o.batch << " gamma=" << number(o.gamma) << " tau=" << number(o.tau)
     << " learning_starts=" << o.learning_starts << " utd=" << number(o.utd) << " kl_weight=" << number(o.kl_weight)
-    << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs
+    << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs << " bc_weight_decay=" << number(o.bc_weight_decay)
     << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
     << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
     << " alpha_max=" << number(o.alpha_max)
@@ -584,7 +586,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
-        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip);
+        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay);
         if (o.actor_from_expert) agent.actor_from_expert();
         if (o.target_entropy == "expert" || o.target_entropy == "expert-batch") {
           // π is held near π^E by the KL; an entropy target the expert cannot meet would make
