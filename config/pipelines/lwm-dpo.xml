@@ -18,7 +18,10 @@
      open, labelled "close": BC alone on pick-place went from 13 % to 82 % (docs/learning.md, "A
      late gripper"). With that expert, a capped alpha does better than a free one: capped at 0.3,
      98 % on push and pick-place (3 seeds), against 96 and 95 % free and 97 and 98 % capped at 1,
-     and the other four tasks as good or better (docs/learning.md, "Alpha capped at 0.3"). -->
+     and the other four tasks as good or better (docs/learning.md, "Alpha capped at 0.3"). A KL
+     weight of 5 instead of 10 lets SAC correct more of the expert's mistakes: push 97.0 % and
+     pick-place 98.5 % over six seeds, against 95.3 and 94.8 % (docs/learning.md, "A KL weight
+     of 5"). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -27,5 +30,5 @@
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
            noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"
-           utd="2" demo_lag="4" alpha_max="0.3"/>
+           utd="2" demo_lag="4" alpha_max="0.3" kl_weight="5"/>
 </pipeline>

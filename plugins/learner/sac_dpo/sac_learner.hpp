@@ -22,7 +22,7 @@ struct LearnerOptions {
   std::string kl_schedule = "constant";  ///< constant | linear-decay | gated
   long kl_decay_steps = 0;             ///< linear-decay: steps to reach 0 (0: the learner's budget)
   int bc_epochs = 1000;
-  double bc_weight_decay = 0.0;        ///< decoupled weight decay of the expert's BC (AdamW's)
+  double bc_weight_decay = 0.0;        ///< decoupled weight decay (AdamW's) of the BC before SAC, not of dagger's steps
   long critic_warmup_steps = 1000;
   long eval_every = 1000;              ///< environment steps between evaluations (0: first and last only)
   int eval_episodes = 10;
