@@ -96,8 +96,10 @@ class PointOracle final : public PlannerOracle {
   explicit PointOracle(const PointTask& task) : task_(task) {}
   int begins = 0;
   int out_of_step = 0;  ///< labels asked for while the oracle was not following the episode
+  std::vector<Eigen::Vector4d> starts;  ///< (x, y, goal x, goal y) at each begin_episode
   bool begin_episode() override {
     ++begins;
+    starts.emplace_back(task_.state().ee.x(), task_.state().ee.y(), task_.state().obj.x(), task_.state().obj.y());
     steps_ = 0;
     plan_ = {task_.state().ee, task_.state().obj};
     return true;

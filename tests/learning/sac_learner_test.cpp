@@ -382,6 +382,52 @@ TEST(Learner, DemoLagDelaysTheGripperOfEachNoisyEpisodeAndNothingElse) {
       << "each episode draws its own lag";
 }
 
+TEST(Learner, DemoSpreadStartsNoisyEpisodesFarFromTheStartsAlreadyDemonstrated) {
+  // Returns the starts of the planner's demonstrations followed by the noisy episodes' starts.
+  auto starts = [](int spread) {
+    LearnerOptions o = small("dpo-noisy");
+    o.noisy_demos = 12;
+    o.demo_spread = spread;
+    o.checkpoint_every = 0;
+    o.trace_episodes = 0;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("spread"));
+    r.budget = r.used + 600;
+    auto oracle = std::make_shared<lwm::test::PointOracle>(task);
+    r.oracle = oracle;
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    fs::remove_all(r.checkpoint_dir);
+    std::vector<Eigen::Vector4d> out;
+    for (const auto& ep : r.demonstrations) out.push_back(ep.front().obs);
+    EXPECT_EQ(oracle->starts.size(), 12u);
+    out.insert(out.end(), oracle->starts.begin(), oracle->starts.end());
+    return out;
+  };
+  // The distance from each noisy start to the nearest start before it: (smallest, mean).
+  auto gaps = [](const std::vector<Eigen::Vector4d>& s) {
+    double low = 1e9, sum = 0;
+    for (std::size_t i = 3; i < s.size(); ++i) {
+      double d = 1e9;
+      for (std::size_t j = 0; j < i; ++j) d = std::min(d, (s[i] - s[j]).norm());
+      low = std::min(low, d);
+      sum += d;
+    }
+    return std::make_pair(low, sum / static_cast<double>(s.size() - 3));
+  };
+  const std::vector<Eigen::Vector4d> plain = starts(1), spread = starts(8);
+  EXPECT_EQ(spread, starts(8)) << "the candidates come from the learner's seed";
+  EXPECT_NE(plain, spread);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(plain[i], spread[i]) << "the planner's own starts stay";
+  // The uniform box [-1, 1]^4 of the point task: twelve random starts come close to one another
+  // (measured: 0.56 at least, 1.04 on average), the best of eight candidates each keep away from
+  // those before (0.84, 1.32).
+  const auto [plain_low, plain_mean] = gaps(plain);
+  const auto [spread_low, spread_mean] = gaps(spread);
+  EXPECT_GT(spread_low, 1.3 * plain_low);
+  EXPECT_GT(spread_mean, 1.2 * plain_mean);
+}
+
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {
@@ -504,7 +550,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -530,6 +576,10 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["demo_lag"] = "4";
   EXPECT_EQ(parse_options(lwm::Params(v)).demo_lag, 4);
+  v["demo_spread"] = "0";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
+  v["demo_spread"] = "8";
+  EXPECT_EQ(parse_options(lwm::Params(v)).demo_spread, 8);
   v["bc_weight_decay"] = "-0.1";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["bc_weight_decay"] = "0.5";

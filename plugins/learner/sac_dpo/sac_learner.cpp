@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -320,22 +321,51 @@ std::vector<int> gripper_channels(const ActionModel& model) {
   return out;
 }
 
+/// Start of noisy demonstration e: with spread 1 the start of seed base + e; with spread C > 1 the
+/// one of C candidate starts (seeds base + e·C + c) farthest from every start in `taken`, in
+/// units of the per-dimension spread of `taken` (dimensions that do not vary there are skipped).
+/// The chosen start is appended to `taken` and the task is left reset to it.
+Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread, std::vector<Eigen::VectorXd>& taken) {
+  if (spread <= 1 || taken.empty()) {
+    const long id = spread <= 1 ? e : e * spread;
+    taken.push_back(task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(id))));
+    return taken.back();
+  }
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(taken[0].size()), var = mean;
+  for (const auto& x : taken) mean += x;
+  mean /= static_cast<double>(taken.size());
+  for (const auto& x : taken) var += (x - mean).cwiseAbs2();
+  const Eigen::VectorXd std = (var / static_cast<double>(taken.size())).cwiseSqrt();
+  const Eigen::VectorXd inv = (std.array() > 1e-9).select(std.cwiseInverse(), 0.0);
+  long best = 0;
+  double best_gap = -1;
+  for (int c = 0; c < spread; ++c) {
+    const Eigen::VectorXd x = task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(e * spread + c)));
+    double gap = std::numeric_limits<double>::infinity();
+    for (const auto& t : taken) gap = std::min(gap, (x - t).cwiseProduct(inv).squaredNorm());
+    if (gap > best_gap) best_gap = gap, best = e * spread + c;
+  }
+  taken.push_back(task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(best))));
+  return taken.back();
+}
+
 /// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
 /// `step_cap` steps are used (0: no cap) and cut at `max_steps` steps in all, in which the
 /// planner drives with N(0, noise²) added to its normalised actions, and with its gripper
-/// channels `lag` steps late (lag uniform in [0, max_lag] per episode). Every executed transition
-/// goes to `replay`. The states of the episodes that succeed, each with the planner's clean action
-/// there, go to `labels` (a failed episode's labels push toward a plan that no longer holds).
-/// Returns the environment steps used.
+/// channels `lag` steps late (lag uniform in [0, max_lag] per episode). Their starts are chosen
+/// by spread_start, with `taken` holding the planner demonstrations' starts. Every executed
+/// transition goes to `replay`. The states of the episodes that succeed, each with the planner's
+/// clean action there, go to `labels` (a failed episode's labels push toward a plan that no
+/// longer holds). Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          long step_cap, double noise, int max_lag, long max_steps, bool success_is_terminal, ReplayBuffer& replay,
-                          ReplayBuffer& labels) {
+                          long step_cap, double noise, int max_lag, int spread, std::vector<Eigen::VectorXd> taken,
+                          long max_steps, bool success_is_terminal, ReplayBuffer& replay, ReplayBuffer& labels) {
   long steps = 0;
   // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
   const long last = episodes > 0 ? episodes : max_steps;
   const long cap = step_cap > 0 ? std::min(step_cap, max_steps) : max_steps;
   for (long e = 0; e < last && steps < cap; ++e) {
-    Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(e)));
+    Eigen::VectorXd obs = spread_start(env.task, seed, e, spread, taken);
     if (!oracle.begin_episode()) continue;
     std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
     bool success = false;
@@ -415,6 +445,7 @@ LearnerOptions parse_options(const Params& p) {
   o.noisy_demo_budget = p.integer("noisy_demo_budget");
   o.demo_noise = p.num("demo_noise");
   o.demo_lag = static_cast<int>(p.integer("demo_lag"));
+  o.demo_spread = static_cast<int>(p.integer("demo_spread"));
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -464,6 +495,7 @@ LearnerOptions parse_options(const Params& p) {
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
   need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_lag >= 0,
        "noisy_demos, noisy_demo_budget, demo_noise and demo_lag must be >= 0");
+  need(o.demo_spread >= 1, "demo_spread must be at least 1");
   need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
   return o;
 }
@@ -480,6 +512,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
+    << " demo_spread=" << o.demo_spread
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -577,8 +610,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
       }
     if (noisy) {
+      std::vector<Eigen::VectorXd> starts;
+      for (const auto& ep : req.demonstrations)
+        if (!ep.empty()) starts.push_back(ep.front().obs);
       st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise, o.demo_lag,
-                                     learner_budget, o.success_is_terminal, replay, noisy_labels);
+                                     o.demo_spread, starts, learner_budget, o.success_is_terminal, replay, noisy_labels);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }

@@ -57,6 +57,9 @@ struct LearnerOptions {
   /// noisy_demos: each episode's gripper executes the planner's gripper action of d steps
   /// before, d uniform in [0, demo_lag] per episode (the labels stay the current actions).
   int demo_lag = 0;
+  /// noisy_demos: each episode starts from the farthest of demo_spread candidate starts from the
+  /// starts already demonstrated (the planner's and the earlier noisy ones); 1: the next seed.
+  int demo_spread = 1;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
