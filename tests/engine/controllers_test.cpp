@@ -7,7 +7,8 @@
 
 #include <fstream>
 #include <random>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -159,8 +160,8 @@ struct PandaRig {
   std::unique_ptr<lwm::JointVelocityController> ctl;
 
   PandaRig() {
-    const fs::path dir = fs::temp_directory_path() / ("lwm_ctl_test_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const lwm_test::TempDir temp("lwm-controllers-test");
+    const fs::path& dir = temp.path();
     std::ofstream(dir / "panda.xml") << "<scene name=\"panda\"><robot name=\"panda\" "
                                         "urdf=\"robots/panda.urdf\"/></scene>";
     scene = lwm::load_scene(dir / "panda.xml", kAssets);

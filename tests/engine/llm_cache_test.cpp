@@ -9,14 +9,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lwm-llm-cache-test-" + std::to_string(::getpid())) / name;
+  static const lwm_test::TempDir root("lwm-llm-cache-test");
+  fs::path d = root.path() / name;
   fs::remove_all(d);
   return d;
 }

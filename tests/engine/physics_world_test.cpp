@@ -8,7 +8,8 @@
 
 #include <fstream>
 #include <random>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -17,8 +18,8 @@ namespace {
 const fs::path kAssets = LWM_ASSET_DIR;
 
 lwm::SceneDesc scene(const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("lwm_physics_test_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const lwm_test::TempDir temp("lwm-physics-test");
+  const fs::path& dir = temp.path();
   const fs::path p = dir / "scene.xml";
   std::ofstream(p) << text;
   return lwm::load_scene(p, kAssets);

@@ -4,17 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
 
 #include "support/plugins.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / ("lwm-pipeline-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const lwm_test::TempDir temp("lwm-pipeline-test");
+  const fs::path& dir = temp.path();
   fs::path p = dir / name;
   std::ofstream(p) << text;
   return p;

@@ -5,7 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
+
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -15,8 +16,8 @@ const fs::path kAssets = LWM_ASSET_DIR;
 
 // Writes `text` to a fresh file in a per-process temp folder and returns its path.
 fs::path write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("lwm_scene_test_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const lwm_test::TempDir temp("lwm-scene-test");
+  const fs::path& dir = temp.path();
   const fs::path p = dir / name;
   std::ofstream(p) << text;
   return p;

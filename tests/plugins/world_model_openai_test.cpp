@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/fake_chat_server.hpp"
+#include "support/temp_dir.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -19,7 +20,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -38,7 +38,8 @@ lwm::PluginHost& host() {
 
 /// The test's own folder under /tmp, emptied.
 fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("lwm-openai-test-" + std::to_string(::getpid())) / name;
+  static const lwm_test::TempDir root("lwm-openai-test");
+  fs::path d = root.path() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -5,10 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "temp_dir.hpp"
 
 namespace lwm_test {
 
@@ -43,9 +47,13 @@ inline Cmd run_lwm(const std::string& args) {
   return c;
 }
 
-/// A fresh, empty folder <tmp>/lwm-<suite>-<pid>/<name>.
+/// A fresh, empty folder <tmp>/lwm-<suite>-<pid>/<name>; <tmp>/lwm-<suite>-<pid> is removed when
+/// the test program exits.
 inline fs::path scratch_dir(const std::string& suite, const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("lwm-" + suite + "-" + std::to_string(::getpid())) / name;
+  static std::map<std::string, std::unique_ptr<TempDir>> roots;
+  std::unique_ptr<TempDir>& root = roots[suite];
+  if (!root) root = std::make_unique<TempDir>("lwm-" + suite);
+  const fs::path d = root->path() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
