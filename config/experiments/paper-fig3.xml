@@ -33,12 +33,13 @@
   <pipeline name="sac"/>
   <seeds first="0" count="3"/>
   <set key="run.budget" value="10000"/>
-  <!-- Measured before sessions 14 and 15 gave lwm-dpo its gripper lag, its cap on alpha and its
-       KL weight of 5 (docs/learning.md, "A late gripper in the noisy demonstrations" and after):
-       pinned to the earlier values so that this file reproduces the committed results
-       (docs/results/paper-fig3/). -->
+  <!-- Measured before sessions 14 to 16 gave lwm-dpo its gripper lag, its cap on alpha, its
+       KL weight of 5 and its spread starts (docs/learning.md, "A late gripper in the noisy
+       demonstrations" and after): pinned to the earlier values so that this file reproduces
+       the committed results (docs/results/paper-fig3/). -->
   <set key="learner.demo_lag" value="0" pipeline="lwm-dpo"/>
   <set key="learner.alpha_max" value="0" pipeline="lwm-dpo"/>
   <set key="learner.kl_weight" value="10" pipeline="lwm-dpo"/>
+  <set key="learner.demo_spread" value="1" pipeline="lwm-dpo"/>
   <limits unit_timeout_s="7200"/>
 </experiment>

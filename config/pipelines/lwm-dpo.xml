@@ -21,7 +21,10 @@
      and the other four tasks as good or better (docs/learning.md, "Alpha capped at 0.3"). A KL
      weight of 5 instead of 10 lets SAC correct more of the expert's mistakes: push 97.0 % and
      pick-place 98.5 % over six seeds, against 95.3 and 94.8 % (docs/learning.md, "A KL weight
-     of 5"). -->
+     of 5"). Each noisy episode starts from the one of 8 candidate starts farthest from those
+     already demonstrated (demo_spread), so that D_p covers the edges of the start space: over
+     six seeds push 98.0 % and pick-place 99.3 %, against 97.0 and 98.5 % (docs/learning.md,
+     "Noisy demonstrations spread over the starts"). -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
@@ -30,5 +33,5 @@
   <action plugin="newton"/>
   <learner plugin="sac_dpo" method="dpo" learning_starts="0" target_entropy="expert"
            noisy_demos="40" demo_noise="0.1" log_std_min="-2" backup_entropy="false"
-           utd="2" demo_lag="4" alpha_max="0.3" kl_weight="5"/>
+           utd="2" demo_lag="4" alpha_max="0.3" kl_weight="5" demo_spread="8"/>
 </pipeline>
