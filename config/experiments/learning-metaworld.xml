@@ -26,12 +26,5 @@
        50: 52.2 % over seeds 0-5): its episodes are longer, and more of them leave SAC too few
        steps. On reach 40 fail less than 60 (docs/learning.md). -->
   <set key="learner.noisy_demos" value="60" pipeline="lwm-dpo" task="metaworld/push"/>
-  <!-- Reach's lwm-dpo trains its BC expert for 200 epochs instead of 1000. With 1000 it overfits
-       its 60 episodes: from two of seed 0's hundred starts (low goals near the goal box's near
-       edge) BC alone and lwm-dpo head for the puck, the task's distractor, and stop above it.
-       With 200, BC alone succeeds from every start on seeds 0-2, and lwm-dpo on seeds 0-5, with
-       shorter episodes than the planner's. Push and pick-place need the 1000 (BC alone on
-       pick-place: 1 % with 200, 82 % with 1000, 68 % with 2000; docs/learning.md). -->
-  <set key="learner.bc_epochs" value="200" pipeline="lwm-dpo" task="metaworld/reach"/>
   <limits unit_timeout_s="7200"/>
 </experiment>

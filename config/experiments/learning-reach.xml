@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- docs/learning.md: LWM-DPO against the planner alone (LWM) and SAC from scratch on
      metaworld/reach, 10k environment steps (planner demonstrations included), three seeds, with
-     learning-metaworld.xml's settings (lwm-dpo: 20 demonstrations and a BC expert of 200
-     epochs; lwm-dpo and sac: a final evaluation of 100 episodes; lwm: 100 episodes).
+     learning-metaworld.xml's settings (lwm-dpo: 20 demonstrations; lwm-dpo and sac: a final
+     evaluation of 100 episodes; lwm: 100 episodes).
      Runs into the same folder as learning-metaworld.xml, whose reach units these are:
        lwm batch learning-reach --jobs 1 --out results/batch/learning-metaworld -->
 <experiment name="learning-reach">
@@ -14,7 +14,5 @@
   <set key="run.episodes" value="20"/>
   <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo sac"/>
   <set key="run.episodes" value="100" pipeline="lwm"/>
-  <!-- Why 200 epochs: learning-metaworld.xml. -->
-  <set key="learner.bc_epochs" value="200" pipeline="lwm-dpo" task="metaworld/reach"/>
   <limits unit_timeout_s="7200"/>
 </experiment>
