@@ -335,8 +335,8 @@ Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread,
   for (const auto& x : taken) mean += x;
   mean /= static_cast<double>(taken.size());
   for (const auto& x : taken) var += (x - mean).cwiseAbs2();
-  const Eigen::VectorXd std = (var / static_cast<double>(taken.size())).cwiseSqrt();
-  const Eigen::VectorXd inv = (std.array() > 1e-9).select(std.cwiseInverse(), 0.0);
+  const Eigen::VectorXd sd = (var / static_cast<double>(taken.size())).cwiseSqrt();
+  const Eigen::VectorXd inv = (sd.array() > 1e-9).select(sd.cwiseInverse(), 0.0);
   long best = 0;
   double best_gap = -1;
   for (int c = 0; c < spread; ++c) {
