@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -50,10 +49,8 @@ inline Cmd run_lwm(const std::string& args) {
 /// A fresh, empty folder <tmp>/lwm-<suite>-<pid>/<name>; <tmp>/lwm-<suite>-<pid> is removed when
 /// the test program exits.
 inline fs::path scratch_dir(const std::string& suite, const std::string& name) {
-  static std::map<std::string, std::unique_ptr<TempDir>> roots;
-  std::unique_ptr<TempDir>& root = roots[suite];
-  if (!root) root = std::make_unique<TempDir>("lwm-" + suite);
-  const fs::path d = root->path() / name;
+  static std::map<std::string, TempDir> roots;
+  const fs::path d = roots.try_emplace(suite, "lwm-" + suite).first->second.path() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

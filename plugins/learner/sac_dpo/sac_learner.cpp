@@ -326,9 +326,9 @@ std::vector<int> gripper_channels(const ActionModel& model) {
 /// units of the per-dimension spread of `taken` (dimensions that do not vary there are skipped).
 /// The chosen start is appended to `taken` and the task is left reset to it.
 Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread, std::vector<Eigen::VectorXd>& taken) {
+  const auto reset = [&](long id) { return task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(id))); };
   if (spread <= 1 || taken.empty()) {
-    const long id = spread <= 1 ? e : e * spread;
-    taken.push_back(task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(id))));
+    taken.push_back(reset(spread <= 1 ? e : e * spread));
     return taken.back();
   }
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(taken[0].size()), var = mean;
@@ -340,12 +340,12 @@ Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread,
   long best = 0;
   double best_gap = -1;
   for (int c = 0; c < spread; ++c) {
-    const Eigen::VectorXd x = task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(e * spread + c)));
+    const Eigen::VectorXd x = reset(e * spread + c);
     double gap = std::numeric_limits<double>::infinity();
     for (const auto& t : taken) gap = std::min(gap, (x - t).cwiseProduct(inv).squaredNorm());
     if (gap > best_gap) best_gap = gap, best = e * spread + c;
   }
-  taken.push_back(task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(best))));
+  taken.push_back(reset(best));
   return taken.back();
 }
 
