@@ -106,6 +106,9 @@ class MetaWorldFamily final : public TaskFamily {
     options_.physics.torsional_friction = params.num("torsional_friction");
     options_.physics.rolling_friction = params.num("rolling_friction");
     options_.physics.contact_erp = params.num("contact_erp");
+    options_.finger_force = params.num("finger_force");
+    if (!(options_.finger_force > 0))
+      throw Error("metaworld: finger_force must be > 0 N (got " + params.str("finger_force") + ")");
   }
 
   std::vector<std::string> task_names() const override {
@@ -150,4 +153,6 @@ LWM_PLUGIN(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
             "m: contacts resist rolling with up to this times the normal force (MuJoCo's rolling friction; "
             "Bullet needs it above 0 for the torsional friction of two free bodies)"},
            {"contact_erp", "double", "0.2",
-            "fraction of a contact's penetration removed per physics step (Bullet's erp2), with velocity"})
+            "fraction of a contact's penetration removed per physics step (Bullet's erp2), with velocity"},
+           {"finger_force", "double", "60",
+            "N: the most each claw's servo pushes with, closing or held open by an object"})

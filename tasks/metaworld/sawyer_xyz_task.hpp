@@ -37,6 +37,7 @@ struct FamilyOptions {
   /// The contact options every task's world starts from (torsional_friction, rolling_friction,
   /// contact_erp); the task sets the rest.
   PhysicsOptions physics;
+  double finger_force = 60.0;  ///< N: the most each claw's servo pushes with (docs/metaworld.md)
   /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
   std::function<DynamicObstacle()> dynamic;
 };

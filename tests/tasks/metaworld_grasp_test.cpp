@@ -1,6 +1,7 @@
 // The Meta-World grasping tasks through the family plugin: a scripted grasp lifts the puck by pad
 // friction alone and carries it without slipping; success rules on constructed states (objects
 // teleported next to the goal); reset ranges and rejection radii over many seeds.
+#include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/task.hpp>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 
@@ -113,6 +115,42 @@ TEST(MetaWorldGrasp, OpeningTheClawsDropsThePuck) {
   ASSERT_GT(task->state().obj.z(), 0.09);
   go(*task, puck0 + lwm::Vec3(0, 0, 0.105), 0.0, 40);
   EXPECT_NEAR(task->state().obj.z(), 0.02, 0.003) << "fell back onto the table";
+}
+
+TEST(MetaWorldGrasp, StrongerClawsHoldThePuckThroughReversalsAlongTheirAxis) {
+  // push's puck gripped at its middle, then dragged along y, the axis the claws close along, with
+  // the hand reversing every other step, as a policy that dithers at the start of its drag does.
+  // Along y only the claws' servos hold the puck; with finger_force 150 N instead of 60 N it lags
+  // the hand less (measured: the worst lag over six seeds, printed below).
+  auto worst_lag = [](double finger_force) {
+    auto task = lwm_test::make_task("metaworld/push", {{"finger_force", std::to_string(finger_force)}});
+    double worst = 0.0;
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      task->reset(seed);
+      const lwm::Vec3 puck0 = task->state().obj;
+      go(*task, puck0 + lwm::Vec3(0, 0, 0.1), 0.0, 20);
+      go(*task, lwm::Vec3(puck0.x(), puck0.y(), 0.025), 0.0, 15);
+      go(*task, lwm::Vec3(puck0.x(), puck0.y(), 0.025), 1.0, 3);
+      for (int t = 0; t < 12; ++t) {
+        lwm::Action a = lwm::Action::Zero(4);
+        a[1] = t % 2 == 0 ? 1.0 : -0.6;
+        a[3] = 1.0;
+        task->step(a);
+        const lwm::State s = task->state();
+        worst = std::max(worst, std::abs(s.obj.y() - s.ee.y()));
+      }
+    }
+    return worst;
+  };
+  const double weak = worst_lag(60.0), strong = worst_lag(150.0);
+  std::printf("worst lag along y: %.1f mm at 60 N, %.1f mm at 150 N\n", 1000 * weak, 1000 * strong);
+  EXPECT_LT(strong, 0.5 * weak);
+  try {
+    lwm_test::make_task("metaworld/push", {{"finger_force", "0"}});
+    FAIL() << "finger_force 0 was accepted";
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("finger_force"), std::string::npos) << e.what();
+  }
 }
 
 // Success rules: the object put at distances just inside and just outside each task's radius
