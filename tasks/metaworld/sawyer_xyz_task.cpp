@@ -130,14 +130,6 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   const Vec3 goal_hi = family_.partially_observable ? Vec3::Zero() : config_.goal_space.hi;
   spec_.obs_low << lo, lo, goal_lo;
   spec_.obs_high << hi, hi, goal_hi;
-  // Hand (0, 1) and object (4, 5) in this frame and the previous one (18 later), and the goal
-  // (36, 37) where it is observed; entries 11..17 (no second object) stay zero.
-  spec_.obs_x = {0, 4, 18, 22};
-  spec_.obs_y = {1, 5, 19, 23};
-  if (!family_.partially_observable) {
-    spec_.obs_x.push_back(36);
-    spec_.obs_y.push_back(37);
-  }
   previous_ = Eigen::VectorXd::Zero(18);
   last_obs_ = Eigen::VectorXd::Zero(39);
 }

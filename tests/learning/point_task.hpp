@@ -17,12 +17,6 @@ class PointTask : public Task, public ActionModel {
     spec_.action_low = Eigen::VectorXd::Constant(2, -1.0);
     spec_.action_high = Eigen::VectorXd::Constant(2, 1.0);
   }
-  /// Declares (x, y) and (goal x, goal y) as the observation's position entries: the expert's
-  /// action depends on goal − point alone.
-  void declare_positions() {
-    spec_.obs_x = {0, 2};
-    spec_.obs_y = {1, 3};
-  }
   long steps_taken = 0;  ///< every step() since construction, episodes of all kinds
   int episode_steps() const { return t_; }
   const TaskSpec& spec() const override { return spec_; }

@@ -428,36 +428,6 @@ TEST(Learner, DemoSpreadStartsNoisyEpisodesFarFromTheStartsAlreadyDemonstrated) 
   EXPECT_GT(spread_mean, 1.2 * plain_mean);
 }
 
-TEST(Learner, BcShiftNeedsTheTasksPositionEntries) {
-  LearnerOptions o = small("dpo");
-  o.checkpoint_every = 0;
-  o.trace_episodes = 0;
-  {
-    o.bc_shift = 0.05;
-    lwm::test::PointTask demo_task, task;
-    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("shift"));
-    try {
-      (void)learn(o, r);
-      ADD_FAILURE() << "bc_shift on a task without position entries ran";
-    } catch (const lwm::Error& e) {
-      EXPECT_NE(std::string(e.what()).find("test/point declares none"), std::string::npos) << e.what();
-    }
-    fs::remove_all(r.checkpoint_dir);
-  }
-  auto bc_nll = [&](double shift) {
-    o.bc_shift = shift;
-    lwm::test::PointTask demo_task, task;
-    task.declare_positions();
-    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("shift"));
-    const lwm::LearnResult res = learn(o, r);
-    fs::remove_all(r.checkpoint_dir);
-    EXPECT_TRUE(res.ok) << res.error;
-    return res.stats.at("bc_nll");
-  };
-  EXPECT_NE(bc_nll(0.05), bc_nll(0.0)) << "the shift reaches BC";
-  EXPECT_EQ(bc_nll(0.05), bc_nll(0.05));
-}
-
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {
@@ -580,7 +550,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"bc_shift", "0.02"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -610,10 +580,6 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["demo_spread"] = "8";
   EXPECT_EQ(parse_options(lwm::Params(v)).demo_spread, 8);
-  v["bc_shift"] = "-0.01";
-  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
-  v["bc_shift"] = "0.03";
-  EXPECT_EQ(parse_options(lwm::Params(v)).bc_shift, 0.03);
   v["bc_weight_decay"] = "-0.1";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["bc_weight_decay"] = "0.5";

@@ -362,49 +362,6 @@ TEST(BehaviourCloning, FitsALinearExpert) {
   EXPECT_TRUE(torch::equal(agent.actor->forward(s).first, agent.expert->forward(s).first));
 }
 
-TEST(BehaviourCloning, ShiftAlongDeclaredDirectionsTeachesTheLabelsAtShiftedStates) {
-  // Observations (hand, goal, c) with the label a function of goal − hand and of c, as a delta
-  // controller's is; the demonstrations have hand and goal in [0, 0.2]. Shifted by up to 0.5
-  // along (1, 1, 0), BC learns the labels where hand and goal lie in [0.4, 0.6] as well, which
-  // the plain expert does not.
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 0.2), uc(-1.0, 1.0);
-  auto label = [](const Eigen::Vector3d& s) {
-    return Eigen::Vector2d(0.8 * std::sin(8.0 * (s[1] - s[0])), 0.5 * s[2]);
-  };
-  ReplayBuffer demos(3, 2, 2000);
-  for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d s(u(rng), u(rng), uc(rng));
-    demos.add(s, label(s), 0.0, s, false);
-  }
-  auto error_at_shifted_states = [&](const ObsShift& shift) {
-    AgentConfig c;
-    c.obs_dim = 3;
-    c.act_dim = 2;
-    c.hidden = 64;
-    c.lr = 1e-3;
-    c.seed = 5;
-    Agent agent(c);
-    agent.train_expert(demos.all(), 60, 128, 0.995, 0.0, shift);
-    std::mt19937_64 test_rng(8);
-    double se = 0;
-    const int m = 400;
-    for (int i = 0; i < m; ++i) {
-      const Eigen::Vector3d s(0.4 + u(test_rng), 0.4 + u(test_rng), uc(test_rng));
-      torch::NoGradGuard g;
-      const torch::Tensor a = torch::tanh(agent.expert->forward(to_tensor(s).unsqueeze(0)).first).squeeze(0);
-      for (int k = 0; k < 2; ++k) se += std::pow(a[k].item<double>() - label(s)[k], 2);
-    }
-    return se / (2 * m);
-  };
-  const double plain = error_at_shifted_states({});
-  const double shifted = error_at_shifted_states({torch::tensor({1.0f, 1.0f, 0.0f}).unsqueeze(0), 0.5});
-  EXPECT_LT(shifted, 2e-3);
-  EXPECT_LT(shifted, 0.2 * plain) << "plain " << plain;
-  EXPECT_EQ(error_at_shifted_states({torch::tensor({1.0f, 1.0f, 0.0f}).unsqueeze(0), 0.0}), plain)
-      << "a shift of 0 is no shift";
-}
-
 TEST(BehaviourCloning, WeightDecayShrinksTheExpert) {
   // The same data and seed, with and without a decoupled weight decay: the decayed expert ends
   // with a smaller weight norm, and a decay of 1/lr zeroes the parameters after each step.

@@ -94,25 +94,10 @@ TEST(MetaWorldReach, ObservationLayout) {
   EXPECT_GT(o1[0], o[0] + 0.005) << "the hand moved +x";
   const Eigen::VectorXd o2 = task->step(a).obs;
   EXPECT_EQ(o2.segment<18>(18), o1.head<18>());
-  // The entries declared as x and y positions (BC's shift along the table) are the hand's, the
-  // object's and the goal's, in both frames, and only those.
-  const lwm::State s2 = task->state();
-  const std::vector<int> want_x{0, 4, 18, 22, 36}, want_y{1, 5, 19, 23, 37};
-  EXPECT_EQ(task->spec().obs_x, want_x);
-  EXPECT_EQ(task->spec().obs_y, want_y);
-  EXPECT_NEAR(o2[0] - s2.ee.x(), o[0] - s.ee.x(), 1e-3) << "0, 1: the hand, which moves with the tcp";
-  EXPECT_NEAR(o2[1] - s2.ee.y(), o[1] - s.ee.y(), 1e-3);
-  for (int k : {4, 22}) EXPECT_NEAR(o2[k], s2.obj.x(), 1e-9) << k;
-  for (int k : {5, 23}) EXPECT_NEAR(o2[k], s2.obj.y(), 1e-9) << k;
-  EXPECT_NEAR(o2[36], s2.goal.x(), 1e-9);
-  EXPECT_NEAR(o2[37], s2.goal.y(), 1e-9);
-  EXPECT_NEAR(o2[18], o1[0], 0.0);
-  EXPECT_NEAR(o2[19], o1[1], 0.0);
 
   auto hidden = reach({{"partially_observable", "true"}});
   EXPECT_TRUE(hidden->reset(3).tail<3>().isZero()) << "Meta-World's ML mode hides the goal";
   EXPECT_TRUE(hidden->spec().obs_high.tail<3>().isZero());
-  EXPECT_EQ(hidden->spec().obs_x, (std::vector<int>{0, 4, 18, 22})) << "a hidden goal is no position";
 }
 
 TEST(MetaWorldReach, SameSeedSameEpisodeBitForBit) {

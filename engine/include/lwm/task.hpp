@@ -28,12 +28,6 @@ struct TaskSpec {
   double control_dt = 0.0;           ///< simulated seconds per step
   Eigen::VectorXd obs_low, obs_high;       ///< declared observation bounds
   Eigen::VectorXd action_low, action_high; ///< action box
-  /// Observation entries holding a world x (obs_x) or y (obs_y) coordinate of the hand, an object
-  /// or the goal, for tasks whose controller acts in end-effector deltas: shifting the whole
-  /// scene a few centimetres along the table moves those entries by the shift, changes no other,
-  /// and leaves the right action the same. The learner's `bc_shift` augmentation relies on it.
-  /// Empty: the task declares no such symmetry.
-  std::vector<int> obs_x, obs_y;
   /// Robot links that move rigidly with the end effector (hand, claws, pads): the geometry the
   /// feedback stage sweeps along a planned path and OMPL plans for. Empty: none to check.
   std::vector<std::string> gripper_bodies;

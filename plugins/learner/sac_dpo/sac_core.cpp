@@ -367,8 +367,7 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
 
-double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay,
-                           const ObsShift& shift) {
+double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay) {
   const long n = demos.size();
   if (n == 0 || epochs <= 0) return 0.0;
   const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
@@ -381,12 +380,7 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
     for (long start = 0; start < n; start += batch) {
       const long len = std::min<long>(batch, n - start);
       const torch::Tensor idx = perm.narrow(0, start, len);
-      torch::Tensor obs = demos.obs.index_select(0, idx);
-      if (shift.directions.defined() && shift.half_width > 0) {
-        const torch::Tensor u = (torch::rand({len, shift.directions.size(0)}, gen) * 2 - 1) * shift.half_width;
-        obs = obs + u.matmul(shift.directions);
-      }
-      auto [mu, log_std] = expert->forward(obs);
+      auto [mu, log_std] = expert->forward(demos.obs.index_select(0, idx));
       const torch::Tensor nll = -gaussian_log_prob(target_u.index_select(0, idx), mu, log_std).mean();
       opt.zero_grad();
       nll.backward();

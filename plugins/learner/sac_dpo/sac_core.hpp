@@ -194,14 +194,6 @@ struct UpdateStats {
   double reg_active = 0;   ///< fraction of samples the gate let through (1 without a gate)
 };
 
-/// A random translation of BC's observations: each minibatch row r gets
-/// Σ_k u_rk · directions[k] added, u_rk uniform in [−half_width, half_width] (from the agent's
-/// generator). directions: [K, obs_dim]; undefined or half_width 0: none.
-struct ObsShift {
-  torch::Tensor directions;
-  double half_width = 0.0;
-};
-
 class Agent {
  public:
   explicit Agent(const AgentConfig& config);
@@ -210,10 +202,9 @@ class Agent {
   /// Behaviour cloning of the expert by maximum likelihood of the pre-tanh targets atanh(clip(a))
   /// (the tanh Jacobian term is constant in the parameters), Adam at the agent's lr, minibatches
   /// of `batch` drawn as shuffled epochs, each step followed by a decoupled weight decay
-  /// θ ← θ (1 − lr · weight_decay) (AdamW's), each minibatch's observations shifted by `shift`.
-  /// Returns the mean negative log-likelihood of the last epoch.
-  double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0,
-                      const ObsShift& shift = {});
+  /// θ ← θ (1 − lr · weight_decay) (AdamW's). Returns the mean negative log-likelihood of the last
+  /// epoch.
+  double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0);
   /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
   /// an expert that keeps learning from relabelled states. Returns the batch's NLL.
   double expert_step(const Batch& labelled, double action_clip);

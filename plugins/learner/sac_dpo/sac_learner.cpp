@@ -399,22 +399,6 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
   return steps;
 }
 
-/// BC's shift along the table (LearnerOptions::bc_shift): rows x and y of ones on the task's x
-/// and y position entries.
-ObsShift bc_shift(double half_width, const TaskSpec& spec, int obs_dim) {
-  if (half_width <= 0) return {};
-  if (spec.obs_x.empty() || spec.obs_y.empty())
-    throw Error("learner/sac_dpo: bc_shift needs a task that declares which observation entries are x and y "
-                "positions (TaskSpec::obs_x, obs_y); " + spec.full_name() + " declares none");
-  torch::Tensor d = torch::zeros({2, obs_dim});
-  for (int row = 0; row < 2; ++row)
-    for (int k : row == 0 ? spec.obs_x : spec.obs_y) {
-      if (k < 0 || k >= obs_dim) throw Error("learner/sac_dpo: " + spec.full_name() + " declares a position entry outside its observation");
-      d[row][k] = 1.0;
-    }
-  return {d, half_width};
-}
-
 std::string number(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", v);
@@ -462,7 +446,6 @@ LearnerOptions parse_options(const Params& p) {
   o.demo_noise = p.num("demo_noise");
   o.demo_lag = static_cast<int>(p.integer("demo_lag"));
   o.demo_spread = static_cast<int>(p.integer("demo_spread"));
-  o.bc_shift = p.num("bc_shift");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -513,7 +496,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_lag >= 0,
        "noisy_demos, noisy_demo_budget, demo_noise and demo_lag must be >= 0");
   need(o.demo_spread >= 1, "demo_spread must be at least 1");
-  need(o.bc_shift >= 0, "bc_shift must be >= 0");
   need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
   return o;
 }
@@ -530,7 +512,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
-    << " demo_spread=" << o.demo_spread << " bc_shift=" << number(o.bc_shift)
+    << " demo_spread=" << o.demo_spread
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -557,7 +539,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   }
   const int act_dim = static_cast<int>(env.low.size());
   const int obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
-  const ObsShift shift = bc_shift(o.bc_shift, spec, obs_dim);
 
   long demo_steps = 0;
   for (const auto& ep : req.demonstrations) demo_steps += static_cast<long>(ep.size());
@@ -641,8 +622,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
-        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay,
-                                       shift);
+        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay);
         if (o.actor_from_expert) agent.actor_from_expert();
         if (o.target_entropy == "expert" || o.target_entropy == "expert-batch") {
           // π is held near π^E by the KL; an entropy target the expert cannot meet would make

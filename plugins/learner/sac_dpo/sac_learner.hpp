@@ -60,10 +60,6 @@ struct LearnerOptions {
   /// noisy_demos: each episode starts from the farthest of demo_spread candidate starts from the
   /// starts already demonstrated (the planner's and the earlier noisy ones); 1: the next seed.
   int demo_spread = 1;
-  /// dpo/bc: BC sees each demonstration state shifted along the table by (dx, dy), each uniform
-  /// in [−bc_shift, bc_shift] m and drawn anew per minibatch, on the task's TaskSpec::obs_x and
-  /// obs_y entries (the label unchanged). 0: no shift.
-  double bc_shift = 0.0;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
