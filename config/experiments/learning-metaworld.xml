@@ -27,12 +27,12 @@
        steps. On reach 40 fail less than 60 (docs/learning.md). -->
   <set key="learner.noisy_demos" value="60" pipeline="lwm-dpo" task="metaworld/push"/>
   <!-- Push's claws squeeze with up to 150 N instead of the family's 60 N, for every pipeline
-       (physics, not a learner setting). Along y, the axis they close along, only the claws'
-       servos hold the 0.75 kg puck, and lwm-dpo's policy lost it when its drag reversed along y:
-       all of its push failures left after session 16 but two. With 150 N the planner keeps 100 %
-       (50.6 steps against 49.7) and lwm-dpo goes from 98.0 % to 99.8 % over seeds 0-5
-       (docs/learning.md, "Stronger claws for push"). The family keeps 60 N for hand-insert's
-       10 g box, which stronger pads shake out (docs/metaworld.md). -->
+       (the task's physics, not a learner setting). Along y, the axis they close along, only the
+       claws' servos hold the 0.75 kg puck, and lwm-dpo's policy lost it when its drag reversed
+       along y. With 150 N the planner keeps 100 % (50.5 steps against 49.8) and lwm-dpo goes
+       from 98.0 % to 99.5 % over seeds 0-5, in shorter episodes (docs/learning.md, "Stronger
+       claws for push"). The family keeps 60 N for hand-insert's 10 g box, which stronger pads
+       shake out (docs/metaworld.md). -->
   <set key="task.finger_force" value="150" task="metaworld/push"/>
   <limits unit_timeout_s="7200"/>
 </experiment>
