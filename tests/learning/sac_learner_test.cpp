@@ -428,6 +428,23 @@ TEST(Learner, DemoSpreadStartsNoisyEpisodesFarFromTheStartsAlreadyDemonstrated) 
   EXPECT_GT(spread_mean, 1.2 * plain_mean);
 }
 
+TEST(Learner, RelabelIdleGivesWaitingStepsTheArmOfTheNextStepThatActs) {
+  // Channels 0-2 move the arm, channel 3 is the gripper. Steps 1-2 wait for the grip, step 3 drags,
+  // steps 4-5 wait at the end of the episode (nothing acts after them).
+  auto label = [](double x, double y, double z, double g) { return Eigen::Vector4d(x, y, z, g).eval(); };
+  std::vector<Eigen::VectorXd> labels = {label(0.5, 0, -1, -1), label(0, 0, 0, 1),   label(0.01, 0, 0, 1),
+                                         label(0.3, 0.8, 0, 0.2), label(0, 0, 0, 0.2), label(0, 0, 0, 0.2)};
+  const std::vector<bool> idle = {false, true, true, false, true, true};
+  const std::vector<Eigen::VectorXd> before = labels;
+  EXPECT_EQ(lwm::sac::relabel_idle(labels, idle, {3}), 2);
+  EXPECT_EQ(labels[0], before[0]);
+  EXPECT_EQ(labels[1], label(0.3, 0.8, 0, 1)) << "the drag's arm, the wait's gripper";
+  EXPECT_EQ(labels[2], label(0.3, 0.8, 0, 1));
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(labels[k], before[k]) << "step " << k;
+  std::vector<bool> short_idle = {true};
+  EXPECT_THROW(lwm::sac::relabel_idle(labels, short_idle, {3}), lwm::Error);
+}
+
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {

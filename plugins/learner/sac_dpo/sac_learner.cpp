@@ -71,6 +71,7 @@ struct LoopState {
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
+  long relabelled = 0;                          ///< relabel_idle: BC labels changed
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -229,6 +230,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("oracle_plans", st.oracle_plans);
   integer("noisy_demo_steps", st.noisy_demo_steps);
   integer("noisy_labels", st.noisy_labels);
+  integer("relabelled", st.relabelled);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -293,6 +295,7 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.oracle_plans = integer("oracle_plans");
   st.noisy_demo_steps = integer("noisy_demo_steps");
   st.noisy_labels = integer("noisy_labels");
+  st.relabelled = integer("relabelled");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -359,7 +362,9 @@ Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread,
 /// longer holds). Returns the environment steps used.
 long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
                           long step_cap, double noise, int max_lag, int spread, std::vector<Eigen::VectorXd> taken,
-                          long max_steps, bool success_is_terminal, ReplayBuffer& replay, ReplayBuffer& labels) {
+                          long max_steps, bool success_is_terminal, bool relabel, ReplayBuffer& replay,
+                          ReplayBuffer& labels, long& relabelled) {
+  const std::vector<int> gripper = gripper_channels(env.task.action_model());
   long steps = 0;
   // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
   const long last = episodes > 0 ? episodes : max_steps;
@@ -367,34 +372,40 @@ long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, s
   for (long e = 0; e < last && steps < cap; ++e) {
     Eigen::VectorXd obs = spread_start(env.task, seed, e, spread, taken);
     if (!oracle.begin_episode()) continue;
-    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> labelled;
+    std::vector<Eigen::VectorXd> states, clean_labels;
+    std::vector<bool> idle;
     bool success = false;
     // A gripper that acts late, labelled with when it should act.
     const long lag = max_lag > 0 ? torch::randint(max_lag + 1, {1}, agent.gen, torch::kInt64).item<long>() : 0;
-    const std::vector<int> lagged = lag > 0 ? gripper_channels(env.task.action_model()) : std::vector<int>{};
     for (long len = 1; steps < max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
       const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
       Eigen::VectorXd executed = label;
-      if (!lagged.empty() && !labelled.empty()) {  // before `lag` steps have passed, the first label holds
-        const std::size_t n = labelled.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;
-        for (int k : lagged) executed[k] = labelled[at].second[k];
+      if (lag > 0 && !clean_labels.empty()) {  // before `lag` steps have passed, the first label holds
+        const std::size_t n = clean_labels.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;
+        for (int k : gripper) executed[k] = clean_labels[at][k];
       }
+      // A late gripper not yet doing what the planner asks is not waiting on it.
+      bool caught_up = true;
+      for (int k : gripper) caught_up = caught_up && executed[k] == label[k];
+      idle.push_back(relabel && caught_up && oracle.idle());
       const Eigen::VectorXd a =
           (executed + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++steps;
       replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
-      labelled.emplace_back(obs, label);
+      states.push_back(obs);
+      clean_labels.push_back(label);
       obs = r.obs;
       success = success || r.success;
       if (env.ends(r, len)) break;
     }
-    if (success)
-      for (const auto& [o, l] : labelled) labels.add(o, l, 0.0, o, true);
+    if (!success) continue;
+    if (relabel) relabelled += relabel_idle(clean_labels, idle, gripper);
+    for (std::size_t t = 0; t < states.size(); ++t) labels.add(states[t], clean_labels[t], 0.0, states[t], true);
   }
   return steps;
 }
@@ -406,6 +417,24 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+long relabel_idle(std::vector<Eigen::VectorXd>& labels, const std::vector<bool>& idle, const std::vector<int>& gripper) {
+  if (idle.size() != labels.size()) throw Error("relabel_idle: one idle flag per label is needed");
+  long changed = 0;
+  const Eigen::VectorXd* next = nullptr;  // the label of the next step that acts
+  for (std::size_t t = labels.size(); t-- > 0;) {
+    if (!idle[t]) {
+      next = &labels[t];
+      continue;
+    }
+    if (next == nullptr) continue;
+    Eigen::VectorXd relabelled = *next;
+    for (int k : gripper) relabelled[k] = labels[t][k];
+    labels[t] = relabelled;
+    ++changed;
+  }
+  return changed;
+}
 
 LearnerOptions parse_options(const Params& p) {
   LearnerOptions o;
@@ -446,6 +475,7 @@ LearnerOptions parse_options(const Params& p) {
   o.demo_noise = p.num("demo_noise");
   o.demo_lag = static_cast<int>(p.integer("demo_lag"));
   o.demo_spread = static_cast<int>(p.integer("demo_spread"));
+  o.relabel_idle = p.flag("relabel_idle");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -512,7 +542,7 @@ std::string fingerprint(const LearnerOptions& o) {
     << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
-    << " demo_spread=" << o.demo_spread
+    << " demo_spread=" << o.demo_spread << " relabel_idle=" << o.relabel_idle
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -598,8 +628,13 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     resumed = true;
     restore_episode(env, seed, st);
   } else {
-    // D_p and D start with the planner's transitions (actions clipped as the task clips them).
-    for (const auto& ep : req.demonstrations)
+    // D_p and D start with the planner's transitions (actions clipped as the task clips them);
+    // BC's labels are their actions, with relabel_idle the idle ones relabelled.
+    const std::vector<int> gripper = gripper_channels(task.action_model());
+    ReplayBuffer expert_labels(obs_dim, act_dim, std::max(1L, demo_steps));
+    for (const auto& ep : req.demonstrations) {
+      std::vector<Eigen::VectorXd> labels;
+      std::vector<bool> idle;
       for (const auto& t : ep) {
         if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
           throw Error("a demonstration transition has other sizes than the task's observation and action");
@@ -608,18 +643,24 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         planned.add(t.obs, a, t.reward, t.next_obs, nb);
         replay.add(t.obs, a, t.reward, t.next_obs, nb);
         if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
+        labels.push_back(a);
+        idle.push_back(t.idle);
       }
+      if (o.relabel_idle) st.relabelled += relabel_idle(labels, idle, gripper);
+      for (std::size_t k = 0; k < ep.size(); ++k) expert_labels.add(ep[k].obs, labels[k], 0.0, ep[k].obs, true);
+    }
     if (noisy) {
       std::vector<Eigen::VectorXd> starts;
       for (const auto& ep : req.demonstrations)
         if (!ep.empty()) starts.push_back(ep.front().obs);
       st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise, o.demo_lag,
-                                     o.demo_spread, starts, learner_budget, o.success_is_terminal, replay, noisy_labels);
+                                     o.demo_spread, starts, learner_budget, o.success_is_terminal, o.relabel_idle, replay,
+                                     noisy_labels, st.relabelled);
       st.noisy_demo_steps = st.step;
       st.noisy_labels = noisy_labels.size();
     }
     if (planned.size() > 0 && demo_steps > 0) {
-      const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
+      const Batch demos = noisy_labels.size() > 0 ? concat(expert_labels.all(), noisy_labels.all()) : expert_labels.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay);
@@ -749,6 +790,9 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (noisy) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
+  }
+  if (o.relabel_idle) {
+    res.stats["relabelled_labels"] = static_cast<double>(st.relabelled);
   }
   if (method == Method::Sac) {
     res.stats.erase("kl");

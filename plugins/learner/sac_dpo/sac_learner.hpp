@@ -60,6 +60,11 @@ struct LearnerOptions {
   /// noisy_demos: each episode starts from the farthest of demo_spread candidate starts from the
   /// starts already demonstrated (the planner's and the earlier noisy ones); 1: the next seed.
   int demo_spread = 1;
+  /// dpo/bc: in the expert's BC labels, steps on which the planner only waited (Transition::idle,
+  /// PlannerOracle::idle) take the arm's part of the label of the first step after them that acts
+  /// (relabel_idle below), so that a still state is not labelled "stay" and "go" at once. The
+  /// critic's data and the bc method's loss keep the executed actions.
+  bool relabel_idle = false;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
@@ -78,6 +83,11 @@ struct LearnerOptions {
 LearnerOptions parse_options(const Params& params);
 /// The options that change results, as text (checkpoints refuse to resume under other ones).
 std::string fingerprint(const LearnerOptions& options);
+
+/// In one episode's labels, each run of idle steps takes the components other than `gripper`'s of
+/// the label of the first step after the run that is not idle; the gripper's stay (the grip it
+/// waits on). A run that ends the episode keeps its labels. Returns the labels changed.
+long relabel_idle(std::vector<Eigen::VectorXd>& labels, const std::vector<bool>& idle, const std::vector<int>& gripper);
 
 /// Runs the whole learning phase of a unit. Throws lwm::Error (or a torch error) on problems, and
 /// lets a throw from request.progress through, which tests use to stop a run as a kill would; the
