@@ -567,7 +567,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"relabel_idle", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -597,6 +597,9 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["demo_spread"] = "8";
   EXPECT_EQ(parse_options(lwm::Params(v)).demo_spread, 8);
+  EXPECT_FALSE(parse_options(lwm::Params(v)).relabel_idle);
+  v["relabel_idle"] = "true";
+  EXPECT_TRUE(parse_options(lwm::Params(v)).relabel_idle);
   v["bc_weight_decay"] = "-0.1";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["bc_weight_decay"] = "0.5";
