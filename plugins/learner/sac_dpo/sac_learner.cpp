@@ -791,9 +791,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
   }
-  if (o.relabel_idle) {
-    res.stats["relabelled_labels"] = static_cast<double>(st.relabelled);
-  }
+  if (o.relabel_idle) res.stats["relabelled_labels"] = static_cast<double>(st.relabelled);
   if (method == Method::Sac) {
     res.stats.erase("kl");
     res.stats.erase("reg_active");
