@@ -35,8 +35,9 @@
        shake out (docs/metaworld.md). -->
   <set key="task.finger_force" value="150" task="metaworld/push"/>
   <!-- Push's expert learns from relabelled waits: while the planner waits out run.gripper_steps
-       with the puck gripped and the hand still, its labels say "stay" eight times and then "go"
-       in the same state; with relabel_idle those steps take the arm's part of the first "go".
+       with the puck gripped and the hand still, its labels say "stay" for the rest of the wait
+       and then "go" in the same state; with relabel_idle those steps take the arm's part of the
+       first "go".
        Over seeds 0-11 lwm-dpo then fails from 4 starts of 1200 instead of 13, in shorter episodes
        (docs/learning.md, "Relabelling the wait at 150 N"). -->
   <set key="learner.relabel_idle" value="true" pipeline="lwm-dpo" task="metaworld/push"/>
