@@ -31,16 +31,14 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling),
-/// "dpo-noisy" (dpo with noise-injected oracle demonstrations) or "dpo-average" (dpo evaluating
-/// and exporting an average of the actor's weights).
+/// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
+/// "dpo-noisy" (dpo with noise-injected oracle demonstrations).
 LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
   if (variant == "dpo-noisy") o.noisy_demos = 3;
-  if (variant == "dpo-average") o.actor_average = 0.05;
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;
@@ -152,7 +150,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-average"),
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -569,7 +567,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"relabel_idle", "false"}, {"actor_average", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"relabel_idle", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -602,12 +600,6 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_FALSE(parse_options(lwm::Params(v)).relabel_idle);
   v["relabel_idle"] = "true";
   EXPECT_TRUE(parse_options(lwm::Params(v)).relabel_idle);
-  for (const char* bad : {"-0.01", "1.5"}) {
-    v["actor_average"] = bad;
-    EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << bad;
-  }
-  v["actor_average"] = "0.001";
-  EXPECT_EQ(parse_options(lwm::Params(v)).actor_average, 0.001);
   v["bc_weight_decay"] = "-0.1";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["bc_weight_decay"] = "0.5";

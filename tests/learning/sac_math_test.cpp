@@ -92,52 +92,6 @@ TEST(Polyak, MovesTargetTowardsSourceByTau) {
   EXPECT_THROW(polyak_update(*a, *c, 0.5), lwm::Error);
 }
 
-TEST(ActorAverage, FollowsTheTrainedActorByPolyakStepsAndGivesTheDeterministicActions) {
-  AgentConfig c;
-  c.obs_dim = 3;
-  c.act_dim = 2;
-  c.hidden = 16;
-  c.method = Method::Sac;
-  c.lr = 0.01;
-  c.seed = 4;
-  c.actor_average = 0.2;
-  Agent agent(c);
-  ASSERT_TRUE(agent.averaged);
-  auto flat = [](GaussianActor& a) {  // a copy (flatten_parameters would move the module's storage)
-    std::vector<torch::Tensor> parts;
-    for (const auto& p : a->parameters()) parts.push_back(p.detach().reshape({-1}));
-    return torch::cat(parts);
-  };
-  torch::Tensor expected = flat(agent.actor);
-  EXPECT_TRUE(torch::equal(flat(agent.averaged), expected)) << "the average starts at the actor";
-  ReplayBuffer buf(3, 2, 32);
-  for (int i = 0; i < 32; ++i)
-    buf.add(Eigen::VectorXd::Constant(3, 0.05 * i), Eigen::VectorXd::Constant(2, 0.3), 1.0 - 0.05 * i,
-            Eigen::VectorXd::Constant(3, 0.05 * i + 0.01), false);
-  for (int k = 0; k < 5; ++k) {
-    agent.update(buf.all(), nullptr, 0.0, false);
-    expected = 0.8 * expected + 0.2 * flat(agent.actor);
-    EXPECT_TRUE(torch::allclose(flat(agent.averaged), expected, 1e-5, 1e-6)) << "after update " << k;
-  }
-  EXPECT_FALSE(torch::allclose(flat(agent.averaged), flat(agent.actor), 1e-4, 1e-5)) << "it lags the actor";
-  // Deterministic actions are the average's tanh(μ); the trained actor's differ.
-  const Eigen::VectorXd obs = Eigen::VectorXd::Constant(3, 0.4);
-  const torch::Tensor x = to_tensor(obs).unsqueeze(0);
-  torch::NoGradGuard no_grad;
-  const torch::Tensor from_average = torch::tanh(agent.averaged->forward(x).first).squeeze(0);
-  const torch::Tensor from_actor = torch::tanh(agent.actor->forward(x).first).squeeze(0);
-  const Eigen::VectorXd a = agent.act(obs, true);
-  for (int i = 0; i < 2; ++i) EXPECT_FLOAT_EQ(static_cast<float>(a[i]), from_average[i].item<float>());
-  EXPECT_GT((from_average - from_actor).abs().max().item<double>(), 1e-5);
-  // Without the option there is no average, and the actor acts.
-  c.actor_average = 0.0;
-  Agent plain(c);
-  EXPECT_FALSE(plain.averaged);
-  const Eigen::VectorXd b = plain.act(obs, true);
-  const torch::Tensor own = torch::tanh(plain.actor->forward(x).first).squeeze(0);
-  for (int i = 0; i < 2; ++i) EXPECT_FLOAT_EQ(static_cast<float>(b[i]), own[i].item<float>());
-}
-
 TEST(FlatAdam, StepsExactlyAsTorchAdamAndKeepsTheModulesParametersLive) {
   auto gen = at::make_generator<at::CPUGeneratorImpl>(3);
   torch::nn::Sequential a = make_mlp(5, 2, 16, 2), b = make_mlp(5, 2, 16, 2);

@@ -363,20 +363,6 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   critic_opt_ = std::make_unique<FlatAdam>(critic->parameters(), c.lr);
   alpha_opt_ = std::make_unique<FlatAdam>(std::vector<torch::Tensor>{log_alpha}, c.lr);
   expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), c.lr);
-  if (c.actor_average > 0) {
-    averaged = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
-    for (auto& p : averaged->parameters()) p.set_requires_grad(false);
-    averaged_flat_ = flatten_parameters(averaged->parameters());
-    reset_average();
-  }
-}
-
-void Agent::reset_average() {
-  if (!averaged) return;
-  polyak_update(averaged_flat_, actor_opt_->flat(), 1.0);
-  torch::NoGradGuard no_grad;
-  averaged->obs_mean.copy_(actor->obs_mean);
-  averaged->obs_scale.copy_(actor->obs_scale);
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
@@ -434,7 +420,6 @@ void Agent::set_obs_normaliser(const torch::Tensor& obs, double std_floor) {
   const torch::Tensor scale = 1.0 / obs.std(0, /*unbiased=*/false).clamp_min(std_floor);
   for (auto* m : {&actor->obs_mean, &expert->obs_mean, &critic->obs_mean, &critic_target->obs_mean}) m->copy_(mean);
   for (auto* s : {&actor->obs_scale, &expert->obs_scale, &critic->obs_scale, &critic_target->obs_scale}) s->copy_(scale);
-  reset_average();
 }
 
 void Agent::actor_from_expert() {
@@ -442,7 +427,6 @@ void Agent::actor_from_expert() {
   const auto src = expert->parameters();
   const auto dst = actor->parameters();
   for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
-  reset_average();
 }
 
 torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
@@ -529,7 +513,6 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   actor_opt_->zero_grad();
   loss.backward();
   actor_opt_->step();
-  if (averaged) polyak_update(averaged_flat_, actor_opt_->flat(), config_.actor_average);
   for (auto& p : critic->parameters()) p.set_requires_grad(true);
 
   torch::Tensor a_loss;
@@ -567,7 +550,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 
 Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
   torch::NoGradGuard no_grad;
-  auto [mu, log_std] = (deterministic ? evaluated() : actor)->forward(to_tensor(obs).unsqueeze(0));
+  auto [mu, log_std] = actor->forward(to_tensor(obs).unsqueeze(0));
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
   a = a.squeeze(0).contiguous();
@@ -592,7 +575,6 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
   module("expert", *expert);
   module("critic", *critic);
   module("critic_target", *critic_target);
-  if (averaged) module("averaged", *averaged);
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
@@ -619,11 +601,6 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   for (auto& p : critic_target->parameters()) p.set_requires_grad(false);
   // Module::load gave every parameter a new storage: gather them into flat buffers again.
   critic_target_flat_ = flatten_parameters(critic_target->parameters());
-  if (averaged) {
-    module("averaged", *averaged);
-    for (auto& p : averaged->parameters()) p.set_requires_grad(false);
-    averaged_flat_ = flatten_parameters(averaged->parameters());
-  }
   for (FlatAdam* o : {actor_opt_.get(), critic_opt_.get(), expert_opt_.get()}) o->flatten();
   optimizer("actor_opt", *actor_opt_);
   optimizer("critic_opt", *critic_opt_);

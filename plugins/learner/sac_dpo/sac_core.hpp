@@ -183,9 +183,6 @@ struct AgentConfig {
   /// The TD target includes the entropy bonus −α log π(a'|s') (soft values, standard SAC). Without
   /// it the critic learns the plain Q of the policy, on the reward's scale whatever α is.
   bool backup_entropy = true;
-  /// > 0: the agent also keeps a Polyak average of the actor's weights, moved by this fraction
-  /// towards the actor after every actor step; deterministic actions (evaluation) come from it.
-  double actor_average = 0.0;
   Method method = Method::Dpo;
   std::uint64_t seed = 0;
 };
@@ -227,11 +224,8 @@ class Agent {
   /// `demos` is a batch from D_p (used by method bc).
   UpdateStats update(const Batch& batch, const Batch* demos, double reg_weight, bool gated);
 
-  /// Normalised action for one observation: tanh(μ) of the evaluated actor when deterministic,
-  /// else a sample of the trained actor.
+  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample.
   Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
-  /// The actor that is evaluated and exported: the average with actor_average, else the actor.
-  GaussianActor evaluated() const { return averaged ? averaged : actor; }
   double alpha() const;
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
   double expert_entropy(const torch::Tensor& obs, int samples);
@@ -241,7 +235,6 @@ class Agent {
   void load(torch::serialize::InputArchive& archive);
 
   GaussianActor actor{nullptr}, expert{nullptr};
-  GaussianActor averaged{nullptr};  ///< with actor_average only
   TwinCritic critic{nullptr}, critic_target{nullptr};
   torch::Tensor log_alpha;
   at::Generator gen;
@@ -255,9 +248,7 @@ class Agent {
                             const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active);
   AgentConfig config_;
   std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
-  torch::Tensor critic_target_flat_, averaged_flat_;
-  /// The average restarts from the actor's weights (after actor_from_expert or a load).
-  void reset_average();
+  torch::Tensor critic_target_flat_;
 };
 
 /// Converts Eigen observations/actions to a float32 row tensor.

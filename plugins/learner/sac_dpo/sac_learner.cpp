@@ -476,7 +476,6 @@ LearnerOptions parse_options(const Params& p) {
   o.demo_lag = static_cast<int>(p.integer("demo_lag"));
   o.demo_spread = static_cast<int>(p.integer("demo_spread"));
   o.relabel_idle = p.flag("relabel_idle");
-  o.actor_average = p.num("actor_average");
   o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
   o.normalise_obs = p.flag("normalise_obs");
   o.obs_std_floor = p.num("obs_std_floor");
@@ -524,7 +523,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
   need(o.buffer_size >= 1, "buffer_size must be at least 1");
   need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
-  need(o.actor_average >= 0 && o.actor_average <= 1, "actor_average must be in [0, 1] (0: off)");
   need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_lag >= 0,
        "noisy_demos, noisy_demo_budget, demo_noise and demo_lag must be >= 0");
   need(o.demo_spread >= 1, "demo_spread must be at least 1");
@@ -545,7 +543,6 @@ std::string fingerprint(const LearnerOptions& o) {
     << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
     << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
     << " demo_spread=" << o.demo_spread << " relabel_idle=" << o.relabel_idle
-    << " actor_average=" << number(o.actor_average)
     << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
     << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
     << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
@@ -596,7 +593,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   ac.expert_log_std_min = o.expert_log_std_min;
   ac.gaussian_entropy = o.entropy == "gaussian";
   ac.backup_entropy = o.backup_entropy;
-  ac.actor_average = o.actor_average;
   ac.method = method;
   ac.seed = seed;
   Agent agent(ac);
@@ -762,7 +758,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (checkpoints) {
     if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     res.policy_file = req.checkpoint_dir / kPolicyFile;
-    export_actor(*agent.evaluated(), ac, env.low, env.high, res.policy_file);
+    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file);
   }
   res.traces = trace_policy(agent, env, req.oracle.get(), seed, o.trace_episodes);
   res.ok = true;

@@ -65,9 +65,6 @@ struct LearnerOptions {
   /// (relabel_idle below), so that a still state is not labelled "stay" and "go" at once. The
   /// critic's data and the bc method's loss keep the executed actions.
   bool relabel_idle = false;
-  /// > 0: evaluations, traces and the exported policy use a Polyak average of the actor's
-  /// weights, moved by this fraction towards the trained actor after each of its updates.
-  double actor_average = 0.0;
   /// After training: the trained policy's episodes from this many evaluation starts, each next to
   /// the planner's from the same start, with their end-effector paths (LearnResult::traces).
   int trace_episodes = 1;
