@@ -44,8 +44,8 @@
   <!-- Push's pads resist turning about their contact normal (torsional friction 0.005 m,
        MuJoCo's default coefficient), for every pipeline: with point contacts the gripped puck
        hinges about the claws' axis when a drag pulls it sideways, and most of lwm-dpo's failures
-       were such drags. Over seeds 0-11 no drag loses the puck then; seed 8's policy instead never
-       closes on 6 starts of 100 (6 failures in 1200 against 4; the planner keeps 100 %;
+       were such drags. Over seeds 0-11 no drag loses the puck then; seed 8's policy instead fails
+       at the grasp on 6 starts of 100 (6 failures in 1200 against 4; the planner keeps 100 %;
        docs/learning.md, "How the puck turns in the pads"). -->
   <set key="task.torsional_friction" value="0.005" task="metaworld/push"/>
   <limits unit_timeout_s="7200"/>
