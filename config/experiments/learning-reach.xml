@@ -9,10 +9,11 @@
   <task name="metaworld/reach"/>
   <pipeline name="lwm"/>
   <pipeline name="lwm-dpo"/>
+  <pipeline name="lwm-dpo-plus"/>
   <pipeline name="sac"/>
   <seeds first="0" count="3"/>
   <set key="run.episodes" value="20"/>
-  <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo sac"/>
+  <set key="learner.final_eval_episodes" value="100" pipeline="lwm-dpo lwm-dpo-plus sac"/>
   <set key="run.episodes" value="100" pipeline="lwm"/>
   <limits unit_timeout_s="7200"/>
 </experiment>

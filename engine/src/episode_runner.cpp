@@ -79,24 +79,6 @@ bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunC
   return (at_hand(task, target, run) && settled) || steps_on >= run.substate_steps;
 }
 
-/// A closure change that no step makes: before an episode's first step the claws count as moving.
-constexpr double kNotStill = 1.0;
-
-/// Whether the next step, the `steps_on`+1-th on sub-state subs[i], only waits (Transition::idle):
-/// the plan holds the hand where it was asked to be before (subs[i] repeats the previous
-/// sub-state's position, or the runner has been on it for a step), and either the gripper is at
-/// the closure asked (a repeated sub-state) or it has stopped short of it (`closure_change`, over
-/// the last step, below 0.005 with the same closure asked), so that only run.gripper_steps holds the
-/// runner there. Where the hand is does not matter: with noise on the actions it is rarely exactly
-/// at the sub-state, and the planner's label is then a small correction, still a "stay".
-bool idles(const Task& task, const Trajectory& subs, std::size_t i, int steps_on, double closure_change) {
-  const Waypoint& w = subs[i];
-  const bool same_place = i > 0 && (subs[i - 1].ee - w.ee).norm() <= 1e-9;
-  if (at_grip(task, w)) return same_place;
-  const bool same_ask = steps_on > 0 || (same_place && subs[i - 1].gripper == w.gripper);
-  return same_ask && std::abs(closure_change) < 0.005;
-}
-
 class RunnerOracle final : public PlannerOracle {
  public:
   RunnerOracle(Task& task, Stages stages, RunConfig run, std::shared_ptr<TrajectoryFn> fn)
@@ -106,8 +88,6 @@ class RunnerOracle final : public PlannerOracle {
     subs_.clear();
     i_ = 0;
     steps_on_ = 0;
-    closure_ = task_.state().gripper;
-    closure_change_ = kNotStill;
     try {
       CallResult call = fn_->call(task_.state());
       if (call.ok) subs_ = stages_.upsample->upsample(call.waypoints);
@@ -126,15 +106,12 @@ class RunnerOracle final : public PlannerOracle {
   }
   void stepped() override {
     if (subs_.empty()) return;
-    closure_change_ = task_.state().gripper - closure_;
-    closure_ = task_.state().gripper;
     ++steps_on_;
     if (i_ + 1 < subs_.size() && moves_on(task_, subs_[i_], steps_on_, run_)) {
       ++i_;
       steps_on_ = 0;
     }
   }
-  bool idle() const override { return !subs_.empty() && idles(task_, subs_, i_, steps_on_, closure_change_); }
   std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
  private:
@@ -145,7 +122,6 @@ class RunnerOracle final : public PlannerOracle {
   Trajectory subs_;
   std::size_t i_ = 0;
   int steps_on_ = 0;
-  double closure_ = 0.0, closure_change_ = kNotStill;
 };
 
 }  // namespace
@@ -268,19 +244,16 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     const int horizon = task_.spec().horizon;
     std::size_t i = 0;
     int steps_on = 0;
-    double closure_change = kNotStill;
     rec.status = "failure";
     for (int t = 0; t < horizon; ++t) {
       const Waypoint& target = subs[i];
       const ActionModel& model = task_.action_model();
-      const bool idle = transitions != nullptr && idles(task_, subs, i, steps_on, closure_change);
       Action a = stages_.action->plan(model, s, target);
       StepResult r = task_.step(a);
       if (transitions != nullptr)
         transitions->push_back({obs, a, r.obs, r.reward,
                                 r.terminated || r.physics_fault || (r.success && run_.terminate_on_success),
-                                r.truncated || t + 1 == horizon, r.success, idle});
-      closure_change = task_.state().gripper - s.gripper;
+                                r.truncated || t + 1 == horizon, r.success});
       obs = r.obs;
       ++rec.length;
       rec.ret += r.reward;

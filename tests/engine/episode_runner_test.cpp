@@ -182,40 +182,6 @@ TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps)
   EXPECT_EQ(length(1.0, 3), reached + 10 * 2);
 }
 
-TEST(EpisodeRunner, StepsThatOnlyWaitAreMarkedIdleAndTheOracleAgrees) {
-  Fixture f;
-  f.cs->fn->hold_gripper = 1.0;  // a closure the point task's gripper (always 0) never reaches
-  f.run.gripper_steps = 5;
-  auto r = f.runner();
-  ASSERT_TRUE(r.prepare().ok);
-  lwm::EpisodeTransitions recorded;
-  ASSERT_TRUE(r.run_episode(0, &recorded).success);
-  // Ten held sub-states of five steps each, then the sub-state of the start at closure 0, then the
-  // way to the goal. Idle: the first held sub-state's steps after the first (the gripper is seen
-  // to have stopped), the nine that repeat its position, and the start again (at its closure).
-  std::vector<bool> idle;
-  for (const auto& t : recorded) idle.push_back(t.idle);
-  ASSERT_GT(idle.size(), 61u) << "ten moving sub-states after the hold";
-  for (std::size_t k = 0; k < idle.size(); ++k) EXPECT_EQ(idle[k], k >= 1 && k <= 50) << "step " << k;
-
-  auto oracle = r.oracle();
-  f.task.reset(lwm::episode_seed(f.run.seed, 0));
-  ASSERT_TRUE(oracle->begin_episode());
-  for (std::size_t k = 0; k < recorded.size(); ++k) {
-    EXPECT_EQ(oracle->idle(), idle[k]) << "step " << k;
-    f.task.step(*oracle->action());
-    oracle->stepped();
-  }
-
-  // Without the hold nothing waits.
-  Fixture g;
-  auto plain = g.runner();
-  ASSERT_TRUE(plain.prepare().ok);
-  lwm::EpisodeTransitions moving;
-  ASSERT_TRUE(plain.run_episode(0, &moving).success);
-  for (const auto& t : moving) EXPECT_FALSE(t.idle);
-}
-
 TEST(EpisodeRunner, ProgramFailureAndStageThrowAreRecordedAndTheRunGoesOn) {
   Fixture f;
   f.cs->fn->fail_on = {1};

@@ -1,6 +1,7 @@
 // The learning loop of learner/sac_dpo on a tiny point task: a run stopped after a checkpoint and
 // resumed ends exactly as an unbroken run; the exported actor round-trips through
 // torch::pickle_load; evaluations land where the budget says; bad configurations are refused.
+#include "noisy_demos.hpp"
 #include "point_task.hpp"
 #include "sac_core.hpp"
 #include "sac_learner.hpp"
@@ -428,21 +429,139 @@ TEST(Learner, DemoSpreadStartsNoisyEpisodesFarFromTheStartsAlreadyDemonstrated) 
   EXPECT_GT(spread_mean, 1.2 * plain_mean);
 }
 
-TEST(Learner, RelabelIdleGivesWaitingStepsTheArmOfTheNextStepThatActs) {
-  // Channels 0-2 move the arm, channel 3 is the gripper. Steps 1-2 wait for the grip, step 3 drags,
-  // steps 4-5 wait at the end of the episode (nothing acts after them).
-  auto label = [](double x, double y, double z, double g) { return Eigen::Vector4d(x, y, z, g).eval(); };
-  std::vector<Eigen::VectorXd> labels = {label(0.5, 0, -1, -1), label(0, 0, 0, 1),   label(0.01, 0, 0, 1),
-                                         label(0.3, 0.8, 0, 0.2), label(0, 0, 0, 0.2), label(0, 0, 0, 0.2)};
-  const std::vector<bool> idle = {false, true, true, false, true, true};
-  const std::vector<Eigen::VectorXd> before = labels;
-  EXPECT_EQ(lwm::sac::relabel_idle(labels, idle, {3}), 2);
-  EXPECT_EQ(labels[0], before[0]);
-  EXPECT_EQ(labels[1], label(0.3, 0.8, 0, 1)) << "the drag's arm, the wait's gripper";
-  EXPECT_EQ(labels[2], label(0.3, 0.8, 0, 1));
-  for (int k = 3; k < 6; ++k) EXPECT_EQ(labels[k], before[k]) << "step " << k;
-  std::vector<bool> short_idle = {true};
-  EXPECT_THROW(lwm::sac::relabel_idle(labels, short_idle, {3}), lwm::Error);
+TEST(Learner, AdaptedNoiseHalvesAfterAFailureAndRecoversAfterSuccesses) {
+  EXPECT_DOUBLE_EQ(lwm::sac::adapted_noise(0.1, 0.1, false), 0.05);
+  EXPECT_DOUBLE_EQ(lwm::sac::adapted_noise(0.05, 0.1, true), 0.1);
+  EXPECT_DOUBLE_EQ(lwm::sac::adapted_noise(0.1, 0.1, true), 0.1) << "never above the configured std";
+  double s = 0.1;
+  for (int k = 0; k < 10; ++k) s = lwm::sac::adapted_noise(s, 0.1, false);
+  EXPECT_DOUBLE_EQ(s, 0.0125) << "never below an eighth of it";
+  EXPECT_EQ(lwm::sac::tighter_cap(0, 0), 0);
+  EXPECT_EQ(lwm::sac::tighter_cap(0, 7), 7);
+  EXPECT_EQ(lwm::sac::tighter_cap(9, 0), 9);
+  EXPECT_EQ(lwm::sac::tighter_cap(9, 7), 7);
+}
+
+TEST(Learner, NoisyDemonstrationsNeverStarveTheRlPhase) {
+  // Overwhelming noise: every noisy episode fails and would run to the horizon (30 steps).
+  auto run = [](double share, double cut, bool adapt) {
+    LearnerOptions o = small("dpo-noisy");
+    o.noisy_demos = 0;  // as many as the caps allow
+    o.noisy_demo_share = share;
+    o.noisy_demo_cut = cut;
+    o.demo_noise = 20.0;
+    o.demo_noise_adapt = adapt;
+    o.checkpoint_every = 0;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("starve"));
+    long longest = 0;
+    for (const auto& e : r.demonstrations) longest = std::max<long>(longest, static_cast<long>(e.size()));
+    r.oracle = std::make_shared<lwm::test::PointOracle>(task);
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    fs::remove_all(r.checkpoint_dir);
+    return std::make_tuple(res, r.budget - r.used, longest);
+  };
+  const auto [capped, budget, longest] = run(0.25, 0, false);
+  const double steps = capped.stats.at("noisy_demo_steps"), episodes = capped.stats.at("noisy_episodes");
+  EXPECT_EQ(capped.stats.at("noisy_failed"), episodes);
+  // No episode starts once a quarter of the budget is used; the last one runs to its end.
+  EXPECT_GE(steps, 0.25 * budget);
+  EXPECT_LT(steps, 0.25 * budget + 30);
+  EXPECT_GT(capped.updates, 0) << "the RL phase keeps three quarters of the budget";
+
+  // Cut at 1.5 times the longest demonstration: no noisy episode is longer.
+  const auto [cut, budget2, longest2] = run(0.25, 1.5, false);
+  const long cut_length = std::lround(1.5 * longest2);
+  ASSERT_LT(cut_length, 30);
+  EXPECT_LE(cut.stats.at("noisy_demo_steps"), cut.stats.at("noisy_episodes") * cut_length);
+  EXPECT_GT(cut.stats.at("noisy_episodes"), episodes) << "shorter failures, more episodes in the same share";
+
+  // Adapting the noise: failures halve it, and with less noise some episodes succeed, whose
+  // labels the expert gets.
+  const auto [adapted, b3, l3] = run(0.25, 1.5, true);
+  const double final_std = adapted.stats.at("noisy_final_std");
+  EXPECT_TRUE(final_std == 2.5 || final_std == 5.0 || final_std == 10.0) << final_std;
+  EXPECT_LT(adapted.stats.at("noisy_failed"), adapted.stats.at("noisy_episodes"));
+  EXPECT_GT(adapted.stats.at("noisy_labels"), 0.0);
+}
+
+/// A task whose observation never changes: a 1-D action, and success once 8 steps in a row have
+/// reversed the action before them (a·a_prev < −0.25). Its expert alternates ±0.8, which no
+/// policy of the observation alone can copy.
+class Alternate final : public lwm::Task, public lwm::ActionModel {
+ public:
+  Alternate() {
+    spec_.family = "test";
+    spec_.name = "alternate";
+    spec_.horizon = 20;
+    spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
+    spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
+  }
+  const lwm::TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t) override {
+    t_ = 0, run_ = 0, prev_ = 0;
+    return Eigen::VectorXd::Ones(1);
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    run_ = a[0] * prev_ < -0.25 ? run_ + 1 : 0;
+    prev_ = a[0];
+    ++t_;
+    lwm::StepResult r;
+    r.obs = Eigen::VectorXd::Ones(1);
+    r.success = run_ >= 8;
+    r.reward = r.success ? 1.0 : 0.0;
+    r.truncated = t_ >= spec_.horizon;
+    return r;
+  }
+  lwm::State state() const override { return {}; }
+  const lwm::ActionModel& action_model() const override { return *this; }
+  int dim() const override { return 1; }
+  lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
+  Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 1); }
+  void set_gripper(lwm::Action&, double) const override {}
+  std::vector<lwm::EpisodeTransitions> demonstrations(int episodes) {
+    std::vector<lwm::EpisodeTransitions> out(episodes);
+    for (auto& ep : out) {
+      Eigen::VectorXd o = reset(0);
+      for (int t = 0;; ++t) {
+        const lwm::Action a = Eigen::VectorXd::Constant(1, t % 2 == 0 ? 0.8 : -0.8);
+        const lwm::StepResult r = step(a);
+        ep.push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
+        o = r.obs;
+        if (r.success || r.truncated) break;
+      }
+    }
+    return out;
+  }
+
+ private:
+  lwm::TaskSpec spec_;
+  int t_ = 0, run_ = 0;
+  double prev_ = 0;
+};
+
+TEST(Learner, ThePreviousActionAsInputLetsBcCopyAnExpertThatActsOnIt) {
+  auto bc_success = [](bool prev_action_input) {
+    LearnerOptions o = small("dpo");
+    o.prev_action_input = prev_action_input;
+    o.actor_from_expert = true;  // the evaluated policy is the expert
+    o.bc_epochs = 300;
+    o.final_eval_episodes = 3;
+    Alternate task;
+    lwm::LearnRequest r = request(task, task.demonstrations(4), fresh_dir("prev-action"));
+    r.budget = r.used;  // BC and one evaluation, no SAC steps
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    EXPECT_EQ(res.updates, 0);
+    if (prev_action_input) {
+      EXPECT_EQ(import_actor(res.policy_file)->obs_mean.size(0), 2) << "the observation and the previous action";
+    }
+    fs::remove_all(r.checkpoint_dir);
+    return res.curve.back().success_rate;
+  };
+  EXPECT_EQ(bc_success(false), 0.0);
+  EXPECT_EQ(bc_success(true), 1.0);
 }
 
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
@@ -567,7 +686,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"relabel_idle", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {
@@ -597,13 +716,28 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["demo_spread"] = "8";
   EXPECT_EQ(parse_options(lwm::Params(v)).demo_spread, 8);
-  EXPECT_FALSE(parse_options(lwm::Params(v)).relabel_idle);
-  v["relabel_idle"] = "true";
-  EXPECT_TRUE(parse_options(lwm::Params(v)).relabel_idle);
+  v["demo_ratio"] = "1";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "a batch needs a share of the replay buffer";
+  v["demo_ratio"] = "0.5";
+  EXPECT_EQ(parse_options(lwm::Params(v)).demo_ratio, 0.5);
+  v["noisy_demo_share"] = "1.5";
+  try {
+    parse_options(lwm::Params(v));
+    FAIL();
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("noisy_demo_share = 1.5 is outside [0, 1]"), std::string::npos) << e.what();
+  }
+  v["noisy_demo_share"] = "0.3";
+  v["ibrl"] = "true";
+  EXPECT_TRUE(parse_options(lwm::Params(v)).ibrl);
   v["bc_weight_decay"] = "-0.1";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error);
   v["bc_weight_decay"] = "0.5";
   EXPECT_EQ(parse_options(lwm::Params(v)).bc_weight_decay, 0.5);
   v["method"] = "sac";
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "expert-batch needs the expert of dpo";
+  v["target_entropy"] = "auto";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "ibrl needs the expert of dpo or bc";
+  v["ibrl"] = "false";
+  EXPECT_EQ(parse_options(lwm::Params(v)).method, "sac");
 }

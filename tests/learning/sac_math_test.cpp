@@ -390,3 +390,63 @@ TEST(BehaviourCloning, WeightDecayShrinksTheExpert) {
   EXPECT_LT(norm_after(50.0), 0.9 * plain);
   EXPECT_LT(norm_after(1.0 / 1e-3), 1e-6);
 }
+
+TEST(Ibrl, SelectsRowByRowWhicheverProposalHasTheHigherValue) {
+  const torch::Tensor a = torch::tensor({{0.1f, 0.2f}, {0.3f, 0.4f}, {0.5f, 0.6f}});
+  const torch::Tensor b = torch::tensor({{-0.1f, -0.2f}, {-0.3f, -0.4f}, {-0.5f, -0.6f}});
+  const torch::Tensor chosen = select_higher(a, torch::tensor({1.0f, 0.0f, 2.0f}), b, torch::tensor({0.5f, 3.0f, 2.0f}));
+  EXPECT_TRUE(torch::equal(chosen[0], a[0]));
+  EXPECT_TRUE(torch::equal(chosen[1], b[1]));
+  EXPECT_TRUE(torch::equal(chosen[2], a[2])) << "a tie keeps the first proposal";
+}
+
+TEST(Ibrl, BootstrapsFromTheHigherOfTheActorsAndTheExpertsValueAndActsTheSameWay) {
+  AgentConfig c = small_config(Method::Dpo, 5);
+  c.backup_entropy = false;
+  Agent plain(c);
+  c.ibrl = true;
+  Agent ibrl(c);  // the same seed: the same initial networks
+  ReplayBuffer buf(3, 2, 64);
+  for (int i = 0; i < 64; ++i)
+    buf.add(Eigen::VectorXd::Constant(3, 0.02 * i), Eigen::VectorXd::Zero(2), 0.5, Eigen::VectorXd::Constant(3, -0.03 * i),
+            false);
+  const Batch b = buf.all();
+  const torch::Tensor y_plain = plain.td_targets(b), y_ibrl = ibrl.td_targets(b);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor v_expert = ibrl.critic_target->min_q(b.next_obs, torch::tanh(ibrl.expert->forward(b.next_obs).first));
+  const torch::Tensor y_expert = 0.5 + c.gamma * v_expert;
+  // Each IBRL target is the larger of the actor's (the plain agent drew the same sample) and the expert's.
+  EXPECT_TRUE(torch::allclose(y_ibrl, torch::max(y_plain, y_expert), 1e-6, 1e-6));
+  EXPECT_TRUE((y_ibrl >= y_plain - 1e-6).all().item<bool>());
+  EXPECT_GT((y_ibrl > y_plain + 1e-6).sum().item<long>(), 0) << "the expert wins somewhere at random weights";
+
+  // Acting: the deterministic action is whichever of tanh(μ) and tanh(μ_E) the critic values higher.
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::VectorXd obs = Eigen::VectorXd::Constant(3, 0.2 * i - 0.7);
+    const torch::Tensor x = to_tensor(obs).unsqueeze(0);
+    const torch::Tensor a_actor = torch::tanh(ibrl.actor->forward(x).first), a_expert = torch::tanh(ibrl.expert->forward(x).first);
+    const bool expert_wins = ibrl.critic->min_q(x, a_expert).item<float>() > ibrl.critic->min_q(x, a_actor).item<float>();
+    const torch::Tensor want = (expert_wins ? a_expert : a_actor).squeeze(0);
+    const Eigen::VectorXd got = ibrl.act(obs, true);
+    for (int k = 0; k < 2; ++k) EXPECT_FLOAT_EQ(static_cast<float>(got[k]), want[k].item<float>()) << i;
+  }
+}
+
+TEST(CriticNorm, HiddenLayersAreNormalisedPerSample) {
+  torch::nn::Sequential net = make_mlp(5, 1, 32, 2, true);
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(3);
+  init_mlp(net, gen);
+  int norms = 0;
+  for (const auto& m : net->children()) norms += m->as<torch::nn::LayerNorm>() != nullptr ? 1 : 0;
+  EXPECT_EQ(norms, 2);
+  // The first hidden layer's output, before its ReLU, has mean 0 and variance 1 in every row,
+  // whatever the input's scale: a critic's hidden features cannot grow with the inputs.
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = 1000.0 * torch::randn({4, 5}, gen);
+  torch::Tensor h = net->ptr(0)->as<torch::nn::Linear>()->forward(x);
+  h = net->ptr(1)->as<torch::nn::LayerNorm>()->forward(h);
+  EXPECT_TRUE(torch::allclose(h.mean(-1), torch::zeros({4}), 1e-4, 1e-4));
+  EXPECT_TRUE(torch::allclose(h.var(-1, false), torch::ones({4}), 1e-3, 1e-3));
+  TwinCritic critic(3, 2, 16, 2, true);
+  EXPECT_EQ(critic->q1->size(), 7u) << "Linear, LayerNorm, ReLU twice, then the output Linear";
+}

@@ -98,9 +98,6 @@ struct Transition {
   bool terminated = false;  ///< the task itself ended: no bootstrapping from next_obs
   bool truncated = false;   ///< the horizon cut the episode: bootstrap through it
   bool success = false;     ///< the task's success rule held after this step
-  /// The planner only waited on this step (PlannerOracle::idle): its label says "stay" in a
-  /// state where the planner, a few steps later, says "go".
-  bool idle = false;
 };
 using EpisodeTransitions = std::vector<Transition>;
 
@@ -124,11 +121,6 @@ class PlannerOracle {
   virtual std::optional<Action> action() = 0;
   /// After every task step: moves on to the next sub-state by the episode runner's rule.
   virtual void stepped() = 0;
-  /// Whether the step action() asks for now only waits: the plan holds the hand where it was, and
-  /// the gripper is at its closure or stopped short of it, so that only a step count
-  /// (run.gripper_steps) or a repeated sub-state keeps the planner there. False where the oracle
-  /// cannot tell.
-  virtual bool idle() const { return false; }
   /// The end-effector positions of this episode's sub-states (empty without a plan).
   virtual std::vector<Vec3> planned() const = 0;
 };

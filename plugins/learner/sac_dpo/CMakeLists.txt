@@ -1,5 +1,5 @@
 # learner/sac_dpo needs libtorch (Debian: libtorch-dev). Without it the plugin is skipped and the
-# rest of the build is unaffected. The torch code is one static library (two translation units)
+# rest of the build is unaffected. The torch code is one static library
 # shared by the plugin, its tests (tests/learning) and the update benchmark (tools/bench).
 find_package(Torch QUIET PATHS /usr/lib/x86_64-linux-gnu/cmake/Torch)
 if(NOT Torch_FOUND)
@@ -13,7 +13,7 @@ foreach(t ${torch_imported})
   set_target_properties(${t} PROPERTIES IMPORTED_GLOBAL TRUE)
 endforeach()
 
-add_library(lwm_sac_core STATIC sac_core.cpp sac_learner.cpp)
+add_library(lwm_sac_core STATIC sac_core.cpp sac_learner.cpp sac_options.cpp noisy_demos.cpp)
 target_include_directories(lwm_sac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwm_sac_core PUBLIC lwm_engine ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 set_target_properties(lwm_sac_core PROPERTIES

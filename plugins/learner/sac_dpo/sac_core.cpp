@@ -165,11 +165,12 @@ bool bootstraps(const Transition& t, bool success_is_terminal) {
 
 // ---- networks ----
 
-torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers) {
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers, bool layer_norm) {
   torch::nn::Sequential net;
   int width = in;
   for (int l = 0; l < layers; ++l) {
     net->push_back(torch::nn::Linear(width, hidden));
+    if (layer_norm) net->push_back(torch::nn::LayerNorm(torch::nn::LayerNormOptions({hidden})));
     net->push_back(torch::nn::ReLU(torch::nn::ReLUOptions().inplace(true)));
     width = hidden;
   }
@@ -204,9 +205,9 @@ std::pair<torch::Tensor, torch::Tensor> GaussianActorImpl::forward(const torch::
   return {mu, log_std};
 }
 
-TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers) {
-  q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers));
-  q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers));
+TwinCriticImpl::TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers, bool layer_norm) {
+  q1 = register_module("q1", make_mlp(obs_dim + act_dim, 1, hidden, layers, layer_norm));
+  q2 = register_module("q2", make_mlp(obs_dim + act_dim, 1, hidden, layers, layer_norm));
   obs_mean = register_buffer("obs_mean", torch::zeros({obs_dim}));
   obs_scale = register_buffer("obs_scale", torch::ones({obs_dim}));
 }
@@ -229,6 +230,11 @@ PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::G
   s.action = torch::tanh(s.u);
   s.log_prob = squashed_log_prob(s.u, s.mu, s.log_std);
   return s;
+}
+
+torch::Tensor select_higher(const torch::Tensor& a, const torch::Tensor& q_a, const torch::Tensor& b,
+                            const torch::Tensor& q_b) {
+  return torch::where((q_b > q_a).unsqueeze(-1), b, a);
 }
 
 torch::Tensor to_tensor(const Eigen::VectorXd& v) {
@@ -349,8 +355,8 @@ std::string method_name(Method m) {
 Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl>(c.seed)), config_(c) {
   actor = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
   expert = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
-  critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
-  critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers);
+  critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_norm);
+  critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_norm);
   init_mlp(actor->net, gen);
   init_mlp(expert->net, gen);
   init_mlp(critic->q1, gen);
@@ -438,6 +444,11 @@ torch::Tensor Agent::td_targets(const Batch& b) {
   const PolicySample next = sample_policy(actor, b.next_obs, gen);
   torch::Tensor v = critic_target->min_q(b.next_obs, next.action);
   if (config_.backup_entropy) v = v - log_alpha.exp() * entropy_log_prob(next);
+  if (config_.ibrl) {
+    // IBRL: bootstrap from whichever proposal the target critic values higher.
+    const torch::Tensor v_expert = critic_target->min_q(b.next_obs, torch::tanh(expert->forward(b.next_obs).first));
+    v = torch::max(v, v_expert);
+  }
   return td_target(b.reward, b.no_bootstrap, v, config_.gamma);
 }
 
@@ -550,9 +561,14 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 
 Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
   torch::NoGradGuard no_grad;
-  auto [mu, log_std] = actor->forward(to_tensor(obs).unsqueeze(0));
+  const torch::Tensor x = to_tensor(obs).unsqueeze(0);
+  auto [mu, log_std] = actor->forward(x);
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
+  if (config_.ibrl) {
+    const torch::Tensor a_expert = torch::tanh(expert->forward(x).first);
+    a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));
+  }
   a = a.squeeze(0).contiguous();
   Eigen::VectorXd out(a.size(0));
   const float* p = a.data_ptr<float>();
@@ -619,7 +635,7 @@ void Agent::load(torch::serialize::InputArchive& ar) {
 // ---- export ----
 
 void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
-                  const Eigen::VectorXd& high, const std::filesystem::path& file) {
+                  const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent) {
   c10::Dict<std::string, torch::Tensor> state;
   for (const auto& p : actor.named_parameters()) state.insert(p.key(), p.value().detach().clone());
   c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
@@ -635,6 +651,19 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("state_dict", state);
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
+  d.insert("prev_action_input", c.prev_action_input);
+  if (ibrl_agent != nullptr) {
+    const auto dict = [](torch::nn::Module& m) {
+      c10::Dict<std::string, torch::Tensor> out;
+      for (const auto& p : m.named_parameters()) out.insert(p.key(), p.value().detach().clone());
+      return out;
+    };
+    d.insert("select", std::string("ibrl"));
+    d.insert("expert_state_dict", dict(*ibrl_agent->expert));
+    d.insert("expert_log_std_min", ibrl_agent->expert->log_std_min);
+    d.insert("critic_state_dict", dict(*ibrl_agent->critic));
+    d.insert("critic_layer_norm", ibrl_agent->config().critic_norm);
+  }
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   std::filesystem::path tmp = file;

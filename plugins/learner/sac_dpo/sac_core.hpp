@@ -87,8 +87,9 @@ bool bootstraps(const Transition& t, bool success_is_terminal);
 
 // ---- networks ----
 
-/// An MLP in → hidden (× layers, ReLU) → out, registered as a Sequential.
-torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers);
+/// An MLP in → hidden (× layers, ReLU) → out, registered as a Sequential; with `layer_norm` each
+/// hidden Linear is followed by a LayerNorm (with its affine scale and shift) before the ReLU.
+torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers, bool layer_norm = false);
 /// Re-initialises every Linear of `net` from `gen` (PyTorch's default uniform ±1/√fan_in for
 /// weights and biases), so initial weights depend on the run seed only.
 void init_mlp(torch::nn::Sequential& net, at::Generator& gen);
@@ -104,9 +105,10 @@ struct GaussianActorImpl : torch::nn::Module {
 };
 TORCH_MODULE(GaussianActor);
 
-/// Two independent Q networks on concat(obs, action).
+/// Two independent Q networks on concat(obs, action), with LayerNorm hidden layers when
+/// `layer_norm`.
 struct TwinCriticImpl : torch::nn::Module {
-  TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers);
+  TwinCriticImpl(int obs_dim, int act_dim, int hidden, int layers, bool layer_norm = false);
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs, const torch::Tensor& act);
   torch::Tensor min_q(const torch::Tensor& obs, const torch::Tensor& act);
   torch::nn::Sequential q1{nullptr}, q2{nullptr};
@@ -183,6 +185,13 @@ struct AgentConfig {
   /// The TD target includes the entropy bonus −α log π(a'|s') (soft values, standard SAC). Without
   /// it the critic learns the plain Q of the policy, on the reward's scale whatever α is.
   bool backup_entropy = true;
+  /// LayerNorm in the critics' hidden layers (RLPD, IBRL).
+  bool critic_norm = false;
+  /// IBRL's rule (dpo, bc): the agent acts with, and bootstraps from, whichever of the expert's
+  /// mean action tanh(μ_E) and the actor's action the critic values higher (docs/learning.md).
+  bool ibrl = false;
+  /// The last act_dim inputs are the previous action (the learner builds them; the export records it).
+  bool prev_action_input = false;
   Method method = Method::Dpo;
   std::uint64_t seed = 0;
 };
@@ -224,7 +233,8 @@ class Agent {
   /// `demos` is a batch from D_p (used by method bc).
   UpdateStats update(const Batch& batch, const Batch* demos, double reg_weight, bool gated);
 
-  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample.
+  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample; with
+  /// `ibrl`, that action or the expert's tanh(μ_E), whichever the critic values higher.
   Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
   double alpha() const;
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
@@ -251,15 +261,26 @@ class Agent {
   torch::Tensor critic_target_flat_;
 };
 
+/// IBRL's choice, row by row: where q_b > q_a the row of b, else the row of a ([B, A] actions,
+/// [B] values). Ties keep a.
+torch::Tensor select_higher(const torch::Tensor& a, const torch::Tensor& q_a, const torch::Tensor& b,
+                            const torch::Tensor& q_b);
+
 /// Converts Eigen observations/actions to a float32 row tensor.
 torch::Tensor to_tensor(const Eigen::VectorXd& v);
 
 /// The actor as a plain dict for Python: {"format": "lwm-actor-2", "obs_dim", "act_dim", "hidden",
 /// "layers", "log_std_min", "log_std_max", "action_low", "action_high", "obs_mean", "obs_scale",
-/// "state_dict": {name: tensor}} (the net's input is (obs − obs_mean) · obs_scale),
-/// written with torch::pickle_save (Python: torch.load(path)).
+/// "state_dict": {name: tensor}, "prev_action_input": bool} (the net's input is
+/// (x − obs_mean) · obs_scale, with x the observation, followed by the previous normalised
+/// action when prev_action_input),
+/// written with torch::pickle_save (Python: torch.load(path)). With `ibrl_agent` (an agent with
+/// AgentConfig::ibrl) the dict also holds "select": "ibrl", "expert_state_dict",
+/// "expert_log_std_min", "critic_state_dict" and "critic_layer_norm": the policy is then the
+/// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md).
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
-                  const Eigen::VectorXd& action_high, const std::filesystem::path& file);
+                  const Eigen::VectorXd& action_high, const std::filesystem::path& file,
+                  Agent* ibrl_agent = nullptr);
 /// Reads an exported actor back (torch::pickle_load) into a new module.
 GaussianActor import_actor(const std::filesystem::path& file);
 

@@ -1,6 +1,8 @@
 #include "sac_learner.hpp"
 
+#include "noisy_demos.hpp"
 #include "sac_core.hpp"
+#include "sac_env.hpp"
 
 #include <lwm/episode_runner.hpp>
 #include <lwm/error.hpp>
@@ -17,42 +19,7 @@ namespace lwm::sac {
 
 namespace {
 
-// Episode-seed index ranges, apart from the planner's (0, 1, ...): the learner's own episodes and
-// the fixed evaluation set, both functions of the run seed only.
-constexpr int kTrainSeedBase = 1000000;
-constexpr int kEvalSeedBase = 2000000;
-constexpr int kNoisyDemoSeedBase = 3000000;
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-3";
-
-/// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
-struct Env {
-  Task& task;
-  Eigen::VectorXd low, high;
-  int horizon = 0;
-  bool terminate_on_success = true;
-  PlannerOracle* oracle = nullptr;  ///< set with dagger: follows the learner's training episodes
-
-  Eigen::VectorXd to_box(const Eigen::VectorXd& a) const {
-    return low + (a.array() + 1.0).matrix().cwiseProduct(high - low) * 0.5;
-  }
-  Eigen::VectorXd to_unit(const Eigen::VectorXd& a) const {
-    Eigen::VectorXd y = (2.0 * a - low - high).cwiseQuotient(high - low);
-    return y.cwiseMax(-1.0).cwiseMin(1.0);
-  }
-  /// How a step that made an episode `length` long is recorded: an end by success (with
-  /// terminate_on_success) or a physics fault terminates it, the horizon truncates it.
-  Transition recorded(const StepResult& r, long length) const {
-    Transition t;
-    t.terminated = r.terminated || r.physics_fault || (r.success && terminate_on_success);
-    t.truncated = r.truncated || (horizon > 0 && length >= horizon);
-    t.success = r.success;
-    return t;
-  }
-  bool ends(const StepResult& r, long length) const {
-    return r.terminated || r.truncated || r.physics_fault || (horizon > 0 && length >= horizon) ||
-           (r.success && terminate_on_success);
-  }
-};
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-4";
 
 /// Everything of the loop that a checkpoint must carry besides the agent and the buffers.
 struct LoopState {
@@ -71,7 +38,8 @@ struct LoopState {
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
-  long relabelled = 0;                          ///< relabel_idle: BC labels changed
+  long noisy_episodes = 0, noisy_failed = 0;     ///< noisy_demos: episodes run, of them failed
+  double noisy_noise = 0;                        ///< noisy_demos: the std after the last episode
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -96,10 +64,11 @@ void record_point(const Task& task, std::vector<Vec3>& path, std::vector<double>
 
 PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace) {
   PolicyEpisode ep;
-  Eigen::VectorXd obs = env.task.reset(reset_seed);
+  Eigen::VectorXd obs = env.task.reset(reset_seed), prev;
   if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
-    const Action a = env.to_box(agent.act(obs, true));
+    prev = agent.act(env.input(obs, prev), true);
+    const Action a = env.to_box(prev);
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {
       trace->actions.push_back(a);
@@ -230,7 +199,9 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("oracle_plans", st.oracle_plans);
   integer("noisy_demo_steps", st.noisy_demo_steps);
   integer("noisy_labels", st.noisy_labels);
-  integer("relabelled", st.relabelled);
+  integer("noisy_episodes", st.noisy_episodes);
+  integer("noisy_failed", st.noisy_failed);
+  real("noisy_noise", st.noisy_noise);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -295,7 +266,9 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.oracle_plans = integer("oracle_plans");
   st.noisy_demo_steps = integer("noisy_demo_steps");
   st.noisy_labels = integer("noisy_labels");
-  st.relabelled = integer("relabelled");
+  st.noisy_episodes = integer("noisy_episodes");
+  st.noisy_failed = integer("noisy_failed");
+  st.noisy_noise = real("noisy_noise");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -313,241 +286,47 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   }
 }
 
-/// The action channels that carry the gripper: those set_gripper writes.
-std::vector<int> gripper_channels(const ActionModel& model) {
-  Action open = Action::Zero(model.dim()), closed = Action::Zero(model.dim());
-  model.set_gripper(open, 0.0);
-  model.set_gripper(closed, 1.0);
-  std::vector<int> out;
-  for (int k = 0; k < model.dim(); ++k)
-    if (open[k] != closed[k]) out.push_back(k);
-  return out;
+}  // namespace
+
+namespace {
+
+/// The agent's configuration from the options and the task's sizes.
+AgentConfig agent_config(const LearnerOptions& o, Method method, int obs_dim, int act_dim, bool demos,
+                         std::uint64_t seed) {
+  AgentConfig ac;
+  ac.obs_dim = obs_dim;
+  ac.act_dim = act_dim;
+  ac.hidden = o.hidden;
+  ac.layers = o.layers;
+  ac.lr = o.lr;
+  ac.gamma = o.gamma;
+  ac.tau = o.tau;
+  ac.alpha_init = o.alpha_init;
+  ac.alpha_max = o.alpha_max;
+  const bool named_target = o.target_entropy == "auto" || o.target_entropy == "expert" || o.target_entropy == "expert-batch";
+  ac.target_entropy = named_target ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
+  ac.expert_batch_target = o.target_entropy == "expert-batch";
+  ac.log_std_min = o.log_std_min;
+  ac.log_std_max = o.log_std_max;
+  ac.expert_log_std_min = o.expert_log_std_min;
+  ac.gaussian_entropy = o.entropy == "gaussian";
+  ac.backup_entropy = o.backup_entropy;
+  ac.critic_norm = o.critic_norm;
+  ac.ibrl = o.ibrl && method != Method::Sac && demos;  // an expert fitted to something
+  ac.prev_action_input = o.prev_action_input;
+  ac.method = method;
+  ac.seed = seed;
+  return ac;
 }
 
-/// Start of noisy demonstration e: with spread 1 the start of seed base + e; with spread C > 1 the
-/// one of C candidate starts (seeds base + e·C + c) farthest from every start in `taken`, in
-/// units of the per-dimension spread of `taken` (dimensions that do not vary there are skipped).
-/// The chosen start is appended to `taken` and the task is left reset to it.
-Eigen::VectorXd spread_start(Task& task, std::uint64_t seed, long e, int spread, std::vector<Eigen::VectorXd>& taken) {
-  const auto reset = [&](long id) { return task.reset(episode_seed(seed, kNoisyDemoSeedBase + static_cast<int>(id))); };
-  if (spread <= 1 || taken.empty()) {
-    taken.push_back(reset(spread <= 1 ? e : e * spread));
-    return taken.back();
-  }
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(taken[0].size()), var = mean;
-  for (const auto& x : taken) mean += x;
-  mean /= static_cast<double>(taken.size());
-  for (const auto& x : taken) var += (x - mean).cwiseAbs2();
-  const Eigen::VectorXd sd = (var / static_cast<double>(taken.size())).cwiseSqrt();
-  const Eigen::VectorXd inv = (sd.array() > 1e-9).select(sd.cwiseInverse(), 0.0);
-  long best = 0;
-  double best_gap = -1;
-  for (int c = 0; c < spread; ++c) {
-    const Eigen::VectorXd x = reset(e * spread + c);
-    double gap = std::numeric_limits<double>::infinity();
-    for (const auto& t : taken) gap = std::min(gap, (x - t).cwiseProduct(inv).squaredNorm());
-    if (gap > best_gap) best_gap = gap, best = e * spread + c;
-  }
-  taken.push_back(reset(best));
-  return taken.back();
-}
-
-/// Noise-injected demonstrations: `episodes` episodes (0: no limit), started while fewer than
-/// `step_cap` steps are used (0: no cap) and cut at `max_steps` steps in all, in which the
-/// planner drives with N(0, noise²) added to its normalised actions, and with its gripper
-/// channels `lag` steps late (lag uniform in [0, max_lag] per episode). Their starts are chosen
-/// by spread_start, with `taken` holding the planner demonstrations' starts. Every executed
-/// transition goes to `replay`. The states of the episodes that succeed, each with the planner's
-/// clean action there, go to `labels` (a failed episode's labels push toward a plan that no
-/// longer holds). Returns the environment steps used.
-long noisy_demonstrations(const Env& env, PlannerOracle& oracle, Agent& agent, std::uint64_t seed, int episodes,
-                          long step_cap, double noise, int max_lag, int spread, std::vector<Eigen::VectorXd> taken,
-                          long max_steps, bool success_is_terminal, bool relabel, ReplayBuffer& replay,
-                          ReplayBuffer& labels, long& relabelled) {
-  const std::vector<int> gripper = gripper_channels(env.task.action_model());
-  long steps = 0;
-  // Every episode that starts takes a step, so max_steps bounds the episodes when only steps cap them.
-  const long last = episodes > 0 ? episodes : max_steps;
-  const long cap = step_cap > 0 ? std::min(step_cap, max_steps) : max_steps;
-  for (long e = 0; e < last && steps < cap; ++e) {
-    Eigen::VectorXd obs = spread_start(env.task, seed, e, spread, taken);
-    if (!oracle.begin_episode()) continue;
-    std::vector<Eigen::VectorXd> states, clean_labels;
-    std::vector<bool> idle;
-    bool success = false;
-    // A gripper that acts late, labelled with when it should act.
-    const long lag = max_lag > 0 ? torch::randint(max_lag + 1, {1}, agent.gen, torch::kInt64).item<long>() : 0;
-    for (long len = 1; steps < max_steps; ++len) {
-      const std::optional<Action> clean = oracle.action();
-      if (!clean) break;
-      const Eigen::VectorXd label = env.to_unit(*clean);
-      const torch::Tensor eps = torch::randn({label.size()}, agent.gen, torch::kFloat64) * noise;
-      Eigen::VectorXd executed = label;
-      if (lag > 0 && !clean_labels.empty()) {  // before `lag` steps have passed, the first label holds
-        const std::size_t n = clean_labels.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;
-        for (int k : gripper) executed[k] = clean_labels[at][k];
-      }
-      // A late gripper not yet doing what the planner asks is not waiting on it.
-      bool caught_up = true;
-      for (int k : gripper) caught_up = caught_up && executed[k] == label[k];
-      idle.push_back(relabel && caught_up && oracle.idle());
-      const Eigen::VectorXd a =
-          (executed + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
-      const StepResult r = env.task.step(env.to_box(a));
-      oracle.stepped();
-      ++steps;
-      replay.add(obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, len), success_is_terminal));
-      states.push_back(obs);
-      clean_labels.push_back(label);
-      obs = r.obs;
-      success = success || r.success;
-      if (env.ends(r, len)) break;
-    }
-    if (!success) continue;
-    if (relabel) relabelled += relabel_idle(clean_labels, idle, gripper);
-    for (std::size_t t = 0; t < states.size(); ++t) labels.add(states[t], clean_labels[t], 0.0, states[t], true);
-  }
-  return steps;
-}
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+/// The SAC minibatch: with demo_ratio r, round(r·batch) rows from D_p and the rest from D.
+Batch sac_batch(const LearnerOptions& o, const ReplayBuffer& replay, const ReplayBuffer& planned, at::Generator& gen) {
+  const long from_demos = planned.size() > 0 ? std::lround(o.demo_ratio * o.batch) : 0;
+  if (from_demos == 0) return replay.sample(o.batch, gen);
+  return concat(planned.sample(from_demos, gen), replay.sample(o.batch - from_demos, gen));
 }
 
 }  // namespace
-
-long relabel_idle(std::vector<Eigen::VectorXd>& labels, const std::vector<bool>& idle, const std::vector<int>& gripper) {
-  if (idle.size() != labels.size()) throw Error("relabel_idle: one idle flag per label is needed");
-  long changed = 0;
-  const Eigen::VectorXd* next = nullptr;  // the label of the next step that acts
-  for (std::size_t t = labels.size(); t-- > 0;) {
-    if (!idle[t]) {
-      next = &labels[t];
-      continue;
-    }
-    if (next == nullptr) continue;
-    Eigen::VectorXd relabelled = *next;
-    for (int k : gripper) relabelled[k] = labels[t][k];
-    labels[t] = relabelled;
-    ++changed;
-  }
-  return changed;
-}
-
-LearnerOptions parse_options(const Params& p) {
-  LearnerOptions o;
-  o.method = p.str("method");
-  parse_method(o.method);
-  o.hidden = static_cast<int>(p.integer("hidden"));
-  o.layers = static_cast<int>(p.integer("layers"));
-  o.lr = p.num("lr");
-  o.batch = static_cast<int>(p.integer("batch"));
-  o.gamma = p.num("gamma");
-  o.tau = p.num("tau");
-  o.learning_starts = p.integer("learning_starts");
-  o.utd = p.num("utd");
-  o.kl_weight = p.num("kl_weight");
-  o.kl_schedule = p.str("kl_schedule");
-  o.kl_decay_steps = p.integer("kl_decay_steps");
-  o.bc_epochs = static_cast<int>(p.integer("bc_epochs"));
-  o.bc_weight_decay = p.num("bc_weight_decay");
-  o.critic_warmup_steps = p.integer("critic_warmup_steps");
-  o.eval_every = p.integer("eval_every");
-  o.eval_episodes = static_cast<int>(p.integer("eval_episodes"));
-  o.final_eval_episodes = static_cast<int>(p.integer("final_eval_episodes"));
-  o.checkpoint_every = p.integer("checkpoint_every");
-  o.threads = static_cast<int>(p.integer("threads"));
-  o.seed = p.integer("seed");
-  o.alpha_init = p.num("alpha_init");
-  o.alpha_max = p.num("alpha_max");
-  o.target_entropy = p.str("target_entropy");
-  o.entropy = p.str("entropy");
-  o.backup_entropy = p.flag("backup_entropy");
-  o.log_std_min = p.num("log_std_min");
-  o.log_std_max = p.num("log_std_max");
-  o.expert_log_std_min = p.num("expert_log_std_min");
-  o.actor_from_expert = p.flag("actor_from_expert");
-  o.dagger = p.flag("dagger");
-  o.noisy_demos = static_cast<int>(p.integer("noisy_demos"));
-  o.noisy_demo_budget = p.integer("noisy_demo_budget");
-  o.demo_noise = p.num("demo_noise");
-  o.demo_lag = static_cast<int>(p.integer("demo_lag"));
-  o.demo_spread = static_cast<int>(p.integer("demo_spread"));
-  o.relabel_idle = p.flag("relabel_idle");
-  o.trace_episodes = static_cast<int>(p.integer("trace_episodes"));
-  o.normalise_obs = p.flag("normalise_obs");
-  o.obs_std_floor = p.num("obs_std_floor");
-  o.terminate_on_success = p.flag("terminate_on_success");
-  o.success_is_terminal = p.flag("success_is_terminal");
-  o.bc_action_clip = p.num("bc_action_clip");
-  o.buffer_size = p.integer("buffer_size");
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw Error("learner/sac_dpo: " + what);
-  };
-  need(o.hidden >= 1 && o.layers >= 1, "hidden and layers must be at least 1");
-  need(o.lr > 0, "lr must be > 0");
-  need(o.batch >= 1, "batch must be at least 1");
-  need(o.gamma >= 0 && o.gamma < 1, "gamma must be in [0, 1)");
-  need(o.tau > 0 && o.tau <= 1, "tau must be in (0, 1]");
-  need(o.learning_starts >= 0, "learning_starts must be >= 0");
-  need(o.utd >= 0, "utd must be >= 0");
-  need(o.kl_weight >= 0, "kl_weight must be >= 0");
-  need(o.kl_schedule == "constant" || o.kl_schedule == "linear-decay" || o.kl_schedule == "gated",
-       "kl_schedule '" + o.kl_schedule + "' is not one of constant, linear-decay, gated");
-  need(o.kl_decay_steps >= 0, "kl_decay_steps must be >= 0");
-  need(o.bc_epochs >= 0 && o.critic_warmup_steps >= 0 && o.bc_weight_decay >= 0,
-       "bc_epochs, bc_weight_decay and critic_warmup_steps must be >= 0");
-  need(o.eval_every >= 0 && o.eval_episodes >= 0 && o.final_eval_episodes >= 0,
-       "eval_every, eval_episodes and final_eval_episodes must be >= 0");
-  need(o.checkpoint_every >= 0, "checkpoint_every must be >= 0");
-  need(o.threads >= 1, "threads must be at least 1");
-  need(o.alpha_init > 0, "alpha_init must be > 0");
-  need(o.alpha_max >= 0, "alpha_max must be >= 0 (0: no cap)");
-  need(o.target_entropy != "expert-batch" || o.method == "dpo", "target_entropy 'expert-batch' needs method dpo");
-  if (o.target_entropy != "auto" && o.target_entropy != "expert" && o.target_entropy != "expert-batch") {
-    std::size_t used = 0;
-    bool ok = true;
-    try {
-      std::stod(o.target_entropy, &used);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-    need(ok && used == o.target_entropy.size(), "target_entropy must be 'auto', 'expert', 'expert-batch' or a number");
-  }
-  need(o.entropy == "squashed" || o.entropy == "gaussian",
-       "entropy '" + o.entropy + "' is not one of squashed, gaussian");
-  need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max,
-       "log_std_min and expert_log_std_min must be below log_std_max");
-  need(o.bc_action_clip > 0 && o.bc_action_clip < 1, "bc_action_clip must be in (0, 1)");
-  need(o.buffer_size >= 1, "buffer_size must be at least 1");
-  need(o.obs_std_floor > 0, "obs_std_floor must be > 0");
-  need(o.noisy_demos >= 0 && o.noisy_demo_budget >= 0 && o.demo_noise >= 0 && o.demo_lag >= 0,
-       "noisy_demos, noisy_demo_budget, demo_noise and demo_lag must be >= 0");
-  need(o.demo_spread >= 1, "demo_spread must be at least 1");
-  need(o.trace_episodes >= 0, "trace_episodes must be >= 0");
-  return o;
-}
-
-std::string fingerprint(const LearnerOptions& o) {
-  std::ostringstream s;
-  s << "method=" << o.method << " hidden=" << o.hidden << " layers=" << o.layers << " lr=" << number(o.lr)
-    << " batch=" << o.batch << " gamma=" << number(o.gamma) << " tau=" << number(o.tau)
-    << " learning_starts=" << o.learning_starts << " utd=" << number(o.utd) << " kl_weight=" << number(o.kl_weight)
-    << " kl_schedule=" << o.kl_schedule << " kl_decay_steps=" << o.kl_decay_steps << " bc_epochs=" << o.bc_epochs << " bc_weight_decay=" << number(o.bc_weight_decay)
-    << " critic_warmup_steps=" << o.critic_warmup_steps << " eval_every=" << o.eval_every
-    << " eval_episodes=" << o.eval_episodes << " final_eval_episodes=" << o.final_eval_episodes << " seed=" << o.seed << " alpha_init=" << number(o.alpha_init)
-    << " alpha_max=" << number(o.alpha_max)
-    << " target_entropy=" << o.target_entropy << " entropy=" << o.entropy << " backup_entropy=" << o.backup_entropy << " log_std=" << number(o.log_std_min) << ","
-    << number(o.log_std_max) << " expert_log_std_min=" << number(o.expert_log_std_min) << " actor_from_expert=" << o.actor_from_expert
-    << " dagger=" << o.dagger << " noisy_demos=" << o.noisy_demos << " noisy_demo_budget=" << o.noisy_demo_budget << " demo_noise=" << number(o.demo_noise) << " demo_lag=" << o.demo_lag
-    << " demo_spread=" << o.demo_spread << " relabel_idle=" << o.relabel_idle
-    << " normalise_obs=" << o.normalise_obs << " obs_std_floor=" << number(o.obs_std_floor)
-    << " terminate_on_success=" << o.terminate_on_success << " success_is_terminal=" << o.success_is_terminal
-    << " bc_action_clip=" << number(o.bc_action_clip) << " buffer_size=" << o.buffer_size;
-  return s.str();
-}
 
 LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   LearnResult res;
@@ -568,33 +347,19 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     env.high = Eigen::VectorXd::Constant(task.action_model().dim(), 1.0);
   }
   const int act_dim = static_cast<int>(env.low.size());
-  const int obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
+  env.prev_action_input = o.prev_action_input;
+  const int task_obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
+  const int obs_dim = task_obs_dim + (o.prev_action_input ? act_dim : 0);  // what the networks see
 
-  long demo_steps = 0;
-  for (const auto& ep : req.demonstrations) demo_steps += static_cast<long>(ep.size());
+  long demo_steps = 0, longest_demo = 0;
+  for (const auto& ep : req.demonstrations) {
+    demo_steps += static_cast<long>(ep.size());
+    longest_demo = std::max(longest_demo, static_cast<long>(ep.size()));
+  }
   const long learner_budget = std::max(0L, req.budget - req.used);
   const int final_episodes = o.final_eval_episodes > 0 ? o.final_eval_episodes : o.eval_episodes;
 
-  AgentConfig ac;
-  ac.obs_dim = obs_dim;
-  ac.act_dim = act_dim;
-  ac.hidden = o.hidden;
-  ac.layers = o.layers;
-  ac.lr = o.lr;
-  ac.gamma = o.gamma;
-  ac.tau = o.tau;
-  ac.alpha_init = o.alpha_init;
-  ac.alpha_max = o.alpha_max;
-  const bool named_target = o.target_entropy == "auto" || o.target_entropy == "expert" || o.target_entropy == "expert-batch";
-  ac.target_entropy = named_target ? -static_cast<double>(act_dim) : std::stod(o.target_entropy);
-  ac.expert_batch_target = o.target_entropy == "expert-batch";
-  ac.log_std_min = o.log_std_min;
-  ac.log_std_max = o.log_std_max;
-  ac.expert_log_std_min = o.expert_log_std_min;
-  ac.gaussian_entropy = o.entropy == "gaussian";
-  ac.backup_entropy = o.backup_entropy;
-  ac.method = method;
-  ac.seed = seed;
+  const AgentConfig ac = agent_config(o, method, obs_dim, act_dim, demo_steps > 0, seed);
   Agent agent(ac);
   ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
   ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
@@ -602,11 +367,12 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   if (dagger) env.oracle = req.oracle.get();
   ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
-  const bool noisy = (o.noisy_demos > 0 || o.noisy_demo_budget > 0) && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
+  const bool noisy = (o.noisy_demos > 0 || o.noisy_demo_budget > 0 || o.noisy_demo_share > 0) &&
+                     method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
   ReplayBuffer noisy_labels(obs_dim, act_dim, noisy ? std::max(1L, learner_budget) : 1);
 
   std::ostringstream fps;
-  fps << fingerprint(o) << " task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
+  fps << fingerprint(o) << "task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
       << " used=" << req.used << " demo_steps=" << demo_steps << " obs_dim=" << obs_dim;
   const std::string fp = fps.str();
   const bool checkpoints = !req.checkpoint_dir.empty();
@@ -628,39 +394,48 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     resumed = true;
     restore_episode(env, seed, st);
   } else {
-    // D_p and D start with the planner's transitions (actions clipped as the task clips them);
-    // BC's labels are their actions, with relabel_idle the idle ones relabelled.
-    const std::vector<int> gripper = gripper_channels(task.action_model());
-    ReplayBuffer expert_labels(obs_dim, act_dim, std::max(1L, demo_steps));
+    // Phase 1, the planner's demonstrations: D_p and D start with its transitions (actions
+    // clipped as the task clips them); BC's labels are their actions.
     for (const auto& ep : req.demonstrations) {
-      std::vector<Eigen::VectorXd> labels;
-      std::vector<bool> idle;
+      Eigen::VectorXd prev;
       for (const auto& t : ep) {
-        if (t.obs.size() != obs_dim || t.next_obs.size() != obs_dim || t.action.size() != act_dim)
+        if (t.obs.size() != task_obs_dim || t.next_obs.size() != task_obs_dim || t.action.size() != act_dim)
           throw Error("a demonstration transition has other sizes than the task's observation and action");
         const Eigen::VectorXd a = env.to_unit(t.action);
+        const Eigen::VectorXd in = env.input(t.obs, prev), next_in = env.input(t.next_obs, a);
         const bool nb = !bootstraps(t, o.success_is_terminal);
-        planned.add(t.obs, a, t.reward, t.next_obs, nb);
-        replay.add(t.obs, a, t.reward, t.next_obs, nb);
-        if (dagger) labelled.add(t.obs, a, t.reward, t.next_obs, nb);
-        labels.push_back(a);
-        idle.push_back(t.idle);
+        planned.add(in, a, t.reward, next_in, nb);
+        replay.add(in, a, t.reward, next_in, nb);
+        if (dagger) labelled.add(in, a, t.reward, next_in, nb);
+        prev = a;
       }
-      if (o.relabel_idle) st.relabelled += relabel_idle(labels, idle, gripper);
-      for (std::size_t k = 0; k < ep.size(); ++k) expert_labels.add(ep[k].obs, labels[k], 0.0, ep[k].obs, true);
     }
+    // Phase 2, noisy demonstrations: more labels for BC, near the plan.
     if (noisy) {
+      NoisyDemoOptions no;
+      no.episodes = o.noisy_demos;
+      no.step_cap = tighter_cap(o.noisy_demo_budget,
+                                o.noisy_demo_share > 0 ? std::lround(o.noisy_demo_share * learner_budget) : 0);
+      no.max_steps = learner_budget;
+      no.cut_length = o.noisy_demo_cut > 0 ? std::max(1L, std::lround(o.noisy_demo_cut * longest_demo)) : 0;
+      no.noise = o.demo_noise;
+      no.adapt = o.demo_noise_adapt;
+      no.max_lag = o.demo_lag;
+      no.spread = o.demo_spread;
+      no.success_is_terminal = o.success_is_terminal;
       std::vector<Eigen::VectorXd> starts;
       for (const auto& ep : req.demonstrations)
-        if (!ep.empty()) starts.push_back(ep.front().obs);
-      st.step = noisy_demonstrations(env, *req.oracle, agent, seed, o.noisy_demos, o.noisy_demo_budget, o.demo_noise, o.demo_lag,
-                                     o.demo_spread, starts, learner_budget, o.success_is_terminal, o.relabel_idle, replay,
-                                     noisy_labels, st.relabelled);
-      st.noisy_demo_steps = st.step;
+        if (!ep.empty()) starts.push_back(ep.front().obs);  // the task's observations: spread_start compares resets
+      const NoisyDemoResult nr = noisy_demonstrations(env, *req.oracle, agent.gen, seed, no, starts, replay, noisy_labels);
+      st.step = st.noisy_demo_steps = nr.steps;
       st.noisy_labels = noisy_labels.size();
+      st.noisy_episodes = nr.episodes;
+      st.noisy_failed = nr.failed;
+      st.noisy_noise = nr.final_noise;
     }
+    // Phase 3, the expert: BC by maximum likelihood, then the critic's warm-up on D_p.
     if (planned.size() > 0 && demo_steps > 0) {
-      const Batch demos = noisy_labels.size() > 0 ? concat(expert_labels.all(), noisy_labels.all()) : expert_labels.all();
+      const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
       if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
       if (method != Method::Sac) {
         st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay);
@@ -672,10 +447,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
           agent.set_target_entropy(st.target_entropy);
         }
       }
-      // Critic warm-up on D_p with the actor frozen, so that the first actor updates do not
-      // follow a random critic away from the BC initialisation.
+      // With the actor frozen, so that the first actor updates do not follow a random critic
+      // away from the BC initialisation.
       for (long k = 0; k < o.critic_warmup_steps; ++k) {
-        st.warmup_loss = agent.critic_step(planned.sample(o.batch, agent.gen));
+        st.warmup_loss = agent.critic_step(sac_batch(o, planned, planned, agent.gen));
         ++st.warmup_updates;
       }
     }
@@ -694,6 +469,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   };
   if (req.progress) req.progress(req.used + st.step, req.budget, status());
 
+  // Phase 4, interaction: SAC (with the method's regulariser) on the rest of the budget.
   while (st.step < learner_budget) {
     if (!st.in_episode) {
       st.obs = task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
@@ -704,22 +480,23 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.actions.clear();
       if (dagger && env.oracle->begin_episode()) ++st.oracle_plans;
     }
+    const Eigen::VectorXd in = env.input(st.obs, st.actions.empty() ? Eigen::VectorXd() : st.actions.back());
     Eigen::VectorXd a;
     if (st.step < o.learning_starts) {
       const torch::Tensor u = torch::rand({act_dim}, agent.gen, torch::kFloat64) * 2.0 - 1.0;
       a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim);
     } else {
-      a = agent.act(st.obs, false);
+      a = agent.act(in, false);
     }
     if (dagger) {
       // The planner's action here is the label; only the state and the label are used.
       if (const std::optional<Action> label = env.oracle->action())
-        labelled.add(st.obs, env.to_unit(*label), 0.0, st.obs, true);
+        labelled.add(in, env.to_unit(*label), 0.0, in, true);
     }
     const StepResult r = task.step(env.to_box(a));
     if (dagger) env.oracle->stepped();
     ++st.ep_length;
-    replay.add(st.obs, a, r.reward, r.obs, !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
+    replay.add(in, a, r.reward, env.input(r.obs, a), !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
     st.actions.push_back(a);
     st.obs = r.obs;
     st.ep_return += r.reward;
@@ -735,7 +512,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     if (st.step > o.learning_starts) {
       st.credit += o.utd;
       while (st.credit >= 1.0) {
-        const Batch b = replay.sample(o.batch, agent.gen);
+        const Batch b = sac_batch(o, replay, planned, agent.gen);
         Batch demos;
         if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
@@ -755,10 +532,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     if (req.progress && (st.step % every == 0 || st.step == learner_budget)) req.progress(total, req.budget, status());
   }
 
+  // Phase 5, the results: the exported policy, traces and statistics.
   if (checkpoints) {
     if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     res.policy_file = req.checkpoint_dir / kPolicyFile;
-    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file);
+    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file, ac.ibrl ? &agent : nullptr);
   }
   res.traces = trace_policy(agent, env, req.oracle.get(), seed, o.trace_episodes);
   res.ok = true;
@@ -790,8 +568,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (noisy) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
+    res.stats["noisy_episodes"] = static_cast<double>(st.noisy_episodes);
+    res.stats["noisy_failed"] = static_cast<double>(st.noisy_failed);
+    res.stats["noisy_final_std"] = st.noisy_noise;
   }
-  if (o.relabel_idle) res.stats["relabelled_labels"] = static_cast<double>(st.relabelled);
   if (method == Method::Sac) {
     res.stats.erase("kl");
     res.stats.erase("reg_active");

@@ -1,0 +1,54 @@
+#pragma once
+// What the learner's phases share about the task: its action box and episode rules (Env), and
+// the episode-seed ranges of the learner's own episodes.
+#include <lwm/stage.hpp>
+
+namespace lwm::sac {
+
+// Episode-seed index ranges, apart from the planner's (0, 1, ...): the learner's own episodes and
+// the fixed evaluation set, both functions of the run seed only.
+inline constexpr int kTrainSeedBase = 1000000;
+inline constexpr int kEvalSeedBase = 2000000;
+inline constexpr int kNoisyDemoSeedBase = 3000000;
+
+/// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
+struct Env {
+  Task& task;
+  Eigen::VectorXd low, high;
+  int horizon = 0;
+  bool terminate_on_success = true;
+  PlannerOracle* oracle = nullptr;  ///< set with dagger: follows the learner's training episodes
+  bool prev_action_input = false;   ///< the networks also see the previous normalised action
+
+  /// What the networks see at a step: the observation, with prev_action_input followed by the
+  /// normalised action of the step before (`prev`; empty at an episode's start: zeros).
+  Eigen::VectorXd input(const Eigen::VectorXd& obs, const Eigen::VectorXd& prev) const {
+    if (!prev_action_input) return obs;
+    Eigen::VectorXd x(obs.size() + low.size());
+    x << obs, (prev.size() == low.size() ? prev : Eigen::VectorXd::Zero(low.size()));
+    return x;
+  }
+
+  Eigen::VectorXd to_box(const Eigen::VectorXd& a) const {
+    return low + (a.array() + 1.0).matrix().cwiseProduct(high - low) * 0.5;
+  }
+  Eigen::VectorXd to_unit(const Eigen::VectorXd& a) const {
+    Eigen::VectorXd y = (2.0 * a - low - high).cwiseQuotient(high - low);
+    return y.cwiseMax(-1.0).cwiseMin(1.0);
+  }
+  /// How a step that made an episode `length` long is recorded: an end by success (with
+  /// terminate_on_success) or a physics fault terminates it, the horizon truncates it.
+  Transition recorded(const StepResult& r, long length) const {
+    Transition t;
+    t.terminated = r.terminated || r.physics_fault || (r.success && terminate_on_success);
+    t.truncated = r.truncated || (horizon > 0 && length >= horizon);
+    t.success = r.success;
+    return t;
+  }
+  bool ends(const StepResult& r, long length) const {
+    return r.terminated || r.truncated || r.physics_fault || (horizon > 0 && length >= horizon) ||
+           (r.success && terminate_on_success);
+  }
+};
+
+}  // namespace lwm::sac
