@@ -564,6 +564,65 @@ TEST(Learner, ThePreviousActionAsInputLetsBcCopyAnExpertThatActsOnIt) {
   EXPECT_EQ(bc_success(true), 1.0);
 }
 
+TEST(Learner, ChannelsThePlannerNeverMovesAreHeldByThePolicy) {
+  // The demonstrations' second channel is always 0.3 (as robosuite's orientation is always 0).
+  auto run = [](bool hold) {
+    LearnerOptions o = small("dpo");
+    o.hold_unused_channels = hold;
+    o.trace_episodes = 2;
+    lwm::test::PointTask demo_task, task;
+    std::vector<lwm::EpisodeTransitions> demos = demo_task.demonstrations(3, 100);
+    for (auto& ep : demos)
+      for (auto& t : ep) t.action[1] = 0.3;
+    lwm::LearnRequest r = request(task, std::move(demos), fresh_dir("hold"));
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    fs::remove_all(r.checkpoint_dir);
+    return res;
+  };
+  const lwm::LearnResult held = run(true), free = run(false);
+  EXPECT_EQ(held.stats.at("held_channels"), 1.0);
+  EXPECT_EQ(free.stats.at("held_channels"), 0.0);
+  long other = 0;
+  for (const auto& tr : held.traces)
+    for (const auto& a : tr.actions) {
+      EXPECT_DOUBLE_EQ(a[1], 0.3);
+      other += a[0] != 0.3;
+    }
+  EXPECT_GT(other, 0) << "the first channel stays the policy's";
+  long off = 0;
+  for (const auto& tr : free.traces)
+    for (const auto& a : tr.actions) off += a[1] != 0.3;
+  EXPECT_GT(off, 0) << "without the option the policy chooses every channel";
+}
+
+TEST(Learner, TheFinalPolicyIsTheBetterOfTheTrainedOneAndTheExpertOnValidationStarts) {
+  auto run = [](int select_episodes) {
+    LearnerOptions o = small("dpo");
+    o.actor_from_expert = false;  // the actor stays random: no updates before the end
+    o.learning_starts = 100000;
+    o.bc_epochs = 300;
+    o.normalise_obs = true;
+    o.select_episodes = select_episodes;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(20, 100), fresh_dir("select"));
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    const double log_std_min = import_actor(res.policy_file)->log_std_min;
+    fs::remove_all(r.checkpoint_dir);
+    return std::make_pair(res, log_std_min);
+  };
+  const auto [chosen, exported_floor] = run(5);
+  EXPECT_GT(chosen.stats.at("select_expert_success"), chosen.stats.at("select_policy_success"));
+  EXPECT_EQ(chosen.stats.at("selected_expert"), 1.0);
+  EXPECT_EQ(exported_floor, -2.0) << "the exported policy is the expert (its log sigma floor)";
+  const auto [plain, plain_floor] = run(0);
+  EXPECT_EQ(plain.stats.count("selected_expert"), 0u);
+  EXPECT_EQ(plain_floor, -5.0);
+  EXPECT_GT(chosen.curve.back().success_rate, plain.curve.back().success_rate)
+      << "the final evaluation is the chosen policy's";
+}
+
 TEST(Learner, TheFinalEvaluationCanCoverMoreStartsAndChangesNothingElse) {
   lwm::test::PointTask demo_task;
   auto run = [&](int final_episodes, const std::string& dir) {
@@ -686,7 +745,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"hold_unused_channels", "false"}, {"select_episodes", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

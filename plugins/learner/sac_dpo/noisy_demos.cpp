@@ -73,7 +73,8 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
       const Eigen::VectorXd label = env.to_unit(*clean);
-      const torch::Tensor eps = torch::randn({label.size()}, gen, torch::kFloat64) * noise;
+      torch::Tensor eps = torch::randn({label.size()}, gen, torch::kFloat64) * noise;
+      for (int k : env.held) eps[k] = 0.0;  // a channel the planner never moves gets no noise
       Eigen::VectorXd executed = label;
       if (lag > 0 && !clean_labels.empty()) {  // before `lag` steps have passed, the first label holds
         const std::size_t n = clean_labels.size(), at = n >= static_cast<std::size_t>(lag) ? n - lag : 0;

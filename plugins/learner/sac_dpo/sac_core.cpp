@@ -562,10 +562,10 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = to_tensor(obs).unsqueeze(0);
-  auto [mu, log_std] = actor->forward(x);
+  auto [mu, log_std] = (expert_acts_ ? expert : actor)->forward(x);
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
-  if (config_.ibrl) {
+  if (config_.ibrl && !expert_acts_) {
     const torch::Tensor a_expert = torch::tanh(expert->forward(x).first);
     a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));
   }
@@ -635,7 +635,8 @@ void Agent::load(torch::serialize::InputArchive& ar) {
 // ---- export ----
 
 void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
-                  const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent) {
+                  const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent,
+                  const std::vector<int>& held, const Eigen::VectorXd& held_value) {
   c10::Dict<std::string, torch::Tensor> state;
   for (const auto& p : actor.named_parameters()) state.insert(p.key(), p.value().detach().clone());
   c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
@@ -652,6 +653,11 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
   d.insert("prev_action_input", c.prev_action_input);
+  std::vector<int64_t> channels(held.begin(), held.end());
+  std::vector<double> values;
+  for (int k : held) values.push_back(held_value[k]);
+  d.insert("held_channels", torch::tensor(channels, torch::kInt64));
+  d.insert("held_values", torch::tensor(values, torch::kFloat64));
   if (ibrl_agent != nullptr) {
     const auto dict = [](torch::nn::Module& m) {
       c10::Dict<std::string, torch::Tensor> out;

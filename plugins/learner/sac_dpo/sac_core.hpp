@@ -236,6 +236,9 @@ class Agent {
   /// Normalised action for one observation: tanh(μ) when deterministic, else a sample; with
   /// `ibrl`, that action or the expert's tanh(μ_E), whichever the critic values higher.
   Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
+  /// From now on act() is the expert's: tanh(μ_E) when deterministic, else a sample of π^E.
+  void act_as_expert(bool on) { expert_acts_ = on; }
+  bool acts_as_expert() const { return expert_acts_; }
   double alpha() const;
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
   double expert_entropy(const torch::Tensor& obs, int samples);
@@ -257,6 +260,7 @@ class Agent {
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi,
                             const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active);
   AgentConfig config_;
+  bool expert_acts_ = false;
   std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
   torch::Tensor critic_target_flat_;
 };
@@ -277,10 +281,13 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 /// written with torch::pickle_save (Python: torch.load(path)). With `ibrl_agent` (an agent with
 /// AgentConfig::ibrl) the dict also holds "select": "ibrl", "expert_state_dict",
 /// "expert_log_std_min", "critic_state_dict" and "critic_layer_norm": the policy is then the
-/// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md).
+/// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md). "held_channels" and
+/// "held_values" (int64 and float64 tensors, maybe empty) list the normalised action channels the
+/// policy does not choose and their values (hold_unused_channels).
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
                   const Eigen::VectorXd& action_high, const std::filesystem::path& file,
-                  Agent* ibrl_agent = nullptr);
+                  Agent* ibrl_agent = nullptr, const std::vector<int>& held = {},
+                  const Eigen::VectorXd& held_value = {});
 /// Reads an exported actor back (torch::pickle_load) into a new module.
 GaussianActor import_actor(const std::filesystem::path& file);
 

@@ -3,6 +3,8 @@
 // the episode-seed ranges of the learner's own episodes.
 #include <lwm/stage.hpp>
 
+#include <vector>
+
 namespace lwm::sac {
 
 // Episode-seed index ranges, apart from the planner's (0, 1, ...): the learner's own episodes and
@@ -10,6 +12,7 @@ namespace lwm::sac {
 inline constexpr int kTrainSeedBase = 1000000;
 inline constexpr int kEvalSeedBase = 2000000;
 inline constexpr int kNoisyDemoSeedBase = 3000000;
+inline constexpr int kSelectSeedBase = 4000000;  ///< select_episodes: validation starts, apart from the evaluation's
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {
@@ -19,6 +22,16 @@ struct Env {
   bool terminate_on_success = true;
   PlannerOracle* oracle = nullptr;  ///< set with dagger: follows the learner's training episodes
   bool prev_action_input = false;   ///< the networks also see the previous normalised action
+  /// hold_unused_channels: the normalised action channels the policy does not choose, and the
+  /// value each is held at (the one every planner demonstration gives it).
+  std::vector<int> held;
+  Eigen::VectorXd held_value;
+
+  /// A normalised action with the held channels at their values.
+  Eigen::VectorXd hold(Eigen::VectorXd a) const {
+    for (int k : held) a[k] = held_value[k];
+    return a;
+  }
 
   /// What the networks see at a step: the observation, with prev_action_input followed by the
   /// normalised action of the step before (`prev`; empty at an episode's start: zeros).

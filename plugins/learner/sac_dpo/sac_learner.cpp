@@ -40,6 +40,8 @@ struct LoopState {
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
   long noisy_episodes = 0, noisy_failed = 0;     ///< noisy_demos: episodes run, of them failed
   double noisy_noise = 0;                        ///< noisy_demos: the std after the last episode
+  int selected = -1;                             ///< select_episodes: 1 the expert, 0 the policy, -1 not yet
+  double select_policy = 0, select_expert = 0;   ///< select_episodes: their validation success
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
@@ -67,7 +69,7 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   Eigen::VectorXd obs = env.task.reset(reset_seed), prev;
   if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
-    prev = agent.act(env.input(obs, prev), true);
+    prev = env.hold(agent.act(env.input(obs, prev), true));
     const Action a = env.to_box(prev);
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {
@@ -82,12 +84,13 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   }
 }
 
-LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps) {
+LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
+                            int seed_base = kEvalSeedBase) {
   LearningCurvePoint p;
   p.env_steps = env_steps;
   p.episodes = episodes;
   for (int i = 0; i < episodes; ++i) {
-    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, kEvalSeedBase + i), nullptr);
+    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, seed_base + i), nullptr);
     p.success_rate += ep.success ? 1.0 : 0.0;
     p.mean_return += ep.ret;
     p.mean_length += static_cast<double>(ep.length);
@@ -202,6 +205,9 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("noisy_episodes", st.noisy_episodes);
   integer("noisy_failed", st.noisy_failed);
   real("noisy_noise", st.noisy_noise);
+  integer("selected", st.selected);
+  real("select_policy", st.select_policy);
+  real("select_expert", st.select_expert);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -269,6 +275,9 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.noisy_episodes = integer("noisy_episodes");
   st.noisy_failed = integer("noisy_failed");
   st.noisy_noise = real("noisy_noise");
+  st.selected = static_cast<int>(integer("selected"));
+  st.select_policy = real("select_policy");
+  st.select_expert = real("select_expert");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();
@@ -319,6 +328,23 @@ AgentConfig agent_config(const LearnerOptions& o, Method method, int obs_dim, in
   return ac;
 }
 
+/// hold_unused_channels: the normalised action channels on which every planner demonstration
+/// step gives the same value (to 1e-9) are held there (Env::held). None without demonstrations.
+void held_channels(Env& env, const std::vector<EpisodeTransitions>& demos) {
+  Eigen::VectorXd first, lo, hi;
+  for (const auto& ep : demos)
+    for (const auto& t : ep) {
+      const Eigen::VectorXd a = env.to_unit(t.action);
+      if (first.size() == 0) first = lo = hi = a;
+      lo = lo.cwiseMin(a);
+      hi = hi.cwiseMax(a);
+    }
+  env.held.clear();
+  env.held_value = first;
+  for (Eigen::Index k = 0; k < first.size(); ++k)
+    if (hi[k] - lo[k] <= 1e-9) env.held.push_back(static_cast<int>(k));
+}
+
 /// The SAC minibatch: with demo_ratio r, round(r·batch) rows from D_p and the rest from D.
 Batch sac_batch(const LearnerOptions& o, const ReplayBuffer& replay, const ReplayBuffer& planned, at::Generator& gen) {
   const long from_demos = planned.size() > 0 ? std::lround(o.demo_ratio * o.batch) : 0;
@@ -357,6 +383,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     longest_demo = std::max(longest_demo, static_cast<long>(ep.size()));
   }
   const long learner_budget = std::max(0L, req.budget - req.used);
+  if (o.hold_unused_channels && method != Method::Sac) held_channels(env, req.demonstrations);
   const int final_episodes = o.final_eval_episodes > 0 ? o.final_eval_episodes : o.eval_episodes;
 
   const AgentConfig ac = agent_config(o, method, obs_dim, act_dim, demo_steps > 0, seed);
@@ -458,6 +485,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
                                 req.used + st.step));
   }
 
+  const bool select = o.select_episodes > 0 && method != Method::Sac && demo_steps > 0;
+  if (st.selected == 1) agent.act_as_expert(true);  // resumed after the choice
   const long every = o.progress_every > 0 ? o.progress_every : std::max(1L, learner_budget / 200);
   auto status = [&]() {
     char b[200];
@@ -486,7 +515,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       const torch::Tensor u = torch::rand({act_dim}, agent.gen, torch::kFloat64) * 2.0 - 1.0;
       a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim);
     } else {
-      a = agent.act(in, false);
+      a = env.hold(agent.act(in, false));
     }
     if (dagger) {
       // The planner's action here is the label; only the state and the label are used.
@@ -523,6 +552,15 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     }
 
     const long total = req.used + st.step;
+    if (st.step == learner_budget && select) {
+      // The final policy is the trained one or the expert, whichever succeeds more often from
+      // validation starts that no evaluation uses (a tie keeps the trained policy).
+      st.select_policy = evaluate(agent, env, seed, o.select_episodes, total, kSelectSeedBase).success_rate;
+      agent.act_as_expert(true);
+      st.select_expert = evaluate(agent, env, seed, o.select_episodes, total, kSelectSeedBase).success_rate;
+      st.selected = st.select_expert > st.select_policy ? 1 : 0;
+      agent.act_as_expert(st.selected == 1);
+    }
     if (st.step == learner_budget || (o.eval_every > 0 && total % o.eval_every == 0)) {
       st.curve.push_back(evaluate(agent, env, seed, st.step == learner_budget ? final_episodes : o.eval_episodes, total));
       restore_episode(env, seed, st);
@@ -536,7 +574,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (checkpoints) {
     if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
     res.policy_file = req.checkpoint_dir / kPolicyFile;
-    export_actor(*agent.actor, ac, env.low, env.high, res.policy_file, ac.ibrl ? &agent : nullptr);
+    if (agent.acts_as_expert())  // the expert alone is the policy
+      export_actor(*agent.expert, ac, env.low, env.high, res.policy_file, nullptr, env.held, env.held_value);
+    else
+      export_actor(*agent.actor, ac, env.low, env.high, res.policy_file, ac.ibrl ? &agent : nullptr, env.held,
+                   env.held_value);
   }
   res.traces = trace_policy(agent, env, req.oracle.get(), seed, o.trace_episodes);
   res.ok = true;
@@ -559,7 +601,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
                {"train_episodes", static_cast<double>(st.episodes_done)},
                {"train_success_rate",
                 st.episodes_done > 0 ? static_cast<double>(st.train_successes) / st.episodes_done : 0.0},
-               {"replay_mismatches", static_cast<double>(st.replay_mismatches)}};
+               {"replay_mismatches", static_cast<double>(st.replay_mismatches)},
+               {"held_channels", static_cast<double>(env.held.size())}};
   if (dagger) {
     res.stats["labelled_states"] = static_cast<double>(labelled.size() - demo_steps);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);
@@ -571,6 +614,11 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["noisy_episodes"] = static_cast<double>(st.noisy_episodes);
     res.stats["noisy_failed"] = static_cast<double>(st.noisy_failed);
     res.stats["noisy_final_std"] = st.noisy_noise;
+  }
+  if (select) {
+    res.stats["selected_expert"] = st.selected == 1 ? 1.0 : 0.0;
+    res.stats["select_policy_success"] = st.select_policy;
+    res.stats["select_expert_success"] = st.select_expert;
   }
   if (method == Method::Sac) {
     res.stats.erase("kl");
