@@ -24,8 +24,8 @@ struct Env {
   bool prev_action_input = false;   ///< the networks also see the previous normalised action
   /// hold_unused_channels: the normalised action channels the policy does not choose, and the
   /// value each is held at (the one every planner demonstration gives it).
-  std::vector<int> held;
-  Eigen::VectorXd held_value;
+  std::vector<int> held{};
+  Eigen::VectorXd held_value{};
 
   /// A normalised action with the held channels at their values.
   Eigen::VectorXd hold(Eigen::VectorXd a) const {

@@ -1,0 +1,69 @@
+#pragma once
+// The learner's loop state and the phases around the loop (learn() in sac_learner.cpp):
+// evaluating the policy, tracing it next to the planner, restoring the unfinished training
+// episode, and checkpoints.
+#include "sac_core.hpp"
+#include "sac_env.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lwm::sac {
+
+/// Everything of the loop that a checkpoint must carry besides the agent and the buffers.
+struct LoopState {
+  long step = 0;      ///< learner environment steps done
+  long updates = 0;
+  double credit = 0;  ///< fractional updates owed (utd < 1 or non-integer)
+  long episode = 0;   ///< index of the current (or next) training episode
+  bool in_episode = false;
+  bool ep_success = false;
+  double ep_return = 0;
+  long ep_length = 0;
+  std::vector<Eigen::VectorXd> actions;  ///< this episode's actions, to rebuild the task's state
+  Eigen::VectorXd obs;
+  long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
+  double bc_nll = 0, warmup_loss = 0;
+  double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
+  long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
+  long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
+  long noisy_episodes = 0, noisy_failed = 0;     ///< noisy_demos: episodes run, of them failed
+  double noisy_noise = 0;                        ///< noisy_demos: the std after the last episode
+  int selected = -1;                             ///< select_episodes: 1 the expert, 0 the policy, -1 not yet
+  double select_policy = 0, select_expert = 0;   ///< select_episodes: their validation success
+  double target_entropy = 0;
+  long warmup_updates = 0;
+  UpdateStats last;
+  std::vector<LearningCurvePoint> curve;
+};
+
+/// One episode of the deterministic policy from the reset with `reset_seed`; with `trace`, its
+/// path, gripper, object and actions are recorded.
+struct PolicyEpisode {
+  bool success = false;
+  double ret = 0;
+  long length = 0;
+};
+PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace);
+/// `episodes` episodes of the deterministic policy from the starts episode_seed(seed, seed_base + i).
+LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
+                            int seed_base = kEvalSeedBase);
+/// The trained policy's episodes from the first `episodes` evaluation starts, each next to the
+/// planner's from the same start when there is an oracle. Deterministic, and run after training,
+/// so it changes nothing else.
+std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracle* oracle, std::uint64_t seed,
+                                      int episodes);
+/// Puts the task back into the state of the unfinished training episode by replaying its actions
+/// from its seed (tasks are deterministic), after an evaluation or when resuming.
+void restore_episode(const Env& env, std::uint64_t seed, LoopState& st);
+
+/// Writes the agent, the buffers and the loop state (to a temporary file, then renamed).
+void save_checkpoint(const std::filesystem::path& file, const std::string& fingerprint, Agent& agent,
+                     const ReplayBuffer& d, const ReplayBuffer& dp, const ReplayBuffer& labelled, const LoopState& st,
+                     int act_dim);
+/// Reads them back; refuses a checkpoint written under another fingerprint, naming both.
+void load_checkpoint(const std::filesystem::path& file, const std::string& fingerprint, Agent& agent, ReplayBuffer& d,
+                     ReplayBuffer& dp, ReplayBuffer& labelled, LoopState& st);
+
+}  // namespace lwm::sac
