@@ -68,7 +68,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   // within 5 mm through 1 cm-per-step carries; 40 N lets the puck slip up to 1.8 cm, 100 N makes
   // the light box jitter out of the pads (docs/metaworld.md). Meta-World's kp=400 position
   // actuators squeeze harder, but MuJoCo's soft contacts take that without jitter. The family
-  // option finger_force sets it (60 N by default; learning-metaworld gives push 150 N).
+  // option finger_force sets it (60 N by default, docs/metaworld.md).
   arm.finger_force = family_.finger_force;
   arm.rest = sawyer_seed();
   {

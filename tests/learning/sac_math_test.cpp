@@ -450,3 +450,21 @@ TEST(CriticNorm, HiddenLayersAreNormalisedPerSample) {
   TwinCritic critic(3, 2, 16, 2, true);
   EXPECT_EQ(critic->q1->size(), 7u) << "Linear, LayerNorm, ReLU twice, then the output Linear";
 }
+
+TEST(SymmetricSampling, TheDemonstrationsShareOfEveryBatchIsExact) {
+  ReplayBuffer replay(3, 2, 100), demos(3, 2, 10);
+  for (int i = 0; i < 100; ++i)
+    replay.add(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), 1.0, Eigen::VectorXd::Zero(3), false);
+  for (int i = 0; i < 10; ++i)
+    demos.add(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), -1.0, Eigen::VectorXd::Zero(3), false);
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(1);
+  for (double ratio : {0.0, 0.25, 0.5}) {
+    const Batch b = mixed_sample(replay, demos, 64, ratio, gen);
+    ASSERT_EQ(b.size(), 64);
+    const long k = std::lround(ratio * 64);
+    EXPECT_TRUE((b.reward.narrow(0, 0, k) == -1.0f).all().item<bool>()) << ratio;
+    EXPECT_TRUE((b.reward.narrow(0, k, 64 - k) == 1.0f).all().item<bool>()) << ratio;
+  }
+  const ReplayBuffer empty(3, 2, 1);
+  EXPECT_TRUE((mixed_sample(replay, empty, 16, 0.5, gen).reward == 1.0f).all().item<bool>()) << "no demonstrations";
+}

@@ -74,25 +74,28 @@ def success_figure(folder, rows):
 
 
 def reward_length_figure(folder, rows):
-    """Mean return and mean episode length per task, the planner (lwm) against LWM-DPO (the
-    paper's Fig. 6a); only tasks that have both."""
+    """Mean return and mean episode length per task, the planner (lwm) against the policies
+    distilled from it, LWM-DPO and LWM-DPO+ (the paper's Fig. 6a); only tasks that have all of
+    the pipelines shown."""
     by = {(r["task"], r["pipeline"]): r for r in rows}
-    pair = ("lwm", "lwm-dpo")
+    present = {r["pipeline"] for r in rows}
+    pair = ["lwm"] + [p for p in ("lwm-dpo", "lwm-dpo-plus") if p in present]
     tasks = sorted(t for t in {r["task"] for r in rows} if all((t, p) in by for p in pair))
-    if not tasks:
+    if not tasks or len(pair) < 2:
         return
+    width = 0.8 / len(pair)
     fig, axes = plt.subplots(2, 1, figsize=(max(7, 0.45 * len(tasks) + 2), 7), sharex=True)
     for ax, key, label in ((axes[0], "return", "mean return"), (axes[1], "length", "mean episode length (steps)")):
         for k, p in enumerate(pair):
-            xs = [i + (k - 0.5) * 0.4 for i in range(len(tasks))]
+            xs = [i + (k - (len(pair) - 1) / 2) * width for i in range(len(tasks))]
             ys = [float(by[(t, p)][key + "_mean"]) for t in tasks]
             es = [float(by[(t, p)][key + "_std"]) for t in tasks]
-            ax.bar(xs, ys, 0.4, yerr=es, capsize=2, label=p, color=f"C{k}")
+            ax.bar(xs, ys, width, yerr=es, capsize=2, label=p, color=f"C{k}")
         ax.set_ylabel(label)
         ax.legend(fontsize=8)
     axes[1].set_xticks(range(len(tasks)))
     axes[1].set_xticklabels(tasks, rotation=40, ha="right", fontsize=8)
-    fig.suptitle("the planner (lwm) and the policy distilled from it (lwm-dpo), mean ± std over seeds", fontsize=10)
+    fig.suptitle("the planner (lwm) and the policies distilled from it, mean ± std over seeds", fontsize=10)
     save(fig, folder, "reward-length.png", 110)
 
 

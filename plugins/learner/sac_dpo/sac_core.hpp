@@ -24,7 +24,7 @@ namespace lwm::sac {
 void set_threads(int n);
 /// Keeps freed memory in the process (glibc's mmap and trim thresholds, process-wide): libtorch
 /// frees every activation back to glibc, which unmapped them, and each update faulted the same
-/// pages in again (docs/learning.md, Throughput). Numerics are unaffected.
+/// pages in again (docs/notes/learning-log-1.md, "Throughput"). Numerics are unaffected.
 void keep_freed_memory();
 
 // ---- distribution maths; every function sums over the last dimension ----
@@ -158,6 +158,10 @@ class ReplayBuffer {
   torch::Tensor obs_, act_, reward_, next_obs_, no_bootstrap_;
 };
 
+/// RLPD's symmetric sampling: round(demo_ratio·n) rows drawn from `demos`, then the rest from
+/// `replay` (all n from `replay` when `demos` is empty or the share rounds to 0).
+Batch mixed_sample(const ReplayBuffer& replay, const ReplayBuffer& demos, long n, double demo_ratio, at::Generator& gen);
+
 // ---- the agent ----
 
 enum class Method { Sac, Dpo, Bc };
@@ -173,11 +177,11 @@ struct AgentConfig {
   double target_entropy = 0.0;  ///< usually −act_dim
   double log_std_min = -5.0, log_std_max = 2.0;
   /// Floor of the expert's log σ. BC on near-deterministic demonstrations drives σ_E to its floor;
-  /// the KL then pulls π's σ there too, which must not fight the entropy target (docs/learning.md).
+  /// the KL then pulls π's σ there too, which must not fight the entropy target (docs/notes/learning-log-1.md).
   double expert_log_std_min = -2.0;
   /// Whose entropy the entropy terms (TD target, actor loss, α loss, the `expert` target) measure:
   /// false, the squashed policy's (standard SAC); true, the pre-tanh Gaussian's, which does not
-  /// fall without bound as the actor saturates its actions (docs/learning.md).
+  /// fall without bound as the actor saturates its actions (docs/notes/learning-log-2.md).
   bool gaussian_entropy = false;
   /// dpo: the α loss aims each sample's entropy at the expert's entropy at the same state (the σ
   /// that the KL asks for there) instead of the fixed target_entropy.
@@ -215,7 +219,7 @@ class Agent {
   /// epoch.
   double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0);
   /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
-  /// an expert that keeps learning from relabelled states. Returns the batch's NLL.
+  /// an expert that keeps learning from the planner's labels (dagger). Returns the batch's NLL.
   double expert_step(const Batch& labelled, double action_clip);
   /// The actor starts as a copy of the expert: the same μ; its log σ maps the same raw output
   /// through the actor's own bounds.

@@ -67,11 +67,9 @@ void held_channels(Env& env, const std::vector<EpisodeTransitions>& demos) {
     if (hi[k] - lo[k] <= 1e-9) env.held.push_back(static_cast<int>(k));
 }
 
-/// The SAC minibatch: with demo_ratio r, round(r·batch) rows from D_p and the rest from D.
+/// The SAC minibatch of the options' size and demo_ratio.
 Batch sac_batch(const LearnerOptions& o, const ReplayBuffer& replay, const ReplayBuffer& planned, at::Generator& gen) {
-  const long from_demos = planned.size() > 0 ? std::lround(o.demo_ratio * o.batch) : 0;
-  if (from_demos == 0) return replay.sample(o.batch, gen);
-  return concat(planned.sample(from_demos, gen), replay.sample(o.batch - from_demos, gen));
+  return mixed_sample(replay, planned, o.batch, o.demo_ratio, gen);
 }
 
 }  // namespace
@@ -191,7 +189,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
         if (o.actor_from_expert) agent.actor_from_expert();
         if (o.target_entropy == "expert" || o.target_entropy == "expert-batch") {
           // π is held near π^E by the KL; an entropy target the expert cannot meet would make
-          // α grow without bound and drown the reward in the soft values (docs/learning.md).
+          // α grow without bound and drown the reward in the soft values (docs/notes/learning-log-1.md).
           st.target_entropy = agent.expert_entropy(demos.obs, 4);
           agent.set_target_entropy(st.target_entropy);
         }

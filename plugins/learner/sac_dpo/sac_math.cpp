@@ -25,7 +25,7 @@ constexpr double kHalfLog2Pi = 0.91893853320467274178;
 void set_threads(int n) {
   torch::set_num_threads(n);
   // OpenBLAS keeps its own pool, which torch::set_num_threads does not reach; left alone it runs
-  // these small GEMMs on every core, slower than on one (docs/learning.md).
+  // these small GEMMs on every core, slower than on one (docs/notes/learning-log-1.md, "Throughput").
   using SetThreads = void (*)(int);
   for (const char* lib : {"libopenblas.so.0", "libblas.so.3"}) {
     void* h = ::dlopen(lib, RTLD_NOW | RTLD_NOLOAD);

@@ -178,4 +178,10 @@ void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
   fill("no_bootstrap", no_bootstrap_);
 }
 
+Batch mixed_sample(const ReplayBuffer& replay, const ReplayBuffer& demos, long n, double demo_ratio, at::Generator& gen) {
+  const long from_demos = demos.size() > 0 ? std::lround(demo_ratio * static_cast<double>(n)) : 0;
+  if (from_demos == 0) return replay.sample(n, gen);
+  return concat(demos.sample(from_demos, gen), replay.sample(n - from_demos, gen));
+}
+
 }  // namespace lwm::sac
