@@ -3,8 +3,9 @@
      two learners"). The same D_p, BC expert and SAC with the KL term as lwm-dpo, plus:
      - noise-injected planner demonstrations for BC (noisy_demos, DART-style), from spread starts,
        with a late gripper (demo_lag); their noise halves after each failed one
-       (demo_noise_adapt); they may use at most 30 % of the budget (noisy_demo_share), so they
-       never starve SAC;
+       (demo_noise_adapt); they may use at most 30 % of the budget, and each stops at twice the
+       longest planner episode and counts as failed (noisy_demo_share, noisy_demo_cut), so they
+       never starve SAC and slow ones give no labels;
      - action channels the planner never moves (robosuite's orientation, the gripper on tasks
        that never grasp) are held by the policy and get no noise (hold_unused_channels);
      - standardised observations, the actor started as the expert, and a critic warm-up on D_p;
@@ -26,7 +27,7 @@
            target_entropy="expert" alpha_max="0.3" backup_entropy="false" log_std_min="-2"
            normalise_obs="true" actor_from_expert="true" critic_warmup_steps="1000"
            noisy_demos="40" demo_noise="0.1" demo_noise_adapt="true" demo_lag="4" demo_spread="8"
-           noisy_demo_share="0.3"
+           noisy_demo_share="0.3" noisy_demo_cut="2"
            demo_ratio="0.5" critic_norm="true" ibrl="true" hold_unused_channels="true"
            select_episodes="10"/>
 </pipeline>
