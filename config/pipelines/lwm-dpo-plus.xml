@@ -1,6 +1,5 @@
 <?xml version="1.0"?>
-<!-- LWM-DPO+, our improved learner: one configuration for every task (docs/learning.md, "The
-     two learners"). The same D_p, BC expert and SAC with the KL term as lwm-dpo, plus:
+<!-- LWM-DPO+, our improved learner: one configuration for every task (docs/learning.md, "LWM-DPO+"). The same D_p, BC expert and SAC with the KL term as lwm-dpo, plus:
      - noise-injected planner demonstrations for BC (noisy_demos, DART-style), from spread starts,
        with a late gripper (demo_lag); their noise halves after each failed one
        (demo_noise_adapt); they may use at most 30 % of the budget, and each stops at twice the

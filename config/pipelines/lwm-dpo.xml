@@ -7,7 +7,7 @@
      256 x 2, Adam 3e-4, batch 256, gamma 0.99, tau 0.005, one update per step, 1000 uniform
      random steps first, alpha tuned from 1 towards -dim(A), soft values in the TD target), a
      randomly initialised actor, raw observations, and a KL weight of 10 (docs/learning.md,
-     "The two learners"). The improved learner is lwm-dpo-plus. -->
+     "LWM-DPO as the paper states it"). The improved learner is lwm-dpo-plus. -->
 <pipeline name="lwm-dpo">
   <run episodes="20" seed="0" budget="10000"/>
   <world_model plugin="reference"/>
