@@ -56,6 +56,7 @@ void held_channels(Env& env, const std::vector<EpisodeTransitions>& demos) {
   Eigen::VectorXd first, lo, hi;
   for (const auto& ep : demos)
     for (const auto& t : ep) {
+      if (t.action.size() != env.low.size()) throw Error("a demonstration action has another size than the task's");
       const Eigen::VectorXd a = env.to_unit(t.action);
       if (first.size() == 0) first = lo = hi = a;
       lo = lo.cwiseMin(a);
