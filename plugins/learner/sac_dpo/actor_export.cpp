@@ -9,13 +9,14 @@
 
 namespace lwm::sac {
 
-// ---- export ----
-
 void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
                   const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent,
                   const std::vector<int>& held, const Eigen::VectorXd& held_value) {
-  c10::Dict<std::string, torch::Tensor> state;
-  for (const auto& p : actor.named_parameters()) state.insert(p.key(), p.value().detach().clone());
+  const auto parameters = [](torch::nn::Module& m) {
+    c10::Dict<std::string, torch::Tensor> out;
+    for (const auto& p : m.named_parameters()) out.insert(p.key(), p.value().detach().clone());
+    return out;
+  };
   c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
   d.insert("format", std::string("lwm-actor-2"));
   d.insert("obs_dim", static_cast<int64_t>(c.obs_dim));
@@ -26,7 +27,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("log_std_max", actor.log_std_max);
   d.insert("action_low", torch::from_blob(const_cast<double*>(low.data()), {low.size()}, torch::kFloat64).clone());
   d.insert("action_high", torch::from_blob(const_cast<double*>(high.data()), {high.size()}, torch::kFloat64).clone());
-  d.insert("state_dict", state);
+  d.insert("state_dict", parameters(actor));
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
   d.insert("prev_action_input", c.prev_action_input);
@@ -36,15 +37,10 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("held_channels", torch::tensor(channels, torch::kInt64));
   d.insert("held_values", torch::tensor(values, torch::kFloat64));
   if (ibrl_agent != nullptr) {
-    const auto dict = [](torch::nn::Module& m) {
-      c10::Dict<std::string, torch::Tensor> out;
-      for (const auto& p : m.named_parameters()) out.insert(p.key(), p.value().detach().clone());
-      return out;
-    };
     d.insert("select", std::string("ibrl"));
-    d.insert("expert_state_dict", dict(*ibrl_agent->expert));
+    d.insert("expert_state_dict", parameters(*ibrl_agent->expert));
     d.insert("expert_log_std_min", ibrl_agent->expert->log_std_min);
-    d.insert("critic_state_dict", dict(*ibrl_agent->critic));
+    d.insert("critic_state_dict", parameters(*ibrl_agent->critic));
     d.insert("critic_layer_norm", ibrl_agent->config().critic_norm);
   }
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));

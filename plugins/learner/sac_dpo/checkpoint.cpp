@@ -67,7 +67,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("noisy_labels", st.noisy_labels);
   integer("noisy_episodes", st.noisy_episodes);
   integer("noisy_failed", st.noisy_failed);
-  real("noisy_noise", st.noisy_noise);
+  real("noisy_final_std", st.noisy_final_std);
   integer("selected", st.selected);
   real("select_policy", st.select_policy);
   real("select_expert", st.select_expert);
@@ -137,7 +137,7 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   st.noisy_labels = integer("noisy_labels");
   st.noisy_episodes = integer("noisy_episodes");
   st.noisy_failed = integer("noisy_failed");
-  st.noisy_noise = real("noisy_noise");
+  st.noisy_final_std = real("noisy_final_std");
   st.selected = static_cast<int>(integer("selected"));
   st.select_policy = real("select_policy");
   st.select_expert = real("select_expert");

@@ -16,8 +16,6 @@ constexpr double kHalfLog2Pi = 0.91893853320467274178;
 
 }  // namespace
 
-// ---- the agent ----
-
 Method parse_method(const std::string& name) {
   if (name == "sac") return Method::Sac;
   if (name == "dpo") return Method::Dpo;

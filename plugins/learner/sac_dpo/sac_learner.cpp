@@ -68,11 +68,6 @@ void held_channels(Env& env, const std::vector<EpisodeTransitions>& demos) {
     if (hi[k] - lo[k] <= 1e-9) env.held.push_back(static_cast<int>(k));
 }
 
-/// The SAC minibatch of the options' size and demo_ratio.
-Batch sac_batch(const LearnerOptions& o, const ReplayBuffer& replay, const ReplayBuffer& planned, at::Generator& gen) {
-  return mixed_sample(replay, planned, o.batch, o.demo_ratio, gen);
-}
-
 }  // namespace
 
 LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
@@ -179,7 +174,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.noisy_labels = noisy_labels.size();
       st.noisy_episodes = nr.episodes;
       st.noisy_failed = nr.failed;
-      st.noisy_noise = nr.final_noise;
+      st.noisy_final_std = nr.final_noise;
     }
     // Phase 3, the expert: BC by maximum likelihood, then the critic's warm-up on D_p.
     if (planned.size() > 0 && demo_steps > 0) {
@@ -198,7 +193,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       // With the actor frozen, so that the first actor updates do not follow a random critic
       // away from the BC initialisation.
       for (long k = 0; k < o.critic_warmup_steps; ++k) {
-        st.warmup_loss = agent.critic_step(sac_batch(o, planned, planned, agent.gen));
+        st.warmup_loss = agent.critic_step(mixed_sample(planned, planned, o.batch, o.demo_ratio, agent.gen));
         ++st.warmup_updates;
       }
     }
@@ -262,7 +257,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     if (st.step > o.learning_starts) {
       st.credit += o.utd;
       while (st.credit >= 1.0) {
-        const Batch b = sac_batch(o, replay, planned, agent.gen);
+        const Batch b = mixed_sample(replay, planned, o.batch, o.demo_ratio, agent.gen);
         Batch demos;
         if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
         st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
@@ -334,7 +329,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
     res.stats["noisy_episodes"] = static_cast<double>(st.noisy_episodes);
     res.stats["noisy_failed"] = static_cast<double>(st.noisy_failed);
-    res.stats["noisy_final_std"] = st.noisy_noise;
+    res.stats["noisy_final_std"] = st.noisy_final_std;
   }
   if (select) {
     res.stats["selected_expert"] = st.selected == 1 ? 1.0 : 0.0;

@@ -7,8 +7,6 @@
 
 namespace lwm::sac {
 
-// ---- networks ----
-
 torch::nn::Sequential make_mlp(int in, int out, int hidden, int layers, bool layer_norm) {
   torch::nn::Sequential net;
   int width = in;

@@ -1,0 +1,155 @@
+// LWM-DPO+'s mechanisms of the learning loop on tiny tasks: the previous action as input, held
+// action channels, and the final choice between the trained policy and the expert.
+#include "learner_support.hpp"
+#include "noisy_demos.hpp"
+#include "point_task.hpp"
+#include "sac_core.hpp"
+
+#include <lwm/error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace fs = std::filesystem;
+using namespace lwm::sac;
+using namespace lwm::sac::testing;
+
+/// A task whose observation never changes: a 1-D action, and success once 8 steps in a row have
+/// reversed the action before them (a·a_prev < −0.25). Its expert alternates ±0.8, which no
+/// policy of the observation alone can copy.
+class Alternate final : public lwm::Task, public lwm::ActionModel {
+ public:
+  Alternate() {
+    spec_.family = "test";
+    spec_.name = "alternate";
+    spec_.horizon = 20;
+    spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
+    spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
+  }
+  const lwm::TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t) override {
+    t_ = 0, run_ = 0, prev_ = 0;
+    return Eigen::VectorXd::Ones(1);
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    run_ = a[0] * prev_ < -0.25 ? run_ + 1 : 0;
+    prev_ = a[0];
+    ++t_;
+    lwm::StepResult r;
+    r.obs = Eigen::VectorXd::Ones(1);
+    r.success = run_ >= 8;
+    r.reward = r.success ? 1.0 : 0.0;
+    r.truncated = t_ >= spec_.horizon;
+    return r;
+  }
+  lwm::State state() const override { return {}; }
+  const lwm::ActionModel& action_model() const override { return *this; }
+  int dim() const override { return 1; }
+  lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
+  Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 1); }
+  void set_gripper(lwm::Action&, double) const override {}
+  std::vector<lwm::EpisodeTransitions> demonstrations(int episodes) {
+    std::vector<lwm::EpisodeTransitions> out(episodes);
+    for (auto& ep : out) {
+      Eigen::VectorXd o = reset(0);
+      for (int t = 0;; ++t) {
+        const lwm::Action a = Eigen::VectorXd::Constant(1, t % 2 == 0 ? 0.8 : -0.8);
+        const lwm::StepResult r = step(a);
+        ep.push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
+        o = r.obs;
+        if (r.success || r.truncated) break;
+      }
+    }
+    return out;
+  }
+
+ private:
+  lwm::TaskSpec spec_;
+  int t_ = 0, run_ = 0;
+  double prev_ = 0;
+};
+
+TEST(Learner, ThePreviousActionAsInputLetsBcCopyAnExpertThatActsOnIt) {
+  auto bc_success = [](bool prev_action_input) {
+    LearnerOptions o = small("dpo");
+    o.prev_action_input = prev_action_input;
+    o.actor_from_expert = true;  // the evaluated policy is the expert
+    o.bc_epochs = 300;
+    o.final_eval_episodes = 3;
+    Alternate task;
+    lwm::LearnRequest r = request(task, task.demonstrations(4), fresh_dir("prev-action"));
+    r.budget = r.used;  // BC and one evaluation, no SAC steps
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    EXPECT_EQ(res.updates, 0);
+    if (prev_action_input) {
+      EXPECT_EQ(import_actor(res.policy_file)->obs_mean.size(0), 2) << "the observation and the previous action";
+    }
+    fs::remove_all(r.checkpoint_dir);
+    return res.curve.back().success_rate;
+  };
+  EXPECT_EQ(bc_success(false), 0.0);
+  EXPECT_EQ(bc_success(true), 1.0);
+}
+
+TEST(Learner, ChannelsThePlannerNeverMovesAreHeldByThePolicy) {
+  // The demonstrations' second channel is always 0.3 (as robosuite's orientation is always 0).
+  auto run = [](bool hold) {
+    LearnerOptions o = small("dpo");
+    o.hold_unused_channels = hold;
+    o.trace_episodes = 2;
+    lwm::test::PointTask demo_task, task;
+    std::vector<lwm::EpisodeTransitions> demos = demo_task.demonstrations(3, 100);
+    for (auto& ep : demos)
+      for (auto& t : ep) t.action[1] = 0.3;
+    lwm::LearnRequest r = request(task, std::move(demos), fresh_dir("hold"));
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    fs::remove_all(r.checkpoint_dir);
+    return res;
+  };
+  const lwm::LearnResult held = run(true), free = run(false);
+  EXPECT_EQ(held.stats.at("held_channels"), 1.0);
+  EXPECT_EQ(free.stats.at("held_channels"), 0.0);
+  long other = 0;
+  for (const auto& tr : held.traces)
+    for (const auto& a : tr.actions) {
+      EXPECT_DOUBLE_EQ(a[1], 0.3);
+      other += a[0] != 0.3;
+    }
+  EXPECT_GT(other, 0) << "the first channel stays the policy's";
+  long off = 0;
+  for (const auto& tr : free.traces)
+    for (const auto& a : tr.actions) off += a[1] != 0.3;
+  EXPECT_GT(off, 0) << "without the option the policy chooses every channel";
+}
+
+TEST(Learner, TheFinalPolicyIsTheBetterOfTheTrainedOneAndTheExpertOnValidationStarts) {
+  auto run = [](int select_episodes) {
+    LearnerOptions o = small("dpo");
+    o.actor_from_expert = false;  // the actor stays random: no updates before the end
+    o.learning_starts = 100000;
+    o.bc_epochs = 300;
+    o.normalise_obs = true;
+    o.select_episodes = select_episodes;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(20, 100), fresh_dir("select"));
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    const double log_std_min = import_actor(res.policy_file)->log_std_min;
+    fs::remove_all(r.checkpoint_dir);
+    return std::make_pair(res, log_std_min);
+  };
+  const auto [chosen, exported_floor] = run(5);
+  EXPECT_GT(chosen.stats.at("select_expert_success"), chosen.stats.at("select_policy_success"));
+  EXPECT_EQ(chosen.stats.at("selected_expert"), 1.0);
+  EXPECT_EQ(exported_floor, -2.0) << "the exported policy is the expert (its log sigma floor)";
+  const auto [plain, plain_floor] = run(0);
+  EXPECT_EQ(plain.stats.count("selected_expert"), 0u);
+  EXPECT_EQ(plain_floor, -5.0);
+  EXPECT_GT(chosen.curve.back().success_rate, plain.curve.back().success_rate)
+      << "the final evaluation is the chosen policy's";
+}
