@@ -1,5 +1,6 @@
-// LWM-DPO+'s mechanisms of the learning loop on tiny tasks: the previous action as input, held
-// action channels, and the final choice between the trained policy and the expert.
+// LWM-DPO+'s mechanisms of the learning loop on tiny tasks: the previous action and the elapsed
+// time as inputs, held action channels, and the final choice between the trained policy and the
+// expert.
 #include "learner_support.hpp"
 #include "noisy_demos.hpp"
 #include "point_task.hpp"
@@ -17,14 +18,18 @@ namespace fs = std::filesystem;
 using namespace lwm::sac;
 using namespace lwm::sac::testing;
 
-/// A task whose observation never changes: a 1-D action, and success once 8 steps in a row have
-/// reversed the action before them (a·a_prev < −0.25). Its expert alternates ±0.8, which no
-/// policy of the observation alone can copy.
-class Alternate final : public lwm::Task, public lwm::ActionModel {
+/// A task whose observation never changes, with a 1-D action and a horizon of 20, in one of two
+/// rules that no policy of the observation alone can meet:
+/// - Alternate: success once 8 steps in a row have reversed the action before them
+///   (a·a_prev < −0.25); its expert alternates ±0.8;
+/// - Wait: success once 5 steps below −0.25 are followed by 5 above 0.25 (any other action
+///   starts over); its expert waits at −0.8 for 5 steps, then moves at +0.8.
+class Blind final : public lwm::Task, public lwm::ActionModel {
  public:
-  Alternate() {
+  enum class Rule { Alternate, Wait };
+  explicit Blind(Rule rule) : rule_(rule) {
     spec_.family = "test";
-    spec_.name = "alternate";
+    spec_.name = "blind";
     spec_.horizon = 20;
     spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
     spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
@@ -35,12 +40,17 @@ class Alternate final : public lwm::Task, public lwm::ActionModel {
     return Eigen::VectorXd::Ones(1);
   }
   lwm::StepResult step(const lwm::Action& a) override {
-    run_ = a[0] * prev_ < -0.25 ? run_ + 1 : 0;
+    if (rule_ == Rule::Alternate) {
+      run_ = a[0] * prev_ < -0.25 ? run_ + 1 : 0;
+    } else {
+      const bool wait = run_ < 5;  // the first five of the run wait, the next five move
+      run_ = (wait ? a[0] < -0.25 : a[0] > 0.25) ? run_ + 1 : (a[0] < -0.25 ? 1 : 0);
+    }
     prev_ = a[0];
     ++t_;
     lwm::StepResult r;
     r.obs = Eigen::VectorXd::Ones(1);
-    r.success = run_ >= 8;
+    r.success = rule_ == Rule::Alternate ? run_ >= 8 : run_ >= 10;
     r.reward = r.success ? 1.0 : 0.0;
     r.truncated = t_ >= spec_.horizon;
     return r;
@@ -56,7 +66,8 @@ class Alternate final : public lwm::Task, public lwm::ActionModel {
     for (auto& ep : out) {
       Eigen::VectorXd o = reset(0);
       for (int t = 0;; ++t) {
-        const lwm::Action a = Eigen::VectorXd::Constant(1, t % 2 == 0 ? 0.8 : -0.8);
+        const bool up = rule_ == Rule::Alternate ? t % 2 == 0 : t >= 5;
+        const lwm::Action a = Eigen::VectorXd::Constant(1, up ? 0.8 : -0.8);
         const lwm::StepResult r = step(a);
         ep.push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
         o = r.obs;
@@ -67,32 +78,46 @@ class Alternate final : public lwm::Task, public lwm::ActionModel {
   }
 
  private:
+  Rule rule_;
   lwm::TaskSpec spec_;
   int t_ = 0, run_ = 0;
   double prev_ = 0;
 };
 
+/// The BC expert's final success on a Blind task, with prev_action_input or time_input, and the
+/// exported actor's input width.
+std::pair<double, long> blind_bc(Blind::Rule rule, bool prev_action_input, bool time_input) {
+  LearnerOptions o = small("dpo");
+  o.prev_action_input = prev_action_input;
+  o.time_input = time_input;
+  o.normalise_obs = true;  // the elapsed time spans [0, 0.45] here: standardised, a step apart is 0.25
+  o.actor_from_expert = true;  // the evaluated policy is the expert
+  o.bc_epochs = 300;
+  o.final_eval_episodes = 3;
+  Blind task(rule);
+  lwm::LearnRequest r = request(task, task.demonstrations(4), fresh_dir("blind"));
+  r.budget = r.used;  // BC and one evaluation, no SAC steps
+  const lwm::LearnResult res = learn(o, r);
+  EXPECT_TRUE(res.ok) << res.error;
+  EXPECT_EQ(res.updates, 0);
+  const long inputs = import_actor(res.policy_file)->obs_mean.size(0);
+  fs::remove_all(r.checkpoint_dir);
+  return {res.curve.back().success_rate, inputs};
+}
+
 TEST(Learner, ThePreviousActionAsInputLetsBcCopyAnExpertThatActsOnIt) {
-  auto bc_success = [](bool prev_action_input) {
-    LearnerOptions o = small("dpo");
-    o.prev_action_input = prev_action_input;
-    o.actor_from_expert = true;  // the evaluated policy is the expert
-    o.bc_epochs = 300;
-    o.final_eval_episodes = 3;
-    Alternate task;
-    lwm::LearnRequest r = request(task, task.demonstrations(4), fresh_dir("prev-action"));
-    r.budget = r.used;  // BC and one evaluation, no SAC steps
-    const lwm::LearnResult res = learn(o, r);
-    EXPECT_TRUE(res.ok) << res.error;
-    EXPECT_EQ(res.updates, 0);
-    if (prev_action_input) {
-      EXPECT_EQ(import_actor(res.policy_file)->obs_mean.size(0), 2) << "the observation and the previous action";
-    }
-    fs::remove_all(r.checkpoint_dir);
-    return res.curve.back().success_rate;
-  };
-  EXPECT_EQ(bc_success(false), 0.0);
-  EXPECT_EQ(bc_success(true), 1.0);
+  EXPECT_EQ(blind_bc(Blind::Rule::Alternate, false, false).first, 0.0);
+  const auto [success, inputs] = blind_bc(Blind::Rule::Alternate, true, false);
+  EXPECT_EQ(success, 1.0);
+  EXPECT_EQ(inputs, 2) << "the observation and the previous action";
+}
+
+TEST(Learner, TheElapsedTimeAsInputLetsBcCopyAnExpertThatWaits) {
+  EXPECT_EQ(blind_bc(Blind::Rule::Wait, false, false).first, 0.0);
+  const auto [success, inputs] = blind_bc(Blind::Rule::Wait, false, true);
+  EXPECT_EQ(success, 1.0);
+  EXPECT_EQ(inputs, 2) << "the observation and the elapsed time";
+  EXPECT_EQ(blind_bc(Blind::Rule::Wait, true, true).second, 3);
 }
 
 TEST(Learner, ChannelsThePlannerNeverMovesAreHeldByThePolicy) {

@@ -31,6 +31,8 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
   d.insert("prev_action_input", c.prev_action_input);
+  d.insert("time_input", c.time_input);
+  d.insert("horizon", static_cast<int64_t>(c.horizon));
   std::vector<int64_t> channels(held.begin(), held.end());
   std::vector<double> values;
   for (int k : held) values.push_back(held_value[k]);

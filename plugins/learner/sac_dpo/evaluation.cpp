@@ -23,7 +23,7 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   Eigen::VectorXd obs = env.task.reset(reset_seed), prev;
   if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
-    prev = env.hold(agent.act(env.input(obs, prev), true));
+    prev = env.hold(agent.act(env.input(obs, prev, ep.length), true));
     const Action a = env.to_box(prev);
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {

@@ -85,8 +85,8 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       const StepResult r = env.task.step(env.to_box(a));
       oracle.stepped();
       ++res.steps;
-      const Eigen::VectorXd in = env.input(obs, prev);
-      replay.add(in, a, r.reward, env.input(r.obs, a), !bootstraps(env.recorded(r, len), o.success_is_terminal));
+      const Eigen::VectorXd in = env.input(obs, prev, len - 1);
+      replay.add(in, a, r.reward, env.input(r.obs, a, len), !bootstraps(env.recorded(r, len), o.success_is_terminal));
       states.push_back(in);
       prev = a;
       clean_labels.push_back(label);

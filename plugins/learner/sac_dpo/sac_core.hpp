@@ -196,6 +196,9 @@ struct AgentConfig {
   bool ibrl = false;
   /// The last act_dim inputs are the previous action (the learner builds them; the export records it).
   bool prev_action_input = false;
+  /// The last input is the episode's elapsed steps / horizon (the export records it and the horizon).
+  bool time_input = false;
+  int horizon = 0;
   Method method = Method::Dpo;
   std::uint64_t seed = 0;
 };
@@ -279,9 +282,10 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 
 /// The actor as a plain dict for Python: {"format": "lwm-actor-2", "obs_dim", "act_dim", "hidden",
 /// "layers", "log_std_min", "log_std_max", "action_low", "action_high", "obs_mean", "obs_scale",
-/// "state_dict": {name: tensor}, "prev_action_input": bool} (the net's input is
-/// (x − obs_mean) · obs_scale, with x the observation, followed by the previous normalised
-/// action when prev_action_input),
+/// "state_dict": {name: tensor}, "prev_action_input": bool, "time_input": bool, "horizon": int}
+/// (the net's input is (x − obs_mean) · obs_scale, with x the observation, followed by the
+/// previous normalised action when prev_action_input, then by the steps taken / horizon when
+/// time_input),
 /// written with torch::pickle_save (Python: torch.load(path)). With `ibrl_agent` (an agent with
 /// AgentConfig::ibrl) the dict also holds "select": "ibrl", "expert_state_dict",
 /// "expert_log_std_min", "critic_state_dict" and "critic_layer_norm": the policy is then the

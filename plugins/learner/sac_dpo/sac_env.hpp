@@ -22,6 +22,7 @@ struct Env {
   bool terminate_on_success = true;
   PlannerOracle* oracle = nullptr;  ///< set with dagger: follows the learner's training episodes
   bool prev_action_input = false;   ///< the networks also see the previous normalised action
+  bool time_input = false;          ///< the networks also see the episode's elapsed steps / horizon
   /// hold_unused_channels: the normalised action channels the policy does not choose, and the
   /// value each is held at (the one every planner demonstration gives it).
   std::vector<int> held{};
@@ -33,12 +34,19 @@ struct Env {
     return a;
   }
 
-  /// What the networks see at a step: the observation, with prev_action_input followed by the
-  /// normalised action of the step before (`prev`; empty at an episode's start: zeros).
-  Eigen::VectorXd input(const Eigen::VectorXd& obs, const Eigen::VectorXd& prev) const {
-    if (!prev_action_input) return obs;
-    Eigen::VectorXd x(obs.size() + low.size());
-    x << obs, (prev.size() == low.size() ? prev : Eigen::VectorXd::Zero(low.size()));
+  /// What the inputs add to the observation: act_dim with prev_action_input, 1 with time_input.
+  int extra_inputs() const { return (prev_action_input ? static_cast<int>(low.size()) : 0) + (time_input ? 1 : 0); }
+
+  /// What the networks see at a step: the observation; with prev_action_input followed by the
+  /// normalised action of the step before (`prev`; empty at an episode's start: zeros); with
+  /// time_input then by the steps the episode has taken (`elapsed`, 0 at its reset) / horizon.
+  Eigen::VectorXd input(const Eigen::VectorXd& obs, const Eigen::VectorXd& prev, long elapsed) const {
+    if (!prev_action_input && !time_input) return obs;
+    Eigen::VectorXd x(obs.size() + extra_inputs());
+    x.head(obs.size()) = obs;
+    if (prev_action_input)
+      x.segment(obs.size(), low.size()) = prev.size() == low.size() ? prev : Eigen::VectorXd::Zero(low.size());
+    if (time_input) x[x.size() - 1] = static_cast<double>(elapsed) / static_cast<double>(horizon);
     return x;
   }
 

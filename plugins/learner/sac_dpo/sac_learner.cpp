@@ -45,6 +45,7 @@ AgentConfig agent_config(const LearnerOptions& o, Method method, int obs_dim, in
   ac.critic_norm = o.critic_norm;
   ac.ibrl = o.ibrl && method != Method::Sac && demos;  // an expert fitted to something
   ac.prev_action_input = o.prev_action_input;
+  ac.time_input = o.time_input;
   ac.method = method;
   ac.seed = seed;
   return ac;
@@ -90,8 +91,10 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   }
   const int act_dim = static_cast<int>(env.low.size());
   env.prev_action_input = o.prev_action_input;
+  env.time_input = o.time_input;
+  if (o.time_input && env.horizon <= 0) throw Error("learner.time_input needs a task with a horizon; " + spec.full_name() + " has none");
   const int task_obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
-  const int obs_dim = task_obs_dim + (o.prev_action_input ? act_dim : 0);  // what the networks see
+  const int obs_dim = task_obs_dim + env.extra_inputs();  // what the networks see
 
   long demo_steps = 0, longest_demo = 0;
   for (const auto& ep : req.demonstrations) {
@@ -102,7 +105,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
   if (o.hold_unused_channels && method != Method::Sac) held_channels(env, req.demonstrations);
   const int final_episodes = o.final_eval_episodes > 0 ? o.final_eval_episodes : o.eval_episodes;
 
-  const AgentConfig ac = agent_config(o, method, obs_dim, act_dim, demo_steps > 0, seed);
+  AgentConfig ac = agent_config(o, method, obs_dim, act_dim, demo_steps > 0, seed);
+  ac.horizon = env.horizon;
   Agent agent(ac);
   ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
   ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
@@ -141,11 +145,13 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     // clipped as the task clips them); BC's labels are their actions.
     for (const auto& ep : req.demonstrations) {
       Eigen::VectorXd prev;
+      long elapsed = 0;
       for (const auto& t : ep) {
         if (t.obs.size() != task_obs_dim || t.next_obs.size() != task_obs_dim || t.action.size() != act_dim)
           throw Error("a demonstration transition has other sizes than the task's observation and action");
         const Eigen::VectorXd a = env.to_unit(t.action);
-        const Eigen::VectorXd in = env.input(t.obs, prev), next_in = env.input(t.next_obs, a);
+        const Eigen::VectorXd in = env.input(t.obs, prev, elapsed), next_in = env.input(t.next_obs, a, elapsed + 1);
+        ++elapsed;
         const bool nb = !bootstraps(t, o.success_is_terminal);
         planned.add(in, a, t.reward, next_in, nb);
         replay.add(in, a, t.reward, next_in, nb);
@@ -225,7 +231,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.actions.clear();
       if (dagger && env.oracle->begin_episode()) ++st.oracle_plans;
     }
-    const Eigen::VectorXd in = env.input(st.obs, st.actions.empty() ? Eigen::VectorXd() : st.actions.back());
+    const Eigen::VectorXd in =
+        env.input(st.obs, st.actions.empty() ? Eigen::VectorXd() : st.actions.back(), st.ep_length);
     Eigen::VectorXd a;
     if (st.step < o.learning_starts) {
       const torch::Tensor u = torch::rand({act_dim}, agent.gen, torch::kFloat64) * 2.0 - 1.0;
@@ -241,7 +248,8 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     const StepResult r = task.step(env.to_box(a));
     if (dagger) env.oracle->stepped();
     ++st.ep_length;
-    replay.add(in, a, r.reward, env.input(r.obs, a), !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
+    replay.add(in, a, r.reward, env.input(r.obs, a, st.ep_length),
+               !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
     st.actions.push_back(a);
     st.obs = r.obs;
     st.ep_return += r.reward;
