@@ -71,13 +71,33 @@ bool at_hand(const Task& task, const Waypoint& target, const RunConfig& run) {
 }
 /// Whether the gripper has settled at `target`'s closure (within 0.15).
 bool at_grip(const Task& task, const Waypoint& target) { return std::abs(task.state().gripper - target.gripper) < 0.15; }
-/// Whether to move on from sub-state `target` after `steps_on` steps on it (counting the one just
-/// made): once the hand is there and the gripper has settled (at its closure, or after
-/// run.gripper_steps), or after run.substate_steps.
-bool moves_on(const Task& task, const Waypoint& target, int steps_on, const RunConfig& run) {
-  const bool settled = at_grip(task, target) || steps_on >= run.gripper_steps;
-  return (at_hand(task, target, run) && settled) || steps_on >= run.substate_steps;
-}
+
+/// Where an episode is in its sub-states, and the rule for moving on: the runner's and the
+/// planner oracle's.
+struct SubstateProgress {
+  std::size_t i = 0;       ///< the sub-state the planner acts toward
+  int steps_on = 0;        ///< steps made on it
+  double grip_before = 0;  ///< the gripper's closure before the last step
+
+  void before_step(const Task& task) { grip_before = task.state().gripper; }
+  /// After a step toward subs[i]: moves on once the hand is there and the gripper has settled,
+  /// or after run.substate_steps. The gripper has settled at its closure, after
+  /// run.gripper_steps, or (run.gripper_still > 0) once it moved less than gripper_still in the
+  /// last step while asked for the closure the sub-state before asked for: pads stopped on an
+  /// object by a command they already had.
+  void stepped(const Task& task, const Trajectory& subs, const RunConfig& run) {
+    ++steps_on;
+    if (i + 1 >= subs.size()) return;
+    const Waypoint& target = subs[i];
+    const bool still = run.gripper_still > 0 && i > 0 && subs[i - 1].gripper == target.gripper &&
+                       std::abs(task.state().gripper - grip_before) < run.gripper_still;
+    const bool settled = at_grip(task, target) || still || steps_on >= run.gripper_steps;
+    if ((at_hand(task, target, run) && settled) || steps_on >= run.substate_steps) {
+      ++i;
+      steps_on = 0;
+    }
+  }
+};
 
 class RunnerOracle final : public PlannerOracle {
  public:
@@ -86,8 +106,7 @@ class RunnerOracle final : public PlannerOracle {
 
   bool begin_episode() override {
     subs_.clear();
-    i_ = 0;
-    steps_on_ = 0;
+    at_ = SubstateProgress{};
     try {
       CallResult call = fn_->call(task_.state());
       if (call.ok) subs_ = stages_.upsample->upsample(call.waypoints);
@@ -99,18 +118,14 @@ class RunnerOracle final : public PlannerOracle {
   std::optional<Action> action() override {
     if (subs_.empty()) return std::nullopt;
     try {
-      return stages_.action->plan(task_.action_model(), task_.state(), subs_[i_]);
+      at_.before_step(task_);
+      return stages_.action->plan(task_.action_model(), task_.state(), subs_[at_.i]);
     } catch (const std::exception&) {
       return std::nullopt;
     }
   }
   void stepped() override {
-    if (subs_.empty()) return;
-    ++steps_on_;
-    if (i_ + 1 < subs_.size() && moves_on(task_, subs_[i_], steps_on_, run_)) {
-      ++i_;
-      steps_on_ = 0;
-    }
+    if (!subs_.empty()) at_.stepped(task_, subs_, run_);
   }
   std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
@@ -120,8 +135,7 @@ class RunnerOracle final : public PlannerOracle {
   RunConfig run_;
   std::shared_ptr<TrajectoryFn> fn_;
   Trajectory subs_;
-  std::size_t i_ = 0;
-  int steps_on_ = 0;
+  SubstateProgress at_;
 };
 
 }  // namespace
@@ -242,13 +256,13 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     check_plan();
 
     const int horizon = task_.spec().horizon;
-    std::size_t i = 0;
-    int steps_on = 0;
+    SubstateProgress at;
     rec.status = "failure";
     for (int t = 0; t < horizon; ++t) {
-      const Waypoint& target = subs[i];
+      const Waypoint& target = subs[at.i];
       const ActionModel& model = task_.action_model();
       Action a = stages_.action->plan(model, s, target);
+      at.before_step(task_);
       StepResult r = task_.step(a);
       if (transitions != nullptr)
         transitions->push_back({obs, a, r.obs, r.reward,
@@ -268,24 +282,19 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       if (r.success && run_.terminate_on_success) break;
       if (r.terminated || r.truncated) break;
       if (monitor != nullptr) {
-        std::optional<Feedback> f = monitor->watch(task_, r, target, t, static_cast<int>(i));
+        std::optional<Feedback> f = monitor->watch(task_, r, target, t, static_cast<int>(at.i));
         if (f) {
-          const int at = i < waypoint_of.size() ? waypoint_of[i] : 0;
+          const int wp = at.i < waypoint_of.size() ? waypoint_of[at.i] : 0;
           if (f->step < 0) f->step = t;
-          if (f->waypoint < 0) f->waypoint = at;
-          if (handle(std::move(*f), at)) {
+          if (f->waypoint < 0) f->waypoint = wp;
+          if (handle(std::move(*f), wp)) {
             check_plan();
-            i = 0;
-            steps_on = 0;
+            at = SubstateProgress{};
             continue;
           }
         }
       }
-      ++steps_on;
-      if (i + 1 < subs.size() && moves_on(task_, target, steps_on, run_)) {
-        ++i;
-        steps_on = 0;
-      }
+      at.stepped(task_, subs, run_);
     }
     if (rec.success) rec.status = "success";
     else if (rec.status == "failure") rec.feedback = "the success rule did not hold at the end";

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <sstream>
 
@@ -25,7 +26,8 @@ namespace {
 
 const std::vector<std::string> kRunKeys = {"episodes",          "seed",          "budget",
                                            "terminate_on_success", "advance_tolerance",
-                                           "substate_steps",   "gripper_steps",     "max_replans"};
+                                           "substate_steps",   "gripper_steps",     "gripper_still",
+                                           "max_replans"};
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   std::string c = closest_name(word, candidates);
@@ -212,13 +214,14 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     else if (key == "substate_steps") r.substate_steps = parse_run_number<int>(key, s);
     else if (key == "gripper_steps") r.gripper_steps = parse_run_number<int>(key, s);
     else if (key == "max_replans") r.max_replans = parse_run_number<int>(key, s);
-    else if (key == "advance_tolerance") {
+    else if (key == "advance_tolerance" || key == "gripper_still") {
+      double& v = key == "advance_tolerance" ? r.advance_tolerance : r.gripper_still;
       try {
         std::size_t used = 0;
-        r.advance_tolerance = std::stod(s.value, &used);
-        if (used != s.value.size() || !(r.advance_tolerance >= 0)) throw std::invalid_argument("");
+        v = std::stod(s.value, &used);
+        if (used != s.value.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("");
       } catch (const std::exception&) {
-        throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not a distance >= 0");
+        throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not a number >= 0");
       }
     } else if (key == "terminate_on_success") {
       if (s.value == "true" || s.value == "1") r.terminate_on_success = true;
@@ -268,6 +271,7 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
   run->SetAttribute("advance_tolerance", tol);
   run->SetAttribute("substate_steps", r.substate_steps);
   run->SetAttribute("gripper_steps", r.gripper_steps);
+  run->SetAttribute("gripper_still", r.gripper_still);
   run->SetAttribute("max_replans", r.max_replans);
   root->InsertEndChild(run);
   for (const auto& slot : stage_slots()) {

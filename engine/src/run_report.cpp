@@ -127,6 +127,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
               {"advance_tolerance", r.run.advance_tolerance},
               {"substate_steps", r.run.substate_steps},
               {"gripper_steps", r.run.gripper_steps},
+              {"gripper_still", r.run.gripper_still},
               {"max_replans", r.run.max_replans}};
   json plugins = json::array();
   for (const auto& [slot, p] : r.plugins) {

@@ -163,10 +163,11 @@ TEST(EpisodeRunner, WithoutEarlyTerminationSuccessIsJudgedAtTheEnd) {
 }
 
 TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps) {
-  auto length = [](double hold_gripper, int gripper_steps) {
+  auto length = [](double hold_gripper, int gripper_steps, double gripper_still = 0.0) {
     Fixture f;
     f.cs->fn->hold_gripper = hold_gripper;
     f.run.gripper_steps = gripper_steps;
+    f.run.gripper_still = gripper_still;
     auto r = f.runner();
     EXPECT_TRUE(r.prepare().ok);
     const auto e = r.run_episode(0);
@@ -180,6 +181,33 @@ TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps)
   EXPECT_EQ(length(0.0, 3), reached);
   EXPECT_EQ(length(1.0, 5), reached + 10 * 4);
   EXPECT_EQ(length(1.0, 3), reached + 10 * 2);
+  // With run.gripper_still the point task's gripper, which never moves, has settled on every
+  // sub-state that asks for the closure the one before asked for: only the first waits.
+  EXPECT_EQ(length(1.0, 5, 0.01), reached + 4);
+  EXPECT_EQ(length(0.0, 5, 0.01), reached);
+}
+
+TEST(PlannerOracle, MovesOnByTheRunnersRuleWithAStillGripperToo) {
+  Fixture f;
+  f.cs->fn->hold_gripper = 1.0;
+  f.run.gripper_steps = 5;
+  f.run.gripper_still = 0.01;
+  auto r = f.runner();
+  ASSERT_TRUE(r.prepare().ok);
+  const auto e = r.run_episode(0);
+  auto oracle = r.oracle();
+  ASSERT_TRUE(oracle);
+  f.task.reset(lwm::episode_seed(f.run.seed, 0));
+  ASSERT_TRUE(oracle->begin_episode());
+  int length = 0;
+  for (bool done = false; !done && length < 100;) {
+    const auto a = oracle->action();
+    ASSERT_TRUE(a.has_value());
+    done = f.task.step(*a).success;
+    oracle->stepped();
+    ++length;
+  }
+  EXPECT_EQ(length, e.length);
 }
 
 TEST(EpisodeRunner, ProgramFailureAndStageThrowAreRecordedAndTheRunGoesOn) {
