@@ -46,6 +46,14 @@ ConfigError::~ConfigError() = default;
 PluginLoadError::PluginLoadError(Details d) : Error(plugin_message(d)), details(std::move(d)) {}
 PluginLoadError::~PluginLoadError() = default;
 
+ParamError::ParamError(std::string key_, std::string problem_)
+    : Error(key_ + ": " + problem_), key(std::move(key_)), problem(std::move(problem_)) {}
+ParamError::~ParamError() = default;
+
+PluginParamError::PluginParamError(Details d, std::string key_, std::string problem_)
+    : PluginLoadError(std::move(d)), key(std::move(key_)), problem(std::move(problem_)) {}
+PluginParamError::~PluginParamError() = default;
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;

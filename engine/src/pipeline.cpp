@@ -226,10 +226,19 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
       else throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not true/false");
     }
   }
-  if (r.episodes < 1) throw ConfigError(file, 0, "run.episodes", "must be at least 1");
-  if (r.substate_steps < 1) throw ConfigError(file, 0, "run.substate_steps", "must be at least 1");
-  if (r.gripper_steps < 1) throw ConfigError(file, 0, "run.gripper_steps", "must be at least 1");
-  if (r.max_replans < 0) throw ConfigError(file, 0, "run.max_replans", "must be at least 0");
+  // A value out of range names where it was set (the file's line, or --set).
+  auto at_least = [&](const char* key, long value, long lo) {
+    if (value >= lo) return;
+    auto it = c.run.find(key);
+    const std::string origin = it == c.run.end() || it->second.origin.empty() ? file : it->second.origin;
+    throw ConfigError(origin, it == c.run.end() ? 0 : it->second.line, std::string("run.") + key,
+                      "'" + std::to_string(value) + "' is out of range: must be at least " + std::to_string(lo));
+  };
+  at_least("episodes", r.episodes, 1);
+  at_least("budget", r.budget, 0);
+  at_least("substate_steps", r.substate_steps, 1);
+  at_least("gripper_steps", r.gripper_steps, 1);
+  at_least("max_replans", r.max_replans, 0);
   auto where = [&](const std::string& slot) -> const Setting& { return c.stages.at(slot).where; };
   if (c.stages.count("replan") && !c.stages.count("feedback"))
     throw ConfigError(where("replan").origin.empty() ? file : where("replan").origin, where("replan").line,

@@ -5,6 +5,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -53,6 +54,32 @@ std::string value_problem(const ParamInfo& p, const std::string& v) {
     return "declared with unknown type '" + p.type + "'";
   }
   return "";
+}
+
+/// Whether `word` occurs in `text` as a whole identifier.
+bool names_word(const std::string& text, const std::string& word) {
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    const std::size_t end = at + word.size();
+    if ((at == 0 || !ident(text[at - 1])) && (end == text.size() || !ident(text[end]))) return true;
+  }
+  return false;
+}
+
+/// The declared parameter a factory's error message is about: the first one it names that was
+/// set, else the first one it names at all; "" when it names none.
+std::string parameter_named_in(const PluginInfo& info, const std::map<std::string, std::string>& set,
+                               const std::string& message) {
+  std::string first;
+  std::size_t first_at = std::string::npos, set_at = std::string::npos;
+  std::string first_set;
+  for (const auto& p : info.params) {
+    if (p.name.empty() || !names_word(message, p.name)) continue;
+    const std::size_t at = message.find(p.name);
+    if (at < first_at) { first_at = at; first = p.name; }
+    if (set.count(p.name) && at < set_at) { set_at = at; first_set = p.name; }
+  }
+  return first_set.empty() ? first : first_set;
 }
 
 }  // namespace
@@ -290,9 +317,16 @@ std::shared_ptr<Plugin> PluginHost::create_plugin(const std::string& kind, const
   try {
     auto factory = dll::import_alias<Factory>(library->lib, "lwm_create");
     raw = factory(params, context_);
+  } catch (const ParamError& e) {
+    d.reason = "its factory refused parameter '" + e.key + "'";
+    d.loader_message = info.id() + ": " + e.what();
+    throw PluginParamError(d, e.key, e.problem);
   } catch (const std::exception& e) {
     d.reason = "its factory failed";
     d.loader_message = e.what();
+    // A message that names a declared parameter is about that parameter's value.
+    if (std::string key = parameter_named_in(info, values, e.what()); !key.empty())
+      throw PluginParamError(d, key, e.what());
     throw PluginLoadError(d);
   } catch (...) {
     d.reason = "its factory threw something that is not a std::exception";

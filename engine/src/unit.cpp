@@ -14,6 +14,24 @@ std::string now_iso8601() {
   return buf;
 }
 
+/// Creates a product; a parameter its factory refuses becomes a ConfigError naming where that
+/// parameter was set (`settings`; `fallback` when it was left at its default), `prefix.key`.
+template <class T>
+std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, const std::string& name,
+                                  const std::map<std::string, Setting>& settings, const Setting& fallback,
+                                  const std::string& prefix, const std::string& file) {
+  std::map<std::string, std::string> values;
+  for (const auto& [k, s] : settings) values[k] = s.value;
+  try {
+    return host.create<T>(kind, name, values);
+  } catch (const PluginParamError& e) {
+    auto it = settings.find(e.key);
+    const Setting& at = it != settings.end() ? it->second : fallback;
+    throw ConfigError(at.origin.empty() ? file : at.origin, at.line, prefix + "." + e.key,
+                      "plugin " + kind + "/" + name + " refused the value: " + e.problem);
+  }
+}
+
 }  // namespace
 
 RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOptions& options) {
@@ -29,22 +47,29 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
   if (full.empty()) throw Error("no task given: use --task family/name or <task name=...> in the pipeline");
   const std::string family_name = full.substr(0, full.find('/'));
   const std::string task_name = full.substr(full.find('/') + 1);
-  std::map<std::string, std::string> task_options;
-  for (const auto& [k, s] : config.task_options) task_options[k] = s.value;
+  const std::string file = config.file.empty() ? "<pipeline>" : config.file;
 
   // Declared before the task: the task's code lives in the family's library.
-  auto family = host.create<TaskFamily>("family", family_name, task_options);
+  auto family = create_located<TaskFamily>(host, "family", family_name, config.task_options, config.task, "task",
+                                           file);
   std::unique_ptr<Task> task = family->make_task(task_name);
   report.task = task->spec();
   report.plugins.emplace_back("family", host.find("family", family_name));
 
+  auto record = [&](const std::string& slot) {
+    report.plugins.emplace_back(slot, host.find(slot, config.stages.at(slot).plugin));
+  };
   auto make = [&](const std::string& slot, auto& out) {
     using T = typename std::decay_t<decltype(out)>::element_type;
     const StageConfig& st = config.stages.at(slot);
-    out = host.create<T>(slot, st.plugin, config.values(slot));
-    report.plugins.emplace_back(slot, host.find(slot, st.plugin));
+    out = create_located<T>(host, slot, st.plugin, st.params, st.where, slot, file);
+    if (slot != "learner") record(slot);  // the learner's entry follows the planner's stages
   };
   const bool learn = config.stages.count("learner") != 0;
+  // Every stage is created before the first episode, so that a refused parameter of the learner
+  // stops the run at configure time, not after the planner's episodes.
+  std::shared_ptr<Learner> learner;
+  if (learn) make("learner", learner);
   std::vector<EpisodeTransitions> demonstrations;
   long used = 0;
   std::shared_ptr<PlannerOracle> oracle;
@@ -68,8 +93,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     if (learn) oracle = runner.oracle();
   }
   if (learn) {
-    std::shared_ptr<Learner> learner;
-    make("learner", learner);
+    record("learner");
     LearnRequest req;
     req.task = task.get();
     req.demonstrations = std::move(demonstrations);

@@ -14,8 +14,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <charconv>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <iostream>
 #include <thread>
 #include <sys/ioctl.h>
@@ -82,10 +85,22 @@ int list_tasks(lwm::PluginHost& host) {
   return 0;
 }
 
+/// A whole number given on the command line, within [lo, hi]; anything else (a sign where none
+/// may be, a fraction, trailing text, a value out of range) is an error naming the option.
+template <class T>
+T parse_whole(const std::string& option, const std::string& text, T lo, T hi, const std::string& what) {
+  T out{};
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, out);
+  if (text.empty() || ec != std::errc() || p != end || out < lo || out > hi)
+    throw lwm::Error(option + ": '" + text + "' is not " + what + " (a whole number from " + std::to_string(lo) +
+                     " to " + std::to_string(hi) + ")");
+  return out;
+}
+
 struct RunArgs {
   std::string task, pipeline = "lwm", out, resume;
-  int episodes = 0;
-  long long seed = -1;
+  std::string episodes, seed;  ///< as typed; "" when not given (range-checked in run())
   std::vector<std::string> stages, sets;
   bool quiet = false;
 };
@@ -136,15 +151,20 @@ class ProgressDisplay {
 
 int run(lwm::PluginHost& host, const RunArgs& a) {
   // --resume DIR: the run whose effective pipeline is DIR/pipeline.xml, continued in DIR.
-  if (!a.resume.empty() && (!a.task.empty() || a.pipeline != "lwm" || a.episodes > 0 || a.seed >= 0 ||
+  if (!a.resume.empty() && (!a.task.empty() || a.pipeline != "lwm" || !a.episodes.empty() || !a.seed.empty() ||
                             !a.stages.empty() || !a.sets.empty() || !a.out.empty()))
     throw lwm::Error("--resume DIR takes the whole configuration from DIR/pipeline.xml: give no other run options");
+  std::vector<std::string> sets = a.sets;
+  if (!a.episodes.empty())
+    sets.push_back("run.episodes=" + std::to_string(parse_whole<int>("--episodes", a.episodes, 1,
+                                                                     std::numeric_limits<int>::max(),
+                                                                     "a number of episodes")));
+  if (!a.seed.empty())
+    sets.push_back("run.seed=" + std::to_string(parse_whole<std::uint64_t>(
+                                     "--seed", a.seed, 0, std::numeric_limits<std::uint64_t>::max(), "a seed")));
   lwm::PipelineConfig config = lwm::load_pipeline(
       a.resume.empty() ? resolve_config(a.pipeline, "pipelines") : fs::path(a.resume) / "pipeline.xml");
-  std::vector<std::string> sets = a.sets;
   if (!a.task.empty()) sets.push_back("task.name=" + a.task);
-  if (a.episodes > 0) sets.push_back("run.episodes=" + std::to_string(a.episodes));
-  if (a.seed >= 0) sets.push_back("run.seed=" + std::to_string(a.seed));
   lwm::apply_overrides(config, a.stages, sets);
   lwm::validate_pipeline(config, host);
   if (config.task.value.empty()) throw lwm::Error("no task: give --task family/name");
@@ -186,7 +206,7 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
 
 struct BatchArgs {
   std::string experiment, out, shard;
-  int jobs = 0;
+  std::string jobs;  ///< as typed; "" when not given
   bool list = false, mpi = false;
 };
 
@@ -214,8 +234,11 @@ void mpi_finish(bool use) {
 #endif
 }
 
+constexpr int kMaxJobs = 1024;  ///< worker processes at once, at most
+
 int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::string>& plugin_paths,
           const std::string& assets) {
+  const int jobs = a.jobs.empty() ? 0 : parse_whole<int>("--jobs", a.jobs, 1, kMaxJobs, "a number of worker processes");
   lwm::Experiment e = lwm::load_experiment(resolve_config(a.experiment, "experiments"));
   std::vector<lwm::Unit> units = lwm::expand_units(e, host);
   const std::size_t all = units.size();
@@ -228,7 +251,7 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
   units = lwm::shard_units(units, rank, ranks);
   lwm::BatchOptions o;
   o.out = a.out.empty() ? fs::path("results") / "batch" / e.name : fs::path(a.out);
-  o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
+  o.jobs = jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks);
   o.lwm = boost::dll::program_location();
   for (const auto& p : plugin_paths) o.plugin_paths.push_back(fs::absolute(p).string());
   if (!assets.empty()) o.assets = fs::absolute(assets).string();

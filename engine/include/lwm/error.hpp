@@ -40,6 +40,26 @@ class PluginLoadError : public Error {
   const Details details;
 };
 
+/// Thrown by a plugin's factory when one of its parameters is out of range (the host has already
+/// checked the type): `key` is the parameter, `problem` what is wrong with its value. The host
+/// turns it into a PluginParamError, and `lwm run` into a ConfigError naming where it was set.
+class ParamError : public Error {
+ public:
+  ParamError(std::string key, std::string problem);
+  ~ParamError() override;
+  const std::string key, problem;
+};
+
+/// A factory refused a parameter's value: from a ParamError, or from any factory error whose
+/// message names one of the plugin's declared parameters. Still a PluginLoadError.
+class PluginParamError : public PluginLoadError {
+ public:
+  PluginParamError(Details d, std::string key, std::string problem);
+  ~PluginParamError() override;
+  const std::string key;      ///< the declared parameter
+  const std::string problem;  ///< the factory's own words
+};
+
 /// Edit distance, used for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The candidate closest to `word`, or "" when none is plausibly meant.

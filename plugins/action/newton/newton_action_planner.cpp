@@ -14,8 +14,8 @@ class NewtonActionPlanner final : public lwm::ActionPlanner {
  public:
   NewtonActionPlanner(const lwm::Params& p, const lwm::HostContext&)
       : damping_(p.num("damping")), iterations_(p.integer("iterations")), tolerance_(p.num("tolerance")) {
-    if (damping_ < 0) throw lwm::Error("action/newton: damping must be >= 0");
-    if (iterations_ < 1) throw lwm::Error("action/newton: iterations must be >= 1");
+    if (damping_ < 0) throw lwm::ParamError("damping", "must be >= 0, got " + p.str("damping"));
+    if (iterations_ < 1) throw lwm::ParamError("iterations", "must be >= 1, got " + p.str("iterations"));
   }
 
   lwm::Action plan(const lwm::ActionModel& model, const lwm::State&,

@@ -4,25 +4,49 @@
 #include <lwm/stage.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 namespace {
+
+/// Sub-states one plan may have at most. A task's horizon is at most a few hundred steps and
+/// every sub-state takes at least one, so more are never executed; the bound keeps a tiny
+/// max_step or far-apart waypoints from allocating without limit.
+constexpr double kMaxSubstates = 100000;
 
 class LinearUpsampler final : public lwm::Upsampler {
  public:
   LinearUpsampler(const lwm::Params& p, const lwm::HostContext&) : max_step_(p.num("max_step")) {
-    if (!(max_step_ > 0)) throw lwm::Error("upsample/linear: max_step must be > 0");
+    if (!(max_step_ > 0)) throw lwm::ParamError("max_step", "must be > 0 (metres), got " + p.str("max_step"));
   }
 
   lwm::Trajectory upsample(const lwm::Trajectory& w) const override {
     lwm::Trajectory out;
     if (w.empty()) return out;
+    // Counted in double first: a tiny max_step would overflow an int.
+    std::vector<long> steps(w.size(), 0);
+    double total = 1;
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      const double n = std::max(1.0, std::ceil((w[k].ee - w[k - 1].ee).norm() / max_step_ - 1e-9));
+      total += n;
+      if (!(total <= kMaxSubstates)) {  // also catches a NaN distance
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "upsample/linear: max_step=%g would make %.4g sub-states from %zu waypoints (at most %.0f): "
+                      "raise max_step",
+                      max_step_, total_count(w), w.size(), kMaxSubstates);
+        throw lwm::Error(buf);
+      }
+      steps[k] = static_cast<long>(n);
+    }
+    out.reserve(static_cast<std::size_t>(total));
     out.push_back(w.front());
     for (std::size_t k = 1; k < w.size(); ++k) {
       const lwm::Waypoint& a = w[k - 1];
       const lwm::Waypoint& b = w[k];
-      const int n = std::max(1, static_cast<int>(std::ceil((b.ee - a.ee).norm() / max_step_ - 1e-9)));
-      for (int j = 1; j <= n; ++j) {
-        const double t = static_cast<double>(j) / n;
+      const long n = steps[k];
+      for (long j = 1; j <= n; ++j) {
+        const double t = static_cast<double>(j) / static_cast<double>(n);
         lwm::Waypoint s;
         s.ee = a.ee + t * (b.ee - a.ee);
         s.obj = a.obj + t * (b.obj - a.obj);
@@ -35,6 +59,14 @@ class LinearUpsampler final : public lwm::Upsampler {
   }
 
  private:
+  /// The sub-states the whole plan would have (for the error message).
+  double total_count(const lwm::Trajectory& w) const {
+    double total = 1;
+    for (std::size_t k = 1; k < w.size(); ++k)
+      total += std::max(1.0, std::ceil((w[k].ee - w[k - 1].ee).norm() / max_step_ - 1e-9));
+    return total;
+  }
+
   double max_step_;
 };
 
