@@ -207,6 +207,27 @@ TEST(WorldModelOpenai, NonLuaFenceTagReachesTheCodeSpaceAsItsLanguage) {
   EXPECT_HAS(run_through_codespace(r), "runs Lua 5.4, but the program is written in 'python'");
 }
 
+TEST(WorldModelOpenai, PlainPythonReplyGetsTheLua54FeedbackDocsLlmPromises) {
+  // docs/llm.md: a ```python reply gets the code space's "this code space runs Lua 5.4" feedback.
+  FakeChatServer server;
+  server.push(FakeChatServer::ok("Here you go:\n" +
+                                 fenced("import numpy as np\n\ndef generate_trajectory(init_obj, goal, init_ee, "
+                                        "init_gripper):\n    return [init_ee + [0.0]]\n",
+                                        "python")));
+  lwm::WorldModelReply r = model(server)->propose(request());
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.program.language, "python");
+  EXPECT_HAS(run_through_codespace(r), "this code space runs Lua 5.4, but the program is written in 'python'");
+}
+
+TEST(WorldModelOpenai, ABlockThatNeverNamesTheFunctionIsStillNoProgram) {
+  FakeChatServer server;
+  server.push(FakeChatServer::ok(fenced("print('hello')\n", "python")));
+  lwm::WorldModelReply r = model(server)->propose(request());
+  EXPECT_FALSE(r.ok);
+  EXPECT_HAS(r.error, "none defines function generate_trajectory");
+}
+
 // --- bad programs: they come back, and the code space explains what is wrong --------------------
 
 TEST(WorldModelOpenai, SyntaxErrorComesBackAndCompilingGivesFeedback) {

@@ -99,6 +99,16 @@ std::string language_of(const std::string& info) {
   return info;
 }
 
+/// Whether a block is the program: in Lua, it defines generate_trajectory; in a block tagged
+/// with another language (```python: def generate_trajectory(...)), it defines or names the
+/// function in any syntax, so that the code space, not the extractor, answers, saying which
+/// language it runs.
+bool is_program(const Block& b) {
+  if (defines_entry_point(b.body)) return true;
+  static const std::regex named(R"((^|[^A-Za-z0-9_])generate_trajectory([^A-Za-z0-9_]|$))");
+  return language_of(b.info) != "lua" && std::regex_search(b.body, named);
+}
+
 std::string first_words(const std::string& text, std::size_t chars) {
   std::string t = trim(text).substr(0, chars);
   std::replace(t.begin(), t.end(), '\n', ' ');
@@ -183,7 +193,7 @@ Extracted extract_program(const std::string& reply, const std::string& finish_re
   Extracted e;
   const std::vector<Block> blocks = fenced_blocks(reply);
   for (const Block& b : blocks) {
-    if (b.closed && defines_entry_point(b.body)) {
+    if (b.closed && is_program(b)) {
       e.ok = true;
       e.language = language_of(b.info);
       e.source = b.body;
@@ -195,7 +205,7 @@ Extracted extract_program(const std::string& reply, const std::string& finish_re
     return e;
   }
   for (const Block& b : blocks) {
-    if (!b.closed && defines_entry_point(b.body)) {  // an unclosed last fence: take what is there
+    if (!b.closed && is_program(b)) {  // an unclosed last fence: take what is there
       e.ok = true;
       e.language = language_of(b.info);
       e.source = b.body;
