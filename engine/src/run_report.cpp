@@ -98,20 +98,6 @@ json plugin_json(const PluginInfo& p) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& file, const std::string& text) {
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  fs::path tmp = file;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw Error("writing " + tmp.string() + " failed");
-  }
-  fs::rename(tmp, file);
-}
-
 void write_result_file(const fs::path& file, const RunReport& r) {
   RunSummary s = summarize(r);
   json j;

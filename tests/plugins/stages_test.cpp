@@ -81,6 +81,33 @@ TEST(UpsampleLinear, RespectsMaxStepAndKeepsEndpoints) {
 
 TEST(UpsampleLinear, RejectsNonPositiveStep) {
   EXPECT_THROW(host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0"}}), lwm::PluginLoadError);
+  try {
+    host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "-0.01"}});
+    ADD_FAILURE() << "no error";
+  } catch (const lwm::PluginParamError& e) {  // the key, so that `lwm run` can say where it was set
+    EXPECT_EQ(e.key, "max_step");
+    EXPECT_NE(e.problem.find("must be > 0"), std::string::npos) << e.problem;
+  }
+}
+
+TEST(UpsampleLinear, ATinyStepIsAnErrorNamingMaxStepAndTheCountNotAnOverflow) {
+  // 1e-12 used to overflow the int count (5 sub-states: upsampling off); 1e-9 to allocate gigabytes.
+  const lwm::Trajectory w = {at({0, 0, 0}), at({0.1, 0, 0}), at({0.1, 0.1, 0}), at({0, 0.1, 0}), at({0, 0, 0.1})};
+  const std::vector<std::pair<std::string, std::string>> cases = {{"1e-12", "4.414e+11"}, {"1e-09", "4.414e+08"}};
+  for (const auto& [step, count] : cases) {
+    auto up = host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", step}});
+    try {
+      up->upsample(w);
+      ADD_FAILURE() << "no error for max_step " << step;
+    } catch (const lwm::Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("max_step=" + step + " would make " + count + " sub-states"), std::string::npos) << m;
+    }
+  }
+  // At the bound exactly: 99,999 steps of 2^-16 m plus the first sub-state (binary-exact values).
+  auto fine = host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0.0000152587890625"}});
+  EXPECT_EQ(fine->upsample({at({0, 0, 0}), at({1.5258636474609375, 0, 0})}).size(), 100000u);
+  EXPECT_THROW(fine->upsample({at({0, 0, 0}), at({1.52587890625, 0, 0})}), lwm::Error);  // one more
 }
 
 TEST(ActionNewton, DeltaSpaceHitsNearTargetExactly) {

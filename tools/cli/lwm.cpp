@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <charconv>
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -297,6 +298,9 @@ int report(const std::string& folder, bool figures) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (RLIMIT_FSIZE) a write fails with EFBIG and lwm::write_file_atomically
+  // reports it, instead of SIGXFSZ killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"lwm: LLM-driven world model sandbox (LWM-DPO) - plugins, tasks, runs"};
   app.require_subcommand(1);
   std::vector<std::string> plugin_paths;

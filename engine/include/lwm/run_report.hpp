@@ -1,6 +1,7 @@
 #pragma once
 // One unit's result: what ran (effective config, plugin versions, seeds) and what happened
 // (program, per-episode records). Written as one JSON file, atomically.
+#include <lwm/atomic_file.hpp>
 #include <lwm/episode_runner.hpp>
 #include <lwm/plugin_host.hpp>
 
@@ -34,9 +35,8 @@ struct RunSummary {
 RunSummary summarize(const RunReport& report);
 /// A fixed-width table for the terminal (and Markdown-compatible).
 std::string summary_table(const RunReport& report);
-/// Writes `file` through a temporary file and a rename, so a reader never sees half a file.
+/// Writes `file` through write_file_atomically (lwm/atomic_file.hpp): a reader never sees half a
+/// file, and a failed write throws lwm::Error with the previous file unchanged.
 void write_result_file(const std::filesystem::path& file, const RunReport& report);
-/// Writes text to `file` atomically (temporary file + rename).
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace lwm

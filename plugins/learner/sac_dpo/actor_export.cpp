@@ -2,6 +2,7 @@
 // reads (docs/learning.md, "The exported policy").
 #include "sac_core.hpp"
 
+#include <lwm/atomic_file.hpp>
 #include <lwm/error.hpp>
 
 #include <fstream>
@@ -44,15 +45,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
     d.insert("critic_layer_norm", ibrl_agent->config().critic_norm);
   }
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw Error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  write_file_atomically(file, std::string_view(bytes.data(), bytes.size()));  // lwm/atomic_file.hpp
 }
 
 GaussianActor import_actor(const std::filesystem::path& file) {

@@ -2,7 +2,10 @@
 // one torch archive.
 #include "learner_loop.hpp"
 
+#include <lwm/atomic_file.hpp>
 #include <lwm/error.hpp>
+
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -10,7 +13,7 @@ namespace lwm::sac {
 
 namespace {
 
-constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-4";
+constexpr const char* kCheckpointFormat = "lwm-sac-dpo-checkpoint-5";  // 5: sealed (lwm/atomic_file.hpp)
 
 torch::Tensor rows(const std::vector<Eigen::VectorXd>& v, long width) {
   torch::Tensor t = torch::zeros({static_cast<long>(v.size()), width}, torch::kFloat64);
@@ -81,17 +84,19 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   for (const auto& p : st.curve)
     curve.push_back(Eigen::Vector4d(static_cast<double>(p.env_steps), p.success_rate, p.mean_return, p.mean_length));
   ar.write("curve", rows(curve, 4), true);
-  fs::create_directories(file.parent_path());
-  fs::path tmp = file;
-  tmp += ".tmp";
-  ar.save_to(tmp.string());
-  fs::rename(tmp, file);  // a kill mid-write leaves the previous checkpoint intact
+  std::ostringstream bytes;
+  ar.save_to(bytes);
+  // lwm/atomic_file.hpp: a kill mid-write or a full disk leaves the previous checkpoint intact,
+  // and the seal's digest catches damage that torch's reader would load silently.
+  write_file_atomically(file, seal(bytes.str(), kCheckpointFormat));
 }
 
-void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, ReplayBuffer& d, ReplayBuffer& dp,
-                     ReplayBuffer& labelled, LoopState& st) {
+namespace {
+
+void read_checkpoint(const fs::path& file, std::istream& bytes, const std::string& fp, Agent& agent, ReplayBuffer& d,
+                     ReplayBuffer& dp, ReplayBuffer& labelled, LoopState& st) {
   torch::serialize::InputArchive ar;
-  ar.load_from(file.string());
+  ar.load_from(bytes);
   c10::IValue v;
   ar.read("format", v);
   if (v.toStringRef() != kCheckpointFormat) throw Error(file.string() + " is not a learner/sac_dpo checkpoint");
@@ -155,6 +160,29 @@ void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   for (long i = 0; i < t.size(0); ++i) {
     const Eigen::VectorXd r = row(t, i);
     st.curve.push_back({static_cast<long>(r[0]), r[1], r[2], r[3]});
+  }
+}
+
+}  // namespace
+
+void load_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, ReplayBuffer& d, ReplayBuffer& dp,
+                     ReplayBuffer& labelled, LoopState& st) {
+  auto refuse = [&](const std::string& why) {
+    return Error("cannot resume from " + file.string() + ": the checkpoint is truncated or corrupted (" +
+                 why.substr(0, why.find('\n')) + "); delete it to start the learner from the beginning");
+  };
+  std::istringstream bytes;
+  try {
+    bytes.str(unseal(file, kCheckpointFormat));  // a checkpoint cut short or damaged stops here
+  } catch (const Error& e) {
+    throw refuse(e.what());
+  }
+  try {
+    read_checkpoint(file, bytes, fp, agent, d, dp, labelled, st);
+  } catch (const Error&) {
+    throw;  // the learner's own refusal (another configuration, other sizes) says what is wrong
+  } catch (const std::exception& e) {  // torch's reader
+    throw refuse(e.what());
   }
 }
 
