@@ -107,9 +107,12 @@ std::string unseal(const fs::path& file, std::string_view kind) {
   if (err != std::errc() || p != text.data() + eol)
     throw Error(file.string() + " is not a " + std::string(kind) + " file (its header is damaged)");
   const std::string_view payload(text.data() + eol + 1, text.size() - eol - 1);
-  if (payload.size() != size)
+  if (payload.size() < size)
     throw Error(file.string() + " is truncated: " + std::to_string(payload.size()) + " of its " +
                 std::to_string(size) + " bytes are there");
+  if (payload.size() > size)
+    throw Error(file.string() + " is corrupted: " + std::to_string(payload.size()) + " bytes where its header says " +
+                std::to_string(size));
   if (sha256_hex(payload) != digest) throw Error(file.string() + " is corrupted: its SHA-256 digest does not match");
   return std::string(payload);
 }
