@@ -119,21 +119,52 @@ std::string to_string(LlmCacheMode mode) {
 LlmCache::LlmCache(LlmCacheMode mode, std::filesystem::path dir)
     : mode_(mode), dir_(std::move(dir)) {}
 
+namespace {
+
+/// The entry's response text when it is a valid entry for `canonical_request`.
+LlmCacheEntry classify(const std::filesystem::path& file, const std::string& canonical_request,
+                       std::string* response) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return LlmCacheEntry::absent;
+  bool ok = false;
+  const std::string text = read_file(file, &ok);
+  if (!ok) return LlmCacheEntry::unreadable;
+  const nlohmann::json entry = nlohmann::json::parse(text, nullptr, false);
+  if (entry.is_discarded()) return LlmCacheEntry::not_json;
+  if (!entry.is_object() || !entry.contains("request") || !entry.contains("response"))
+    return LlmCacheEntry::not_an_entry;
+  if (entry["request"].dump() != canonical_request) return LlmCacheEntry::other_request;
+  if (response != nullptr) *response = entry["response"].dump();
+  return LlmCacheEntry::valid;
+}
+
+}  // namespace
+
+std::string describe(LlmCacheEntry entry, const std::filesystem::path& file) {
+  switch (entry) {
+    case LlmCacheEntry::absent:
+    case LlmCacheEntry::valid: return "";
+    case LlmCacheEntry::unreadable: return "the cache file " + file.string() + " exists but cannot be read";
+    case LlmCacheEntry::not_json:
+      return "the cache file " + file.string() + " is not JSON (truncated or damaged)";
+    case LlmCacheEntry::not_an_entry:
+      return "the cache file " + file.string() + " is JSON but not a cache entry {key, request, response}";
+    case LlmCacheEntry::other_request:
+      return "the cache file " + file.string() + " holds the exchange of another request";
+  }
+  return "";
+}
+
+LlmCacheEntry LlmCache::inspect(const std::string& key, const std::string& canonical_request) const {
+  return classify(file_of(key), canonical_request, nullptr);
+}
+
 std::optional<std::string> LlmCache::lookup(const std::string& key,
                                             const std::string& canonical_request) const {
   if (mode_ == LlmCacheMode::off) return std::nullopt;
-  bool ok = false;
-  const std::string text = read_file(file_of(key), &ok);
-  if (!ok) return std::nullopt;
-  try {
-    const nlohmann::json entry = nlohmann::json::parse(text);
-    if (!entry.is_object() || !entry.contains("request") || !entry.contains("response"))
-      return std::nullopt;
-    if (entry["request"].dump() != canonical_request) return std::nullopt;
-    return entry["response"].dump();
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  std::string response;
+  if (classify(file_of(key), canonical_request, &response) != LlmCacheEntry::valid) return std::nullopt;
+  return response;
 }
 
 void LlmCache::store(const std::string& key, const std::string& canonical_request,

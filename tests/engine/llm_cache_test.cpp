@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "support/temp_dir.hpp"
@@ -111,6 +112,32 @@ TEST(LlmCache, AnEntryForAnotherRequestOrACorruptFileIsAMiss) {
   EXPECT_FALSE(cache.lookup(key, kRequest));
   std::ofstream(cache.file_of(key)) << "{\"key\": \"trunc";
   EXPECT_FALSE(cache.lookup(key, kRequest));
+}
+
+TEST(LlmCache, InspectTellsADamagedEntryFromAMissAndStoreRepairsIt) {
+  const fs::path dir = temp_dir("inspect");
+  lwm::LlmCache cache(lwm::LlmCacheMode::read_write, dir);
+  const std::string key = lwm::LlmCache::key_of(kRequest);
+  const fs::path file = cache.file_of(key);
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::absent);
+  EXPECT_EQ(lwm::describe(lwm::LlmCacheEntry::absent, file), "");
+  cache.store(key, kRequest, kResponse);
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::valid);
+  const std::string whole = [&] {
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  std::ofstream(file, std::ios::trunc) << whole.substr(0, whole.size() / 2);  // cut off mid-write elsewhere
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::not_json);
+  EXPECT_FALSE(cache.lookup(key, kRequest));
+  EXPECT_NE(lwm::describe(lwm::LlmCacheEntry::not_json, file).find(file.string() + " is not JSON"), std::string::npos);
+  std::ofstream(file, std::ios::trunc) << "<html>502 Bad Gateway</html>";
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::not_json);
+  std::ofstream(file, std::ios::trunc) << "[1, 2, 3]";
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::not_an_entry);
+  cache.store(key, kRequest, kResponse);  // read-write: the next exchange replaces the file whole
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::valid);
+  EXPECT_EQ(*cache.lookup(key, kRequest), nlohmann::json::parse(kResponse).dump());
 }
 
 TEST(LlmCache, OffNeitherReadsNorWrites) {

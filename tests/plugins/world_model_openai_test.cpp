@@ -743,6 +743,32 @@ TEST(WorldModelOpenai, LabelNamesEndpointAndModelButNoKey) {
 
 // --- the cache: record, replay, misses ---------------------------------------------------------
 
+TEST(WorldModelOpenai, ATruncatedOrNonJsonCacheFileIsNamedInReplayAndReplacedInReadWrite) {
+  const fs::path cache = temp_dir("damaged-cache");
+  FakeChatServer server;
+  server.push(FakeChatServer::ok(fenced(kProgram)));
+  auto rw = model(server, {{"cache", "read-write"}, {"cache_dir", cache.string()}});
+  ASSERT_TRUE(rw->propose(request()).ok);
+  const fs::path file = fs::directory_iterator(cache)->path();
+  const std::string whole = slurp(file);
+  auto replay = model(server, {{"cache", "replay-only"}, {"cache_dir", cache.string()}});
+  for (const std::string& damage : {whole.substr(0, whole.size() / 2), std::string("not json at all")}) {
+    std::ofstream(file, std::ios::trunc) << damage;
+    lwm::WorldModelReply r = replay->propose(request());
+    EXPECT_FALSE(r.ok);
+    EXPECT_HAS(r.error, "replay-only cache: the cache file " + file.string() + " is not JSON (truncated or damaged)");
+    EXPECT_LACKS(r.error, "cache miss");
+  }
+  EXPECT_EQ(server.requests(), 1u);  // replay-only never asks
+  // Read-write: the damaged entry is a miss; the endpoint answers and its reply replaces the file.
+  server.push(FakeChatServer::ok(fenced(kProgram)));
+  lwm::WorldModelReply again = rw->propose(request());
+  ASSERT_TRUE(again.ok) << again.error;
+  EXPECT_EQ(again.llm_calls, 1);
+  EXPECT_EQ(slurp(file), whole);
+  EXPECT_TRUE(replay->propose(request()).ok);
+}
+
 TEST(WorldModelOpenai, ReadWriteThenReplayOnlyWithTheServerStoppedGiveTheSameProgram) {
   const fs::path cache = temp_dir("replay-cache");
   std::string url;

@@ -26,6 +26,19 @@ enum class LlmCacheMode {
 LlmCacheMode parse_llm_cache_mode(const std::string& text);
 std::string to_string(LlmCacheMode mode);
 
+/// What the cache holds for one key (LlmCache::inspect).
+enum class LlmCacheEntry {
+  absent,         ///< no file
+  valid,          ///< an entry for this very request
+  unreadable,     ///< the file exists but cannot be read
+  not_json,       ///< the file is not JSON: truncated, or written by something else
+  not_an_entry,   ///< JSON, but not {"key", "request", "response"}
+  other_request   ///< an entry, for another request (a hash collision, or a hand-edited file)
+};
+
+/// One line about a damaged entry, naming its file; "" for absent and valid.
+std::string describe(LlmCacheEntry entry, const std::filesystem::path& file);
+
 class LlmCache {
  public:
   /// `dir` is created when the first entry is stored, not before.
@@ -45,6 +58,10 @@ class LlmCache {
   /// or unreadable file.
   std::optional<std::string> lookup(const std::string& key,
                                     const std::string& canonical_request) const;
+
+  /// Classifies the file of `key` against `canonical_request`. A damaged file is a miss for
+  /// lookup(); read-write mode then asks the endpoint and store() replaces the file whole.
+  LlmCacheEntry inspect(const std::string& key, const std::string& canonical_request) const;
 
   /// Stores one exchange (`response` must be JSON text). Throws lwm::Error when the folder or
   /// the file cannot be written. Does nothing in modes other than read-write.

@@ -217,6 +217,12 @@ class OpenAiWorldModel final : public WorldModel {
       std::string last_user;
       for (const Message& m : messages)
         if (m.role == "user") last_user = m.content;
+      const std::string damaged = describe(cache_.inspect(key, canonical), cache_.file_of(key));
+      if (!damaged.empty()) {  // not a miss the user can fix by recording: say what is wrong
+        reply.error = "replay-only cache: " + damaged + "; delete it and record the exchange again "
+                      "with cache=read-write";
+        return reply;
+      }
       reply.error = "replay-only cache miss: no exchange " + key + " in " +
                     s_.cache_dir.string() + " for model '" + s_.model + "' at " +
                     displayable(s_.base_url) + "; the last user message begins \"" +
@@ -225,6 +231,11 @@ class OpenAiWorldModel final : public WorldModel {
                     "sampling parameters match the recorded run)";
       return reply;
     } else {
+      if (s_.cache == LlmCacheMode::read_write)
+        if (const std::string damaged = describe(cache_.inspect(key, canonical), cache_.file_of(key));
+            !damaged.empty())
+          std::fprintf(stderr, "lwm: warning: world_model/openai: %s; asking the endpoint, the reply replaces it\n",
+                       damaged.c_str());
       std::string error;
       if (!exchange(body.dump(), &response, &reply.llm_calls, &error)) {
         reply.error = error;
