@@ -210,4 +210,71 @@ std::string learning_error(const fs::path& folder) {
   return j.is_discarded() ? "" : learning_error(j);
 }
 
+nlohmann::json unit_identity(const Experiment& e, const Unit& u) {
+  return {{"format", "lwm-unit-1"}, {"experiment", e.name}, {"task", u.task},
+          {"pipeline", u.pipeline}, {"seed", u.seed}, {"sets", e.sets_for(u.task, u.pipeline)}};
+}
+
+namespace {
+
+nlohmann::json read_json_or_null(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return nullptr;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_discarded() ? nlohmann::json() : j;
+}
+
+std::string describe_unit(const nlohmann::json& id) {
+  std::string sets;
+  for (const auto& s : id.value("sets", nlohmann::json::array())) sets += " --set " + s.get<std::string>();
+  return "experiment '" + id.value("experiment", std::string("?")) + "': " + id.value("task", std::string("?")) +
+         " " + id.value("pipeline", std::string("?")) + " seed " +
+         std::to_string(id.value("seed", std::uint64_t{0})) + sets;
+}
+
+}  // namespace
+
+void check_batch_folder(const Experiment& e, const std::vector<Unit>& units, const fs::path& out) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;
+  const std::string fix = "give this experiment another --out, or remove what is there";
+  const nlohmann::json batch = read_json_or_null(out / "batch.json");
+  if (batch.is_object() && batch.value("experiment", std::string()) != e.name)
+    throw Error(out.string() + " holds the batch of experiment '" + batch.value("experiment", std::string("?")) +
+                "' (" + (out / "batch.json").string() + "), not of '" + e.name + "': " + fix);
+  std::vector<std::string> problems;
+  // Units of another experiment anywhere below (<task>/<pipeline>/seed-<s>/unit.json).
+  for (auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it.depth() >= 3) it.disable_recursion_pending();
+    if (it->path().filename() != "unit.json") continue;
+    const nlohmann::json id = read_json_or_null(it->path());
+    if (id.is_object() && id.value("experiment", std::string()) != e.name)
+      problems.push_back(it->path().parent_path().string() + " holds a unit of " + describe_unit(id));
+  }
+  // This experiment's unit folders: the same unit with the same overrides, or nothing yet.
+  for (const auto& u : units) {
+    const fs::path dir = out / u.folder();
+    const nlohmann::json want = unit_identity(e, u);
+    const nlohmann::json id = read_json_or_null(dir / "unit.json");
+    if (id.is_object()) {
+      if (id.value("experiment", std::string()) == e.name && id != want)
+        problems.push_back(dir.string() + " holds " + describe_unit(id) + "; this experiment runs " +
+                           describe_unit(want));
+      continue;
+    }
+    const nlohmann::json result = read_json_or_null(dir / "result.json");  // a folder from before unit.json
+    if (result.is_object() && result.contains("unit") &&
+        (result["unit"].value("task", std::string()) != u.task ||
+         result["unit"].value("seed", std::uint64_t{0}) != u.seed))
+      problems.push_back(dir.string() + " holds the result of " + result["unit"].value("task", std::string("?")) +
+                         " seed " + std::to_string(result["unit"].value("seed", std::uint64_t{0})));
+  }
+  if (problems.empty()) return;
+  std::string msg = out.string() + " holds units that are not this experiment's ('" + e.name + "'): " + fix + ":";
+  for (std::size_t i = 0; i < problems.size() && i < 5; ++i) msg += "\n  " + problems[i];
+  if (problems.size() > 5) msg += "\n  ... and " + std::to_string(problems.size() - 5) + " more";
+  throw Error(msg);
+}
+
 }  // namespace lwm

@@ -88,6 +88,10 @@ std::string duration(double s) {
 }  // namespace
 
 std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>& units, const BatchOptions& o) {
+  check_batch_folder(e, units, o.out);  // before anything is written
+  write_file_atomically(o.out / "batch.json",
+                        nlohmann::json{{"format", "lwm-batch-1"}, {"experiment", e.name}, {"file", e.file}}.dump(1) +
+                            "\n");
   std::vector<UnitOutcome> outcomes;
   std::vector<Unit> queue;
   for (const auto& u : units) {
@@ -125,6 +129,7 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
       const fs::path dir = o.out / u.folder();
       fs::create_directories(dir);
       fs::remove(dir / "status.json");
+      write_file_atomically(dir / "unit.json", unit_identity(e, u).dump(1) + "\n");
       pid_t pid = start_worker(e, u, o, dir);
       if (pid < 0) {
         UnitOutcome out{u, "failed", std::string("fork failed: ") + std::strerror(errno), 0};

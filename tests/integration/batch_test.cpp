@@ -183,6 +183,45 @@ TEST(Batch, ASetNamingPipelinesOrTasksAppliesToTheirUnitsOnly) {
       << read_text(dir / "log3");
 }
 
+TEST(Batch, AFolderOfAnotherExperimentIsRefusedBeforeAnythingIsWritten) {
+  const fs::path dir = scratch_dir("batch", "foreign");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_lwm("batch " + experiment(dir, 1, 1).string() + " --out " + out.string(), dir / "log"), 0)
+      << read_text(dir / "log");
+  std::map<std::string, fs::file_time_type> before;
+  for (const auto& e : fs::recursive_directory_iterator(out)) before[e.path().string()] = fs::last_write_time(e.path());
+  auto unchanged = [&] {
+    std::map<std::string, fs::file_time_type> now;
+    for (const auto& e : fs::recursive_directory_iterator(out)) now[e.path().string()] = fs::last_write_time(e.path());
+    return now == before;
+  };
+  // Another experiment with the very same unit: not skipped as complete, not merged into one report.
+  const fs::path other = dir / "other.xml";
+  std::ofstream(other) << "<experiment name=\"other\">\n  <task name=\"metaworld/reach\"/>\n  <pipeline name=\"lwm\"/>\n"
+                          "  <set key=\"run.episodes\" value=\"1\"/>\n</experiment>\n";
+  for (const std::string& extra : {std::string(), std::string(" --list")}) {
+    Cmd c = run_lwm("batch " + other.string() + " --out " + out.string() + extra);
+    EXPECT_EQ(c.rc, 1) << c.out;
+    EXPECT_NE(c.out.find(out.string() + " holds the batch of experiment 't'"), std::string::npos) << c.out;
+    EXPECT_TRUE(unchanged()) << extra;
+  }
+  // The same experiment edited: its unit would now run with other overrides.
+  Cmd edited = run_lwm("batch " + experiment(dir, 1, 2).string() + " --out " + out.string());
+  EXPECT_EQ(edited.rc, 1) << edited.out;
+  EXPECT_NE(edited.out.find("holds experiment 't': metaworld/reach lwm seed 0 --set run.episodes=1; this experiment "
+                            "runs experiment 't': metaworld/reach lwm seed 0 --set run.episodes=2"),
+            std::string::npos)
+      << edited.out;
+  EXPECT_TRUE(unchanged());
+  // A folder from before batch.json and unit.json: a result of another seed is caught too.
+  fs::remove(out / "batch.json");
+  fs::remove(out / "metaworld-reach/lwm/seed-0/unit.json");
+  fs::copy(out / "metaworld-reach/lwm/seed-0", out / "metaworld-reach/lwm/seed-1");
+  Cmd legacy = run_lwm("batch " + experiment(dir, 2, 1).string() + " --out " + out.string());
+  EXPECT_EQ(legacy.rc, 1) << legacy.out;
+  EXPECT_NE(legacy.out.find("seed-1 holds the result of metaworld/reach seed 0"), std::string::npos) << legacy.out;
+}
+
 TEST(Batch, BadShardAndUnknownTaskPatternAreClearErrors) {
   fs::path dir = scratch_dir("batch", "bad");
   fs::path exp = experiment(dir, 1, 1);

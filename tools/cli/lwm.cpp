@@ -258,6 +258,7 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
   if (!assets.empty()) o.assets = fs::absolute(assets).string();
   o.tty = ::isatty(STDERR_FILENO) != 0;
   if (a.list) {
+    lwm::check_batch_folder(e, units, o.out);
     for (const auto& u : units)
       std::printf("%4d  %-40s %-12s seed %-4llu %s%s\n", u.index, u.task.c_str(), u.pipeline.c_str(),
                   static_cast<unsigned long long>(u.seed), (o.out / u.folder()).c_str(),

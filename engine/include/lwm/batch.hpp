@@ -72,6 +72,18 @@ std::string learning_error(const nlohmann::json& result);
 /// The same for the result file in a unit folder ("" when there is none or it does not parse).
 std::string learning_error(const std::filesystem::path& unit_folder);
 
+/// The identity of a unit as its folder's unit.json records it: the experiment, the unit and
+/// the overrides it runs with (written by run_batch before the worker starts).
+nlohmann::json unit_identity(const Experiment& experiment, const Unit& unit);
+
+/// Refuses a batch folder that holds another experiment's work, before anything is written:
+/// batch.json naming another experiment, a unit.json of another experiment anywhere below, or a
+/// unit folder of `units` whose unit.json (or, for folders from before unit.json, result.json)
+/// records another unit or other overrides. Throws lwm::Error listing what differs, so that
+/// results of two experiments are never skipped as complete or merged into one report.
+void check_batch_folder(const Experiment& experiment, const std::vector<Unit>& units,
+                        const std::filesystem::path& batch_folder);
+
 /// How a batch runs its units.
 struct BatchOptions {
   std::filesystem::path out;                ///< batch folder; units go below it
@@ -91,7 +103,8 @@ struct UnitOutcome {
   double wall_s = 0;
 };
 
-/// Runs the units not yet complete, `jobs` at a time, each as `lwm run ... --out <unit folder>`.
+/// Runs the units not yet complete, `jobs` at a time (after check_batch_folder; it writes
+/// batch.json and each unit's unit.json), each as `lwm run ... --out <unit folder>`.
 /// A failed, crashed or timed-out unit gets a status.json with the tail of its stderr; the batch
 /// goes on. Workers die with the batch (PR_SET_PDEATHSIG), so an interrupted batch loses at most
 /// the units in flight; a rerun skips the complete ones.
