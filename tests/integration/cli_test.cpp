@@ -5,11 +5,15 @@
 
 #include "support/cli.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -112,4 +116,73 @@ TEST(Cli, UnknownTaskAndFamilyAreClearErrors) {
   Cmd f = run_lwm("run --task metawrold/reach --episodes 1");
   EXPECT_NE(f.rc, 0);
   EXPECT_NE(f.out.find("did you mean 'metaworld'"), std::string::npos) << f.out;
+}
+
+TEST(Cli, NumericOptionsOutOfRangeAreClearErrorsAndWriteNothing) {
+  const fs::path out = scratch_dir("cli", "ranges") / "out";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run --task metaworld/reach --episodes -1", "--episodes: '-1' is not a number of episodes"},
+      {"run --task metaworld/reach --episodes 0", "--episodes: '0' is not a number of episodes (a whole number from 1"},
+      {"run --task metaworld/reach --episodes 2.5", "--episodes: '2.5' is not a number of episodes"},
+      {"run --task metaworld/reach --episodes 3000000000", "--episodes: '3000000000' is not a number of episodes"},
+      {"run --task metaworld/reach --seed -1", "--seed: '-1' is not a seed (a whole number from 0"},
+      {"run --task metaworld/reach --set run.episodes=0", "--set: run.episodes: '0' is out of range: must be at least 1"},
+      {"batch quick --jobs 0", "--jobs: '0' is not a number of worker processes"},
+      {"batch quick --jobs -2 --list", "--jobs: '-2' is not a number of worker processes"}};
+  for (const auto& [args, message] : cases) {
+    Cmd c = run_lwm(args + " --out " + out.string());
+    EXPECT_EQ(c.rc, 1) << args << "\n" << c.out;
+    EXPECT_NE(c.out.find("lwm: error: " + message), std::string::npos) << args << "\n" << c.out;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
+  // Range errors raised by plugin factories carry the same location as the host's own checks.
+  const fs::path dir = scratch_dir("cli", "refused");
+  const std::string step = pipeline_with("max_step=\"0.01\"", "max_step=\"-0.01\"");
+  std::ofstream(dir / "step.xml") << step;
+  Cmd a = run_lwm("run --task metaworld/reach --pipeline " + (dir / "step.xml").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(a.rc, 1);
+  EXPECT_NE(a.out.find((dir / "step.xml").string() + ":" + std::to_string(line_of(step, "max_step")) +
+                       ": upsample.max_step: plugin upsample/linear refused the value: must be > 0"),
+            std::string::npos)
+      << a.out;
+  const std::string memory = pipeline_with("plugin=\"lua\"", "plugin=\"lua\" memory_mb=\"-5\"");
+  std::ofstream(dir / "memory.xml") << memory;
+  Cmd b = run_lwm("run --task metaworld/reach --pipeline " + (dir / "memory.xml").string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(b.rc, 1);
+  EXPECT_NE(b.out.find((dir / "memory.xml").string() + ":" + std::to_string(line_of(memory, "memory_mb")) +
+                       ": codespace.memory_mb: plugin codespace/lua refused the value"),
+            std::string::npos)
+      << b.out;
+  Cmd c = run_lwm("run --task metaworld/reach --set action.iterations=0 --out " + (dir / "o").string());
+  EXPECT_EQ(c.rc, 1);
+  EXPECT_NE(c.out.find("--set: action.iterations: plugin action/newton refused the value: must be >= 1"),
+            std::string::npos)
+      << c.out;
+  EXPECT_FALSE(fs::exists(dir / "o" / "result.json"));
+}
+
+TEST(Cli, AResultThatDoesNotFitIsAClearErrorWithNothingHalfWritten) {
+  // RLIMIT_FSIZE stands in for a full disk (no root, no mount): the 0.8 kB pipeline.xml fits,
+  // result.json does not. lwm ignores SIGXFSZ, so the write fails and says so.
+  const fs::path out = scratch_dir("cli", "full") / "out";
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 2048;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::signal(SIGXFSZ, SIG_IGN);  // this process's log file is small, but to be sure
+  const int rc = run_lwm("run --task metaworld/reach --episodes 2 --out " + out.string(), out.parent_path() / "log");
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
+  const std::string log = read_text(out.parent_path() / "log");
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_NE(log.find("lwm: error: cannot write " + (out / "result.json").string() + ": write: File too large"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(out)) files.push_back(e.path().filename().string());
+  EXPECT_EQ(files, std::vector<std::string>{"pipeline.xml"}) << "a temporary was left behind";
 }
