@@ -23,11 +23,22 @@ constexpr std::string_view kTmp = ".tmp.";
 /// Whether process `pid` still runs (or exists but is not ours to signal).
 bool alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
+/// "<host>." : temporaries name their writer's host, so that on a folder shared between machines
+/// (MPI ranks on several nodes) a writer only ever sweeps temporaries of its own host's processes.
+std::string host_tag() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "host.";
+  std::string h(name);
+  for (char& c : h)
+    if (c == '/' || c == '.') c = '_';
+  return h + ".";
+}
+
 }  // namespace
 
 std::size_t remove_stale_temporaries(const fs::path& file) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  const std::string prefix = file.filename().string() + std::string(kTmp);
+  const std::string prefix = file.filename().string() + std::string(kTmp) + host_tag();
   std::size_t removed = 0;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
@@ -52,7 +63,7 @@ void write_file_atomically(const fs::path& file, std::string_view text) {
   }
   remove_stale_temporaries(file);
   fs::path tmp = file;
-  tmp += std::string(kTmp) + std::to_string(::getpid());
+  tmp += std::string(kTmp) + host_tag() + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error("cannot write " + file.string() + ": " + std::strerror(errno));
   // On any failure: no temporary stays, the target is untouched, the message says why.

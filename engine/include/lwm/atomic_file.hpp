@@ -1,8 +1,8 @@
 #pragma once
 // Files that are either complete or absent: result files, checkpoints, status and report files.
 //
-// write_file_atomically writes a temporary file beside the target (<name>.tmp.<pid>), flushes it
-// to the disk, and renames it over the target. A process killed at any point leaves the target as
+// write_file_atomically writes a temporary file beside the target (<name>.tmp.<host>.<pid>),
+// flushes it to the disk, and renames it over the target. A process killed at any point leaves the target as
 // it was (absent, or the previous complete version), never half a file; what a killed writer
 // leaves is its temporary, which no reader opens and the next write of the same file removes. A
 // write that fails (a full disk, a file-size limit, a read-only folder) removes its temporary and
@@ -26,7 +26,8 @@ std::string seal(std::string_view payload, std::string_view kind);
 /// digest differs).
 std::string unseal(const std::filesystem::path& file, std::string_view kind);
 
-/// Removes the temporaries of `file` (<name>.tmp.<pid>) whose writer process no longer runs.
+/// Removes the temporaries of `file` (<name>.tmp.<host>.<pid>) whose writer, a process of this
+/// host, no longer runs; returns how many.
 std::size_t remove_stale_temporaries(const std::filesystem::path& file);
 
 }  // namespace lwm
