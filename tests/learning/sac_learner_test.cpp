@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -165,7 +166,10 @@ TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   c.hidden = 32;
   Agent agent(c);
   torch::serialize::InputArchive ar, sub;
-  ar.load_from((dir / kCheckpointFile).string());
+  std::ifstream ck(dir / kCheckpointFile, std::ios::binary);
+  const std::string sealed((std::istreambuf_iterator<char>(ck)), std::istreambuf_iterator<char>());
+  std::istringstream archive(sealed.substr(sealed.find('\n') + 1));  // after the seal's header line
+  ar.load_from(archive);
   ar.read("agent", sub);
   agent.load(sub);
   const torch::Tensor obs = torch::randn({16, 4});
