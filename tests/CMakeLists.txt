@@ -43,3 +43,11 @@ foreach(src ${LWM_TEST_SOURCES})
   gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The child-process runner of codespace/lua is tested on its own, compiled into its test.
+if(TARGET plugins_lua_isolation_test)
+  target_sources(plugins_lua_isolation_test PRIVATE
+                 ${CMAKE_SOURCE_DIR}/plugins/codespace/lua/lua_isolation.cpp)
+  target_include_directories(plugins_lua_isolation_test PRIVATE
+                             ${CMAKE_SOURCE_DIR}/plugins/codespace/lua)
+endif()

@@ -2,7 +2,9 @@
 // One sandboxed Lua 5.4 state: an allow-listed environment, a memory cap in the allocator, an
 // instruction budget and a wall-clock deadline checked by a count hook. Every entry point runs
 // under lua_pcall, so nothing the program does can raise past this class. Not thread-safe; one
-// Sandbox per compiled program.
+// Sandbox per compiled program. These limits cannot interrupt a single library call that runs
+// long without executing Lua instructions or allocating; the code space therefore runs program
+// code only in child processes that it can kill (lua_isolation.hpp), with this class inside.
 #include <lwm/state.hpp>
 
 #include <chrono>
@@ -23,6 +25,7 @@ struct SandboxConfig {
   double timeout_s = 1.0;
   long long seed = 0;              ///< math.random seed, applied at creation and before each call
   std::size_t log_bytes = 8192;    ///< print() output kept per run
+  std::size_t error_bytes = 2048;  ///< most bytes of an error value kept in a run's message
 };
 
 /// How one protected run ended.
@@ -30,7 +33,7 @@ struct RunOutcome {
   enum class Kind { ok, syntax, runtime, limit };
   Kind kind = Kind::ok;
   Limit limit = Limit::none;
-  std::string message;  ///< error text with program locations (empty when ok)
+  std::string message;  ///< error text with program locations (empty when ok), capped
   bool ok() const { return kind == Kind::ok; }
 };
 
@@ -51,8 +54,12 @@ class Sandbox {
   Sandbox(const Sandbox&) = delete;
   Sandbox& operator=(const Sandbox&) = delete;
 
-  /// Loads `source` as a text chunk named `chunk_name` (as in "program:12: ...") and runs its
-  /// top-level code under the limits. Binary chunks are refused.
+  /// Loads `source` as a text chunk named `chunk_name` (as in "program:12: ...") and keeps it,
+  /// without running any of it. Binary chunks are refused. A later load replaces the chunk.
+  RunOutcome load_chunk(const std::string& source, const std::string& chunk_name);
+  /// Runs the top-level code of the loaded chunk under the limits.
+  RunOutcome run_loaded();
+  /// load_chunk() then run_loaded().
   RunOutcome run_chunk(const std::string& source, const std::string& chunk_name);
 
   /// Looks up the global `name`; when it is a function, keeps a reference for call() and returns
@@ -69,6 +76,8 @@ class Sandbox {
   lua_State* state() const { return L_; }
   /// Text printed by the program during the last run (capped at log_bytes).
   const std::string& log() const;
+  /// Bytes of print output the last run dropped beyond log_bytes.
+  std::size_t log_dropped() const;
   RunStats stats() const;
 
   struct Context;  // allocator user data: accounting, limits, buffers
@@ -81,7 +90,8 @@ class Sandbox {
 
   std::unique_ptr<Context> ctx_;
   lua_State* L_ = nullptr;
-  int base_top_ = 0;    // stack height when idle (the message handler sits below it)
+  int base_top_ = 0;    // stack height when idle: the message handler, then the loaded chunk
+  int chunk_index_ = 0;  // where the loaded chunk sits on the stack (0: none)
   int fn_ref_ = -2;     // LUA_NOREF
 };
 
