@@ -1,5 +1,6 @@
 #include <lwm/episode_runner.hpp>
 #include <lwm/planning.hpp>
+#include <lwm/text_limits.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -29,7 +30,7 @@ const ProgramRecord& EpisodeRunner::prepare() {
     program_.llm_calls = reply.llm_calls;
     program_.cache_hits = reply.cache_hits;
     if (!reply.ok) {
-      program_.error = "world model: " + reply.error;
+      program_.error = capped_text("world model: " + reply.error, kMaxFeedbackBytes);
       return program_;
     }
     program_.origin = reply.program.origin;
@@ -37,7 +38,7 @@ const ProgramRecord& EpisodeRunner::prepare() {
     current_ = reply.program;
     CompileResult compiled = stages_.codespace->compile(reply.program, task_.spec());
     if (!compiled.ok()) {
-      program_.error = "code space: " + compiled.feedback;
+      program_.error = capped_text("code space: " + compiled.feedback, kMaxFeedbackBytes);
       return program_;
     }
     fn_ = compiled.fn;
@@ -152,6 +153,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       ++rec.feedback_count;
       FeedbackRecord fr;
       fr.feedback = std::move(f);
+      cap_text(fr.feedback.text, kMaxFeedbackBytes);  // it may quote a program's error
       if (replanner != nullptr && rec.replans < run_.max_replans) {
         const auto r0 = std::chrono::steady_clock::now();
         fr.replanned = true;
@@ -169,7 +171,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
         }
         rec.llm_calls += result.llm_calls;
         rec.cache_hits += result.cache_hits;
-        fr.note = result.note;
+        fr.note = capped_text(result.note, kMaxNoteBytes);
         if (result.ok && !result.waypoints.empty()) {
           waypoints = std::move(result.waypoints);
           upsample();
@@ -210,7 +212,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     } else {
       CallResult call = fn_->call(s);
       if (call.ok) waypoints = std::move(call.waypoints);
-      else program_failure = call.feedback;
+      else program_failure = capped_text(call.feedback, kMaxFeedbackBytes);
     }
     if (!program_failure.empty()) {
       // A replanner (an LLM) may write a program that works; without one this is the end.
@@ -292,7 +294,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
   } catch (const std::exception& e) {
     rec.status = "stage_error";
     rec.success = false;
-    rec.feedback = e.what();
+    rec.feedback = capped_text(e.what(), kMaxFeedbackBytes);
   }
   rec.wall_s = seconds_since(t0);
   return rec;

@@ -58,11 +58,11 @@ std::string sometimes(const std::string& bad) {
 }
 
 // The stall of issue 29: table.insert on a table whose __len claims `length` entries and whose
-// __index / __newindex lead through a chain of 1,999 plain tables. table.insert shifts every
+// __index / __newindex lead through a chain of 1,990 plain tables (Lua allows 2,000). table.insert shifts every
 // entry in C, each access walks the whole chain, and no Lua instruction runs meanwhile.
 std::string stall(const std::string& length) {
   return "local head = {} local t = head\n"
-         "for i = 1, 1999 do local nxt = {} setmetatable(t, {__index = nxt, __newindex = nxt}) t = nxt end\n"
+         "for i = 1, 1990 do local nxt = {} setmetatable(t, {__index = nxt, __newindex = nxt}) t = nxt end\n"
          "local victim = setmetatable({}, {__len = function() return " + length + " end, "
          "__index = head, __newindex = head})\n"
          "table.insert(victim, 1, 0)\n";

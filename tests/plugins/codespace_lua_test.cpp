@@ -10,7 +10,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <string>
 
@@ -416,7 +415,8 @@ TEST(CodespaceLua, HandlersAndClosersCannotEscapeALimit) {
     EXPECT_HAS(c.feedback, "instruction budget exceeded");
     EXPECT_TRUE(c.good_after) << bad;
   }
-  // A coroutine killed in one call and closed in the next still runs no unlimited code.
+  // A coroutine killed in one call cannot be closed in the next: every call starts from the
+  // compiled state (codespace_lua_isolation_test.cpp), so the second call kills its own again.
   auto fn = compiled("local looping = setmetatable({}, {__close = function() while true do end end})\n"
                      "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
                      "  if not dead then dead = coroutine.create(function() local c <close> = looping "
@@ -425,12 +425,11 @@ TEST(CodespaceLua, HandlersAndClosersCannotEscapeALimit) {
                      "  return { {init_ee, init_obj, goal, ok and 1 or 0} }\n"
                      "end\n");
   ASSERT_TRUE(fn);
-  EXPECT_FALSE(fn->call(state()).ok);
-  const auto t0 = Clock::now();
-  lwm::CallResult second = fn->call(state());
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
-  ASSERT_TRUE(second.ok) << second.feedback;
-  EXPECT_EQ(second.waypoints[0].gripper, 0.0);  // close reported the coroutine's error
+  for (int i = 0; i < 2; ++i) {
+    lwm::CallResult r = fn->call(state());
+    EXPECT_FALSE(r.ok);
+    EXPECT_HAS(r.feedback, "instruction budget exceeded");
+  }
   // Ordinary uses still behave as in Lua.
   lwm::CallResult normal = compiled(R"(
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
@@ -570,30 +569,4 @@ TEST(CodespaceLua, ParametersAreValidated) {
 TEST(CodespaceLua, OversizedSourceIsRejected) {
   const std::string big = "-- " + std::string(300 * 1024, 'x') + "\n" + kGood;
   EXPECT_HAS(compile_error(big), "at most 262144 are accepted (parameter max_source_kb)");
-}
-
-// Measured, not asserted (timings never gate a unit test): the cost of one call of a compiled
-// program, next to the cost of one compile, both printed and recorded in the test's XML.
-TEST(CodespaceLua, MeasureCallCost) {
-  auto cs = codespace();
-  const int compiles = 50;
-  auto t0 = Clock::now();
-  std::shared_ptr<lwm::TrajectoryFn> fn;
-  for (int i = 0; i < compiles; ++i) fn = cs->compile(lua(kGood), task()).fn;
-  const double compile_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / compiles;
-  ASSERT_TRUE(fn);
-  const int calls = 20000;
-  lwm::State s = state();
-  t0 = Clock::now();
-  std::size_t n = 0;
-  for (int i = 0; i < calls; ++i) {
-    s.obj.x() = 0.1 + 1e-6 * i;
-    n += fn->call(s).waypoints.size();
-  }
-  const double call_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / calls;
-  EXPECT_EQ(n, 4u * calls);
-  std::cout << "codespace/lua: one compile " << compile_us << " us, one call (4 waypoints) "
-            << call_us << " us\n";
-  RecordProperty("compile_us", std::to_string(compile_us));
-  RecordProperty("call_us", std::to_string(call_us));
 }

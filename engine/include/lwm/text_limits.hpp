@@ -47,7 +47,7 @@ inline std::size_t utf8_sequence(std::string_view s, std::size_t i) {
 
 /// The marker that ends a text cut by capped_text().
 inline std::string truncation_marker(std::size_t cut_bytes) {
-  return "\n[... " + std::to_string(cut_bytes) + " more bytes truncated]";
+  return " [... " + std::to_string(cut_bytes) + " more bytes truncated]";
 }
 
 /// `text` as valid UTF-8 (each byte that starts no valid sequence becomes '?', so the length

@@ -1,5 +1,7 @@
 #include "trajectory_reader.hpp"
 
+#include <lwm/text_limits.hpp>
+
 #include <lua.hpp>
 
 #include <cmath>
@@ -32,9 +34,13 @@ class Problems {
     char buf[512];
     va_list ap;
     va_start(ap, fmt);
-    std::vsnprintf(buf, sizeof buf, fmt, ap);
+    const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
     r_.problems.emplace_back(buf);
+    if (n >= static_cast<int>(sizeof buf)) {  // cut by the buffer: say so
+      cap_text(r_.problems.back(), sizeof buf);  // only cleans: a character may have been split
+      r_.problems.back() += " [... cut]";
+    }
   }
 
  private:
@@ -63,7 +69,9 @@ std::string some_named_key(lua_State* L, int index) {
   while (lua_next(L, index) != 0) {
     lua_pop(L, 1);
     if (lua_type(L, -1) == LUA_TSTRING) {
-      name = lua_tostring(L, -1);  // a string key: no conversion, safe during traversal
+      std::size_t n = 0;
+      const char* s = lua_tolstring(L, -1, &n);  // a string key: no conversion, safe here
+      name = capped_text(std::string_view(s, n), 120);
       lua_pop(L, 1);
       break;
     }

@@ -1,6 +1,7 @@
 #include "prompts.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text_limits.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -229,7 +230,8 @@ std::vector<Message> Prompts::first_turn(const TaskSpec& task, const State& exam
 std::string Prompts::replan(const TaskSpec& task, const State& example,
                             const std::string& previous, const std::string& feedback) const {
   Values v = task_values(task, example);
-  v["feedback"] = feedback;
+  // Feedback quotes what a program did (its errors and prints): bounded, whatever made it.
+  v["feedback"] = capped_text(feedback, 2 * kMaxFeedbackBytes);
   v["previous_program"] = previous;
   return fill(replan_, v);
 }
