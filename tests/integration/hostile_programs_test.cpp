@@ -1,7 +1,9 @@
 // Programs that misbehave on some initial states: each such episode ends with a clear error (the
-// limit that stopped it), and the run goes on to the next episode. How long a limit takes to stop
-// a program depends on the machine and is not asserted here.
+// limit that stopped it), and the run goes on to the next episode; the result file stays small
+// whatever texts the program makes. How long a limit takes to stop a program depends on the
+// machine and is not asserted here.
 #include <lwm/plugin_host.hpp>
+#include <lwm/run_report.hpp>
 #include <lwm/unit.hpp>
 
 #include <gtest/gtest.h>
@@ -25,6 +27,7 @@ std::string program(const std::string& bad) {
 struct Outcome {
   int good = 0, bad = 0, success = 0;
   std::string feedback;
+  std::uintmax_t result_bytes = 0;  ///< size of the run's result.json
 };
 
 Outcome run_with(const std::string& bad) {
@@ -48,6 +51,8 @@ Outcome run_with(const std::string& bad) {
       o.success += e.success ? 1 : 0;
     }
   }
+  lwm::write_result_file(dir / "result.json", r);
+  o.result_bytes = fs::file_size(dir / "result.json");
   fs::remove_all(dir);
   return o;
 }
@@ -70,4 +75,25 @@ TEST(HostilePrograms, OsExecute) { expect_contained(run_with("os.execute('touch 
 TEST(HostilePrograms, IoOpen) { expect_contained(run_with("io.open('/etc/passwd')"), "'io' is not available"); }
 TEST(HostilePrograms, LoadBytecode) {
   expect_contained(run_with("local f = load(string.char(27) .. 'Lua') f()"), "'load' is not available");
+}
+// Issue 29's stall: one table.insert that walks a 1,990-table __index/__newindex chain for each of
+// 2^24 entries runs no Lua instruction for minutes; the code space kills it at its deadline.
+TEST(HostilePrograms, StallInsideALibraryCall) {
+  expect_contained(
+      run_with("local head = {} local t = head\n"
+               "for i = 1, 1990 do local n = {} setmetatable(t, {__index = n, __newindex = n}) t = n end\n"
+               "table.insert(setmetatable({}, {__len = function() return (1 << 24) - 1 end, "
+               "__index = head, __newindex = head}), 1, 0)"),
+      "time limit exceeded");
+}
+// 20 MB of error text in every bad episode: the result file stays under 1 MB.
+TEST(HostilePrograms, HugeErrorText) {
+  const Outcome o = run_with("error(('xy'):rep(10 << 20))");
+  expect_contained(o, "more bytes truncated]");
+  EXPECT_LT(o.result_bytes, 1u << 20);
+}
+TEST(HostilePrograms, HugePrintOutput) {
+  const Outcome o = run_with("for i = 1, 100 do print(('p'):rep(1 << 20)) end error('printed')");
+  expect_contained(o, "more bytes truncated]");
+  EXPECT_LT(o.result_bytes, 1u << 20);
 }
