@@ -80,6 +80,21 @@ json path(const std::vector<Vec3>& p) {
   return a;
 }
 
+/// A planned path is written with at most this many points: a program may return 1,000
+/// waypoints that the upsampler turns into 100,000 sub-states, megabytes per episode. A longer
+/// path is written thinned to evenly spaced sub-states, its first and last included (the
+/// episode's "substates" keeps the full count).
+constexpr std::size_t kMaxPlannedPoints = 1000;
+
+json planned_path(const std::vector<Vec3>& p) {
+  if (p.size() <= kMaxPlannedPoints) return path(p);
+  std::vector<Vec3> thin;
+  thin.reserve(kMaxPlannedPoints);
+  for (std::size_t k = 0; k < kMaxPlannedPoints; ++k)
+    thin.push_back(p[k * (p.size() - 1) / (kMaxPlannedPoints - 1)]);
+  return path(thin);
+}
+
 json rounded(const std::vector<double>& v) {
   json a = json::array();
   for (double x : v) a.push_back(round4(x));
@@ -161,7 +176,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                          {"replan_ok", f.replan_ok},
                          {"note", f.note},
                          {"waypoints", f.waypoints},
-                         {"plan", path(f.plan)},
+                         {"plan", planned_path(f.plan)},
                          {"program_origin", f.program_origin},
                          {"replan_s", f.replan_s}});
     eps.push_back({{"index", e.index},
@@ -174,7 +189,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                    {"substates", e.substates},
                    {"feedback", e.feedback},
                    {"goal", vec(e.goal)},
-                   {"planned", path(e.planned)},
+                   {"planned", planned_path(e.planned)},
                    {"executed", path(e.executed)},
                    {"feedback_records", records},
                    {"feedback_count", e.feedback_count},
@@ -202,7 +217,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                         {"gripper", rounded(t.gripper)},
                         {"object", path(t.object)},
                         {"actions", rounded(t.actions)},
-                        {"planned", path(t.planned)},
+                        {"planned", planned_path(t.planned)},
                         {"planner_path", path(t.planner_path)},
                         {"planner_gripper", rounded(t.planner_gripper)},
                         {"planner_object", path(t.planner_object)},

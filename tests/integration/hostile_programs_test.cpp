@@ -30,17 +30,27 @@ struct Outcome {
   std::uintmax_t result_bytes = 0;  ///< size of the run's result.json
 };
 
-Outcome run_with(const std::string& bad) {
+/// Runs `source` as metaworld/reach's program for 8 episodes; `result_bytes` gets the size of the
+/// result file written from the report.
+lwm::RunReport run_program(const std::string& source, std::uintmax_t& result_bytes) {
   fs::path dir = fs::temp_directory_path() / ("lwm-hostile-" + std::to_string(::getpid()));
   fs::create_directories(dir / "metaworld");
-  std::ofstream(dir / "metaworld" / "reach.lua") << program(bad);
+  std::ofstream(dir / "metaworld" / "reach.lua") << source;
   lwm::PluginHost host({LWM_PLUGIN_DIR});
   lwm::PipelineConfig c = lwm::load_pipeline(fs::path(LWM_CONFIG_DIR) / "pipelines" / "lwm.xml");
   lwm::apply_overrides(c, {}, {"task.name=metaworld/reach", "run.episodes=8", "run.seed=3",
                                "world_model.programs=" + dir.string()});
   lwm::validate_pipeline(c, host);
   lwm::RunReport r = lwm::run_unit(host, c);
+  lwm::write_result_file(dir / "result.json", r);
+  result_bytes = fs::file_size(dir / "result.json");
+  fs::remove_all(dir);
+  return r;
+}
+
+Outcome run_with(const std::string& bad) {
   Outcome o;
+  const lwm::RunReport r = run_program(program(bad), o.result_bytes);
   for (const auto& e : r.episodes) {
     if (e.goal.x() > 0) {
       ++o.bad;
@@ -51,9 +61,6 @@ Outcome run_with(const std::string& bad) {
       o.success += e.success ? 1 : 0;
     }
   }
-  lwm::write_result_file(dir / "result.json", r);
-  o.result_bytes = fs::file_size(dir / "result.json");
-  fs::remove_all(dir);
   return o;
 }
 
@@ -96,4 +103,21 @@ TEST(HostilePrograms, HugePrintOutput) {
   const Outcome o = run_with("for i = 1, 100 do print(('p'):rep(1 << 20)) end error('printed')");
   expect_contained(o, "more bytes truncated]");
   EXPECT_LT(o.result_bytes, 1u << 20);
+}
+// A valid program whose 1,000 waypoints zigzag across the workspace: 100,000 sub-states per
+// episode. The result file records the planned path thinned, and stays under 1 MB.
+TEST(HostilePrograms, ThousandsOfWaypoints) {
+  std::uintmax_t bytes = 0;
+  const lwm::RunReport r = run_program(
+      "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
+      "  local w = {}\n"
+      "  for i = 1, 1000 do\n"
+      "    w[i] = { {i % 2 == 0 and -0.5 or 0.5, 0.4 + (i % 3) * 0.25, i % 4 < 2 and 0.05 or 0.3},\n"
+      "             init_obj, goal, 0 }\n"
+      "  end\n"
+      "  return w\n"
+      "end\n",
+      bytes);
+  ASSERT_EQ(r.episodes.size(), 8u);
+  EXPECT_LT(bytes, 1u << 20);  // unthinned: 2.4 MB per episode
 }
