@@ -23,3 +23,4 @@ endif()
 
 # Benchmarks with their own executables live in subfolders.
 add_subdirectory(replan)
+add_subdirectory(codespace)

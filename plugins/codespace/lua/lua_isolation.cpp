@@ -240,8 +240,6 @@ ChildRun run_in_child(const ChildLimits& limits, const std::function<void(ChildC
 
 // --- the wire form of a CallResult ------------------------------------------------------------
 
-namespace {
-
 void put_u32(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);
 }
@@ -252,26 +250,31 @@ void put_f64(std::string& out, double v) {
   out.append(b, sizeof v);
 }
 
-struct Reader {
-  const std::string& s;
-  std::size_t at = 0;
-  bool ok = true;
-  std::uint32_t u32() {
-    if (s.size() - at < 4) return ok = false, 0;
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i)
-      v |= static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + i])) << (8 * i);
-    at += 4;
-    return v;
-  }
-  double f64() {
-    double v = 0;
-    if (s.size() - at < sizeof v) return ok = false, 0.0;
-    std::memcpy(&v, s.data() + at, sizeof v);
-    at += sizeof v;
-    return v;
-  }
-};
+std::uint32_t WireReader::u32() {
+  if (!ok || s.size() - at < 4) return ok = false, 0;
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i)
+    v |= static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + i])) << (8 * i);
+  at += 4;
+  return v;
+}
+
+double WireReader::f64() {
+  double v = 0;
+  if (!ok || s.size() - at < sizeof v) return ok = false, 0.0;
+  std::memcpy(&v, s.data() + at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+
+std::string WireReader::bytes(std::size_t n) {
+  if (!ok || s.size() - at < n) return ok = false, std::string();
+  std::string v = s.substr(at, n);
+  at += n;
+  return v;
+}
+
+namespace {
 
 constexpr int kDoublesPerWaypoint = 10;
 
@@ -295,11 +298,9 @@ std::string encode_call_result(const CallResult& r) {
 bool decode_call_result(const std::string& bytes, std::size_t max_waypoints, CallResult& out) {
   out = CallResult{};
   if (bytes.empty() || (bytes[0] != '\0' && bytes[0] != '\1')) return false;
-  Reader r{bytes, 1};
+  WireReader r{bytes, 1};
   const std::uint32_t text = r.u32();
-  if (!r.ok || bytes.size() - r.at < text) return false;
-  out.feedback = bytes.substr(r.at, text);
-  r.at += text;
+  out.feedback = r.bytes(text);
   const std::uint32_t n = r.u32();
   if (!r.ok || n > max_waypoints ||
       bytes.size() - r.at != static_cast<std::size_t>(n) * kDoublesPerWaypoint * 8)

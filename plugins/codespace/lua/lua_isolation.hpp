@@ -17,6 +17,7 @@
 #include <lwm/stage.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -62,6 +63,22 @@ struct ChildRun {
 /// thread that forked it. The parent reads what the child sends and kills it when a phase
 /// outlives limits.phase_s. Blocks until the child is gone; never throws.
 ChildRun run_in_child(const ChildLimits& limits, const std::function<void(ChildChannel&)>& body);
+
+// --- a compact wire form: little-endian integers, raw IEEE doubles ------------------------------
+
+void put_u32(std::string& out, std::uint32_t v);
+void put_f64(std::string& out, double v);
+
+/// Reads what put_u32 / put_f64 wrote; `ok` turns false (and stays) at the first read past the end.
+struct WireReader {
+  const std::string& s;
+  std::size_t at = 0;
+  bool ok = true;
+  std::uint32_t u32();
+  double f64();
+  std::string bytes(std::size_t n);
+  bool done() const { return ok && at == s.size(); }
+};
 
 /// The compact form in which a child sends back a CallResult (a compile sends one with no
 /// waypoints): ok, the feedback text, the waypoints as doubles.
