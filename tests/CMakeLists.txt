@@ -44,10 +44,15 @@ foreach(src ${LWM_TEST_SOURCES})
                        PROPERTIES TIMEOUT 600)
 endforeach()
 
-# The child-process runner of codespace/lua is tested on its own, compiled into its test.
-if(TARGET plugins_lua_isolation_test)
-  target_sources(plugins_lua_isolation_test PRIVATE
-                 ${CMAKE_SOURCE_DIR}/plugins/codespace/lua/lua_isolation.cpp)
-  target_include_directories(plugins_lua_isolation_test PRIVATE
-                             ${CMAKE_SOURCE_DIR}/plugins/codespace/lua)
-endif()
+# The child-process runner and the server of codespace/lua are tested on their own, compiled
+# into their tests.
+foreach(target plugins_lua_isolation_test plugins_lua_server_test)
+  if(TARGET ${target})
+    set(lua_dir ${CMAKE_SOURCE_DIR}/plugins/codespace/lua)
+    target_sources(${target} PRIVATE ${lua_dir}/lua_isolation.cpp ${lua_dir}/lua_server.cpp
+                   ${lua_dir}/lua_runner.cpp ${lua_dir}/lua_sandbox.cpp
+                   ${lua_dir}/lua_environment.cpp ${lua_dir}/trajectory_reader.cpp)
+    target_include_directories(${target} PRIVATE ${lua_dir})
+    target_link_libraries(${target} PRIVATE PkgConfig::LUA)
+  endif()
+endforeach()

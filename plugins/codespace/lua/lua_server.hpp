@@ -41,6 +41,8 @@ class LuaServer {
   CallResult call(std::uint32_t id, const State& initial, const SandboxConfig& config);
   /// Forgets loaded program `id`.
   void release(std::uint32_t id);
+  /// The server's process id, for diagnostics.
+  pid_t pid() const { return pid_; }
 
  private:
   LuaServer() = default;

@@ -1,13 +1,16 @@
 // lwm_bench_codespace: what running every program call in a forked child costs
-// (plugins/codespace/lua/lua_isolation.hpp). Side by side, in one run and interleaved round by
-// round so that machine load hits every variant alike:
+// (plugins/codespace/lua/lua_isolation.hpp, lua_server.hpp). Side by side, in one run and
+// interleaved round by round so that machine load hits every variant alike:
 //   in-process   the old design: the compiled state's generate_trajectory called directly
 //                (Sandbox::call and the trajectory reader, no process);
-//   bare fork    a child that reports nothing at once: the floor of the process cost;
-//   forked call  codespace/lua's TrajectoryFn::call through the plugin: fork, the top-level code
-//                again, generate_trajectory, the reader, the answer over a pipe.
-// The same for compiles. Then again with the parent holding a touched ballast (fork copies the
-// page tables, so its cost grows with the parent's resident memory, e.g. libtorch's).
+//   bare fork    a child of this process that reports nothing at once;
+//   forked call  codespace/lua's TrajectoryFn::call through the plugin: a request to the code
+//                space's server, which forks a child that runs the top-level code again,
+//                generate_trajectory and the reader, and sends the answer back.
+// The same for compiles. Then again with this process holding a touched ballast: fork copies
+// page tables, so a bare fork's cost grows with the resident memory of the process that forks,
+// while the code space's server stays as small as this process was when the code space was made
+// ("made after" is a code space created once the ballast is there).
 // Prints the median over rounds of each variant's mean time and its ratio to in-process.
 //
 //   lwm_bench_codespace [--program FILE.lua] [--rounds N] [--calls N] [--ballast-mb M]
@@ -162,11 +165,17 @@ int main(int argc, char** argv) {
       {"in-process", in_process_call, {}}, {"bare fork", bare_fork, {}}, {"forked call", forked_call, {}}};
   std::vector<Variant> compile_variants = {
       {"in-process", in_process_compile, {}}, {"forked", forked_compile, {}}};
+  std::vector<char> ballast;
+  std::shared_ptr<lwm::CodeSpace> late;
+  std::shared_ptr<lwm::TrajectoryFn> late_fn;
   for (int pass = 0; pass < 2; ++pass) {
-    std::vector<char> ballast;
     if (pass == 1) {
       if (ballast_mb == 0) break;
       ballast.assign(ballast_mb << 20, 1);  // touched: resident
+      late = host.create<lwm::CodeSpace>("codespace", "lua", {});
+      late_fn = late->compile(program, task).fn;
+      if (!late_fn) return 1;
+      call_variants.push_back({"made after", [&] { sink += late_fn->call(s).waypoints.size(); }, {}});
     }
     char title[160];
     std::snprintf(title, sizeof title, "one call, parent resident %zu MB", resident_mb());
@@ -175,8 +184,8 @@ int main(int argc, char** argv) {
     std::snprintf(title, sizeof title, "one compile, parent resident %zu MB", resident_mb());
     measure(compile_variants, rounds, std::max(1, calls / 4));
     print(title, compile_variants);
-    sink += ballast.empty() ? 0 : static_cast<std::size_t>(ballast[ballast.size() / 2]);
   }
+  sink += ballast.empty() ? 0 : static_cast<std::size_t>(ballast[ballast.size() / 2]);
   std::printf("\n(%zu waypoints read)\n", sink);
   return 0;
 }
