@@ -1,8 +1,11 @@
-// codespace/lua: runs world-model programs in an embedded, sandboxed Lua 5.4 (DESIGN.md §5).
-// Each compile() builds a fresh Lua state, so programs never see each other; the compiled
-// function keeps its state and is called once per episode.
-#include "lua_sandbox.hpp"
-#include "trajectory_reader.hpp"
+// codespace/lua: runs world-model programs in an embedded, sandboxed Lua 5.4 (docs/llm.md).
+// No program code ever runs in this process. The code space's server process (lua_server.hpp)
+// holds each compiled program, loaded into a fresh Lua state; the top-level code runs in a child
+// of the server to check it, and each call runs in a child of its own, forked from the compiled
+// state, which runs the top-level code again and then generate_trajectory (lua_runner.hpp). So
+// every call starts from the same state: globals a call sets are gone in the next one.
+#include "lua_runner.hpp"
+#include "lua_server.hpp"
 
 #include <lwm/error.hpp>
 #include <lwm/stage.hpp>
@@ -10,43 +13,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 
 namespace lwm::lua {
 namespace {
 
-constexpr const char* kEntryPoint = "generate_trajectory";
-constexpr const char* kChunkName = "program";
-
 std::string lowercase(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
   return s;
-}
-
-/// Appends what the program printed, so the world model sees its own debugging output.
-std::string with_log(std::string text, const std::string& log) {
-  if (log.empty()) return text;
-  text += "\nThe program printed:\n";
-  text += log;
-  if (text.back() != '\n') text += "\n[output truncated]";
-  return text;
-}
-
-std::string vec_text(const Vec3& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "{%.4g, %.4g, %.4g}", v.x(), v.y(), v.z());
-  return buf;
-}
-
-/// The arguments of a failed call, so the world model can tell which situations break it.
-std::string arguments_text(const State& s) {
-  char g[32];
-  std::snprintf(g, sizeof g, "%.4g", s.gripper);
-  return "\n(called as generate_trajectory(" + vec_text(s.obj) + ", " + vec_text(s.goal) + ", " +
-         vec_text(s.ee) + ", " + g + "))";
 }
 
 struct Settings {
@@ -56,42 +32,19 @@ struct Settings {
   std::size_t max_source_bytes = 256u << 10;
 };
 
+/// A program loaded in the server; calls go there. Outlives its CodeSpace (it shares the server).
 class LuaTrajectoryFn final : public TrajectoryFn {
  public:
-  LuaTrajectoryFn(std::unique_ptr<Sandbox> sandbox, TrajectoryRules rules)
-      : sandbox_(std::move(sandbox)), rules_(std::move(rules)) {}
+  LuaTrajectoryFn(std::shared_ptr<LuaServer> server, std::uint32_t id, SandboxConfig config)
+      : server_(std::move(server)), id_(id), config_(config) {}
+  ~LuaTrajectoryFn() override { server_->release(id_); }
 
-  CallResult call(const State& initial) override {
-    CallResult result;
-    try {
-      const RunOutcome run = sandbox_->call(initial);
-      if (!run.ok()) {
-        const char* what = run.kind == RunOutcome::Kind::limit
-                               ? "generate_trajectory was stopped: "
-                               : "generate_trajectory raised an error: ";
-        result.feedback = with_log(what + run.message + arguments_text(initial), sandbox_->log());
-        return result;
-      }
-      TrajectoryReading reading =
-          read_trajectory(sandbox_->state(), sandbox_->result_index(), rules_);
-      sandbox_->release_results();
-      if (!reading.ok()) {
-        result.feedback = with_log(reading.feedback() + arguments_text(initial), sandbox_->log());
-        return result;
-      }
-      result.ok = true;
-      result.waypoints = std::move(reading.waypoints);
-    } catch (const std::exception& e) {
-      sandbox_->release_results();
-      result = CallResult{};
-      result.feedback = std::string("internal error in codespace/lua: ") + e.what();
-    }
-    return result;
-  }
+  CallResult call(const State& initial) override { return server_->call(id_, initial, config_); }
 
  private:
-  std::unique_ptr<Sandbox> sandbox_;
-  TrajectoryRules rules_;
+  std::shared_ptr<LuaServer> server_;
+  std::uint32_t id_;
+  SandboxConfig config_;
 };
 
 class LuaCodeSpace final : public CodeSpace {
@@ -123,9 +76,11 @@ class LuaCodeSpace final : public CodeSpace {
     s_.max_waypoints = static_cast<std::size_t>(max_waypoints);
     s_.bounds_tolerance = tolerance;
     s_.max_source_bytes = static_cast<std::size_t>(source_kb) << 10;
+    // Now, while this process is as small as it will ever be: every later fork is the server's.
+    server_ = LuaServer::start();
   }
 
-  // Thread-safe: the code space holds no mutable state; each compile owns its Lua state.
+  // Thread-safe: the server takes one request at a time; each compile gets a Lua state of its own.
   CompileResult compile(const Program& program, const TaskSpec& task) override {
     CompileResult result;
     try {
@@ -152,50 +107,23 @@ class LuaCodeSpace final : public CodeSpace {
                         " are accepted (parameter max_source_kb)";
       return result;
     }
-    std::string why;
-    std::unique_ptr<Sandbox> sandbox = Sandbox::open(s_.sandbox, &why);
-    if (!sandbox) {
-      result.feedback = "the Lua sandbox could not start: " + why;
-      return result;
-    }
-    const RunOutcome run = sandbox->run_chunk(program.source, kChunkName);
-    switch (run.kind) {
-      case RunOutcome::Kind::ok:
-        break;
-      case RunOutcome::Kind::syntax:
-        result.feedback = "the program does not compile: " + run.message;
-        if (program.source.find("```") != std::string::npos)
-          result.feedback += " (the text contains ``` markdown fences: send only the Lua code)";
-        return result;
-      case RunOutcome::Kind::runtime:
-        result.feedback = with_log(
-            "the program's top-level code raised an error: " + run.message, sandbox->log());
-        return result;
-      case RunOutcome::Kind::limit:
-        result.feedback = with_log("the program's top-level code was stopped: " + run.message,
-                                   sandbox->log());
-        return result;
-    }
-    const std::string found = sandbox->bind_function(kEntryPoint);
-    if (!found.empty()) {
-      result.feedback = std::string("the program does not define a global function ") +
-                        kEntryPoint + "(init_obj, goal, init_ee, init_gripper) (" + kEntryPoint +
-                        " is " + found +
-                        "); define it at the top level as `function " + kEntryPoint +
-                        "(init_obj, goal, init_ee, init_gripper) ... end`, not as a local";
-      return result;
-    }
     TrajectoryRules rules;
     rules.max_waypoints = s_.max_waypoints;
     rules.workspace = task.workspace;
     // A task that declares no workspace (an empty box) gets no bounds check.
     rules.check_workspace = (task.workspace.hi.array() > task.workspace.lo.array()).all();
     rules.tolerance = s_.bounds_tolerance;
-    result.fn = std::make_shared<LuaTrajectoryFn>(std::move(sandbox), rules);
+    LuaServer::Compiled compiled = server_->compile(program.source, s_.sandbox, rules);
+    if (!compiled.result.ok) {
+      result.feedback = std::move(compiled.result.feedback);
+      return result;
+    }
+    result.fn = std::make_shared<LuaTrajectoryFn>(server_, compiled.id, s_.sandbox);
     return result;
   }
 
   Settings s_;
+  std::shared_ptr<LuaServer> server_;
 };
 
 }  // namespace
@@ -208,7 +136,9 @@ LWM_PLUGIN(lwm::lua::LuaCodeSpace, "codespace", "lua", "1.0",
             "memory cap of one compiled program's Lua state, in MiB (allocator-enforced)"},
            {"instruction_budget", "int", "30000000",
             "Lua VM instructions allowed per compile or call (counted by a hook)"},
-           {"timeout_s", "double", "1.0", "wall-clock limit per compile or call, in seconds"},
+           {"timeout_s", "double", "1.0",
+            "wall-clock limit per compile or call, in seconds (its process is killed 0.5 s "
+            "later)"},
            {"max_waypoints", "int", "1000", "most waypoints a program may return"},
            {"bounds_tolerance", "double", "0.01",
             "how far (m) an end-effector waypoint may lie outside the task workspace"},
