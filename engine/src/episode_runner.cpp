@@ -84,14 +84,15 @@ struct SubstateProgress {
   /// After a step toward subs[i]: moves on once the hand is there and the gripper has settled,
   /// or after run.substate_steps. The gripper has settled at its closure, after
   /// run.gripper_steps, or (run.gripper_still > 0) once it moved less than gripper_still in the
-  /// last step while asked for the closure the sub-state before asked for: pads stopped on an
-  /// object by a command they already had.
+  /// last step while its closure asked lies on the same side of where it is as the closure the
+  /// sub-state before asked: pads pushed the way they already were, stopped on an object.
   void stepped(const Task& task, const Trajectory& subs, const RunConfig& run) {
     ++steps_on;
     if (i + 1 >= subs.size()) return;
     const Waypoint& target = subs[i];
-    const bool still = run.gripper_still > 0 && i > 0 && subs[i - 1].gripper == target.gripper &&
-                       std::abs(task.state().gripper - grip_before) < run.gripper_still;
+    const double g = task.state().gripper;
+    const bool still = run.gripper_still > 0 && i > 0 && (target.gripper - g) * (subs[i - 1].gripper - g) > 0 &&
+                       std::abs(g - grip_before) < run.gripper_still;
     const bool settled = at_grip(task, target) || still || steps_on >= run.gripper_steps;
     if ((at_hand(task, target, run) && settled) || steps_on >= run.substate_steps) {
       ++i;

@@ -78,6 +78,7 @@ struct StraightFn : lwm::TrajectoryFn {
   int calls = 0;
   std::set<int> throw_on, fail_on;
   double hold_gripper = -1.0;  // >= 0: first hold the start at this closure (the point task's stays 0)
+  double then_gripper = -1.0;  // >= 0 (with hold_gripper): and then at this one
   lwm::CallResult call(const lwm::State& s) override {
     int k = calls++;
     if (throw_on.count(k)) throw std::runtime_error("boom in call " + std::to_string(k));
@@ -90,6 +91,10 @@ struct StraightFn : lwm::TrajectoryFn {
     lwm::Waypoint a = s, b = s;
     b.ee = s.goal;
     r.waypoints = {a, b};
+    if (then_gripper >= 0) {
+      r.waypoints.insert(r.waypoints.begin(), a);
+      r.waypoints.front().gripper = then_gripper;
+    }
     if (hold_gripper >= 0) {
       r.waypoints.insert(r.waypoints.begin(), a);
       r.waypoints.front().gripper = hold_gripper;
@@ -163,9 +168,10 @@ TEST(EpisodeRunner, WithoutEarlyTerminationSuccessIsJudgedAtTheEnd) {
 }
 
 TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps) {
-  auto length = [](double hold_gripper, int gripper_steps, double gripper_still = 0.0) {
+  auto length = [](double hold_gripper, int gripper_steps, double gripper_still = 0.0, double then_gripper = -1.0) {
     Fixture f;
     f.cs->fn->hold_gripper = hold_gripper;
+    f.cs->fn->then_gripper = then_gripper;
     f.run.gripper_steps = gripper_steps;
     f.run.gripper_still = gripper_still;
     auto r = f.runner();
@@ -185,6 +191,11 @@ TEST(EpisodeRunner, AGripperThatCannotReachItsClosureIsWaitedForRunGripperSteps)
   // sub-state that asks for the closure the one before asked for: only the first waits.
   EXPECT_EQ(length(1.0, 5, 0.01), reached + 4);
   EXPECT_EQ(length(0.0, 5, 0.01), reached);
+  // Then ten more sub-states at 0.6 (ten more steps at least): without the rule each waits too;
+  // with it the pads, pushed the same way (0.6 and 1 both above the gripper's 0), have settled,
+  // and no sub-state at 0.6 waits.
+  EXPECT_EQ(length(1.0, 3, 0.0, 0.6), reached + 10 + 20 * 2);
+  EXPECT_EQ(length(1.0, 3, 0.01, 0.6), reached + 10 + 2);
 }
 
 TEST(PlannerOracle, MovesOnByTheRunnersRuleWithAStillGripperToo) {

@@ -1,7 +1,7 @@
 -- Reference program for robosuite/door (plays the LLM's part offline).
 -- The handle's bar lies on the line from the hinge (goal) through obj; the panel is 0.1 m behind
 -- that line, away from the robot. Close the fingers, rise, come down on the bar's free end and
--- push it 0.045 m down (the lever turns about 0.5 rad and the latch lets go), rise again, go
+-- push it 0.045 m down (the lever turns about 0.5 rad and the latch lets go), rise up and over (not back along the way down, which a policy of the state could not tell from it), go
 -- down into the gap between the bar and the panel (0.033 m behind the bar, so that the 0.2 m long
 -- palm, which passes over the bar, stays off the panel), and carry that point along its circle about
 -- the hinge through 0.45 rad: the fingers drag the bar and the door swings open (to its 0.4 rad stop).
@@ -27,7 +27,9 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(press_x, press_y, over_z)
   add(press_x, press_y, hz + 0.03)
   for _, dz in ipairs({ 0.0, -0.01, -0.02, -0.023, -0.023 }) do add(press_x, press_y, hz + dz) end
-  add(press_x, press_y, over_z)
+  -- rise on another path than the descent (up and over towards the gap), so that no state of
+  -- the way down is passed again on the way up
+  add(press_x + 0.5 * (gap_x - press_x), press_y + 0.5 * (gap_y - press_y), hz + 0.03)
   add(gap_x, gap_y, over_z)
   add(gap_x, gap_y, hz)
   local rx, ry = gap_x - gx, gap_y - gy

@@ -50,8 +50,8 @@ struct RunConfig {
   /// steps a sub-state waits at most for the gripper to come within 0.15 of its closure (pads
   /// that stop on an object never reach a closure of 1)
   int gripper_steps = 10;
-  /// a gripper asked for the closure the sub-state before asked for has also settled once its
-  /// closure moved less than this in a step (pads stopped on an object; 0: off)
+  /// a gripper pushed the way the sub-state before pushed it has also settled once its closure
+  /// moved less than this in a step (pads stopped on an object; 0: off)
   double gripper_still = 0.0;
   int max_replans = 3;               ///< replanner calls per episode at most (feedback pipelines)
 };
