@@ -18,6 +18,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(LWM_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lwm/plugins)  # <exe>/../lib/lwm/plugins
 set(LWM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lwm/test-plugins)
 
+include(GNUInstallDirs)
+# `cmake --install` lays out <prefix>/bin/lwm, <prefix>/lib/liblwm_engine.so,
+# <prefix>/lib/lwm/plugins/, <prefix>/share/lwm/{assets,config} (where the CLI and the plugin host
+# look, engine/src/plugin_host.cpp) and the Python module (python/CMakeLists.txt).
+set(CMAKE_INSTALL_LIBDIR lib)
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.DLL is header-only; no Boost::dll target on Debian 12
@@ -66,12 +72,19 @@ function(lwm_add_plugin target)
   if(P_FLAGS)
     target_compile_options(${target} PRIVATE ${P_FLAGS})
   endif()
+  if(NOT P_TEST_ONLY)  # installed beside the CLI: <prefix>/lib/lwm/plugins, next to <prefix>/lib
+    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lwm/plugins)
+  endif()
 endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(plugins)
 add_subdirectory(tasks)
 add_subdirectory(tools)
+add_subdirectory(python)
+install(DIRECTORY assets/ DESTINATION share/lwm/assets)
+install(DIRECTORY config/ DESTINATION share/lwm/config)
 if(LWM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

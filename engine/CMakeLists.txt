@@ -17,3 +17,4 @@ target_include_directories(lwm_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_definitions(lwm_engine PRIVATE
   LWM_VERSION="${PROJECT_VERSION}"
   LWM_DEFAULT_ASSET_DIR="${LWM_ASSET_DIR}")
+install(TARGETS lwm_engine LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,124 @@
+"""The learner's exported policy.pt (format "lwm-actor-2", docs/learning.md "The exported policy
+(Python)", written by plugins/learner/sac_dpo/actor_export.cpp) as a torch policy.
+
+Needs torch (Debian: python3-torch); the rest of lwm does not."""
+import numpy as np
+
+FORMAT = "lwm-actor-2"
+
+
+def _mlp(torch, state, prefix, width_in, out, hidden, layers, layer_norm=False):
+    nn = torch.nn
+    mods, w = [], width_in
+    for _ in range(layers):
+        mods.append(nn.Linear(w, hidden))
+        if layer_norm:
+            mods.append(nn.LayerNorm(hidden))
+        mods.append(nn.ReLU())
+        w = hidden
+    net = nn.Sequential(*mods, nn.Linear(w, out))
+    net.load_state_dict({k[len(prefix):]: v for k, v in state.items() if k.startswith(prefix)})
+    net.eval()
+    return net
+
+
+class Policy:
+    """The deterministic policy: tanh(mu) of the actor, IBRL's choice against the expert when
+    the file carries one, held channels at their values, mapped into the task's action box.
+
+    ``policy(obs)`` acts in an episode and keeps what the inputs need (the previous normalised
+    action, the steps taken); call ``reset()`` at every episode start. ``act(inputs)`` maps full
+    network inputs (rows: observation [, previous normalised action] [, steps / horizon]) to
+    normalised actions, statelessly."""
+
+    def __init__(self, d):
+        import torch
+        if d.get("format") != FORMAT:
+            raise ValueError(f"not an lwm policy: format {d.get('format')!r}, expected {FORMAT!r}")
+        self._torch = torch
+        self.raw = d
+        self.input_dim = int(d["obs_dim"])  # what the networks see, extra inputs included
+        self.act_dim = int(d["act_dim"])
+        self.prev_action_input = bool(d.get("prev_action_input", False))
+        self.time_input = bool(d.get("time_input", False))
+        self.horizon = int(d.get("horizon", 0))
+        self.obs_dim = self.input_dim - (self.act_dim if self.prev_action_input else 0) - (1 if self.time_input else 0)
+        if self.time_input and self.horizon <= 0:
+            raise ValueError("the policy takes time_input but records no horizon")
+        h, n = int(d["hidden"]), int(d["layers"])
+        self.obs_mean = d["obs_mean"].float()
+        self.obs_scale = d["obs_scale"].float()
+        self.low = d["action_low"].double().numpy()
+        self.high = d["action_high"].double().numpy()
+        self.held_channels = [int(c) for c in d.get("held_channels", torch.zeros(0, dtype=torch.int64)).tolist()]
+        self.held_values = [float(v) for v in d.get("held_values", torch.zeros(0)).tolist()]
+        self.actor = _mlp(torch, d["state_dict"], "net.", self.input_dim, 2 * self.act_dim, h, n)
+        self.ibrl = d.get("select") == "ibrl"
+        if self.ibrl:
+            ln = bool(d.get("critic_layer_norm", False))
+            self.expert = _mlp(torch, d["expert_state_dict"], "net.", self.input_dim, 2 * self.act_dim, h, n)
+            cs = d["critic_state_dict"]
+            self.q1 = _mlp(torch, cs, "q1.", self.input_dim + self.act_dim, 1, h, n, ln)
+            self.q2 = _mlp(torch, cs, "q2.", self.input_dim + self.act_dim, 1, h, n, ln)
+        self.reset()
+
+    def reset(self):
+        """At an episode's start: no previous action, no steps taken."""
+        self._prev = np.zeros(self.act_dim)
+        self._elapsed = 0
+
+    def inputs(self, obs, prev=None, elapsed=0):
+        """The network input for one observation: [obs, previous normalised action, elapsed / horizon]."""
+        obs = np.asarray(obs, dtype=np.float64)
+        if obs.shape != (self.obs_dim,):
+            raise ValueError(f"observation has shape {obs.shape}; the policy takes ({self.obs_dim},)")
+        parts = [obs]
+        if self.prev_action_input:
+            parts.append(np.zeros(self.act_dim) if prev is None else np.asarray(prev, dtype=np.float64))
+        if self.time_input:
+            parts.append(np.array([elapsed / self.horizon]))
+        return np.concatenate(parts)
+
+    def act(self, x):
+        """Normalised actions in [-1, 1] for network inputs x (one row or a batch)."""
+        torch = self._torch
+        with torch.no_grad():
+            z = (torch.as_tensor(np.asarray(x), dtype=torch.float32) - self.obs_mean) * self.obs_scale
+            a = torch.tanh(self.actor(z)[..., : self.act_dim])
+            if self.ibrl:
+                e = torch.tanh(self.expert(z)[..., : self.act_dim])
+
+                def q(u):
+                    zu = torch.cat([z, u], -1)
+                    return torch.min(self.q1(zu), self.q2(zu))
+
+                a = torch.where(q(e) > q(a), e, a)
+            a = a.double().numpy().copy()
+        for c, v in zip(self.held_channels, self.held_values):
+            a[..., c] = v
+        return a
+
+    def to_box(self, a):
+        """Normalised actions mapped affinely onto the task's action box."""
+        return self.low + (np.asarray(a) + 1.0) * (self.high - self.low) / 2.0
+
+    def __call__(self, obs):
+        """The action (in the task's action box) for the episode's next observation."""
+        a = self.act(self.inputs(obs, self._prev, self._elapsed))
+        self._prev = a
+        self._elapsed += 1
+        return self.to_box(a)
+
+
+def load_policy(path):
+    """Reads a policy.pt (torch.load) into a Policy."""
+    import torch
+    try:
+        d = torch.load(str(path), map_location="cpu")
+    except FileNotFoundError:
+        raise
+    except Exception as e:  # a file torch cannot read: say which
+        raise ValueError(f"{path}: not a torch file lwm wrote ({e})") from e
+    if not isinstance(d, dict):
+        raise ValueError(f"{path}: holds a {type(d).__name__}, not an lwm policy dict")
+    return Policy(d)
