@@ -56,3 +56,17 @@ foreach(target plugins_lua_isolation_test plugins_lua_server_test)
     target_link_libraries(${target} PRIVATE PkgConfig::LUA)
   endif()
 endforeach()
+
+# The Python module's pytest suite (tests/python/), one ctest entry per file, run by the
+# interpreter the module is built for (python/CMakeLists.txt) from the build tree.
+if(TARGET lwm_python)
+  file(GLOB LWM_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(f ${LWM_PYTEST_FILES})
+    get_filename_component(name ${f} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${LWM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LWM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

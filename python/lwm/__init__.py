@@ -25,7 +25,7 @@ def tasks():
 
 
 try:
-    _register_all(tasks())
+    _register_all(tasks)
 except Exception as _e:  # registration is a convenience; never break the import
     import warnings
 

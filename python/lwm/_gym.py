@@ -8,11 +8,12 @@ def gym_id(task):
 
 
 def register_all(tasks):
-    """Registers `tasks` once; False when gymnasium is not importable."""
+    """Registers every task of `tasks()` once; False when gymnasium is not importable (then the
+    family plugins are not even loaded)."""
     if _gymnasium is None:
         return False
     registry = _gymnasium.envs.registration.registry
-    for t in tasks:
+    for t in tasks():
         if gym_id(t) not in registry:
             _gymnasium.register(id=gym_id(t), entry_point="lwm.env:Env", kwargs={"name": t})
     return True
