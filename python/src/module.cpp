@@ -22,9 +22,9 @@ namespace fs = std::filesystem;
 
 pyb::dict step_info(const EnvStep& r) {
   pyb::dict info;
-  info["success"] = r.success;
-  info["physics_fault"] = r.physics_fault;
   for (const auto& [k, v] : r.info) info[pyb::str(k)] = v;
+  info["success"] = r.success;  // a task may report its success rule as a number too: the flag wins
+  info["physics_fault"] = r.physics_fault;
   return info;
 }
 
@@ -127,6 +127,7 @@ pyb::dict vector_info(const VectorStep& r) {
   // Every copy runs the same task, so the task's keys are the same in every row.
   if (n > 0)
     for (const auto& [k, v0] : r.info[0]) {
+      if (k == "success" || k == "physics_fault") continue;  // the flags below
       pyb::array_t<double> col(n);
       for (pyb::ssize_t i = 0; i < n; ++i) {
         const auto& m = r.info[static_cast<std::size_t>(i)];

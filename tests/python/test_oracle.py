@@ -6,6 +6,8 @@ import pytest
 import lwm
 from conftest import cli_run, random_actions
 
+PATH_DIGITS = 0.5e-4 + 1e-12  # half the last digit result files keep of a path coordinate
+
 
 @pytest.mark.parametrize("task", ["metaworld/reach", "metaworld/pick-place", "robosuite/lift", "maze/paper"])
 def test_planner_action_reproduces_the_cli_planner_episodes(task, tmp_path):
@@ -25,7 +27,8 @@ def test_planner_action_reproduces_the_cli_planner_episodes(task, tmp_path):
         assert success == rec["success"]
         assert len(path) - 1 == rec["length"]
         assert ret == pytest.approx(rec["return"], rel=1e-12, abs=1e-9)
-        assert np.array_equal(np.array(path), np.array(rec["executed"]))
+        # result files write paths to 0.1 mm (engine/src/run_report.cpp)
+        assert np.abs(np.array(path) - np.array(rec["executed"])).max() <= PATH_DIGITS
 
 
 def test_run_planner_gives_the_cli_transitions(tmp_path):
@@ -39,7 +42,7 @@ def test_run_planner_gives_the_cli_transitions(tmp_path):
     assert ep["obs"].shape == (n, env.observation_space.shape[0])
     assert np.array_equal(ep["obs"][1:], ep["next_obs"][:-1])
     assert float(ep["rewards"].sum()) == pytest.approx(rec["return"], rel=1e-12, abs=1e-9)
-    assert np.allclose(ep["planned"], np.array(rec["planned"]), atol=0)
+    assert np.abs(ep["planned"] - np.array(rec["planned"])).max() <= PATH_DIGITS
     # success ends the planner's episode and the transition is terminal, as in D_p
     assert ep["terminated"][-1] == rec["success"]
     # replaying the actions gives back the transitions
