@@ -60,6 +60,14 @@ endforeach()
 # The Python module's pytest suite (tests/python/), one ctest entry per file, run by the
 # interpreter the module is built for (python/CMakeLists.txt) from the build tree.
 if(TARGET lwm_python)
+  # test_policy.py asks the learner's own Agent for the C++ actor's actions.
+  set(probe_env "")
+  if(TARGET lwm_sac_core)
+    add_executable(lwm_policy_probe python/policy_probe.cpp)
+    target_link_libraries(lwm_policy_probe PRIVATE lwm_sac_core)
+    set_target_properties(lwm_policy_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    set(probe_env ";LWM_POLICY_PROBE=${CMAKE_BINARY_DIR}/tests/lwm_policy_probe")
+  endif()
   file(GLOB LWM_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(f ${LWM_PYTEST_FILES})
     get_filename_component(name ${f} NAME_WE)
@@ -67,6 +75,6 @@ if(TARGET lwm_python)
              COMMAND ${LWM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${f}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LWM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LWM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1${probe_env}")
   endforeach()
 endif()

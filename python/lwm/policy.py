@@ -104,7 +104,8 @@ class Policy:
 
     def __call__(self, obs):
         """The action (in the task's action box) for the episode's next observation."""
-        a = self.act(self.inputs(obs, self._prev, self._elapsed))
+        self.last_input = self.inputs(obs, self._prev, self._elapsed)
+        a = self.act(self.last_input)
         self._prev = a
         self._elapsed += 1
         return self.to_box(a)

@@ -1,6 +1,11 @@
 """The learner's exported policy.pt loads in torch (Debian's python3-torch) and acts as the C++
-actor did: lwm.load_policy on the observations of the learner's own traced episodes gives the
-actions the C++ actor chose there (result.json's learning.traces) to <= 1e-5."""
+actor does: lwm.load_policy along the learner's own traced episodes gives the actions the
+trained agent chose there (result.json's learning.traces, 4 decimals), and on each of those
+inputs the C++ actor's action to <= 1e-5."""
+import io
+import os
+import subprocess
+
 import numpy as np
 import pytest
 import torch  # noqa: F401  (python3-torch: tools/install-deps)
@@ -12,6 +17,7 @@ import lwm
 COMMON = {"run.episodes": 3, "run.budget": 400,
           "learner": {"hidden": 32, "batch": 32, "bc_epochs": 30, "eval_every": 0, "eval_episodes": 1,
                       "trace_episodes": 2, "checkpoint_every": 0, "terminate_on_success": False}}
+RECORDED = 0.5e-4 + 1e-5  # result files keep 4 decimals of actions and paths (engine/src/run_report.cpp)
 CONFIGS = {
     # the paper's method: the actor alone
     "lwm-dpo": ("lwm-dpo", {"learning_starts": 100}),
@@ -21,6 +27,17 @@ CONFIGS = {
 }
 
 
+def cxx_actions(policy_file, inputs, tmp_path):
+    """The C++ actor's actions for rows of network inputs: the learner's own Agent, loaded from
+    the file by tests/python/policy_probe.cpp."""
+    probe = os.environ.get("LWM_POLICY_PROBE")
+    if not probe:
+        pytest.skip("LWM_POLICY_PROBE is not set (ctest sets it: tests/CMakeLists.txt)")
+    rows = tmp_path / "inputs.txt"
+    np.savetxt(rows, inputs, fmt="%.17g")
+    out = subprocess.run([probe, str(policy_file), str(rows)], check=True, capture_output=True, text=True).stdout
+    return np.loadtxt(io.StringIO(out), ndmin=2)
+
 
 @pytest.mark.parametrize("config", sorted(CONFIGS))
 def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
@@ -28,7 +45,7 @@ def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
     over = {k: v for k, v in COMMON.items() if k != "learner"}
     over["learner"] = {**COMMON["learner"], **learner}
     try:
-        r = lwm.run("metaworld/reach", pipeline=pipeline, seed=0, out=tmp_path, overrides=over)
+        r = lwm.run("metaworld/reach", pipeline=pipeline, seed=0, out=tmp_path / "run", overrides=over)
     except ValueError as e:
         if "learner" in str(e) and "sac_dpo" in str(e):
             pytest.skip("the learner plugin is not built (no libtorch)")
@@ -40,18 +57,26 @@ def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
     if config == "lwm-dpo-plus-inputs":
         assert policy.ibrl and policy.prev_action_input and policy.time_input
         assert policy.horizon == env.horizon and policy.held_channels  # reach never moves its gripper
-    compared, worst = 0, 0.0
+    # The policy in an episode from each traced start: its actions are the trained C++ agent's as
+    # result.json records them (to the file's 4 decimals), its path the traced one.
+    inputs, actions = [], []
     for trace in r["learning"]["traces"]:
         obs, _ = env.reset(options={"task_seed": trace["seed"]})
         policy.reset()
-        assert np.array_equal(env.state()["ee"], trace["path"][0])
-        for t, cxx_action in enumerate(trace["actions"]):
-            worst = max(worst, float(np.abs(policy(obs) - np.asarray(cxx_action)).max()))
-            compared += 1
-            obs, *_ = env.step(cxx_action)  # stay on the C++ actor's own episode
-            assert np.array_equal(env.state()["ee"], trace["path"][t + 1])
-    assert compared >= 100
-    assert worst <= 1e-5, worst
+        for t, recorded in enumerate(trace["actions"]):
+            a = policy(obs)
+            inputs.append(policy.last_input)
+            actions.append(a)
+            assert np.abs(a - np.asarray(recorded)).max() <= RECORDED, (t, a, recorded)
+            obs, *_ = env.step(a)
+            assert np.abs(env.state()["ee"] - np.asarray(trace["path"][t + 1])).max() <= RECORDED
+    assert len(inputs) >= 100
+    # ... and on every one of those inputs the C++ actor's action to <= 1e-5.
+    cxx = cxx_actions(r["learning"]["policy_file"], np.array(inputs), tmp_path)
+    assert cxx.shape == (len(inputs), env.action_space.shape[0])
+    assert np.abs(np.array(actions) - cxx).max() <= 1e-5
+    # batched inputs give the same actions
+    assert np.abs(policy.to_box(policy.act(np.array(inputs))) - cxx).max() <= 1e-5
 
 
 def test_load_policy_refuses_other_files(tmp_path):
