@@ -89,7 +89,9 @@ TEST(Replan, ThroughTheWallFailsWithoutFeedback) {
     EXPECT_EQ(e.status, "failure") << "episode " << e.index << ": " << e.feedback;
     double farthest = 0;
     for (const auto& x : e.executed) farthest = std::max(farthest, x.y());
-    EXPECT_LT(farthest, 0.74) << "episode " << e.index << ": stopped at the wall's near face";
+    // The wall spans y [0.74, 0.76] (assets/scenes/metaworld/reach-wall.xml): the tool centre
+    // stops at its near face, give or take the contact's millimetre.
+    EXPECT_LT(farthest, 0.745) << "episode " << e.index << ": stopped at the wall's near face";
   }
   EXPECT_GE(low, 2) << "the seed must give low goals, or the test shows nothing";
 }

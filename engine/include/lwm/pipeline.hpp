@@ -51,8 +51,9 @@ struct RunConfig {
   /// that stop on an object never reach a closure of 1)
   int gripper_steps = 10;
   /// a gripper pushed the way the sub-state before pushed it has also settled once its closure
-  /// moved less than this in a step (pads stopped on an object; 0: off)
-  double gripper_still = 0.0;
+  /// moved less than this in a step (pads stopped on an object; 0: off; docs/learning.md,
+  /// "The planner's waits")
+  double gripper_still = 0.01;
   int max_replans = 3;               ///< replanner calls per episode at most (feedback pipelines)
 };
 
