@@ -7,6 +7,8 @@
 #include <lwm/stage.hpp>
 #include <lwm/text_limits.hpp>
 
+#include "codespace_lua_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -16,46 +18,7 @@
 
 namespace {
 
-lwm::PluginHost& host() {
-  static lwm::PluginHost h(lwm::PluginHost::default_search_path({LWM_PLUGIN_DIR}));
-  return h;
-}
-
-std::shared_ptr<lwm::CodeSpace> codespace(const std::map<std::string, std::string>& params = {}) {
-  return host().create<lwm::CodeSpace>("codespace", "lua", params);
-}
-
-lwm::TaskSpec task() {
-  lwm::TaskSpec t;
-  t.family = "test";
-  t.name = "reach";
-  t.workspace.lo = lwm::Vec3(-0.5, 0.4, 0.05);
-  t.workspace.hi = lwm::Vec3(0.5, 0.9, 0.5);
-  return t;
-}
-
-lwm::State state(double goal_x = -0.1) {
-  lwm::State s;
-  s.ee = lwm::Vec3(0.0, 0.6, 0.2);
-  s.obj = lwm::Vec3(0.1, 0.7, 0.06);
-  s.goal = lwm::Vec3(goal_x, 0.8, 0.2);
-  return s;
-}
-
-lwm::Program lua(std::string source) {
-  lwm::Program p;
-  p.source = std::move(source);
-  p.origin = "test";
-  return p;
-}
-
-/// A program that runs `bad` when goal x > 0 and returns two good waypoints otherwise.
-std::string sometimes(const std::string& bad) {
-  return "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
-         "  if goal[1] > 0 then\n" + bad + "\n  end\n"
-         "  return { {init_ee, init_obj, goal, 0}, {{goal[1], goal[2], goal[3]}, init_obj, goal, 0.5} }\n"
-         "end\n";
-}
+using namespace lwm::test;
 
 // The stall of issue 29: table.insert on a table whose __len claims `length` entries and whose
 // __index / __newindex lead through a chain of 1,990 plain tables (Lua allows 2,000). table.insert shifts every

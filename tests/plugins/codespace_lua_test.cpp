@@ -6,6 +6,8 @@
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
 
+#include "codespace_lua_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -15,41 +17,9 @@
 
 namespace {
 
+using namespace lwm::test;
+
 using Clock = std::chrono::steady_clock;
-
-lwm::PluginHost& host() {
-  static lwm::PluginHost h(lwm::PluginHost::default_search_path({LWM_PLUGIN_DIR}));
-  return h;
-}
-
-std::shared_ptr<lwm::CodeSpace> codespace(const std::map<std::string, std::string>& params = {}) {
-  return host().create<lwm::CodeSpace>("codespace", "lua", params);
-}
-
-lwm::TaskSpec task() {
-  lwm::TaskSpec t;
-  t.family = "test";
-  t.name = "reach";
-  t.workspace.lo = lwm::Vec3(-0.5, 0.4, 0.05);
-  t.workspace.hi = lwm::Vec3(0.5, 0.9, 0.5);
-  return t;
-}
-
-lwm::State state(double goal_x = -0.1) {
-  lwm::State s;
-  s.ee = lwm::Vec3(0.0, 0.6, 0.2);
-  s.obj = lwm::Vec3(0.1, 0.7, 0.06);
-  s.goal = lwm::Vec3(goal_x, 0.8, 0.2);
-  s.gripper = 0.0;
-  return s;
-}
-
-lwm::Program lua(std::string source) {
-  lwm::Program p;
-  p.source = std::move(source);
-  p.origin = "test";
-  return p;
-}
 
 // A pick-and-place style program: above the object, down, close, up, to the goal.
 const char* const kGood = R"(
@@ -63,17 +33,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   return wps
 end
 )";
-
-// Calls a program whose body `bad` runs only when goal x > 0; other states get a good answer.
-std::string sometimes(const std::string& bad) {
-  return "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
-         "  if goal[1] > 0 then\n" +
-         bad +
-         "\n  end\n"
-         "  return { {init_ee, init_obj, goal, 0}, {{goal[1], goal[2], goal[3]}, init_obj, goal, "
-         "0.5} }\n"
-         "end\n";
-}
 
 std::shared_ptr<lwm::TrajectoryFn> compiled(const std::string& source,
                                             std::shared_ptr<lwm::CodeSpace> cs = codespace()) {
@@ -557,7 +516,7 @@ TEST(CodespaceLua, ParametersAreValidated) {
   EXPECT_THROW(codespace({{"timeout_s", "-1"}}), lwm::Error);
   EXPECT_THROW(codespace({{"max_waypoints", "0"}}), lwm::Error);
   EXPECT_THROW(codespace({{"memory_mbb", "8"}}), lwm::Error);
-  const lwm::PluginInfo& info = host().find("codespace", "lua");
+  const lwm::PluginInfo& info = lwm::test::lua_host().find("codespace", "lua");
   for (const char* p : {"memory_mb", "instruction_budget", "timeout_s", "max_waypoints",
                         "bounds_tolerance", "seed", "max_source_kb"}) {
     bool found = false;
