@@ -12,6 +12,10 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # no -DNDEBUG: invariant asserts stay on
 option(LWM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LWM_WITH_MPI "Build `lwm batch --mpi` when MPI (OpenMPI) is found" ON)
+# Checked builds, each in a build folder of its own (docs/sanitizers.md, docs/fuzzing.md).
+option(LWM_SANITIZE "Instrument everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LWM_FUZZ "Build the libFuzzer targets of tools/fuzz (Clang; implies the sanitizers)" OFF)
+option(LWM_WITH_TORCH "Build learner/sac_dpo and its tests when libtorch is found" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -43,6 +47,18 @@ message(STATUS "lwm batch --mpi: ${LWM_HAVE_MPI}")
 # Every target that sees Boost.DLL types must agree on the filesystem flavour (plugin-architecture.md 3.2).
 add_compile_definitions(BOOST_DLL_USE_STD_FS)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(LWM_FUZZ)
+  # Every library is built with coverage feedback for libFuzzer; only the fuzz targets link the
+  # fuzzer's main (tools/fuzz/CMakeLists.txt). Any sanitizer report ends the run as a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+elseif(LWM_SANITIZE)
+  # -O1 keeps the reports' stacks readable; a UBSan report aborts the test that caused it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Data folders, compiled in as defaults; LWM_ASSETS / --assets override them.
 set(LWM_ASSET_DIR ${CMAKE_SOURCE_DIR}/assets)

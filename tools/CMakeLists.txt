@@ -1,2 +1,5 @@
 add_subdirectory(bench)
 add_subdirectory(cli)
+if(LWM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -157,6 +157,49 @@ T parse_run_number(const std::string& key, const Setting& s) {
 
 }  // namespace
 
+RunConfig run_config_of(const PipelineConfig& c) {
+  const std::string file = c.file.empty() ? "<pipeline>" : c.file;
+  RunConfig r;
+  for (const auto& [key, s] : c.run) {
+    if (std::find(kRunKeys.begin(), kRunKeys.end(), key) == kRunKeys.end())
+      throw ConfigError(s.origin, s.line, "run." + key, "unknown run parameter" + suggestion(key, kRunKeys));
+    if (key == "episodes") r.episodes = parse_run_number<int>(key, s);
+    else if (key == "seed") r.seed = parse_run_number<std::uint64_t>(key, s);
+    else if (key == "budget") r.budget = parse_run_number<long>(key, s);
+    else if (key == "substate_steps") r.substate_steps = parse_run_number<int>(key, s);
+    else if (key == "gripper_steps") r.gripper_steps = parse_run_number<int>(key, s);
+    else if (key == "max_replans") r.max_replans = parse_run_number<int>(key, s);
+    else if (key == "advance_tolerance" || key == "gripper_still") {
+      double& v = key == "advance_tolerance" ? r.advance_tolerance : r.gripper_still;
+      try {
+        std::size_t used = 0;
+        v = std::stod(s.value, &used);
+        if (used != s.value.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not a number >= 0");
+      }
+    } else if (key == "terminate_on_success") {
+      if (s.value == "true" || s.value == "1") r.terminate_on_success = true;
+      else if (s.value == "false" || s.value == "0") r.terminate_on_success = false;
+      else throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not true/false");
+    }
+  }
+  // A value out of range names where it was set (the file's line, or --set).
+  auto at_least = [&](const char* key, long value, long lo) {
+    if (value >= lo) return;
+    auto it = c.run.find(key);
+    const std::string origin = it == c.run.end() || it->second.origin.empty() ? file : it->second.origin;
+    throw ConfigError(origin, it == c.run.end() ? 0 : it->second.line, std::string("run.") + key,
+                      "'" + std::to_string(value) + "' is out of range: must be at least " + std::to_string(lo));
+  };
+  at_least("episodes", r.episodes, 1);
+  at_least("budget", r.budget, 0);
+  at_least("substate_steps", r.substate_steps, 1);
+  at_least("gripper_steps", r.gripper_steps, 1);
+  at_least("max_replans", r.max_replans, 0);
+  return r;
+}
+
 void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
   const std::string file = c.file.empty() ? "<pipeline>" : c.file;
   // The planner's four slots come together; a pipeline has the planner, a learner, or both.
@@ -204,44 +247,7 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
       }
     }
   }
-  RunConfig r;
-  for (const auto& [key, s] : c.run) {
-    if (std::find(kRunKeys.begin(), kRunKeys.end(), key) == kRunKeys.end())
-      throw ConfigError(s.origin, s.line, "run." + key, "unknown run parameter" + suggestion(key, kRunKeys));
-    if (key == "episodes") r.episodes = parse_run_number<int>(key, s);
-    else if (key == "seed") r.seed = parse_run_number<std::uint64_t>(key, s);
-    else if (key == "budget") r.budget = parse_run_number<long>(key, s);
-    else if (key == "substate_steps") r.substate_steps = parse_run_number<int>(key, s);
-    else if (key == "gripper_steps") r.gripper_steps = parse_run_number<int>(key, s);
-    else if (key == "max_replans") r.max_replans = parse_run_number<int>(key, s);
-    else if (key == "advance_tolerance" || key == "gripper_still") {
-      double& v = key == "advance_tolerance" ? r.advance_tolerance : r.gripper_still;
-      try {
-        std::size_t used = 0;
-        v = std::stod(s.value, &used);
-        if (used != s.value.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("");
-      } catch (const std::exception&) {
-        throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not a number >= 0");
-      }
-    } else if (key == "terminate_on_success") {
-      if (s.value == "true" || s.value == "1") r.terminate_on_success = true;
-      else if (s.value == "false" || s.value == "0") r.terminate_on_success = false;
-      else throw ConfigError(s.origin, s.line, "run." + key, "'" + s.value + "' is not true/false");
-    }
-  }
-  // A value out of range names where it was set (the file's line, or --set).
-  auto at_least = [&](const char* key, long value, long lo) {
-    if (value >= lo) return;
-    auto it = c.run.find(key);
-    const std::string origin = it == c.run.end() || it->second.origin.empty() ? file : it->second.origin;
-    throw ConfigError(origin, it == c.run.end() ? 0 : it->second.line, std::string("run.") + key,
-                      "'" + std::to_string(value) + "' is out of range: must be at least " + std::to_string(lo));
-  };
-  at_least("episodes", r.episodes, 1);
-  at_least("budget", r.budget, 0);
-  at_least("substate_steps", r.substate_steps, 1);
-  at_least("gripper_steps", r.gripper_steps, 1);
-  at_least("max_replans", r.max_replans, 0);
+  const RunConfig r = run_config_of(c);
   auto where = [&](const std::string& slot) -> const Setting& { return c.stages.at(slot).where; };
   if (c.stages.count("replan") && !c.stages.count("feedback"))
     throw ConfigError(where("replan").origin.empty() ? file : where("replan").origin, where("replan").line,

@@ -289,7 +289,7 @@ Params PluginHost::validate(const PluginInfo& info, const std::map<std::string, 
   for (const auto& p : info.params) declared.push_back(p.name);
   for (const auto& [key, value] : values) {
     auto it = std::find_if(info.params.begin(), info.params.end(),
-                           [&key](const ParamInfo& p) { return p.name == key; });
+                           [&k = key](const ParamInfo& p) { return p.name == k; });
     if (it == info.params.end()) {
       std::string msg = "plugin " + info.id() + " has no parameter '" + key + "'";
       if (std::string c = closest_name(key, declared); !c.empty()) msg += "; did you mean '" + c + "'?";

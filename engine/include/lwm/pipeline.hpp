@@ -77,6 +77,10 @@ PipelineConfig load_pipeline(const std::filesystem::path& file);
 void apply_overrides(PipelineConfig& config, const std::vector<std::string>& stage_overrides,
                      const std::vector<std::string>& set_overrides);
 
+/// The run parameters of `config.run`, parsed and range-checked; throws ConfigError naming where
+/// a bad value was set. validate_pipeline calls it.
+RunConfig run_config_of(const PipelineConfig& config);
+
 /// Checks every plugin name and parameter against the host's manifests and parses the run
 /// parameters; throws ConfigError naming file, line and key, with the closest valid name.
 void validate_pipeline(PipelineConfig& config, const PluginHost& host);

@@ -1,7 +1,9 @@
 # learner/sac_dpo needs libtorch (Debian: libtorch-dev). Without it the plugin is skipped and the
 # rest of the build is unaffected. The torch code is one static library
 # shared by the plugin, its tests (tests/learning) and the update benchmark (tools/bench).
-find_package(Torch QUIET PATHS /usr/lib/x86_64-linux-gnu/cmake/Torch)
+if(LWM_WITH_TORCH)
+  find_package(Torch QUIET PATHS /usr/lib/x86_64-linux-gnu/cmake/Torch)
+endif()
 if(NOT Torch_FOUND)
   message(STATUS "libtorch not found: learner/sac_dpo, its tests and lwm_bench_sac are not built")
   return()

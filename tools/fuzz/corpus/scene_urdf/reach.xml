@@ -1,0 +1,10 @@
+<!-- Meta-World reach (task-suites.md A.3): the puck stands on the table as a distractor; the
+     goal is a point of the task, not a body. Reset moves the puck within x [-0.1, 0.1],
+     y [0.6, 0.7]. -->
+<scene name="metaworld/reach">
+  <include file="sawyer_table.xml"/>
+  <body name="puck" pos="0 0.6 0.02" mass="0.75">
+    <joint type="free"/>
+    <geom name="puck" type="cylinder" size="0.02 0.02" friction="1"/>
+  </body>
+</scene>
