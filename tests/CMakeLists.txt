@@ -56,3 +56,11 @@ foreach(target plugins_lua_isolation_test plugins_lua_server_test)
     target_link_libraries(${target} PRIVATE PkgConfig::LUA)
   endif()
 endforeach()
+
+# world_model/openai's reply parser and chat-answer reader, compiled into their test.
+if(TARGET plugins_openai_reply_parser_test)
+  set(openai_dir ${CMAKE_SOURCE_DIR}/plugins/world_model/openai)
+  target_sources(plugins_openai_reply_parser_test PRIVATE ${openai_dir}/reply_parser.cpp
+                 ${openai_dir}/chat_protocol.cpp)
+  target_include_directories(plugins_openai_reply_parser_test PRIVATE ${openai_dir})
+endif()

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -31,6 +33,9 @@ std::uint64_t parse_seed(const std::string& file, int line, const std::string& k
     throw ConfigError(file, line, key, "'" + v + "' is not a non-negative integer");
   return out;
 }
+
+/// Most seeds an experiment's <seeds first count> may give.
+constexpr std::uint64_t kMaxSeeds = 1000000;
 
 const char* attr(const tinyxml2::XMLElement* e, const char* name) {
   const char* v = e->Attribute(name);
@@ -70,6 +75,13 @@ Experiment load_experiment(const fs::path& file) {
       } else {
         const std::uint64_t first = parse_seed(path, line, "seeds.first", *attr(el, "first") ? attr(el, "first") : "0");
         const std::uint64_t count = parse_seed(path, line, "seeds.count", attr(el, "count"));
+        // Bounded: a count of 2^64 - 1 once ran out of memory pushing seeds (tools/fuzz).
+        if (count > kMaxSeeds)
+          throw ConfigError(path, line, "seeds.count", "'" + std::to_string(count) +
+                                                           "' seeds: at most " + std::to_string(kMaxSeeds));
+        if (count > 0 && first > UINT64_MAX - (count - 1))
+          throw ConfigError(path, line, "seeds.count", "seeds " + std::to_string(first) + " ... run past " +
+                                                           std::to_string(UINT64_MAX));
         for (std::uint64_t i = 0; i < count; ++i) e.seeds.push_back(first + i);
       }
     } else if (tag == "set") {
@@ -81,11 +93,19 @@ Experiment load_experiment(const fs::path& file) {
       for (std::string t; tasks >> t;) s.tasks.push_back(t);
       e.sets.push_back(std::move(s));
     } else if (tag == "limits") {
+      // The whole value, a finite number >= 0 (std::stod alone took "-5", "nan" and "5 min").
+      const std::string v = attr(el, "unit_timeout_s");
+      double seconds = -1;
       try {
-        e.unit_timeout_s = std::stod(attr(el, "unit_timeout_s"));
+        std::size_t used = 0;
+        seconds = std::stod(v, &used);
+        if (used != v.size()) seconds = -1;
       } catch (const std::exception&) {
-        throw ConfigError(path, line, "limits.unit_timeout_s", "expected seconds");
       }
+      if (!(seconds >= 0) || !std::isfinite(seconds))
+        throw ConfigError(path, line, "limits.unit_timeout_s",
+                          "'" + v + "' is not a number of seconds >= 0 (0: no limit)");
+      e.unit_timeout_s = seconds;
     } else {
       std::string hint = closest_name(tag, elements);
       throw ConfigError(path, line, tag, "unknown element" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));

@@ -1,5 +1,6 @@
 #include <lwm/error.hpp>
 #include <lwm/llm_cache.hpp>
+#include <lwm/text_limits.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -129,6 +130,8 @@ LlmCacheEntry classify(const std::filesystem::path& file, const std::string& can
   bool ok = false;
   const std::string text = read_file(file, &ok);
   if (!ok) return LlmCacheEntry::unreadable;
+  // Checked before parsing: dump() below recurses once per level.
+  if (json_nesting(text) > kMaxJsonNesting) return LlmCacheEntry::too_deep;
   const nlohmann::json entry = nlohmann::json::parse(text, nullptr, false);
   if (entry.is_discarded()) return LlmCacheEntry::not_json;
   if (!entry.is_object() || !entry.contains("request") || !entry.contains("response"))
@@ -149,6 +152,9 @@ std::string describe(LlmCacheEntry entry, const std::filesystem::path& file) {
       return "the cache file " + file.string() + " is not JSON (truncated or damaged)";
     case LlmCacheEntry::not_an_entry:
       return "the cache file " + file.string() + " is JSON but not a cache entry {key, request, response}";
+    case LlmCacheEntry::too_deep:
+      return "the cache file " + file.string() + " nests its JSON deeper than " +
+             std::to_string(kMaxJsonNesting) + " levels (not an entry lwm wrote)";
     case LlmCacheEntry::other_request:
       return "the cache file " + file.string() + " holds the exchange of another request";
   }
@@ -170,6 +176,9 @@ std::optional<std::string> LlmCache::lookup(const std::string& key,
 void LlmCache::store(const std::string& key, const std::string& canonical_request,
                      const std::string& response) const {
   if (mode_ != LlmCacheMode::read_write) return;
+  if (json_nesting(response) > kMaxJsonNesting)
+    throw Error("LLM cache: exchange " + key + " is not stored: its response nests JSON deeper than " +
+                std::to_string(kMaxJsonNesting) + " levels");
   nlohmann::json entry;
   try {
     entry["key"] = key;

@@ -164,3 +164,33 @@ TEST(LlmCache, UnwritableFolderIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("cannot create folder"), std::string::npos) << e.what();
   }
 }
+
+// Found while writing tools/fuzz/llm_cache_fuzz.cpp: nlohmann::json dumps recursively, so a cache
+// file (or an endpoint's reply about to be stored) nested a million levels deep overflowed the
+// stack in inspect(), lookup() and store(). Such a file is now classified before it is parsed.
+TEST(LlmCache, AFileNestedAMillionLevelsDeepIsRefusedNotACrash) {
+  const fs::path dir = temp_dir("deep");
+  lwm::LlmCache cache(lwm::LlmCacheMode::read_write, dir);
+  const std::string key = lwm::LlmCache::key_of(kRequest);
+  const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+  fs::create_directories(dir);
+  std::ofstream(cache.file_of(key)) << R"({"key": "k", "request": )" << deep << R"(, "response": 1})";
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::too_deep);
+  EXPECT_FALSE(cache.lookup(key, kRequest));
+  const std::string why = lwm::describe(lwm::LlmCacheEntry::too_deep, cache.file_of(key));
+  EXPECT_NE(why.find(cache.file_of(key).string() + " nests its JSON deeper than 128 levels"), std::string::npos)
+      << why;
+  // 128 levels are still an entry; strings full of brackets do not count.
+  const std::string ok_response = std::string(120, '[') + "\"[[[[{{{{\"" + std::string(120, ']');
+  cache.store(key, kRequest, ok_response);
+  EXPECT_EQ(cache.inspect(key, kRequest), lwm::LlmCacheEntry::valid);
+
+  fs::remove(cache.file_of(key));
+  try {
+    cache.store(key, kRequest, deep);
+    ADD_FAILURE() << "a reply nested a million levels deep was stored";
+  } catch (const lwm::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nests JSON deeper than 128 levels"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(cache.file_of(key)));
+}

@@ -1,8 +1,10 @@
 // Pipeline files: parsing, overrides, validation against real manifests, effective config.
+#include <lwm/batch.hpp>
 #include <lwm/pipeline.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "support/plugins.hpp"
@@ -169,4 +171,63 @@ TEST(Pipeline, FeedbackStagesAndMaxReplans) {
   EXPECT_EQ(e.line, 8);
   EXPECT_NE(std::string(e.what()).find("needs a <feedback> stage too"), std::string::npos) << e.what();
   EXPECT_EQ(config_error(fb, {}, {"run.max_replans=-1"}).key, "run.max_replans");
+}
+
+TEST(Pipeline, RunParametersParseWithoutAHost) {
+  auto c = lwm::load_pipeline(write_temp("run.xml", replace(kGood, "seed=\"7\"", "seed=\"7\" budget=\"-1\"")));
+  try {
+    (void)lwm::run_config_of(c);
+    ADD_FAILURE() << "budget -1 accepted";
+  } catch (const lwm::ConfigError& e) {
+    EXPECT_EQ(e.key, "run.budget");
+    EXPECT_EQ(e.line, 3);
+  }
+  c.run.erase("budget");
+  const lwm::RunConfig r = lwm::run_config_of(c);
+  EXPECT_EQ(r.episodes, 3);
+  EXPECT_EQ(r.seed, 7u);
+}
+
+namespace {
+
+/// The ConfigError of an experiment file, or a failure.
+lwm::ConfigError experiment_error(const std::string& body) {
+  const fs::path p = write_temp("e.xml", "<experiment name=\"e\">\n<task name=\"maze/u\"/><pipeline name=\"lwm\"/>\n" +
+                                             body + "\n</experiment>\n");
+  try {
+    (void)lwm::load_experiment(p);
+  } catch (const lwm::ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError for " << body;
+  return lwm::ConfigError("", 0, "", "");
+}
+
+}  // namespace
+
+// Found by review while writing tools/fuzz/config_xml_fuzz.cpp: <seeds count="18446744073709551615"> pushed seeds until
+// memory ran out, and a range past 2^64 - 1 wrapped around to seed 0.
+TEST(Experiment, ASeedCountBeyondAMillionOrPast2To64IsAnError) {
+  lwm::ConfigError e = experiment_error(R"(<seeds first="0" count="18446744073709551615"/>)");
+  EXPECT_EQ(e.key, "seeds.count");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_NE(e.problem.find("at most 1000000"), std::string::npos) << e.what();
+  e = experiment_error(R"(<seeds first="18446744073709551615" count="2"/>)");
+  EXPECT_EQ(e.key, "seeds.count");
+  EXPECT_NE(e.problem.find("run past 18446744073709551615"), std::string::npos) << e.what();
+
+  const fs::path p = write_temp("last.xml", R"(<experiment><task name="maze/u"/><pipeline name="lwm"/>
+<seeds first="18446744073709551615" count="1"/></experiment>)");
+  EXPECT_EQ(lwm::load_experiment(p).seeds, std::vector<std::uint64_t>{UINT64_MAX});
+}
+
+TEST(Experiment, AUnitTimeoutMustBeAWholeNumberOfSecondsAtLeastZero) {
+  for (const char* bad : {"-5", "nan", "inf", "5 min", "", "1e999"}) {
+    const lwm::ConfigError e = experiment_error(std::string("<limits unit_timeout_s=\"") + bad + "\"/>");
+    EXPECT_EQ(e.key, "limits.unit_timeout_s") << bad;
+    EXPECT_NE(e.problem.find("is not a number of seconds >= 0"), std::string::npos) << e.what();
+  }
+  const fs::path p = write_temp("limit.xml", R"(<experiment><task name="maze/u"/><pipeline name="lwm"/>
+<limits unit_timeout_s="2.5"/></experiment>)");
+  EXPECT_EQ(lwm::load_experiment(p).unit_timeout_s, 2.5);
 }

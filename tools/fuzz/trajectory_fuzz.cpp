@@ -46,12 +46,17 @@ const double kValues[] = {0.0, 0.5, 1.0, -1.0, 0.3, -0.0, 2.0, 1e308, -1e308, 1e
                           std::numeric_limits<double>::infinity(),
                           -std::numeric_limits<double>::infinity(), 0.6, 0.05, 1.0000001};
 
+// Drops the value on top, if there is one.
+void drop(lua_State* L) {
+  if (lua_gettop(L) >= 1) lua_pop(L, 1);
+}
+
 // Appends the value on top to the table below it (t[#t + 1] = v), or drops it.
 void append(lua_State* L) {
   if (lua_gettop(L) >= 2 && lua_type(L, -2) == LUA_TTABLE) {
     lua_rawseti(L, -2, static_cast<lua_Integer>(lua_rawlen(L, -2)) + 1);
   } else {
-    lua_pop(L, 1);
+    drop(L);
   }
 }
 
@@ -76,13 +81,13 @@ void build(lua_State* L, Bytes& in) {
       case 10: {  // t[k] = v, an integer key around the list's range (holes, 0, negatives)
         const lua_Integer k = static_cast<int>(in.next()) - 16;
         if (lua_gettop(L) >= 2 && lua_type(L, -2) == LUA_TTABLE) lua_rawseti(L, -2, k);
-        else lua_pop(L, 1);
+        else drop(L);
         break;
       }
       case 11: {  // t[name] = v
         const char name[2] = {static_cast<char>('a' + in.next() % 26), '\0'};
         if (lua_gettop(L) >= 2 && lua_type(L, -2) == LUA_TTABLE) lua_setfield(L, -2, name);
-        else lua_pop(L, 1);
+        else drop(L);
         break;
       }
       case 12:  // the table on top as the metatable of the table below

@@ -33,6 +33,7 @@ enum class LlmCacheEntry {
   unreadable,     ///< the file exists but cannot be read
   not_json,       ///< the file is not JSON: truncated, or written by something else
   not_an_entry,   ///< JSON, but not {"key", "request", "response"}
+  too_deep,       ///< JSON nested deeper than kMaxJsonNesting (lwm/text_limits.hpp): not ours
   other_request   ///< an entry, for another request (a hash collision, or a hand-edited file)
 };
 
@@ -64,7 +65,7 @@ class LlmCache {
   LlmCacheEntry inspect(const std::string& key, const std::string& canonical_request) const;
 
   /// Stores one exchange (`response` must be JSON text). Throws lwm::Error when the folder or
-  /// the file cannot be written. Does nothing in modes other than read-write.
+  /// the file cannot be written, or the response nests deeper than kMaxJsonNesting. Does nothing in modes other than read-write.
   void store(const std::string& key, const std::string& canonical_request,
              const std::string& response) const;
 

@@ -13,6 +13,11 @@ namespace lwm {
 constexpr std::size_t kMaxFeedbackBytes = 16u << 10;
 /// Most bytes of a replanner's note kept in an episode record.
 constexpr std::size_t kMaxNoteBytes = 4u << 10;
+/// Deepest nesting of arrays and objects accepted in JSON from outside (an endpoint's reply, a
+/// cache file, a waypoint list). nlohmann::json parses iteratively but dumps recursively, so a
+/// text nested a million levels deep would overflow the stack; chat replies and cache entries
+/// nest about six levels.
+constexpr std::size_t kMaxJsonNesting = 128;
 
 namespace text_detail {
 
@@ -75,6 +80,27 @@ inline std::string capped_text(std::string_view text, std::size_t max_bytes) {
   std::string out = clean_head(max_bytes > marker ? max_bytes - marker : 0);
   out += truncation_marker(text.size() - out.size());
   return out;
+}
+
+/// The deepest nesting of '[' and '{' in `text`, outside JSON strings. Linear, never recursive;
+/// for a text that is not JSON it still bounds what a parser could build from it.
+inline std::size_t json_nesting(std::string_view text) {
+  std::size_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > deepest) deepest = depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
 }
 
 /// capped_text() in place.

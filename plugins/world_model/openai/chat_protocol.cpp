@@ -1,5 +1,7 @@
 #include "chat_protocol.hpp"
 
+#include <lwm/text_limits.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -127,10 +129,15 @@ double retry_delay(const RetryPolicy& policy, int retry, const Verdict& verdict,
 
 ChatAnswer parse_chat_answer(const std::string& body) {
   ChatAnswer a;
+  if (json_nesting(body) > kMaxJsonNesting) {
+    a.error = "the endpoint's reply nests JSON deeper than " + std::to_string(kMaxJsonNesting) +
+              " levels (not a chat-completions reply); it begins: " + first_chars(body, 120);
+    return a;
+  }
   json j;
   try {
     j = json::parse(body);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
     a.error = "the endpoint's reply is not valid JSON (truncated?): " + std::string(e.what()) +
               "; it begins: " + first_chars(body, 120);
     return a;

@@ -1,11 +1,13 @@
 #include "reply_parser.hpp"
 
+#include <lwm/text_limits.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <regex>
+#include <string_view>
 #include <sstream>
 #include <vector>
 
@@ -88,10 +90,64 @@ std::vector<Block> fenced_blocks(const std::string& text) {
   return blocks;
 }
 
+// The entry point is found by scanning, not with std::regex: libstdc++'s regex engine recurses
+// once per character of a repetition such as \s*, so a reply with a long run of spaces after
+// "function" overflowed the stack (tests/plugins/openai_reply_parser_test.cpp).
+constexpr std::string_view kEntry = "generate_trajectory";
+
+bool identifier_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+bool space_char(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+/// Position after the spaces from `i` on.
+std::size_t skip_spaces(const std::string& s, std::size_t i) {
+  while (i < s.size() && space_char(s[i])) ++i;
+  return i;
+}
+
+/// Whether `word` starts at `i`.
+bool word_at(const std::string& s, std::size_t i, std::string_view word) {
+  return s.compare(i, word.size(), word) == 0;
+}
+
+/// Whether the name starting at `at` stands alone: not part of a longer name, a field (t.x) or a
+/// method (t:x).
+bool free_start(const std::string& s, std::size_t at) {
+  return at == 0 || (!identifier_char(s[at - 1]) && s[at - 1] != '.' && s[at - 1] != ':');
+}
+
+/// "function generate_trajectory (" or "generate_trajectory = function (", the name standing
+/// alone, any spaces between the parts (at least one after "function").
 bool defines_entry_point(const std::string& code) {
-  static const std::regex named(R"((^|[^A-Za-z0-9_.:])function\s+generate_trajectory\s*\()");
-  static const std::regex assigned(R"((^|[^A-Za-z0-9_.:])generate_trajectory\s*=\s*function\s*\()");
-  return std::regex_search(code, named) || std::regex_search(code, assigned);
+  for (std::size_t at = code.find(kEntry); at != std::string::npos; at = code.find(kEntry, at + 1)) {
+    const std::size_t after = skip_spaces(code, at + kEntry.size());
+    // function generate_trajectory(
+    std::size_t before = at;
+    while (before > 0 && space_char(code[before - 1])) --before;
+    if (before < at && before >= 8 && word_at(code, before - 8, "function") &&
+        free_start(code, before - 8) && after < code.size() && code[after] == '(')
+      return true;
+    // generate_trajectory = function(
+    if (free_start(code, at) && after < code.size() && code[after] == '=') {
+      const std::size_t f = skip_spaces(code, after + 1);
+      if (word_at(code, f, "function")) {
+        const std::size_t paren = skip_spaces(code, f + 8);
+        if (paren < code.size() && code[paren] == '(') return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Whether the code names generate_trajectory as a whole word.
+bool names_entry_point(const std::string& code) {
+  for (std::size_t at = code.find(kEntry); at != std::string::npos; at = code.find(kEntry, at + 1)) {
+    const std::size_t end = at + kEntry.size();
+    if ((at == 0 || !identifier_char(code[at - 1])) && (end == code.size() || !identifier_char(code[end])))
+      return true;
+  }
+  return false;
 }
 
 std::string language_of(const std::string& info) {
@@ -105,8 +161,7 @@ std::string language_of(const std::string& info) {
 /// language it runs.
 bool is_program(const Block& b) {
   if (defines_entry_point(b.body)) return true;
-  static const std::regex named(R"((^|[^A-Za-z0-9_])generate_trajectory([^A-Za-z0-9_]|$))");
-  return language_of(b.info) != "lua" && std::regex_search(b.body, named);
+  return language_of(b.info) != "lua" && names_entry_point(b.body);
 }
 
 std::string first_words(const std::string& text, std::size_t chars) {
@@ -121,23 +176,18 @@ std::string cut_off_error(const std::string& what) {
          " was complete: raise max_tokens or ask for a shorter program";
 }
 
-/// A Lua literal for a JSON value: arrays and objects become tables.
-void lua_literal(const json& v, std::string& out) {
-  if (v.is_array()) {
-    out += "{";
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (i) out += ", ";
-      lua_literal(v[i], out);
-    }
-    out += "}";
-  } else if (v.is_object()) {
+/// A Lua literal for a JSON value: arrays and objects become tables. False (and `out` unusable)
+/// when the value nests deeper than kMaxJsonNesting: each level is a call.
+bool lua_literal(const json& v, std::string& out, std::size_t depth = 0) {
+  if (v.is_array() || v.is_object()) {
+    if (++depth > kMaxJsonNesting) return false;
     out += "{";
     bool first = true;
     for (const auto& [k, x] : v.items()) {
       if (!first) out += ", ";
       first = false;
-      out += "[" + json(k).dump() + "] = ";
-      lua_literal(x, out);
+      if (v.is_object()) out += "[" + json(k).dump() + "] = ";
+      if (!lua_literal(x, out, depth)) return false;
     }
     out += "}";
   } else if (v.is_number_float()) {
@@ -161,6 +211,7 @@ void lua_literal(const json& v, std::string& out) {
   } else {
     out += "nil";
   }
+  return true;
 }
 
 /// The first balanced {...} in Lua text, skipping strings and comments; "" when none.
@@ -253,7 +304,11 @@ Extracted extract_direct(const std::string& reply, const std::string& finish_rea
     parsed = inner;
   }
   if (!parsed.is_discarded() && (parsed.is_array() || parsed.is_object())) {
-    lua_literal(parsed, list);
+    if (!lua_literal(parsed, list)) {
+      e.error = "the reply's waypoint list nests deeper than " + std::to_string(kMaxJsonNesting) +
+                " levels; a list of waypoints [[x, y, z], [x, y, z], [x, y, z], gripper] nests 3";
+      return e;
+    }
   } else {
     list = first_lua_table(text);
   }
