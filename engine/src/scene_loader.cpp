@@ -186,8 +186,10 @@ class SceneReader {
     if (e->Attribute("quat")) {
       auto q = numbers(e, "quat", 4);
       Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
-      if (r.norm() < 1e-9) fail(e, key(e, "quat"), "quaternion has zero length");
-      p.rot = r.normalized();
+      // stableNorm: the plain norm of (1e200, 0, 0, 0) overflows and normalizing gave zeros.
+      if (r.coeffs().stableNorm() < 1e-9) fail(e, key(e, "quat"), "quaternion has zero length");
+      r.coeffs().stableNormalize();
+      p.rot = r;
     } else if (e->Attribute("euler")) {
       auto a = numbers(e, "euler", 3);
       p.rot = Eigen::AngleAxisd(a[2], Vec3::UnitZ()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
@@ -274,8 +276,8 @@ class SceneReader {
     else fail(e, "joint.type", "'" + type + "' is not one of hinge, slide, free, fixed");
     if (e->Attribute("axis")) {
       j.axis = vec3(e, "axis");
-      if (j.axis.norm() < 1e-9) fail(e, "joint.axis", "axis has zero length");
-      j.axis.normalize();
+      if (j.axis.stableNorm() < 1e-9) fail(e, "joint.axis", "axis has zero length");
+      j.axis.stableNormalize();  // as the quaternion above
     }
     if (e->Attribute("range")) {
       auto r = numbers(e, "range", 2);

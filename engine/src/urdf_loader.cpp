@@ -189,10 +189,12 @@ class UrdfReader {
     }
     if (out.type == Joint::Type::fixed) return out;
     out.axis = Vec3(j.axis.x, j.axis.y, j.axis.z);
-    if (out.axis.norm() < 1e-9)
+    // stableNorm: the plain norm of (1e308, 0, 0) overflows, and normalize() then gave (0, 0, 0)
+    // (tools/fuzz/scene_urdf_fuzz.cpp).
+    if (out.axis.stableNorm() < 1e-9)
       throw ConfigError(file_.string(), joint_line(j.name), "joint.axis",
                         "joint '" + j.name + "' has a zero axis");
-    out.axis.normalize();
+    out.axis.stableNormalize();
     if (j.limits) {
       out.lower = j.limits->lower;
       out.upper = j.limits->upper;

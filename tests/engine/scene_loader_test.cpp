@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "support/temp_dir.hpp"
@@ -296,4 +297,37 @@ TEST(UrdfLoader, ErrorsNameTheUrdfAndLine) {
     EXPECT_EQ(e.line, 3);
     EXPECT_EQ(e.key, "link.inertial");
   }
+}
+
+// Found by tools/fuzz/scene_urdf_fuzz.cpp: an axis or quaternion with a component near the
+// largest double overflowed its norm, and normalizing it gave zeros: a hinge about no axis, a
+// rotation that is no rotation. Both loaders now normalize without overflow.
+TEST(SceneLoader, HugeAxesAndQuaternionsAreNormalizedNotZeroed) {
+  const fs::path p = write("huge.xml", R"(<scene name="huge">
+  <body name="lid" quat="1e200 0 0 1e200" mass="1">
+    <joint type="hinge" axis="0 1e308 0"/>
+    <geom type="box" size="0.1 0.1 0.1" quat="0 0 -1e300 0"/>
+  </body>
+</scene>)");
+  const lwm::SceneDesc scene = lwm::load_scene(p, kAssets);
+  const lwm::Body& lid = scene.bodies.at(0);
+  EXPECT_TRUE(lid.joint.axis.isApprox(lwm::Vec3::UnitY())) << lid.joint.axis.transpose();
+  EXPECT_NEAR(lid.pose.rot.w(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(lid.pose.rot.z(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(lid.shapes.at(0).pose.rot.y(), -1.0, 1e-12);
+  EXPECT_NE(scene_error(R"(<scene><body name="b" quat="1e-300 0 0 0"/></scene>)").problem.find("zero length"),
+            std::string::npos);
+}
+
+TEST(UrdfLoader, AHugeJointAxisIsNormalizedNotZeroed) {
+  const fs::path p = write("huge.urdf", R"(<?xml version="1.0"?>
+<robot name="r">
+  <link name="base"/>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="slide" type="prismatic"><parent link="base"/><child link="arm"/>
+    <axis xyz="1e308 0 0"/><limit lower="0" upper="0.04" effort="10" velocity="0.2"/></joint>
+</robot>)");
+  const std::vector<lwm::Body> links = lwm::load_urdf(p);
+  ASSERT_EQ(links.size(), 2u);
+  EXPECT_TRUE(links[1].joint.axis.isApprox(lwm::Vec3::UnitX())) << links[1].joint.axis.transpose();
 }

@@ -58,9 +58,9 @@ TEST(OpenaiReplyParser, AWaypointListNestedAMillionLevelsDeepIsAnErrorNotACrash)
     EXPECT_NE(e.error.find("nests deeper than 128 levels"), std::string::npos) << e.error.substr(0, 200);
   }
   // The format itself nests three levels (four with {"waypoints": ...}).
-  const auto ok = extract_direct(R"({"waypoints": [[[0, 0.6, 0.2], [0, 0.6, 0.02], [0, 0.8, 0.2], 1]]})", "stop");
+  const auto ok = extract_direct(R"({"waypoints": [[[0, 0.5, 0.25], [0, 0.5, 0.125], [0, 0.75, 0.25], 1]]})", "stop");
   ASSERT_TRUE(ok.ok) << ok.error;
-  EXPECT_NE(ok.source.find("{{0, 0.6, 0.2}, {0, 0.6, 0.02}, {0, 0.8, 0.2}, 1}"), std::string::npos) << ok.source;
+  EXPECT_NE(ok.source.find("{{{0, 0.5, 0.25}, {0, 0.5, 0.125}, {0, 0.75, 0.25}, 1}}"), std::string::npos) << ok.source;
 }
 
 TEST(OpenaiChatAnswer, ANumberBeyondDoubleOrADeepBodyIsAClearError) {
