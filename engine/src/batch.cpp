@@ -75,7 +75,7 @@ Experiment load_experiment(const fs::path& file) {
       } else {
         const std::uint64_t first = parse_seed(path, line, "seeds.first", *attr(el, "first") ? attr(el, "first") : "0");
         const std::uint64_t count = parse_seed(path, line, "seeds.count", attr(el, "count"));
-        // Bounded: a count of 2^64 - 1 once ran out of memory pushing seeds (tools/fuzz).
+        // Bounded: a count of 2^64 - 1 ran out of memory pushing seeds (tests/engine/pipeline_test.cpp).
         if (count > kMaxSeeds)
           throw ConfigError(path, line, "seeds.count", "'" + std::to_string(count) +
                                                            "' seeds: at most " + std::to_string(kMaxSeeds));

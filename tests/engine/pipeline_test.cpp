@@ -208,13 +208,13 @@ lwm::ConfigError experiment_error(const std::string& body) {
 // Found by review while writing tools/fuzz/config_xml_fuzz.cpp: <seeds count="18446744073709551615"> pushed seeds until
 // memory ran out, and a range past 2^64 - 1 wrapped around to seed 0.
 TEST(Experiment, ASeedCountBeyondAMillionOrPast2To64IsAnError) {
-  lwm::ConfigError e = experiment_error(R"(<seeds first="0" count="18446744073709551615"/>)");
-  EXPECT_EQ(e.key, "seeds.count");
-  EXPECT_EQ(e.line, 3);
-  EXPECT_NE(e.problem.find("at most 1000000"), std::string::npos) << e.what();
-  e = experiment_error(R"(<seeds first="18446744073709551615" count="2"/>)");
-  EXPECT_EQ(e.key, "seeds.count");
-  EXPECT_NE(e.problem.find("run past 18446744073709551615"), std::string::npos) << e.what();
+  const lwm::ConfigError huge = experiment_error(R"(<seeds first="0" count="18446744073709551615"/>)");
+  EXPECT_EQ(huge.key, "seeds.count");
+  EXPECT_EQ(huge.line, 3);
+  EXPECT_NE(huge.problem.find("at most 1000000"), std::string::npos) << huge.what();
+  const lwm::ConfigError wraps = experiment_error(R"(<seeds first="18446744073709551615" count="2"/>)");
+  EXPECT_EQ(wraps.key, "seeds.count");
+  EXPECT_NE(wraps.problem.find("run past 18446744073709551615"), std::string::npos) << wraps.what();
 
   const fs::path p = write_temp("last.xml", R"(<experiment><task name="maze/u"/><pipeline name="lwm"/>
 <seeds first="18446744073709551615" count="1"/></experiment>)");
