@@ -78,3 +78,11 @@ if(TARGET lwm_python)
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LWM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1${probe_env}")
   endforeach()
 endif()
+
+# world_model/openai's reply parser and chat-answer reader, compiled into their test.
+if(TARGET plugins_openai_reply_parser_test)
+  set(openai_dir ${CMAKE_SOURCE_DIR}/plugins/world_model/openai)
+  target_sources(plugins_openai_reply_parser_test PRIVATE ${openai_dir}/reply_parser.cpp
+                 ${openai_dir}/chat_protocol.cpp)
+  target_include_directories(plugins_openai_reply_parser_test PRIVATE ${openai_dir})
+endif()
