@@ -22,10 +22,6 @@ using namespace lwm::sac::testing;
 
 namespace {
 
-struct Stop : std::runtime_error {
-  Stop() : std::runtime_error("stopped by the test") {}
-};
-
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

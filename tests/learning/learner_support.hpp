@@ -1,11 +1,13 @@
 #pragma once
-// What the learner tests share: a fresh checkpoint folder, small learner options per method, and
+// What the learner tests share: a fresh checkpoint folder, small learner options per method, a
+// way to stop a run midway (Stop), and
 // a learning request on a task with its demonstrations.
 #include "sac_learner.hpp"
 
 #include <lwm/stage.hpp>
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -13,6 +15,11 @@
 namespace lwm::sac::testing {
 
 namespace fs = std::filesystem;
+
+/// Thrown from a progress callback to stop a run midway, as a kill would.
+struct Stop : std::runtime_error {
+  Stop() : std::runtime_error("stopped by the test") {}
+};
 
 inline fs::path fresh_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("lwm-learning-" + name + "-" + std::to_string(::getpid()));

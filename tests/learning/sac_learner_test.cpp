@@ -23,9 +23,6 @@ using namespace lwm::sac;
 using namespace lwm::sac::testing;
 
 namespace {
-struct Stop : std::runtime_error {
-  Stop() : std::runtime_error("stopped by the test") {}
-};
 
 void expect_same_actor(const fs::path& a, const fs::path& b) {
   GaussianActor x = import_actor(a), y = import_actor(b);

@@ -1,4 +1,4 @@
-<!-- Robosuite Door (task-suites.md B.3): a table (0.8 x 0.3 m, top z = 0.8, centred at
+<!-- Robosuite Door: a table (0.8 x 0.3 m, top z = 0.8, centred at
      (-0.2, -0.35)), a door on it and the Panda on its mount at (-0.56, 0, 0.912).
      The door's frame ("door_frame", re-placed per episode: x -0.2 + [0.07, 0.09],
      y -0.35 + [-0.01, 0.01], turned by [-0.25, 0] rad about z, i.e. robosuite's yaw

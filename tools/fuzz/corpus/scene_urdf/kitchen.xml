@@ -1,4 +1,4 @@
-<!-- The Franka-Kitchen-like kitchen (task-suites.md C): one scene for every kitchen task. A Panda
+<!-- The Franka-Kitchen-like kitchen: one scene for every kitchen task. A Panda
      stands on a 1.8 m pedestal at the origin facing +y (yaw 1.57), in front of a counter whose top
      is z = 1.6. The elements carry the joints of Franka Kitchen, with its names and ranges:
      burner knobs knob_Joint_1..4 (hinges -1.57..0) and their flame indicators

@@ -1,4 +1,4 @@
-<!-- Meta-World reach (task-suites.md A.3): the puck stands on the table as a distractor; the
+<!-- Meta-World reach: the puck stands on the table as a distractor; the
      goal is a point of the task, not a body. Reset moves the puck within x [-0.1, 0.1],
      y [0.6, 0.7]. -->
 <scene name="metaworld/reach">
