@@ -33,6 +33,11 @@ lwm::PhysicsWorld& world_of(lwm::Task& task) {
 
 lwm::Action zero() { return lwm::Action::Zero(7); }
 
+// The proprioceptive part of the observation (docs/robosuite.md, "Observation"): eef_pos 0:3,
+// eef_quat 3:7, gripper_qpos 7:9, gripper_qvel 9:11, joint_pos_cos 11:18, joint_pos_sin 18:25,
+// joint_vel 25:32; the task's part starts at kObject.
+constexpr int kObject = 32;
+
 Eigen::Quaterniond tcp_rotation(const lwm::Task& task) {
   const lwm::PhysicsWorld& w = *task.physics();
   return w.body_pose(w.body_id("panda_hand_tcp")).rot;
@@ -129,11 +134,11 @@ TEST(RobosuiteLift, ResetDrawsTheCubeWithinThreeCentimetresWithRandomYawAndSize)
     EXPECT_GE(s.obj.z(), 0.8 + 0.020 - 1e-3) << "half size at least 0.020";
     EXPECT_LE(s.obj.z(), 0.8 + 0.022 + 1e-3) << "half size at most 0.022";
     EXPECT_NEAR(s.goal.z(), s.obj.z() + 0.04, 2e-3);
-    EXPECT_LT((o.segment<3>(9) - s.obj).norm(), 1e-12) << "observation 9:12 is the cube";
-    EXPECT_LT((o.segment<3>(16) - (s.obj - s.ee)).norm(), 1e-12) << "16:19 gripper to cube";
+    EXPECT_LT((o.segment<3>(kObject) - s.obj).norm(), 1e-12) << "the object part starts with the cube";
+    EXPECT_LT((o.segment<3>(kObject + 7) - (s.obj - s.ee)).norm(), 1e-12) << "gripper to cube";
     zmin = std::min(zmin, s.obj.z());
     zmax = std::max(zmax, s.obj.z());
-    const Eigen::Quaterniond q(o[15], o[12], o[13], o[14]);
+    const Eigen::Quaterniond q(o[kObject + 6], o[kObject + 3], o[kObject + 4], o[kObject + 5]);
     yawmin = std::min(yawmin, yaw_of(q));
     yawmax = std::max(yawmax, yaw_of(q));
     const lwm::StepResult r = task->step(zero());
@@ -141,6 +146,38 @@ TEST(RobosuiteLift, ResetDrawsTheCubeWithinThreeCentimetresWithRandomYawAndSize)
   }
   EXPECT_GT(zmax - zmin, 0.0012) << "the cube's size is drawn per episode";
   EXPECT_GT(yawmax - yawmin, 4.0) << "yaw covers most of the circle";
+}
+
+TEST(RobosuiteLift, ObservationCarriesJointAnglesAndTheVelocitiesOfArmAndFingers) {
+  auto task = make("lift");
+  Eigen::VectorXd prev = task->reset(3);
+  const lwm::PhysicsWorld& w = *task->physics();
+  for (int j = 0; j < 7; ++j) {
+    const double q = w.joint_position(w.joint_id("panda_joint" + std::to_string(j + 1)));
+    EXPECT_NEAR(prev[11 + j], std::cos(q), 1e-12) << "joint " << j;
+    EXPECT_NEAR(prev[18 + j], std::sin(q), 1e-12) << "joint " << j;
+  }
+  // Up and closing: the arm's joints and the fingers move, each velocity agreeing in sign with
+  // its position's change over the step.
+  lwm::Action a = zero();
+  a[2] = 1.0;
+  a[6] = 1.0;
+  double arm_speed = 0.0;
+  for (int t = 0; t < 3; ++t) {
+    const Eigen::VectorXd o = task->step(a).obs;
+    for (int f = 0; f < 2; ++f) {
+      ASSERT_GT(std::abs(o[7 + f] - prev[7 + f]), 1e-4) << "finger " << f << " moves";
+      EXPECT_GT(o[9 + f] * (o[7 + f] - prev[7 + f]), 0.0) << "finger " << f << " step " << t;
+    }
+    arm_speed = std::max(arm_speed, o.segment<7>(25).norm());
+    prev = o;
+  }
+  EXPECT_GT(arm_speed, 0.05);
+  // Held still, everything comes to rest.
+  Eigen::VectorXd o;
+  for (int t = 0; t < 40; ++t) o = task->step(zero()).obs;
+  EXPECT_LT(o.segment<2>(9).norm(), 1e-3);
+  EXPECT_LT(o.segment<7>(25).norm(), 1e-2);
 }
 
 TEST(RobosuiteLift, ReferenceProgramLiftsTheCubeByPadFriction) {
