@@ -14,9 +14,8 @@ namespace {
 // Finite bounds for the proprioceptive part (robosuite leaves them infinite) so that learners
 // can normalise: tcp anywhere over the tables, quaternion components, finger positions.
 const Vec3 kEefLow(-1.5, -1.5, 0.0), kEefHigh(1.5, 1.5, 2.5);
-// Finger speeds (m/s) and joint speeds (rad/s) beyond any the controller commands: the Panda's
-// joints are rated at 2.6 rad/s at most.
-constexpr double kFingerSpeed = 1.0, kJointSpeed = 5.0;
+// Finger speeds (m/s) beyond any the gripper reaches.
+constexpr double kFingerSpeed = 1.0;
 
 PhysicsOptions physics_options() {
   PhysicsOptions o;
@@ -93,8 +92,6 @@ PandaOscTask::PandaOscTask(const FamilyOptions& family, TaskConfig config)
     fingers_[s] = require_body(fingers[s]);
     finger_joints_[s] = require_joint(joints[s]);
   }
-  for (int j = 0; j < kArmJoints; ++j)
-    arm_joints_[j] = require_joint("panda_joint" + std::to_string(j + 1));
   tcp_body_ = require_body("panda_hand_tcp");
   if (!config_.object.empty()) require_body(config_.object);
 
@@ -114,12 +111,10 @@ PandaOscTask::PandaOscTask(const FamilyOptions& family, TaskConfig config)
     throw Error("robosuite/" + config_.name + ": object observation bounds have the wrong size");
   spec_.obs_low.resize(n);
   spec_.obs_high.resize(n);
-  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(2 * kArmJoints);
-  const Eigen::VectorXd speed = Eigen::VectorXd::Constant(kArmJoints, kJointSpeed);
   spec_.obs_low << kEefLow, -Eigen::VectorXd::Ones(4), -0.05, -0.05, -kFingerSpeed, -kFingerSpeed,
-      -unit, -speed, config_.object_obs_low;
+      config_.object_obs_low;
   spec_.obs_high << kEefHigh, Eigen::VectorXd::Ones(4), 0.05, 0.05, kFingerSpeed, kFingerSpeed,
-      unit, speed, config_.object_obs_high;
+      config_.object_obs_high;
   last_obs_ = Eigen::VectorXd::Zero(n);
 }
 
@@ -254,16 +249,9 @@ State PandaOscTask::state() const {
 Eigen::VectorXd PandaOscTask::observation() const {
   Eigen::VectorXd obs(spec_.obs_low.size());
   const Eigen::Quaterniond q = tcp_orientation();
-  Eigen::VectorXd cos_q(kArmJoints), sin_q(kArmJoints), qd(kArmJoints);
-  for (int j = 0; j < kArmJoints; ++j) {
-    const double qj = world_->joint_position(arm_joints_[j]);
-    cos_q[j] = std::cos(qj);
-    sin_q[j] = std::sin(qj);
-    qd[j] = world_->joint_velocity(arm_joints_[j]);
-  }
   obs << tcp(), q.x(), q.y(), q.z(), q.w(), world_->joint_position(finger_joints_[0]),
       -world_->joint_position(finger_joints_[1]), world_->joint_velocity(finger_joints_[0]),
-      -world_->joint_velocity(finger_joints_[1]), cos_q, sin_q, qd, object_observation();
+      -world_->joint_velocity(finger_joints_[1]), object_observation();
   return obs.cwiseMax(spec_.obs_low).cwiseMin(spec_.obs_high);
 }
 

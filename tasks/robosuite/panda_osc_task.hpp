@@ -2,10 +2,10 @@
 // What every Robosuite task shares (task-suites.md B.1): the Panda with its two-finger gripper
 // on a mount, driven by the OSC_POSE controller (7-D action) at 20 Hz over 2 ms physics steps,
 // robosuite's init posture with 0.02 rad Gaussian joint noise, the 500-step horizon, and the
-// proprioceptive part of the flat observation, the quantities of robosuite's robot0_proprio-state
+// proprioceptive part of the flat observation, robosuite's end-effector and gripper observables
 // (docs/robosuite.md, "Observation"):
-//   eef_pos (3), eef_quat (4, xyzw), gripper_qpos (2), gripper_qvel (2), joint_pos_cos (7),
-//   joint_pos_sin (7), joint_vel (7), then the task's object part from kProprioObs on.
+//   eef_pos (3), eef_quat (4, xyzw), gripper_qpos (2), gripper_qvel (2), then the task's object
+//   part from kProprioObs on.
 // A task adds its scene, how it places objects, the object observation, reward and success.
 #include "osc_pose_controller.hpp"
 
@@ -43,9 +43,8 @@ class PandaOscTask : public Task {
   static constexpr double kTimestep = 0.002;   ///< robosuite's SIMULATION_TIMESTEP
   static constexpr double kInitNoise = 0.02;   ///< rad, Gaussian, per joint
   static constexpr int kSettleSteps = 50;      ///< physics steps after placing objects
-  static constexpr int kArmJoints = 7;
   /// Size of the proprioceptive part; the task's object part starts here.
-  static constexpr int kProprioObs = 3 + 4 + 2 + 2 + 3 * kArmJoints;
+  static constexpr int kProprioObs = 3 + 4 + 2 + 2;
 
   PandaOscTask(const FamilyOptions& family, TaskConfig config);
   ~PandaOscTask() override;
@@ -118,7 +117,6 @@ class PandaOscTask : public Task {
   int tcp_body_ = -1;
   int fingers_[2] = {-1, -1};
   int finger_joints_[2] = {-1, -1};
-  int arm_joints_[kArmJoints] = {};
 };
 
 /// "(x, y, z)" with short numbers, for task texts.

@@ -34,9 +34,8 @@ lwm::PhysicsWorld& world_of(lwm::Task& task) {
 lwm::Action zero() { return lwm::Action::Zero(7); }
 
 // The proprioceptive part of the observation (docs/robosuite.md, "Observation"): eef_pos 0:3,
-// eef_quat 3:7, gripper_qpos 7:9, gripper_qvel 9:11, joint_pos_cos 11:18, joint_pos_sin 18:25,
-// joint_vel 25:32; the task's part starts at kObject.
-constexpr int kObject = 32;
+// eef_quat 3:7, gripper_qpos 7:9, gripper_qvel 9:11; the task's part starts at kObject.
+constexpr int kObject = 11;
 
 Eigen::Quaterniond tcp_rotation(const lwm::Task& task) {
   const lwm::PhysicsWorld& w = *task.physics();
@@ -148,36 +147,24 @@ TEST(RobosuiteLift, ResetDrawsTheCubeWithinThreeCentimetresWithRandomYawAndSize)
   EXPECT_GT(yawmax - yawmin, 4.0) << "yaw covers most of the circle";
 }
 
-TEST(RobosuiteLift, ObservationCarriesJointAnglesAndTheVelocitiesOfArmAndFingers) {
+TEST(RobosuiteLift, ObservationCarriesTheFingersVelocities) {
   auto task = make("lift");
   Eigen::VectorXd prev = task->reset(3);
-  const lwm::PhysicsWorld& w = *task->physics();
-  for (int j = 0; j < 7; ++j) {
-    const double q = w.joint_position(w.joint_id("panda_joint" + std::to_string(j + 1)));
-    EXPECT_NEAR(prev[11 + j], std::cos(q), 1e-12) << "joint " << j;
-    EXPECT_NEAR(prev[18 + j], std::sin(q), 1e-12) << "joint " << j;
-  }
-  // Up and closing: the arm's joints and the fingers move, each velocity agreeing in sign with
-  // its position's change over the step.
+  // Closing: both fingers move, each velocity agreeing in sign with its position's change.
   lwm::Action a = zero();
-  a[2] = 1.0;
   a[6] = 1.0;
-  double arm_speed = 0.0;
   for (int t = 0; t < 3; ++t) {
     const Eigen::VectorXd o = task->step(a).obs;
     for (int f = 0; f < 2; ++f) {
       ASSERT_GT(std::abs(o[7 + f] - prev[7 + f]), 1e-4) << "finger " << f << " moves";
       EXPECT_GT(o[9 + f] * (o[7 + f] - prev[7 + f]), 0.0) << "finger " << f << " step " << t;
     }
-    arm_speed = std::max(arm_speed, o.segment<7>(25).norm());
     prev = o;
   }
-  EXPECT_GT(arm_speed, 0.05);
-  // Held still, everything comes to rest.
+  // Closed on nothing and held: the fingers come to rest.
   Eigen::VectorXd o;
-  for (int t = 0; t < 40; ++t) o = task->step(zero()).obs;
+  for (int t = 0; t < 40; ++t) o = task->step(a).obs;
   EXPECT_LT(o.segment<2>(9).norm(), 1e-3);
-  EXPECT_LT(o.segment<7>(25).norm(), 1e-2);
 }
 
 TEST(RobosuiteLift, ReferenceProgramLiftsTheCubeByPadFriction) {
