@@ -243,17 +243,6 @@ TEST(Learner, AdaptedNoiseHalvesAfterAFailureAndRecoversAfterSuccesses) {
   EXPECT_EQ(lwm::sac::tighter_cap(9, 7), 7);
 }
 
-TEST(Learner, AdaptedLagShrinksWithTheNoise) {
-  EXPECT_EQ(adapted_lag(4, 0.1, 0.1), 4) << "at the full noise, the full lag";
-  EXPECT_EQ(adapted_lag(4, 0.05, 0.1), 2);
-  EXPECT_EQ(adapted_lag(4, 0.025, 0.1), 1);
-  EXPECT_EQ(adapted_lag(4, 0.0125, 0.1), 1) << "half a step rounds up: the noise's floor keeps a lag of one";
-  EXPECT_EQ(adapted_lag(8, 0.0125, 0.1), 1);
-  EXPECT_EQ(adapted_lag(3, 0.2, 0.1), 3) << "never above demo_lag";
-  EXPECT_EQ(adapted_lag(0, 0.05, 0.1), 0);
-  EXPECT_EQ(adapted_lag(4, 0.05, 0.0), 4) << "no noise to follow: the lag as set";
-}
-
 TEST(Learner, NoisyDemonstrationsNeverStarveTheRlPhase) {
   // Overwhelming noise: every noisy episode fails and would run to the horizon (30 steps).
   auto run = [](double share, double cut, bool adapt) {

@@ -11,11 +11,6 @@ double adapted_noise(double current, double base, bool success) {
   return success ? std::min(base, 2.0 * current) : std::max(base / 8.0, 0.5 * current);
 }
 
-int adapted_lag(int max_lag, double current, double base) {
-  if (max_lag <= 0 || base <= 0) return std::max(0, max_lag);
-  return std::clamp(static_cast<int>(std::lround(max_lag * current / base)), 0, max_lag);
-}
-
 long tighter_cap(long a, long b) {
   if (a <= 0) return std::max(0L, b);
   if (b <= 0) return a;
@@ -73,8 +68,7 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
     Eigen::VectorXd prev;  // the executed action of the step before: what a policy would see
     bool success = false;
     // A gripper that acts late, labelled with when it should act.
-    const int max_lag = o.adapt && o.adapt_lag ? adapted_lag(o.max_lag, noise, o.noise) : o.max_lag;
-    const long lag = o.max_lag > 0 ? torch::randint(max_lag + 1, {1}, gen, torch::kInt64).item<long>() : 0;
+    const long lag = o.max_lag > 0 ? torch::randint(o.max_lag + 1, {1}, gen, torch::kInt64).item<long>() : 0;
     for (long len = 1; res.steps < o.max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;

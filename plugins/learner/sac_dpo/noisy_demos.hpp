@@ -17,7 +17,6 @@ struct NoisyDemoOptions {
   double noise = 0.1;        ///< std of the noise, in the normalised action box
   bool adapt = false;        ///< the std follows adapted_noise after every episode
   int max_lag = 0;           ///< the gripper acts d steps late, d uniform in [0, max_lag] per episode
-  bool adapt_lag = false;    ///< with adapt: the largest lag is adapted_lag(max_lag, std, noise)
   int spread = 1;            ///< candidate starts per episode (spread_start)
   bool success_is_terminal = false;
 };
@@ -32,12 +31,6 @@ struct NoisyDemoResult {
 /// doubled after a success, up to `base`. The planner corrects small perturbations, so a failure
 /// says the noise is too large for this task's action space.
 double adapted_noise(double current, double base, bool success);
-
-/// The largest lag of an episode run with noise std `current` (adapt_lag): max_lag scaled by
-/// current / base, rounded. A late gripper fails a grasp as noise does (docs/notes/
-/// learning-log-4.md: on kitchen/light-switch the lag alone failed episodes), so the failures
-/// that halve the noise shrink it too.
-int adapted_lag(int max_lag, double current, double base);
 
 /// The smallest positive cap, or 0 when both are 0.
 long tighter_cap(long a, long b);

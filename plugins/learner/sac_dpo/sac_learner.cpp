@@ -170,7 +170,6 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       no.noise = o.demo_noise;
       no.adapt = o.demo_noise_adapt;
       no.max_lag = o.demo_lag;
-      no.adapt_lag = o.demo_lag_adapt;
       no.spread = o.demo_spread;
       no.success_is_terminal = o.success_is_terminal;
       std::vector<Eigen::VectorXd> starts;

@@ -52,7 +52,6 @@
   X(demo_noise, double, "double", "0.1", 0, LWM_SAC_INF, true, "noisy_demos: the noise std, in the action box mapped onto [-1, 1]") SEP() \
   X(demo_noise_adapt, bool, "bool", "false", 0, 0, true, "noisy_demos: the noise std halves after a failed noisy episode (down to demo_noise/8) and doubles after a successful one (up to demo_noise)") SEP() \
   X(demo_lag, int, "int", "0", 0, 1e6, true, "noisy_demos: each episode's gripper executes the planner's gripper action from d steps before (d uniform in [0, demo_lag] per episode), labelled with the current one") SEP() \
-  X(demo_lag_adapt, bool, "bool", "false", 0, 0, true, "noisy_demos with demo_noise_adapt: the largest lag follows the noise, demo_lag * std / demo_noise rounded, so that failures shrink the late gripper as they shrink the noise") SEP() \
   X(demo_spread, int, "int", "1", 1, 1e6, true, "noisy_demos: each episode starts from the farthest (per-dimension standardised) of this many candidate starts from those already demonstrated; 1: the next seed") SEP() \
   X(demo_ratio, double, "double", "0", 0, 0.99, true, "share of every SAC batch drawn from the planner's demonstrations D_p, the rest from the replay buffer (RLPD's symmetric sampling at 0.5; 0: the replay buffer alone)") SEP() \
   X(critic_norm, bool, "bool", "false", 0, 0, true, "LayerNorm after every hidden layer of the critics (RLPD, IBRL), against Q overestimation") SEP() \
