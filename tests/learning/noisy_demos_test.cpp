@@ -243,6 +243,26 @@ TEST(Learner, AdaptedNoiseHalvesAfterAFailureAndRecoversAfterSuccesses) {
   EXPECT_EQ(lwm::sac::tighter_cap(9, 7), 7);
 }
 
+TEST(Learner, AdaptedNoiseSettlesWhereTheTargetShareSucceeds) {
+  using lwm::sac::adapted_noise;
+  EXPECT_DOUBLE_EQ(adapted_noise(0.05, 0.1, true, 0.5), 0.1) << "target 0.5: doubled after a success";
+  EXPECT_NEAR(adapted_noise(0.05, 0.1, true, 0.8), 0.05 * std::pow(2.0, 0.25), 1e-15);
+  EXPECT_DOUBLE_EQ(adapted_noise(0.1, 0.1, false, 0.8), 0.05) << "halved after a failure, whatever the target";
+  // Episodes that succeed exactly when the noise is below a threshold: the noise oscillates
+  // around it, and the share of successes over a long run is the target.
+  for (const double target : {0.5, 0.8}) {
+    double s = 0.1;
+    int successes = 0;
+    const int n = 4000;
+    for (int k = 0; k < n; ++k) {
+      const bool ok = s < 0.03;
+      successes += ok ? 1 : 0;
+      s = adapted_noise(s, 0.1, ok, target);
+    }
+    EXPECT_NEAR(static_cast<double>(successes) / n, target, 0.02) << "target " << target;
+  }
+}
+
 TEST(Learner, NoisyDemonstrationsNeverStarveTheRlPhase) {
   // Overwhelming noise: every noisy episode fails and would run to the horizon (30 steps).
   auto run = [](double share, double cut, bool adapt) {

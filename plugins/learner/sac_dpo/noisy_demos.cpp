@@ -3,12 +3,13 @@
 #include <lwm/episode_runner.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace lwm::sac {
 
-double adapted_noise(double current, double base, bool success) {
-  return success ? std::min(base, 2.0 * current) : std::max(base / 8.0, 0.5 * current);
+double adapted_noise(double current, double base, bool success, double target) {
+  return success ? std::min(base, current * std::exp2((1.0 - target) / target)) : std::max(base / 8.0, 0.5 * current);
 }
 
 long tighter_cap(long a, long b) {
@@ -95,7 +96,7 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       if (env.ends(r, len) || (o.cut_length > 0 && len >= o.cut_length)) break;
     }
     ++res.episodes;
-    if (o.adapt) res.final_noise = adapted_noise(noise, o.noise, success);
+    if (o.adapt) res.final_noise = adapted_noise(noise, o.noise, success, o.target);
     if (!success) {
       ++res.failed;
       continue;

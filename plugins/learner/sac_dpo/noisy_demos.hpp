@@ -16,6 +16,7 @@ struct NoisyDemoOptions {
   long cut_length = 0;       ///< an episode ends, failed, after this many steps (0: at the horizon)
   double noise = 0.1;        ///< std of the noise, in the normalised action box
   bool adapt = false;        ///< the std follows adapted_noise after every episode
+  double target = 0.5;       ///< adapted_noise's share of successful episodes
   int max_lag = 0;           ///< the gripper acts d steps late, d uniform in [0, max_lag] per episode
   int spread = 1;            ///< candidate starts per episode (spread_start)
   bool success_is_terminal = false;
@@ -28,9 +29,11 @@ struct NoisyDemoResult {
 };
 
 /// The noise std after an episode with std `current`: halved after a failure, down to base/8;
-/// doubled after a success, up to `base`. The planner corrects small perturbations, so a failure
-/// says the noise is too large for this task's action space.
-double adapted_noise(double current, double base, bool success);
+/// multiplied by 2^((1 - target) / target) after a success, up to `base`. The planner corrects
+/// small perturbations, so a failure says the noise is too large for this task's action space.
+/// Where the noise settles, a share `target` of the episodes succeeds (0.5: doubled after a
+/// success).
+double adapted_noise(double current, double base, bool success, double target = 0.5);
 
 /// The smallest positive cap, or 0 when both are 0.
 long tighter_cap(long a, long b);

@@ -169,6 +169,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       no.cut_length = o.noisy_demo_cut > 0 ? std::max(1L, std::lround(o.noisy_demo_cut * longest_demo)) : 0;
       no.noise = o.demo_noise;
       no.adapt = o.demo_noise_adapt;
+      no.target = o.demo_noise_target;
       no.max_lag = o.demo_lag;
       no.spread = o.demo_spread;
       no.success_is_terminal = o.success_is_terminal;

@@ -50,7 +50,8 @@
   X(noisy_demo_share, double, "double", "0", 0, 1, true, "a cap on the noisy episodes' steps as a share of the learner's budget, so that they never starve the RL phase (0: none)") SEP() \
   X(noisy_demo_cut, double, "double", "0", 0, LWM_SAC_INF, true, "a noisy episode ends, failed, after this many times the longest planner demonstration's length (0: at the horizon)") SEP() \
   X(demo_noise, double, "double", "0.1", 0, LWM_SAC_INF, true, "noisy_demos: the noise std, in the action box mapped onto [-1, 1]") SEP() \
-  X(demo_noise_adapt, bool, "bool", "false", 0, 0, true, "noisy_demos: the noise std halves after a failed noisy episode (down to demo_noise/8) and doubles after a successful one (up to demo_noise)") SEP() \
+  X(demo_noise_adapt, bool, "bool", "false", 0, 0, true, "noisy_demos: the noise std halves after a failed noisy episode (down to demo_noise/8) and grows after a successful one (up to demo_noise), by 2^((1 - t) / t) with t = demo_noise_target") SEP() \
+  X(demo_noise_target, double, "double", "0.5", 0.05, 0.95, true, "demo_noise_adapt: the share of noisy episodes the adaptation aims to see succeed (0.5: the noise doubles after a success; 0.8: it grows by 2^0.25)") SEP() \
   X(demo_lag, int, "int", "0", 0, 1e6, true, "noisy_demos: each episode's gripper executes the planner's gripper action from d steps before (d uniform in [0, demo_lag] per episode), labelled with the current one") SEP() \
   X(demo_spread, int, "int", "1", 1, 1e6, true, "noisy_demos: each episode starts from the farthest (per-dimension standardised) of this many candidate starts from those already demonstrated; 1: the next seed") SEP() \
   X(demo_ratio, double, "double", "0", 0, 0.99, true, "share of every SAC batch drawn from the planner's demonstrations D_p, the rest from the replay buffer (RLPD's symmetric sampling at 0.5; 0: the replay buffer alone)") SEP() \
