@@ -9,7 +9,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # no -DNDEBUG: invariant asserts stay on
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")  # no -DNDEBUG: Eigen's asserts stay on (LWM_DEMAND is on in every build)
 option(LWM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LWM_WITH_MPI "Build `lwm batch --mpi` when MPI (OpenMPI) is found" ON)
 # Checked builds, each in a build folder of its own (docs/sanitizers.md, docs/fuzzing.md).
