@@ -86,3 +86,10 @@ if(TARGET plugins_openai_reply_parser_test)
                  ${openai_dir}/chat_protocol.cpp)
   target_include_directories(plugins_openai_reply_parser_test PRIVATE ${openai_dir})
 endif()
+
+# path_planner_test checks PathPlanStatus against OMPL's own texts (engine/src/ompl_status.hpp).
+if(TARGET engine_path_planner_test)
+  list(GET OMPL_LIBRARIES 0 ompl_library)
+  target_include_directories(engine_path_planner_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(engine_path_planner_test PRIVATE ${ompl_library})
+endif()

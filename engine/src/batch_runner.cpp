@@ -71,7 +71,7 @@ void write_status(const fs::path& dir, const UnitOutcome& o) {
                       {"task", o.unit.task},
                       {"pipeline", o.unit.pipeline},
                       {"seed", o.unit.seed},
-                      {"status", o.status},
+                      {"status", to_string(o.status)},
                       {"detail", o.detail},
                       {"wall_s", o.wall_s}};
   write_file_atomically(dir / "status.json", j.dump(1) + "\n");
@@ -95,7 +95,7 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
   std::vector<UnitOutcome> outcomes;
   std::vector<Unit> queue;
   for (const auto& u : units) {
-    if (unit_complete(o.out / u.folder())) outcomes.push_back({u, "skipped", "", 0});
+    if (unit_complete(o.out / u.folder())) outcomes.push_back({u, UnitStatus::skipped, "", 0});
     else queue.push_back(u);
   }
   struct Running {
@@ -132,7 +132,7 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
       write_file_atomically(dir / "unit.json", unit_identity(e, u).dump(1) + "\n");
       pid_t pid = start_worker(e, u, o, dir);
       if (pid < 0) {
-        UnitOutcome out{u, "failed", std::string("fork failed: ") + std::strerror(errno), 0};
+        UnitOutcome out{u, UnitStatus::failed, std::string("fork failed: ") + std::strerror(errno), 0};
         write_status(dir, out);
         outcomes.push_back(out);
         ++finished;
@@ -160,24 +160,24 @@ std::vector<UnitOutcome> run_batch(const Experiment& e, const std::vector<Unit>&
     Running r = it->second;
     running.erase(it);
     const fs::path dir = o.out / r.unit.folder();
-    UnitOutcome out{r.unit, "done", "", std::chrono::duration<double>(Clock::now() - r.start).count()};
+    UnitOutcome out{r.unit, UnitStatus::done, "", std::chrono::duration<double>(Clock::now() - r.start).count()};
     if (r.timed_out) {
-      out.status = "timed_out";
+      out.status = UnitStatus::timed_out;
       out.detail = "killed after the unit time limit of " + std::to_string(e.unit_timeout_s) + " s";
     } else if (WIFSIGNALED(status)) {
-      out.status = "crashed";
+      out.status = UnitStatus::crashed;
       out.detail = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
                    strsignal(WTERMSIG(status)) + ")";
     } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-      out.status = "failed";
+      out.status = UnitStatus::failed;
       out.detail = "exit code " + std::to_string(WEXITSTATUS(status));
     } else if (!unit_complete(dir)) {
-      out.status = "failed";
+      out.status = UnitStatus::failed;
       out.detail = "exited without a complete result file";
     }
-    if (out.status == "failed")
+    if (out.status == UnitStatus::failed)
       if (const std::string why = learning_error(dir); !why.empty()) out.detail = "the learner failed: " + why;
-    if (out.status != "done") {
+    if (out.status != UnitStatus::done) {
       out.detail += "\nstderr (tail):\n" + tail_of(dir / "stderr.log");
       write_status(dir, out);
       ++failures;

@@ -103,7 +103,7 @@ DetourResult detour_waypoints(const GripperScene& scene, const State& now, const
       r.plans.push_back(p);
       if (!p.ok)
         return fail("no detour from " + fmt(cur) + " to waypoint " + std::to_string(k) + " " + fmt(w.ee) +
-                    " around " + joined(hit.bodies) + ": " + p.status + ": " + p.error);
+                    " around " + joined(hit.bodies) + ": " + std::string(to_string(p.status)) + ": " + p.error);
       ++r.detours;
       note << "detour around " << joined(hit.bodies) << " to waypoint " << k << " through "
            << (p.path.size() - 2) << " new point(s) (" << o.planner.planner << ", " << p.status << ", "

@@ -234,12 +234,12 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       bool fixed = false;
       if (replanner != nullptr) {
         Feedback f;
-        f.kind = "program";
+        f.kind = FeedbackKind::program;
         f.text = program_failure;
         fixed = handle(std::move(f), 0);
       }
       if (!fixed) {
-        rec.status = "program_error";
+        rec.status = EpisodeStatus::program_error;
         rec.feedback = program_failure;
         rec.wall_s = seconds_since(t0);
         return rec;
@@ -249,7 +249,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     }
     rec.waypoints = static_cast<int>(waypoints.size());
     if (subs.empty()) {
-      rec.status = "stage_error";
+      rec.status = EpisodeStatus::stage_error;
       rec.feedback = "the upsampler returned no sub-states";
       rec.wall_s = seconds_since(t0);
       return rec;
@@ -260,7 +260,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
 
     const int horizon = task_.spec().horizon;
     SubstateProgress at;
-    rec.status = "failure";
+    rec.status = EpisodeStatus::failure;
     for (int t = 0; t < horizon; ++t) {
       const Waypoint& target = subs[at.i];
       const ActionModel& model = task_.action_model();
@@ -277,7 +277,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       s = task_.state();
       rec.executed.push_back(s.ee);
       if (r.physics_fault) {
-        rec.status = "physics_fault";
+        rec.status = EpisodeStatus::physics_fault;
         rec.feedback = "the simulation became unstable at step " + std::to_string(t);
         break;
       }
@@ -299,10 +299,10 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       }
       at.stepped(task_, subs, run_);
     }
-    if (rec.success) rec.status = "success";
-    else if (rec.status == "failure") rec.feedback = "the success rule did not hold at the end";
+    if (rec.success) rec.status = EpisodeStatus::success;
+    else if (rec.status == EpisodeStatus::failure) rec.feedback = "the success rule did not hold at the end";
   } catch (const std::exception& e) {
-    rec.status = "stage_error";
+    rec.status = EpisodeStatus::stage_error;
     rec.success = false;
     rec.feedback = capped_text(e.what(), kMaxFeedbackBytes);
   }

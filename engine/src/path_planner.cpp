@@ -1,5 +1,7 @@
 // OMPL behind plan_path (planning.hpp): R^3 for the tool centre point, validity from the FCL
 // mirror through GripperScene, planners by name, one time budget for planning and simplification.
+#include "ompl_status.hpp"
+
 #include <lwm/error.hpp>
 #include <lwm/planning.hpp>
 
@@ -222,7 +224,7 @@ PathPlanResult plan_path(const GripperScene& scene, const Vec3& start, const Vec
     result.error = std::string("OMPL threw: ") + e.what();
   }
   result.plan_s = seconds_since(t0);
-  result.status = status.asString();
+  result.status = path_plan_status(status);
 
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;

@@ -19,8 +19,8 @@ RunSummary summarize(const RunReport& r) {
   s.episodes = static_cast<int>(r.episodes.size());
   for (const auto& e : r.episodes) {
     s.successes += e.success ? 1 : 0;
-    s.physics_faults += e.status == "physics_fault" ? 1 : 0;
-    s.program_errors += e.status == "program_error" ? 1 : 0;
+    s.physics_faults += e.status == EpisodeStatus::physics_fault ? 1 : 0;
+    s.program_errors += e.status == EpisodeStatus::program_error ? 1 : 0;
     s.replans += e.replans;
     s.replans_ok += e.replans_ok;
     s.feedback += e.feedback_count;
@@ -153,7 +153,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
   for (const auto& e : r.episodes) {
     json records = json::array();
     for (const FeedbackRecord& f : e.feedback_records)
-      records.push_back({{"kind", f.feedback.kind},
+      records.push_back({{"kind", to_string(f.feedback.kind)},
                          {"step", f.feedback.step},
                          {"waypoint", f.feedback.waypoint},
                          {"bodies", f.feedback.bodies},
@@ -168,7 +168,7 @@ void write_result_file(const fs::path& file, const RunReport& r) {
                          {"replan_s", f.replan_s}});
     eps.push_back({{"index", e.index},
                    {"seed", e.seed},
-                   {"status", e.status},
+                   {"status", to_string(e.status)},
                    {"success", e.success},
                    {"length", e.length},
                    {"return", e.ret},

@@ -95,7 +95,7 @@ class OmplDetour {
   /// A detour for the rest of the plan, or ok == false with the reason in `note`.
   ReplanResult replan(const ReplanRequest& r) {
     ReplanResult out;
-    if (r.feedback.kind == "lost_object") {
+    if (r.feedback.kind == FeedbackKind::lost_object) {
       out.note = "OMPL: a detour cannot recover a lost object";
       return out;
     }

@@ -174,7 +174,7 @@ std::string run_unit_to(const std::string& pipeline, const std::vector<std::stri
   if (!quiet)
     options.on_episode = [](const EpisodeRecord& e) {
       std::printf("episode %3d  seed %20llu  %-13s  length %3d  return %8.2f\n", e.index,
-                  static_cast<unsigned long long>(e.seed), e.status.c_str(), e.length, e.ret);
+                  static_cast<unsigned long long>(e.seed), to_string(e.status).data(), e.length, e.ret);
       std::fflush(stdout);
     };
   RunReport report = run_unit(host(), config, options);

@@ -149,7 +149,7 @@ TEST(EpisodeRunner, FollowsProgramToSuccessAndStopsThere) {
   auto r = f.runner();
   ASSERT_TRUE(r.prepare().ok);
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
   EXPECT_TRUE(e.success);
   EXPECT_LT(e.length, 40);
   EXPECT_EQ(e.substates, 11);
@@ -228,12 +228,12 @@ TEST(EpisodeRunner, ProgramFailureAndStageThrowAreRecordedAndTheRunGoesOn) {
   auto r = f.runner();
   r.prepare();
   auto e0 = r.run_episode(0), e1 = r.run_episode(1), e2 = r.run_episode(2), e3 = r.run_episode(3);
-  EXPECT_EQ(e0.status, "success");
-  EXPECT_EQ(e1.status, "program_error");
+  EXPECT_EQ(e0.status, lwm::EpisodeStatus::success);
+  EXPECT_EQ(e1.status, lwm::EpisodeStatus::program_error);
   EXPECT_EQ(e1.feedback, "waypoint 1: bad");
-  EXPECT_EQ(e2.status, "stage_error");
+  EXPECT_EQ(e2.status, lwm::EpisodeStatus::stage_error);
   EXPECT_NE(e2.feedback.find("boom in call 2"), std::string::npos);
-  EXPECT_EQ(e3.status, "success");
+  EXPECT_EQ(e3.status, lwm::EpisodeStatus::success);
 }
 
 TEST(EpisodeRunner, PhysicsFaultEndsTheEpisodeAsFailed) {
@@ -242,7 +242,7 @@ TEST(EpisodeRunner, PhysicsFaultEndsTheEpisodeAsFailed) {
   auto r = f.runner();
   r.prepare();
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "physics_fault");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::physics_fault);
   EXPECT_FALSE(e.success);
   EXPECT_EQ(e.length, 3);
 }
@@ -253,7 +253,7 @@ TEST(EpisodeRunner, WorldModelFailureMakesEveryEpisodeAProgramError) {
   auto r = f.runner();
   EXPECT_FALSE(r.prepare().ok);
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "program_error");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::program_error);
   EXPECT_NE(e.feedback.find("no model"), std::string::npos);
 }
 
@@ -263,7 +263,7 @@ TEST(PlannerOracle, DrivingTheTaskWithItsActionsRepeatsThePlannersEpisode) {
   r.prepare();
   lwm::EpisodeTransitions recorded;
   const auto e = r.run_episode(0, &recorded);
-  ASSERT_EQ(e.status, "success");
+  ASSERT_EQ(e.status, lwm::EpisodeStatus::success);
   auto oracle = r.oracle();
   ASSERT_NE(oracle, nullptr);
   f.task.reset(lwm::episode_seed(f.run.seed, 0));
@@ -337,7 +337,7 @@ struct FakeMonitor : lwm::FeedbackMonitor {
     EXPECT_EQ(waypoint_of.size(), subs.size());
     if (checks > flag_plans) return std::nullopt;
     lwm::Feedback f;
-    f.kind = "collision";
+    f.kind = lwm::FeedbackKind::collision;
     f.bodies = {"wall"};
     f.text = "the plan runs into the wall";
     return f;
@@ -347,7 +347,7 @@ struct FakeMonitor : lwm::FeedbackMonitor {
     ++watches;
     if (step != stall_at) return std::nullopt;
     lwm::Feedback f;
-    f.kind = "stall";
+    f.kind = lwm::FeedbackKind::stall;
     f.text = "stuck";
     return f;
   }
@@ -356,7 +356,7 @@ struct FakeMonitor : lwm::FeedbackMonitor {
 /// Replans to the goal through a side point; or fails, or throws, or writes a new program.
 struct FakeReplanner : lwm::Replanner {
   enum class Mode { detour, fail, fail_then_throw, new_program } mode = Mode::detour;
-  std::vector<std::string> kinds;
+  std::vector<lwm::FeedbackKind> kinds;
   std::vector<int> at;
   std::vector<std::size_t> waypoint_counts;
   std::vector<bool> had_program;
@@ -417,7 +417,7 @@ TEST(EpisodeRunnerFeedback, WatchesEveryStepAndChangesNothingWhenAllIsWell) {
   auto p = plain.runner();
   p.prepare();
   auto q = p.run_episode(0);
-  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
   EXPECT_EQ(e.executed, q.executed) << "a silent monitor leaves the episode as it was";
   EXPECT_EQ(f.monitor->begins, 1);
   EXPECT_EQ(f.monitor->checks, 1);
@@ -433,15 +433,15 @@ TEST(EpisodeRunnerFeedback, ACollidingPlanIsReplannedAndTheNewPlanCheckedBeforeE
   auto r = f.runner();
   r.prepare();
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
   EXPECT_EQ(f.monitor->checks, 2);
-  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"collision"});
+  ASSERT_EQ(f.replanner->kinds, std::vector{lwm::FeedbackKind::collision});
   EXPECT_EQ(f.replanner->at.front(), 0);
   EXPECT_EQ(f.replanner->waypoint_counts.front(), 2u);
   EXPECT_TRUE(f.replanner->had_program.front());
   ASSERT_EQ(e.feedback_records.size(), 1u);
   const auto& rec = e.feedback_records.front();
-  EXPECT_EQ(rec.feedback.kind, "collision");
+  EXPECT_EQ(rec.feedback.kind, lwm::FeedbackKind::collision);
   EXPECT_EQ(rec.feedback.step, -1);
   EXPECT_EQ(rec.feedback.waypoint, 0);
   EXPECT_TRUE(rec.replanned);
@@ -462,8 +462,8 @@ TEST(EpisodeRunnerFeedback, FeedbackDuringExecutionReplansFromWhereTheRobotIs) {
   auto r = f.runner();
   r.prepare();
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "success");
-  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"stall"});
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
+  ASSERT_EQ(f.replanner->kinds, std::vector{lwm::FeedbackKind::stall});
   EXPECT_EQ(f.replanner->at.front(), 1) << "heading for waypoint 1 when it fired";
   ASSERT_EQ(e.feedback_records.size(), 1u);
   EXPECT_EQ(e.feedback_records[0].feedback.step, 4);
@@ -483,7 +483,7 @@ TEST(EpisodeRunnerFeedback, MaxReplansBoundsTheReplannerAndFeedbackIsStillRecord
   EXPECT_EQ(e.feedback_count, 4);
   ASSERT_EQ(e.feedback_records.size(), 4u);
   EXPECT_FALSE(e.feedback_records.back().replanned) << "no replans left";
-  EXPECT_EQ(e.status, "success") << "the last plan is executed as it is";
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success) << "the last plan is executed as it is";
 
   FeedbackFixture none;
   none.monitor->flag_plans = 100;
@@ -504,10 +504,10 @@ TEST(EpisodeRunnerFeedback, WithoutAReplannerFeedbackIsOnlyRecorded) {
   auto r = f.runner();
   r.prepare();
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
   ASSERT_EQ(e.feedback_records.size(), 2u);
-  EXPECT_EQ(e.feedback_records[0].feedback.kind, "collision");
-  EXPECT_EQ(e.feedback_records[1].feedback.kind, "stall");
+  EXPECT_EQ(e.feedback_records[0].feedback.kind, lwm::FeedbackKind::collision);
+  EXPECT_EQ(e.feedback_records[1].feedback.kind, lwm::FeedbackKind::stall);
   EXPECT_FALSE(e.feedback_records[0].replanned);
   EXPECT_EQ(e.replans, 0);
 }
@@ -520,7 +520,7 @@ TEST(EpisodeRunnerFeedback, AFailingOrThrowingReplannerIsRecordedAndTheEpisodeGo
   auto r = f.runner();
   r.prepare();
   auto e = r.run_episode(0);
-  EXPECT_EQ(e.status, "success");
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success);
   ASSERT_EQ(e.feedback_records.size(), 2u);
   EXPECT_FALSE(e.feedback_records[0].replan_ok);
   EXPECT_EQ(e.feedback_records[0].note, "cannot");
@@ -537,14 +537,14 @@ TEST(EpisodeRunnerFeedback, AProgramFailureGoesToTheReplannerAndItsProgramIsKept
   auto r = f.runner();
   r.prepare();
   auto e0 = r.run_episode(0);
-  EXPECT_EQ(e0.status, "success") << e0.feedback;
-  ASSERT_EQ(f.replanner->kinds, std::vector<std::string>{"program"});
+  EXPECT_EQ(e0.status, lwm::EpisodeStatus::success) << e0.feedback;
+  ASSERT_EQ(f.replanner->kinds, std::vector{lwm::FeedbackKind::program});
   EXPECT_EQ(f.replanner->waypoint_counts.front(), 0u);
   ASSERT_EQ(e0.feedback_records.size(), 1u);
   EXPECT_EQ(e0.feedback_records[0].feedback.text, "waypoint 1: bad");
   EXPECT_EQ(e0.feedback_records[0].program_origin, "fixed-by-replanner");
   auto e1 = r.run_episode(1);
-  EXPECT_EQ(e1.status, "success");
+  EXPECT_EQ(e1.status, lwm::EpisodeStatus::success);
   EXPECT_EQ(f.cs->fn->calls, 1) << "the failed program is not called again";
   EXPECT_EQ(f.replanner->fn->calls, 1) << "later episodes use the replanner's program";
 
@@ -554,5 +554,5 @@ TEST(EpisodeRunnerFeedback, AProgramFailureGoesToTheReplannerAndItsProgramIsKept
   g.cs->fn->fail_on = {0};
   auto rg = g.runner();
   rg.prepare();
-  EXPECT_EQ(rg.run_episode(0).status, "program_error");
+  EXPECT_EQ(rg.run_episode(0).status, lwm::EpisodeStatus::program_error);
 }

@@ -5,9 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include "ompl_status.hpp"
+
 using lwm::Vec3;
 
 namespace {
+
+TEST(PathPlanner, StatusesReadAsOmplWritesThem) {
+  // result.json's detour notes held PlannerStatus::asString(); PathPlanStatus keeps those texts.
+  using S = ompl::base::PlannerStatus;
+  for (int i = 0; i < S::TYPE_COUNT; ++i) {
+    const S status(static_cast<S::StatusType>(i));
+    EXPECT_EQ(to_string(lwm::path_plan_status(status)), status.asString()) << "OMPL status " << i;
+  }
+}
 
 lwm::Body box_body(const std::string& name, const Vec3& pos, const Vec3& half) {
   lwm::Body b;
@@ -60,7 +71,7 @@ TEST(PathPlanner, RRTConnectGoesOverTheWall) {
   EXPECT_EQ(scene.sweep({kStart, kGoal}, 0.005).bodies, std::vector<std::string>{"wall"});
   lwm::PathPlanResult r = lwm::plan_path(scene, kStart, kGoal, kBounds);
   ASSERT_TRUE(r.ok) << r.status << ": " << r.error;
-  EXPECT_EQ(r.status, "Exact solution");
+  EXPECT_EQ(r.status, lwm::PathPlanStatus::exact_solution);
   ASSERT_GE(r.path.size(), 3u);
   EXPECT_EQ(r.path.front(), kStart);
   EXPECT_EQ(r.path.back(), kGoal);
@@ -114,7 +125,7 @@ TEST(PathPlanner, ApproximateSolutionIsAFailureUnlessAllowed) {
   o.clearance = 0;
   lwm::PathPlanResult r = lwm::plan_path(scene, Vec3(-0.15, 0, 0.15), c, kBounds, o);
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.status, "Approximate solution");
+  EXPECT_EQ(r.status, lwm::PathPlanStatus::approximate_solution);
   EXPECT_TRUE(r.path.empty());
   EXPECT_NE(r.error.find("approximate"), std::string::npos) << r.error;
   EXPECT_GT(r.goal_gap, 0.03);
@@ -122,7 +133,7 @@ TEST(PathPlanner, ApproximateSolutionIsAFailureUnlessAllowed) {
   o.allow_approximate = true;
   r = lwm::plan_path(scene, Vec3(-0.15, 0, 0.15), c, kBounds, o);
   EXPECT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.status, "Approximate solution");
+  EXPECT_EQ(r.status, lwm::PathPlanStatus::approximate_solution);
   EXPECT_GT(r.goal_gap, 0.03);
 }
 
@@ -130,7 +141,7 @@ TEST(PathPlanner, CollidingStartIsReportedVerbatimWithTheBody) {
   lwm::GripperScene scene(wall_scene(), ball(), {});
   lwm::PathPlanResult r = lwm::plan_path(scene, Vec3(0, 0, 0.1), kGoal, kBounds);
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.status, "Invalid start");
+  EXPECT_EQ(r.status, lwm::PathPlanStatus::invalid_start);
   EXPECT_NE(r.error.find("with wall"), std::string::npos) << r.error;
   // Ignored bodies do not count.
   lwm::GripperScene open(wall_scene(), ball(), {"wall"});

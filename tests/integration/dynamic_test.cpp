@@ -154,11 +154,11 @@ TEST(Dynamic, FeedbackAndOmplSucceedWhereThePlanAloneFails) {
       const lwm::EpisodeRecord& p = plain.episodes[static_cast<std::size_t>(k)];
       const lwm::EpisodeRecord& f = fed.episodes[static_cast<std::size_t>(k)];
       EXPECT_EQ(p.seed, f.seed);
-      EXPECT_EQ(p.status, "failure") << p.feedback;
-      EXPECT_EQ(f.status, "success") << f.feedback;
+      EXPECT_EQ(p.status, lwm::EpisodeStatus::failure) << p.feedback;
+      EXPECT_EQ(f.status, lwm::EpisodeStatus::success) << f.feedback;
       ASSERT_FALSE(f.feedback_records.empty());
       const lwm::FeedbackRecord& first = f.feedback_records.front();
-      EXPECT_EQ(first.feedback.kind, "collision");
+      EXPECT_EQ(first.feedback.kind, lwm::FeedbackKind::collision);
       EXPECT_GE(first.feedback.step, 0) << "seen when the scene changed, not before execution";
       EXPECT_NE(std::find(first.feedback.bodies.begin(), first.feedback.bodies.end(),
                           obstacle_of(task)), first.feedback.bodies.end());
@@ -179,8 +179,8 @@ TEST(Dynamic, WithoutTheResweepTheObstacleIsNoticedOnlyOnContact) {
     ASSERT_FALSE(without.episodes[k].feedback_records.empty());
     const lwm::Feedback& early = with.episodes[k].feedback_records.front().feedback;
     const lwm::Feedback& late = without.episodes[k].feedback_records.front().feedback;
-    EXPECT_EQ(early.kind, "collision");
-    EXPECT_TRUE(late.kind == "jam" || late.kind == "stall") << late.kind;
+    EXPECT_EQ(early.kind, lwm::FeedbackKind::collision);
+    EXPECT_TRUE(late.kind == lwm::FeedbackKind::jam || late.kind == lwm::FeedbackKind::stall) << late.kind;
     EXPECT_GT(late.step, early.step);
   }
 }

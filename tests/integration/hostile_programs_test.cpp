@@ -54,7 +54,7 @@ Outcome run_with(const std::string& bad) {
   for (const auto& e : r.episodes) {
     if (e.goal.x() > 0) {
       ++o.bad;
-      EXPECT_EQ(e.status, "program_error") << e.feedback;
+      EXPECT_EQ(e.status, lwm::EpisodeStatus::program_error) << e.feedback;
       o.feedback = e.feedback;
     } else {
       ++o.good;

@@ -86,7 +86,7 @@ TEST(Replan, ThroughTheWallFailsWithoutFeedback) {
     // gripper can slide up the wall and over it; below the top plus the claws' reach it cannot.
     if (e.goal.z() > 0.12) continue;
     ++low;
-    EXPECT_EQ(e.status, "failure") << "episode " << e.index << ": " << e.feedback;
+    EXPECT_EQ(e.status, lwm::EpisodeStatus::failure) << "episode " << e.index << ": " << e.feedback;
     double farthest = 0;
     for (const auto& x : e.executed) farthest = std::max(farthest, x.y());
     // The wall spans y [0.74, 0.76] (assets/scenes/metaworld/reach-wall.xml): the tool centre
@@ -104,10 +104,10 @@ TEST(Replan, FeedbackAndOmplGoOverTheWall) {
   int replans = 0;
   for (const auto& e : r.episodes) {
     SCOPED_TRACE("episode " + std::to_string(e.index));
-    EXPECT_EQ(e.status, "success") << e.feedback;
+    EXPECT_EQ(e.status, lwm::EpisodeStatus::success) << e.feedback;
     ASSERT_FALSE(e.feedback_records.empty());
     const lwm::FeedbackRecord& f = e.feedback_records.front();
-    EXPECT_EQ(f.feedback.kind, "collision");
+    EXPECT_EQ(f.feedback.kind, lwm::FeedbackKind::collision);
     EXPECT_EQ(f.feedback.step, -1) << "caught before execution";
     EXPECT_EQ(f.feedback.bodies, std::vector<std::string>{"wall"});
     EXPECT_TRUE(f.replanned);
@@ -140,7 +140,7 @@ TEST(Replan, LlmReplannerFallsBackToOmplWithTheReferenceModel) {
   lwm::RunReport r = run("lwm-feedback", p, {"replan=llm"}, {"run.episodes=1"});
   ASSERT_EQ(r.episodes.size(), 1u);
   const auto& e = r.episodes[0];
-  EXPECT_EQ(e.status, "success") << e.feedback;
+  EXPECT_EQ(e.status, lwm::EpisodeStatus::success) << e.feedback;
   ASSERT_FALSE(e.feedback_records.empty());
   const std::string& note = e.feedback_records.front().note;
   EXPECT_NE(note.find("the world model returned the same program"), std::string::npos) << note;
@@ -173,10 +173,10 @@ TEST(Replan, TheLlmRewritesTheProgramFromTheFeedback) {
   ASSERT_TRUE(r.program.ok) << r.program.error;
   ASSERT_EQ(r.episodes.size(), 2u);
   const auto& first = r.episodes[0];
-  EXPECT_EQ(first.status, "success") << first.feedback;
+  EXPECT_EQ(first.status, lwm::EpisodeStatus::success) << first.feedback;
   ASSERT_EQ(first.feedback_records.size(), 1u);
   const lwm::FeedbackRecord& f = first.feedback_records[0];
-  EXPECT_EQ(f.feedback.kind, "collision");
+  EXPECT_EQ(f.feedback.kind, lwm::FeedbackKind::collision);
   EXPECT_TRUE(f.replan_ok) << f.note;
   EXPECT_NE(f.note.find("LLM: attempt 1 of 2 gave a new program"), std::string::npos) << f.note;
   EXPECT_FALSE(f.program_origin.empty());
@@ -189,7 +189,7 @@ TEST(Replan, TheLlmRewritesTheProgramFromTheFeedback) {
   EXPECT_NE(body.find("local low = 0.08"), std::string::npos) << "the previous program goes back";
   // The next episode runs the rewritten program: nothing to report, no LLM call.
   const auto& second = r.episodes[1];
-  EXPECT_EQ(second.status, "success") << second.feedback;
+  EXPECT_EQ(second.status, lwm::EpisodeStatus::success) << second.feedback;
   EXPECT_TRUE(second.feedback_records.empty());
   EXPECT_EQ(second.llm_calls, 0);
   EXPECT_EQ(server.requests(), 2u);

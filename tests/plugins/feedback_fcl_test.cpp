@@ -119,7 +119,7 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   Plan through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
   std::optional<lwm::Feedback> f = m->check_plan(task, through.subs, through.waypoint_of);
   ASSERT_TRUE(f.has_value());
-  EXPECT_EQ(f->kind, "collision");
+  EXPECT_EQ(f->kind, lwm::FeedbackKind::collision);
   EXPECT_EQ(f->step, -1);
   EXPECT_EQ(f->waypoint, 2);
   EXPECT_EQ(f->bodies, std::vector<std::string>{"wall"});
@@ -239,7 +239,7 @@ TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {
     return jam.has_value();
   });
   ASSERT_GE(fired, 0) << "pressing into the wall must be seen as a jam";
-  EXPECT_EQ(jam->kind, "jam");
+  EXPECT_EQ(jam->kind, lwm::FeedbackKind::jam);
   EXPECT_EQ(jam->bodies, std::vector<std::string>{"wall"});
   EXPECT_GT(jam->numbers.at("force"), 150.0);
   EXPECT_LT(jam->numbers.at("force_y"), 0.0) << "the wall pushes the gripper back towards the robot";
@@ -258,7 +258,7 @@ TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
   for (int t = 20; t < 24; ++t) EXPECT_FALSE(m->watch(task, {}, target, t, 3).has_value()) << t;
   std::optional<lwm::Feedback> f = m->watch(task, {}, target, 24, 3);
   ASSERT_TRUE(f.has_value());
-  EXPECT_EQ(f->kind, "stall");
+  EXPECT_EQ(f->kind, lwm::FeedbackKind::stall);
   EXPECT_EQ(f->step, 24);
   EXPECT_DOUBLE_EQ(f->numbers.at("distance"), 0.05);
   EXPECT_EQ(f->numbers.at("substate"), 3);
@@ -283,7 +283,7 @@ TEST(FeedbackFcl, LostObjectOnlyWhileThePlanHoldsIt) {
   task.now.obj = Vec3(0, 0.6, 0.02);                             // dropped to the table
   std::optional<lwm::Feedback> f = m->watch(task, {}, target, 1, 0);
   ASSERT_TRUE(f.has_value());
-  EXPECT_EQ(f->kind, "lost_object");
+  EXPECT_EQ(f->kind, lwm::FeedbackKind::lost_object);
   EXPECT_NEAR(f->numbers.at("distance"), 0.08, 1e-12);
   EXPECT_NE(f->text.find("slipped out of the gripper"), std::string::npos) << f->text;
   EXPECT_FALSE(m->watch(task, {}, target, 2, 0).has_value()) << "reported once";

@@ -73,7 +73,7 @@ struct WallScene {
     now = task->state();
     auto fn = codespace->compile(previous, task->spec()).fn;
     waypoints = fn->call(now).waypoints;
-    feedback.kind = "collision";
+    feedback.kind = lwm::FeedbackKind::collision;
     feedback.bodies = {"wall"};
     feedback.text = "The planned path runs the gripper into wall.";
   }
@@ -186,11 +186,11 @@ TEST(ReplanOmpl, DetoursOverTheWallAndRefusesWhatADetourCannotFix) {
   for (const auto& w : r.waypoints) path.push_back(w.ee);
   EXPECT_FALSE(scene.sweep(path, 0.002).hit) << "the spliced plan is collision-free";
 
-  s.feedback.kind = "lost_object";
+  s.feedback.kind = lwm::FeedbackKind::lost_object;
   r = s.replan(*ompl);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.note.find("cannot recover a lost object"), std::string::npos) << r.note;
-  s.feedback.kind = "program";
+  s.feedback.kind = lwm::FeedbackKind::program;
   s.waypoints.clear();
   r = s.replan(*ompl);
   EXPECT_FALSE(r.ok);
@@ -201,7 +201,7 @@ TEST(ReplanOmpl, NothingInTheWayIsNoReplan) {
   WallScene s;
   if (!s.task) GTEST_SKIP() << "metaworld/reach-wall is not in this build";
   s.waypoints = s.codespace->compile({"lua", kOver, "over"}, s.task->spec()).fn->call(s.now).waypoints;
-  s.feedback.kind = "stall";
+  s.feedback.kind = lwm::FeedbackKind::stall;
   lwm::ReplanResult r = s.replan(*host().create<lwm::Replanner>("replan", "ompl", {}));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.note.find("nothing in the way"), std::string::npos) << r.note;

@@ -183,7 +183,7 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   auto on_episode = [&](const lwm::EpisodeRecord& e) {
     if (a.quiet) return;
     std::printf("episode %3d  seed %20llu  %-13s  length %3d  return %8.2f  %6.3f s%s%s\n", e.index,
-                static_cast<unsigned long long>(e.seed), e.status.c_str(), e.length, e.ret, e.wall_s,
+                static_cast<unsigned long long>(e.seed), to_string(e.status).data(), e.length, e.ret, e.wall_s,
                 e.feedback.empty() || e.success ? "" : "  ", e.success ? "" : e.feedback.c_str());
     if (tty) std::fflush(stdout);
   };
@@ -272,10 +272,10 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
   auto outcomes = lwm::run_batch(e, units, o);
   int bad = 0;
   for (const auto& u : outcomes)
-    if (u.status != "done" && u.status != "skipped") {
+    if (u.status != lwm::UnitStatus::done && u.status != lwm::UnitStatus::skipped) {
       ++bad;
       std::printf("unit %s %s seed %llu: %s: %s\n", u.unit.task.c_str(), u.unit.pipeline.c_str(),
-                  static_cast<unsigned long long>(u.unit.seed), u.status.c_str(),
+                  static_cast<unsigned long long>(u.unit.seed), to_string(u.status).data(),
                   u.detail.substr(0, u.detail.find('\n')).c_str());
     }
   mpi_finish(a.mpi);

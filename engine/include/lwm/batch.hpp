@@ -10,6 +10,7 @@
 //     <set key="run.episodes" value="10"/>     repeatable; --set overrides for every unit
 //     <limits unit_timeout_s="3600"/>          optional
 //   </experiment>
+#include <lwm/outcomes.hpp>
 #include <lwm/plugin_host.hpp>
 
 #include <nlohmann/json_fwd.hpp>
@@ -94,11 +95,10 @@ struct BatchOptions {
   bool tty = false;                         ///< progress bar (else plain periodic lines)
 };
 
-/// What happened to one unit: "done", "skipped" (complete before), "failed" (non-zero exit),
-/// "crashed" (killed by a signal), "timed_out".
+/// What happened to one unit.
 struct UnitOutcome {
   Unit unit;
-  std::string status;
+  UnitStatus status = UnitStatus::done;
   std::string detail;  ///< exit code or signal, and the tail of the unit's stderr
   double wall_s = 0;
 };

@@ -3,6 +3,7 @@
 // program per task; every episode calls it on that episode's initial state, upsamples the
 // waypoints into sub-states, and the action planner turns each (state, next sub-state) pair into
 // an action. Every stage call is guarded: a throw or a bad result is recorded, never propagated.
+#include <lwm/outcomes.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
@@ -46,10 +47,7 @@ struct FeedbackRecord {
 struct EpisodeRecord {
   int index = 0;
   std::uint64_t seed = 0;
-  /// "success", "failure" (horizon reached or the task ended without success),
-  /// "program_error" (the program failed on this initial state), "physics_fault",
-  /// "stage_error" (a stage threw).
-  std::string status;
+  EpisodeStatus status = EpisodeStatus::failure;
   bool success = false;
   int length = 0;
   double ret = 0.0;

@@ -10,6 +10,7 @@
 // space is the tool-centre-point position alone: R^3 within the task's workspace.
 // OMPL stays out of this header.
 #include <lwm/collision.hpp>
+#include <lwm/outcomes.hpp>
 #include <lwm/state.hpp>
 #include <lwm/task.hpp>
 
@@ -66,7 +67,8 @@ class GripperScene {
   GripperScene& operator=(GripperScene&&) noexcept;
 
   /// Moves every mirrored body to its pose in the task's physics and retakes the gripper's
-  /// geometry (and the held object's) at the current tool centre point.
+  /// geometry (and the held object's) at the current tool centre point. Only for a scene built
+  /// from a task, with that task or one of its kind (LWM_DEMAND).
   void update(const Task& task);
 
   /// Contacts deeper than the tolerance, deepest first, of the gripper with its tcp at `tcp`
@@ -136,10 +138,8 @@ struct PathPlannerOptions {
 
 struct PathPlanResult {
   bool ok = false;
-  /// ompl::base::PlannerStatus::asString() verbatim ("Exact solution", "Approximate solution",
-  /// "Timeout", "Invalid start", "Invalid goal", ...), or "Not run" when the request was refused
-  /// before OMPL was called.
-  std::string status = "Not run";
+  /// OMPL's status, or not_run when the request was refused before OMPL was called.
+  PathPlanStatus status = PathPlanStatus::not_run;
   std::string error;       ///< why not ok, one sentence
   std::vector<Vec3> path;  ///< start ... goal, simplified when asked
   double length = 0.0;     ///< m

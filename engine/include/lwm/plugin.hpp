@@ -16,7 +16,7 @@
 namespace lwm {
 
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
-constexpr int kPluginAbi = 2;  // 2: Task::physics(), feedback and replan stages
+constexpr int kPluginAbi = 3;  // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums
 
 /// Plugin kinds: one task-family kind and one kind per pipeline stage slot.
 /// Strings used in manifests: "family", "world_model", "codespace", "upsample", "action",

@@ -1,6 +1,7 @@
 #pragma once
 // One small interface per pipeline stage. Stages throw lwm::Error only while being created
 // (configure time); at run time they return results with a status and a text for feedback.
+#include <lwm/outcomes.hpp>
 #include <lwm/plugin.hpp>
 #include <lwm/state.hpp>
 #include <lwm/task.hpp>
@@ -177,10 +178,7 @@ class Learner : public Plugin {
 
 /// What the feedback stage saw go wrong, or about to go wrong.
 struct Feedback {
-  /// "collision" (the planned path runs the gripper into the scene), "stall" (the tool centre
-  /// point stopped following the plan), "jam" (a large contact force on the robot), "lost_object"
-  /// (a held object left the gripper), "program" (the program failed on this state).
-  std::string kind;
+  FeedbackKind kind = FeedbackKind::collision;
   int step = -1;      ///< episode step it was seen at; -1 before execution
   int waypoint = -1;  ///< index (into the current waypoints) of the waypoint being headed for
   std::vector<std::string> bodies;        ///< scene bodies involved, sorted

@@ -160,7 +160,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
       }
     const Vec3 to = subs[static_cast<std::size_t>(sub)].ee;
     lwm::Feedback f;
-    f.kind = "collision";
+    f.kind = lwm::FeedbackKind::collision;
     f.waypoint = wp;
     f.bodies = hit.bodies;
     f.numbers = {{"substate", sub},       {"depth", hit.depth},    {"x", hit.tcp.x()},
@@ -218,7 +218,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
       if (stall_count_ >= stall_steps_) {
         stall_count_ = 0;
         lwm::Feedback f;
-        f.kind = "stall";
+        f.kind = lwm::FeedbackKind::stall;
         f.step = step;
         f.bodies = touching(task);
         f.numbers = {{"distance", d}, {"steps", stall_steps_}, {"substate", substate},
@@ -241,7 +241,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
         if (++jam_count_ >= jam_steps_) {
           jam_count_ = 0;
           lwm::Feedback f;
-          f.kind = "jam";
+          f.kind = lwm::FeedbackKind::jam;
           f.step = step;
           f.bodies = bodies;
           f.numbers = {{"force", n},  {"force_x", force.x()}, {"force_y", force.y()},
@@ -270,7 +270,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
       } else if (held_ && d > lost_distance_) {
         held_ = false;
         lwm::Feedback f;
-        f.kind = "lost_object";
+        f.kind = lwm::FeedbackKind::lost_object;
         f.step = step;
         f.numbers = {{"distance", d},     {"substate", substate}, {"obj_x", s.obj.x()},
                      {"obj_y", s.obj.y()}, {"obj_z", s.obj.z()}};

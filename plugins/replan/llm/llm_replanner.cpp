@@ -6,11 +6,43 @@
 // does), the OMPL detour is the fallback.
 #include "../ompl_detour.hpp"
 
+#include <optional>
 #include <sstream>
 
 namespace {
 
 using lwm::Vec3;
+
+/// Why one attempt at a new program failed. Asking the world model again helps after some
+/// reasons (the feedback then says what went wrong) and not after others.
+enum class AttemptFailure {
+  world_model,     ///< the world model gave no reply
+  unchanged,       ///< it handed back the same program
+  compile_error,   ///< the new program did not compile
+  call_error,      ///< it failed on the current state
+  no_waypoints,    ///< it returned none
+  still_collides,  ///< its path still runs the gripper into the scene
+};
+
+struct Failure {
+  AttemptFailure reason;
+  std::string detail;  ///< what follows the reason's words
+
+  /// The sentence for the note and the next attempt's feedback.
+  std::string text() const {
+    switch (reason) {
+      case AttemptFailure::world_model: return "world model: " + detail;
+      case AttemptFailure::unchanged: return "unchanged: the world model returned the same program";
+      case AttemptFailure::compile_error: return "the program did not compile: " + detail;
+      case AttemptFailure::call_error: return "the program failed on the current state: " + detail;
+      case AttemptFailure::no_waypoints: return "the program returned no waypoints";
+      case AttemptFailure::still_collides: return "the new program's path still runs the gripper into " + detail;
+    }
+    return detail;
+  }
+  /// False when asking again would give the same answer.
+  bool retry_helps() const { return reason != AttemptFailure::unchanged && reason != AttemptFailure::world_model; }
+};
 
 std::string fmt(const Vec3& v) {
   std::ostringstream o;
@@ -39,16 +71,16 @@ class LlmReplanner final : public lwm::Replanner {
     } else {
       std::string feedback = context(r);
       for (int a = 1; a <= attempts_ && !out.ok; ++a) {
-        std::string failure;
-        if (attempt(r, feedback, out, failure)) {
+        const std::optional<Failure> failure = attempt(r, feedback, out);
+        if (!failure) {
           out.note = "LLM: attempt " + std::to_string(a) + " of " + std::to_string(attempts_) +
                      " gave a new program (" + out.program.origin + ", " + std::to_string(out.waypoints.size()) +
                      " waypoints)";
           return out;
         }
-        why += (why.empty() ? "" : "; ") + ("attempt " + std::to_string(a) + ": " + failure);
-        if (failure.rfind("unchanged", 0) == 0 || failure.rfind("world model:", 0) == 0) break;  // asking again gives the same
-        feedback = context(r) + " Your previous attempt failed too: " + failure;
+        why += (why.empty() ? "" : "; ") + ("attempt " + std::to_string(a) + ": " + failure->text());
+        if (!failure->retry_helps()) break;
+        feedback = context(r) + " Your previous attempt failed too: " + failure->text();
       }
       if (attempts_ == 0) why = "attempts = 0";
     }
@@ -78,8 +110,8 @@ class LlmReplanner final : public lwm::Replanner {
     return o.str();
   }
 
-  bool attempt(const lwm::ReplanRequest& r, const std::string& feedback, lwm::ReplanResult& out,
-               std::string& failure) {
+  /// Nothing when the attempt gave a good program (then in `out`), else why not.
+  std::optional<Failure> attempt(const lwm::ReplanRequest& r, const std::string& feedback, lwm::ReplanResult& out) {
     lwm::ProgramRequest req;
     req.task = r.task.spec();
     req.example = r.now;
@@ -88,28 +120,14 @@ class LlmReplanner final : public lwm::Replanner {
     lwm::WorldModelReply reply = r.world_model->propose(req);
     out.llm_calls += reply.llm_calls;
     out.cache_hits += reply.cache_hits;
-    if (!reply.ok) {
-      failure = "world model: " + reply.error;
-      return false;
-    }
-    if (r.program != nullptr && reply.program.source == r.program->source) {
-      failure = "unchanged: the world model returned the same program";
-      return false;
-    }
+    if (!reply.ok) return Failure{AttemptFailure::world_model, reply.error};
+    if (r.program != nullptr && reply.program.source == r.program->source)
+      return Failure{AttemptFailure::unchanged, ""};
     lwm::CompileResult compiled = r.codespace->compile(reply.program, r.task.spec());
-    if (!compiled.ok()) {
-      failure = "the program did not compile: " + compiled.feedback;
-      return false;
-    }
+    if (!compiled.ok()) return Failure{AttemptFailure::compile_error, compiled.feedback};
     lwm::CallResult call = compiled.fn->call(r.now);
-    if (!call.ok) {
-      failure = "the program failed on the current state: " + call.feedback;
-      return false;
-    }
-    if (call.waypoints.empty()) {
-      failure = "the program returned no waypoints";
-      return false;
-    }
+    if (!call.ok) return Failure{AttemptFailure::call_error, call.feedback};
+    if (call.waypoints.empty()) return Failure{AttemptFailure::no_waypoints, ""};
     if (check_ && r.task.physics() != nullptr && !r.task.spec().gripper_bodies.empty()) {
       if (!scene_ || task_ != &r.task) {
         scene_ = std::make_unique<lwm::GripperScene>(r.task, detour_.scene_options());
@@ -123,15 +141,14 @@ class LlmReplanner final : public lwm::Replanner {
       if (hit.hit) {
         std::string with;
         for (const auto& b : hit.bodies) with += (with.empty() ? "" : ", ") + b;
-        failure = "the new program's path still runs the gripper into " + with + " at " + fmt(hit.tcp);
-        return false;
+        return Failure{AttemptFailure::still_collides, with + " at " + fmt(hit.tcp)};
       }
     }
     out.ok = true;
     out.waypoints = std::move(call.waypoints);
     out.fn = compiled.fn;
     out.program = reply.program;
-    return true;
+    return std::nullopt;
   }
 
   int attempts_;
