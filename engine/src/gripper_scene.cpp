@@ -1,3 +1,4 @@
+#include <lwm/demand.hpp>
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
@@ -168,8 +169,7 @@ GripperScene& GripperScene::operator=(GripperScene&&) noexcept = default;
 void GripperScene::update(const Task& task) {
   Impl& m = *impl_;
   const PhysicsWorld* physics = task.physics();
-  if (physics == nullptr || m.gripper_bodies.empty())
-    throw Error("GripperScene::update: the scene was not built from a task with physics");
+  LWM_DEMAND(physics != nullptr && !m.gripper_bodies.empty());  // built from a task with physics
   for (int id = 0; id < physics->body_count(); ++id) {
     const std::string& name = physics->body_name(id);
     if (m.mirror.has_body(name)) m.mirror.set_body_pose(name, physics->body_pose(id).iso());

@@ -1,3 +1,4 @@
+#include <lwm/demand.hpp>
 #include <lwm/error.hpp>
 #include <lwm/kinematics.hpp>
 
@@ -67,6 +68,7 @@ Eigen::Isometry3d KinematicChain::fk(const Eigen::VectorXd& q) const {
 
 Eigen::Isometry3d KinematicChain::fk(const Eigen::VectorXd& q, std::vector<Vec3>* origins,
                                      std::vector<Vec3>* axes) const {
+  LWM_DEMAND(q.size() == dof());
   if (origins) origins->resize(joints_.size());
   if (axes) axes->resize(joints_.size());
   Eigen::Isometry3d t = base_;

@@ -9,6 +9,7 @@
 // Bullet objects are rebuilt from that plan by reset(), so no solver or contact cache survives an
 // episode. Each Bullet frame is the node's centre of mass on its principal axes; poses of scene
 // bodies are that frame times a fixed offset.
+#include <lwm/demand.hpp>
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 
@@ -766,14 +767,15 @@ struct PhysicsWorld::Impl {
     refresh_dynamics(mb);
   }
 
-  void check_body(int id) const {
-    if (id < 0 || id >= static_cast<int>(bodies.size()))
-      throw Error("physics: no body with id " + std::to_string(id));
+  // -1 is what body_id, joint_id and site_id return for a name the scene lacks, so a scene file
+  // can lead a caller to pass it: an lwm::Error. Ids are dense from 0 and come from those
+  // lookups, so any other id out of range is a caller's bug.
+  static void check_id(int id, std::size_t count, const char* what) {
+    if (id == -1) throw Error(std::string("physics: no ") + what + " with id -1");
+    LWM_DEMAND(id >= 0 && static_cast<std::size_t>(id) < count);
   }
-  void check_joint(int id) const {
-    if (id < 0 || id >= static_cast<int>(joints.size()))
-      throw Error("physics: no joint with id " + std::to_string(id));
-  }
+  void check_body(int id) const { check_id(id, bodies.size(), "body"); }
+  void check_joint(int id) const { check_id(id, joints.size(), "joint"); }
 };
 
 PhysicsWorld::PhysicsWorld(const SceneDesc& scene, const PhysicsOptions& options)
@@ -859,8 +861,7 @@ int PhysicsWorld::site_id(const std::string& name) const {
 }
 
 Vec3 PhysicsWorld::site_position(int id) const {
-  if (id < 0 || id >= static_cast<int>(impl_->sites.size()))
-    throw Error("physics: no site with id " + std::to_string(id));
+  Impl::check_id(id, impl_->sites.size(), "site");
   const auto& [body, pos] = impl_->sites[id];
   return body_pose(body).iso() * pos;
 }

@@ -84,7 +84,9 @@ TEST(PhysicsWorld, TeleportingAFreeBodyAndRefusingOthers) {
   EXPECT_THROW(w.set_body_pose(w.body_id("table"), p, lwm::Vec3(0.1, 0, 0)), lwm::Error)
       << "a body fixed to the world can be re-placed, never set moving";
   EXPECT_EQ(w.body_id("ghost"), -1);
-  EXPECT_THROW(w.body_pose(99), lwm::Error);
+  EXPECT_THROW(w.body_pose(w.body_id("ghost")), lwm::Error) << "a body the scene lacks";
+  EXPECT_DEATH(w.body_pose(99), "physics_world.cpp:[0-9]+: LWM_DEMAND\\(id >= 0 && .*\\) failed")
+      << "no lookup returns 99: a bug";
   lwm::PhysicsWorld f(scene(kFixtures));
   EXPECT_THROW(f.set_body_pose(f.body_id("door"), p), lwm::Error) << "a jointed link moves by its joint";
 }
