@@ -10,6 +10,7 @@
 
 #include <random>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
@@ -145,10 +146,4 @@ TEST_P(TaskConformance, SameSeedSameEpisodeBitForBit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, TaskConformance, ::testing::ValuesIn(all_tasks()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllTasks, TaskConformance, ::testing::ValuesIn(all_tasks()), lwm_test::ParamName());

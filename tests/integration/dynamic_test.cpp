@@ -14,6 +14,7 @@
 
 #include <algorithm>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace fs = std::filesystem;
@@ -133,12 +134,7 @@ TEST_P(DynamicVariant, TheObstacleAppearsAcrossTheReferencePath) {
   EXPECT_GE(blocked, 3) << "the obstacle blocks the path in most episodes";
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, DynamicVariant, ::testing::ValuesIn(kVariants), [](const auto& info) {
-  std::string n = info.param;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(Variants, DynamicVariant, ::testing::ValuesIn(kVariants), lwm_test::ParamName());
 
 // Seeded episodes: each fails without feedback (the gripper or agent is stopped by the obstacle),
 // and succeeds with feedback/fcl + replan/ompl, which saw the obstacle appear mid-episode.

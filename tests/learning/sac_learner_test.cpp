@@ -18,6 +18,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "support/param_name.hpp"
+
 namespace fs = std::filesystem;
 using namespace lwm::sac;
 using namespace lwm::sac::testing;
@@ -110,11 +112,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = c == '-' ? '_' : c;
-                           return n;
-                         });
+                         lwm_test::ParamName());
 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {
   LearnerOptions o = small("dpo");

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
@@ -47,6 +48,8 @@ lwm::Trajectory reference_style(const lwm::State& s0) {
   return {at(Vec3::Zero(), 0.0), at(reach, 0.0), at(reach, 1.0), at(reach, 1.0),
           at(reach + move, 1.0)};
 }
+
+void PrintTo(const Row& r, std::ostream* os) { *os << r.task; }
 
 class Tracking : public ::testing::TestWithParam<Row> {};
 
@@ -91,9 +94,4 @@ TEST_P(Tracking, EndEffectorFollowsEverySubStateWithinOneCentimetre) {
   RecordProperty("worst_mm", std::to_string(1000 * worst));
 }
 
-INSTANTIATE_TEST_SUITE_P(OneTaskPerFamily, Tracking, ::testing::ValuesIn(kTasks), [](const auto& info) {
-  std::string n = info.param.task;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(OneTaskPerFamily, Tracking, ::testing::ValuesIn(kTasks), lwm_test::ParamName());

@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
@@ -58,6 +59,8 @@ double rule_error(const Case& c, const Eigen::VectorXd& obs) {
 }
 
 using lwm_test::Recorder;
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class Kitchen : public ::testing::TestWithParam<Case> {};
 
@@ -247,9 +250,4 @@ TEST_P(Kitchen, ReferenceProgramSucceedsAndSuccessIsTheJointErrorRule) {
   EXPECT_EQ(successes, episodes);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, Kitchen, ::testing::ValuesIn(cases()), [](const auto& info) {
-  std::string n = info.param.name;
-  for (char& ch : n)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(AllTasks, Kitchen, ::testing::ValuesIn(cases()), lwm_test::ParamName());

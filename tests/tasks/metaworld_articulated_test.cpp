@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
@@ -104,6 +105,8 @@ std::vector<Case> cases() {
 }
 
 using lwm_test::Recorder;
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class Articulated : public ::testing::TestWithParam<Case> {};
 
@@ -202,13 +205,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
   EXPECT_GE(successes, episodes - 1);
 }
 
-INSTANTIATE_TEST_SUITE_P(MetaWorld, Articulated, ::testing::ValuesIn(cases()),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           for (char& ch : n)
-                             if (ch == '-') ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(MetaWorld, Articulated, ::testing::ValuesIn(cases()), lwm_test::ParamName());
 
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
   // Meta-World's door-lock hand box reaches z = -0.15 (task-suites.md A.3); the tcp box is it

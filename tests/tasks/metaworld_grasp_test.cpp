@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
@@ -98,11 +99,7 @@ TEST_P(ScriptedGrasp, LiftsTheObjectAndCarriesItBetweenThePads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, ScriptedGrasp, ::testing::Values("pick-place", "hand-insert"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                         lwm_test::ParamName());
 
 TEST(MetaWorldGrasp, OpeningTheClawsDropsThePuck) {
   auto task = make("pick-place");
@@ -161,6 +158,8 @@ struct Rule {
   double radius;
 };
 
+void PrintTo(const Rule& r, std::ostream* os) { *os << r.task; }
+
 class GraspSuccessRule : public ::testing::TestWithParam<Rule> {};
 
 TEST_P(GraspSuccessRule, HoldsExactlyWithinTheRadius) {
@@ -200,11 +199,7 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
                                            Rule{"hand-insert", "box", 0.05},
                                            Rule{"basketball", "ball", 0.08},
                                            Rule{"box-close", "top_link", 0.08}),
-                         [](const auto& info) {
-                           std::string n = info.param.task;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                         lwm_test::ParamName());
 
 // Reset ranges (task-suites.md A.3) over many seeds.
 struct Ranges {
@@ -213,6 +208,8 @@ struct Ranges {
   double reject;  ///< minimum x-y distance between the object and goal + reject_from (0: none)
   lwm::Vec3 reject_from = lwm::Vec3::Zero();
 };
+
+void PrintTo(const Ranges& r, std::ostream* os) { *os << r.task; }
 
 class GraspResetRanges : public ::testing::TestWithParam<Ranges> {};
 
@@ -260,11 +257,7 @@ INSTANTIATE_TEST_SUITE_P(
         Ranges{"hammer", {{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {{0.24, 0.68, 0.11}, {0.24, 0.68, 0.11}}, 0.0},
         // the nut lies at a fixed place; obj is its handle, 0.13 m along +x from its centre
         Ranges{"assembly", {{0.13, 0.6, 0.019}, {0.13, 0.6, 0.019}}, {{-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}}, 0.1, {0.13, 0, 0}}),
-    [](const auto& info) {
-      std::string n = info.param.task;
-      std::replace(n.begin(), n.end(), '-', '_');
-      return n;
-    });
+    lwm_test::ParamName());
 
 TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
   // tcp box = hand box shifted 2.5 cm down (docs/robots.md).
