@@ -24,8 +24,9 @@ set(LWM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lwm/test-plugins)
 
 include(GNUInstallDirs)
 # `cmake --install` lays out <prefix>/bin/lwm, <prefix>/lib/liblwm_engine.so,
-# <prefix>/lib/lwm/plugins/, <prefix>/share/lwm/{assets,config} (where the CLI and the plugin host
-# look, engine/src/plugin_host.cpp) and the Python module (python/CMakeLists.txt).
+# <prefix>/lib/lwm/plugins/, <prefix>/share/lwm/{assets,config,tools} (where the CLI and the plugin
+# host look, engine/src/plugin_host.cpp), the Python module (python/CMakeLists.txt), and the SDK:
+# <prefix>/include/lwm/ and the CMake package <prefix>/lib/cmake/lwm (cmake/LwmPackage.cmake).
 set(CMAKE_INSTALL_LIBDIR lib)
 
 find_package(Threads REQUIRED)
@@ -70,29 +71,10 @@ endif()
 set(LWM_ASSET_DIR ${CMAKE_SOURCE_DIR}/assets)
 set(LWM_CONFIG_DIR ${CMAKE_SOURCE_DIR}/config)
 
-# lwm_add_plugin(<target> KIND <kind> NAME <name> SOURCES ... [LIBS ...] [TEST_ONLY] [FLAGS ...])
-# Builds one plugin library into the plugin folder (or the test-plugin folder), hidden visibility.
-function(lwm_add_plugin target)
-  cmake_parse_arguments(P "TEST_ONLY" "KIND;NAME" "SOURCES;LIBS;FLAGS" ${ARGN})
-  add_library(${target} MODULE ${P_SOURCES})
-  target_link_libraries(${target} PRIVATE lwm_engine ${P_LIBS})
-  set_target_properties(${target} PROPERTIES
-    PREFIX "" OUTPUT_NAME "lwm_${P_KIND}_${P_NAME}"
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(P_TEST_ONLY)
-    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWM_TEST_PLUGIN_DIR})
-  else()
-    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWM_PLUGIN_DIR})
-    set_property(GLOBAL APPEND PROPERTY LWM_PLUGINS ${target})
-  endif()
-  if(P_FLAGS)
-    target_compile_options(${target} PRIVATE ${P_FLAGS})
-  endif()
-  if(NOT P_TEST_ONLY)  # installed beside the CLI: <prefix>/lib/lwm/plugins, next to <prefix>/lib
-    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
-    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lwm/plugins)
-  endif()
-endfunction()
+# lwm_add_plugin(<target> KIND <kind> NAME <name> SOURCES ...): cmake/LwmAddPlugin.cmake, also
+# installed for out-of-tree plugins (find_package(lwm), docs/sdk.md).
+set(LWM_IN_TREE ON)
+include(cmake/LwmAddPlugin.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(plugins)
@@ -101,6 +83,8 @@ add_subdirectory(tools)
 add_subdirectory(python)
 install(DIRECTORY assets/ DESTINATION share/lwm/assets)
 install(DIRECTORY config/ DESTINATION share/lwm/config)
+install(DIRECTORY tools/plot DESTINATION share/lwm/tools FILES_MATCHING PATTERN "*.py")
+include(cmake/LwmPackage.cmake)  # the exported CMake package: find_package(lwm)
 if(LWM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

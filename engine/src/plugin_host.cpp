@@ -164,7 +164,9 @@ void PluginHost::load_kind(const std::string& kind) const {
     const int abi = library->lib.get<const int>("lwm_plugin_abi");
     if (abi != kPluginAbi) {
       problems_.push_back(file.string() + ": built against plugin ABI " + std::to_string(abi) +
-                          ", this host is ABI " + std::to_string(kPluginAbi) + "; rebuild the plugin with this tree");
+                          ", this host is ABI " + std::to_string(kPluginAbi) + " (lwm " LWM_VERSION
+                          "); rebuild the plugin against this lwm: in its tree, or with find_package(lwm) "
+                          "from its install (docs/sdk.md)");
       continue;
     }
     const Manifest* m = library->lib.get<const Manifest*()>("lwm_plugin_manifest")();

@@ -95,6 +95,16 @@ TEST(PluginHost, WrongAbiIsRefusedBeforeUse) {
   EXPECT_NE(msg.find("lwm_world_model_wrong_abi.so"), std::string::npos) << msg;
 }
 
+TEST(PluginHost, PluginBuiltAgainstOtherHeadersNamesBothAbisAndTheFix) {
+  PluginHost host = test_host();
+  std::string msg = error_of([&] { host.find("world_model", "other_abi"); });
+  EXPECT_NE(msg.find("lwm_world_model_other_abi.so: built against plugin ABI " + std::to_string(lwm::kPluginAbi + 1) +
+                     ", this host is ABI " + std::to_string(lwm::kPluginAbi)),
+            std::string::npos) << msg;
+  EXPECT_NE(msg.find("rebuild the plugin against this lwm"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("find_package(lwm)"), std::string::npos) << msg;
+}
+
 TEST(PluginHost, UnresolvedSymbolFailsAtLoadUnderRtldNow) {
   PluginHost host = test_host();
   std::string msg = error_of([&] { host.find("world_model", "unresolved"); });

@@ -29,10 +29,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// <exe>/../share/lwm/<name> when installed (CMakeLists.txt), else the build's `fallback`.
+fs::path installed_or(const std::string& name, const char* fallback) {
+  fs::path installed = boost::dll::program_location().parent_path() / ".." / "share" / "lwm" / name;
+  return fs::exists(installed) ? fs::weakly_canonical(installed) : fs::path(fallback);
+}
+
 fs::path config_dir() {
   if (const char* env = std::getenv("LWM_CONFIG"); env != nullptr && *env != '\0') return env;
-  fs::path installed = boost::dll::program_location().parent_path() / ".." / "share" / "lwm" / "config";
-  return fs::exists(installed) ? fs::weakly_canonical(installed) : fs::path(LWM_DEFAULT_CONFIG_DIR);
+  return installed_or("config", LWM_DEFAULT_CONFIG_DIR);
 }
 
 /// A pipeline or experiment argument is a file path, or the name of a file in
@@ -292,7 +297,7 @@ int report(const std::string& folder, bool figures) {
               (fs::path(folder) / "report.csv").c_str());
   std::fflush(stdout);
   if (!figures) return 0;
-  const std::string cmd = "/usr/bin/python3 '" + std::string(LWM_TOOLS_DIR) + "/plot/plot_report.py' '" + folder + "'";
+  const std::string cmd = "/usr/bin/python3 '" + installed_or("tools", LWM_TOOLS_DIR).string() + "/plot/plot_report.py' '" + folder + "'";
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
