@@ -16,7 +16,7 @@ class TabletopFamily final : public lwm::TaskFamily {
  public:
   TabletopFamily(const lwm::Params& p, const lwm::HostContext& host) {
     options_.assets = host.assets;
-    options_.scenes = p.str("scenes").empty() ? std::filesystem::path(TABLETOP_SCENES) : p.str("scenes");
+    options_.scenes = std::filesystem::path(p.str("scenes").empty() ? TABLETOP_SCENES : p.str("scenes"));
     if (!std::filesystem::is_directory(options_.scenes))
       throw lwm::ParamError("scenes", "folder " + options_.scenes.string() + " does not exist");
     options_.finger_force = p.num("finger_force");

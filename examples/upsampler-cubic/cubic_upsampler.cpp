@@ -67,9 +67,7 @@ class CubicUpsampler final : public lwm::Upsampler {
   lwm::Waypoint tangent(const lwm::Trajectory& w, const std::vector<double>& length, std::size_t k) const {
     const std::size_t prev = k == 0 ? 0 : k - 1, next = std::min(k + 1, w.size() - 1);
     const double span = (k == 0 ? 0.0 : length[k]) + (next == k ? 0.0 : length[next]);
-    lwm::Waypoint m;
-    m.ee = m.obj = m.goal = lwm::Vec3::Zero();
-    m.gripper = 0.0;
+    lwm::Waypoint m;  // all zero
     if (span <= kStill) return m;
     const double s = (1.0 - tension_) / span;
     m.ee = s * (w[next].ee - w[prev].ee);
