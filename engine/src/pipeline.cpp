@@ -29,6 +29,18 @@ const std::vector<std::string> kRunKeys = {"episodes",          "seed",         
                                            "substate_steps",   "gripper_steps",     "gripper_still",
                                            "max_replans"};
 
+/// "; <file>: <why>" when the host refused a library named like the plugin asked for (e.g. one
+/// built against another plugin ABI), so that the error says why it is not there; else "".
+std::string refused_library(const PluginHost& host, const std::string& kind, const std::string& name) {
+  try {
+    host.find(kind, name);
+  } catch (const PluginLoadError& e) {
+    if (e.details.loader_message.find("lwm_" + kind + "_" + name + ".so") != std::string::npos)
+      return "; " + e.details.loader_message;
+  }
+  return "";
+}
+
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   std::string c = closest_name(word, candidates);
   std::string out = c.empty() ? "" : "; did you mean '" + c + "'?";
@@ -215,7 +227,8 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     std::vector<std::string> names = host.names(slot);
     auto it = std::find(names.begin(), names.end(), st.plugin);
     if (it == names.end()) {
-      std::string msg = "no " + slot + " plugin named '" + st.plugin + "'" + suggestion(st.plugin, names);
+      std::string msg = "no " + slot + " plugin named '" + st.plugin + "'" + suggestion(st.plugin, names) +
+                        refused_library(host, slot, st.plugin);
       throw ConfigError(origin, st.where.line, slot + ".plugin", msg);
     }
     const PluginInfo& info = host.find(slot, st.plugin);
@@ -237,7 +250,8 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     std::vector<std::string> families = host.names("family");
     if (std::find(families.begin(), families.end(), family) == families.end())
       throw ConfigError(origin, c.task.line, "task.name",
-                        "no task family '" + family + "'" + suggestion(family, families));
+                        "no task family '" + family + "'" + suggestion(family, families) +
+                            refused_library(host, "family", family));
     const PluginInfo& info = host.find("family", family);
     for (const auto& [key, s] : c.task_options) {
       try {

@@ -74,6 +74,22 @@ TEST(Pipeline, MisspeltPluginNamesFileLineAndClosest) {
   EXPECT_NE(std::string(e.what()).find("p.xml:7: action.plugin"), std::string::npos) << e.what();
 }
 
+TEST(Pipeline, AStageRefusedForItsPluginAbiSaysWhy) {
+  lwm::PluginHost with_test_plugins({LWM_PLUGIN_DIR, LWM_TEST_PLUGIN_DIR});
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  lwm::apply_overrides(c, {"world_model=other_abi"}, {});
+  try {
+    lwm::validate_pipeline(c, with_test_plugins);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const lwm::ConfigError& e) {
+    EXPECT_EQ(e.key, "world_model.plugin");
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("no world_model plugin named 'other_abi'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("lwm_world_model_other_abi.so: built against plugin ABI " + std::to_string(lwm::kPluginAbi + 1)),
+              std::string::npos) << msg;
+  }
+}
+
 TEST(Pipeline, UnknownParameterKeyNamesFileLineAndClosest) {
   auto e = config_error(replace(kGood, "max_step=", "max_stpe="));
   EXPECT_EQ(e.line, 6);
