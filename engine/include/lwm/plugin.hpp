@@ -1,6 +1,7 @@
 #pragma once
-// The plugin ABI. Every plugin library (task family or pipeline stage) is built in-tree with the
-// same toolchain and exports, in this order of use by the host:
+// The plugin ABI. Every plugin library (task family or pipeline stage) is built with the same
+// toolchain, in this tree or against an installed lwm (docs/sdk.md), and exports, in this order
+// of use by the host:
 //   1. `lwm_plugin_abi`       extern "C" const int, checked before anything else is touched;
 //   2. `lwm_plugin_manifest`  extern "C" function returning a POD Manifest (kind, name, version,
 //                             declared parameters), checked for size;
