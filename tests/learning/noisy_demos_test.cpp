@@ -230,6 +230,41 @@ TEST(Learner, DemoSpreadStartsNoisyEpisodesFarFromTheStartsAlreadyDemonstrated) 
   EXPECT_GT(spread_mean, 1.2 * plain_mean);
 }
 
+TEST(Learner, CleanEpisodesAreSpreadEvenlyAmongTheNoisyOnes) {
+  using lwm::sac::clean_episode;
+  for (const double share : {0.0, 0.25, 0.5, 1.0 / 3.0, 1.0}) {
+    int clean = 0;
+    for (long e = 0; e < 60; ++e) {
+      clean += clean_episode(e, share) ? 1 : 0;
+      EXPECT_EQ(clean, static_cast<int>(std::floor((e + 1) * share))) << "share " << share << ", after " << e + 1;
+    }
+  }
+  EXPECT_FALSE(clean_episode(0, 0.5));
+  EXPECT_TRUE(clean_episode(1, 0.5)) << "every second one";
+  EXPECT_FALSE(clean_episode(2, 0.5));
+
+  // Under noise that swamps the planner, the clean episodes still succeed and keep their labels.
+  auto run = [](double share) {
+    LearnerOptions o = small("dpo-noisy");
+    o.noisy_demos = 4;
+    o.demo_noise = 20.0;
+    o.clean_demo_share = share;
+    o.checkpoint_every = 0;
+    lwm::test::PointTask demo_task, task;
+    lwm::LearnRequest r = request(task, demo_task.demonstrations(3, 100), fresh_dir("clean"));
+    r.oracle = std::make_shared<lwm::test::PointOracle>(task);
+    const lwm::LearnResult res = learn(o, r);
+    EXPECT_TRUE(res.ok) << res.error;
+    fs::remove_all(r.checkpoint_dir);
+    return res.stats;
+  };
+  const auto wild = run(0.0), half = run(0.5);
+  EXPECT_EQ(wild.at("clean_demos"), 0);
+  EXPECT_EQ(half.at("clean_demos"), 2);
+  EXPECT_LE(half.at("noisy_failed"), 2) << "only the noisy ones may fail";
+  EXPECT_GT(half.at("noisy_labels"), wild.at("noisy_labels"));
+}
+
 TEST(Learner, AdaptedNoiseHalvesAfterAFailureAndRecoversAfterSuccesses) {
   EXPECT_DOUBLE_EQ(lwm::sac::adapted_noise(0.1, 0.1, false), 0.05);
   EXPECT_DOUBLE_EQ(lwm::sac::adapted_noise(0.05, 0.1, true), 0.1);

@@ -70,6 +70,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("noisy_labels", st.noisy_labels);
   integer("noisy_episodes", st.noisy_episodes);
   integer("noisy_failed", st.noisy_failed);
+  integer("clean_demos", st.clean_demos);
   real("noisy_final_std", st.noisy_final_std);
   integer("selected", st.selected);
   real("select_policy", st.select_policy);
@@ -142,6 +143,7 @@ void read_checkpoint(const fs::path& file, std::istream& bytes, const std::strin
   st.noisy_labels = integer("noisy_labels");
   st.noisy_episodes = integer("noisy_episodes");
   st.noisy_failed = integer("noisy_failed");
+  st.clean_demos = integer("clean_demos");
   st.noisy_final_std = real("noisy_final_std");
   st.selected = static_cast<int>(integer("selected"));
   st.select_policy = real("select_policy");

@@ -29,6 +29,7 @@ struct LoopState {
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
   long noisy_episodes = 0, noisy_failed = 0;     ///< noisy_demos: episodes run, of them failed
+  long clean_demos = 0;                          ///< noisy_demos: episodes run without noise
   double noisy_final_std = 0;                    ///< noisy_demos: the std after the last episode
   int selected = -1;                             ///< select_episodes: 1 the expert, 0 the policy, -1 not yet
   double select_policy = 0, select_expert = 0;   ///< select_episodes: their validation success

@@ -12,6 +12,10 @@ double adapted_noise(double current, double base, bool success, double target) {
   return success ? std::min(base, current * std::exp2((1.0 - target) / target)) : std::max(base / 8.0, 0.5 * current);
 }
 
+bool clean_episode(long e, double share) {
+  return std::floor(static_cast<double>(e + 1) * share) > std::floor(static_cast<double>(e) * share);
+}
+
 long tighter_cap(long a, long b) {
   if (a <= 0) return std::max(0L, b);
   if (b <= 0) return a;
@@ -64,12 +68,13 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
   for (long e = 0; e < last && res.steps < cap; ++e) {
     Eigen::VectorXd obs = spread_start(env.task, seed, e, o.spread, taken);
     if (!oracle.begin_episode()) continue;
-    const double noise = res.final_noise;
+    const bool clean = clean_episode(e, o.clean_share);
+    const double noise = clean ? 0.0 : res.final_noise;
     std::vector<Eigen::VectorXd> states, clean_labels;
     Eigen::VectorXd prev;  // the executed action of the step before: what a policy would see
     bool success = false;
     // A gripper that acts late, labelled with when it should act.
-    const long lag = o.max_lag > 0 ? torch::randint(o.max_lag + 1, {1}, gen, torch::kInt64).item<long>() : 0;
+    const long lag = o.max_lag > 0 && !clean ? torch::randint(o.max_lag + 1, {1}, gen, torch::kInt64).item<long>() : 0;
     for (long len = 1; res.steps < o.max_steps; ++len) {
       const std::optional<Action> clean = oracle.action();
       if (!clean) break;
@@ -96,7 +101,8 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       if (env.ends(r, len) || (o.cut_length > 0 && len >= o.cut_length)) break;
     }
     ++res.episodes;
-    if (o.adapt) res.final_noise = adapted_noise(noise, o.noise, success, o.target);
+    res.clean += clean ? 1 : 0;
+    if (o.adapt && !clean) res.final_noise = adapted_noise(noise, o.noise, success, o.target);
     if (!success) {
       ++res.failed;
       continue;

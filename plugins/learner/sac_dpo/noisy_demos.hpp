@@ -19,12 +19,14 @@ struct NoisyDemoOptions {
   double target = 0.5;       ///< adapted_noise's share of successful episodes
   int max_lag = 0;           ///< the gripper acts d steps late, d uniform in [0, max_lag] per episode
   int spread = 1;            ///< candidate starts per episode (spread_start)
+  double clean_share = 0;    ///< this share of the episodes runs without noise or lag (clean_episode)
   bool success_is_terminal = false;
 };
 
 struct NoisyDemoResult {
   long steps = 0;       ///< environment steps used
   int episodes = 0, failed = 0;
+  int clean = 0;           ///< episodes run without noise or lag
   double final_noise = 0;  ///< the std the next episode would have used
 };
 
@@ -34,6 +36,12 @@ struct NoisyDemoResult {
 /// Where the noise settles, a share `target` of the episodes succeeds (0.5: doubled after a
 /// success).
 double adapted_noise(double current, double base, bool success, double target = 0.5);
+
+/// Whether extra episode e (0, 1, ...) runs clean, without noise or lag, when a share `share` of
+/// them does: the clean ones are spread evenly, so that after any n episodes floor(n * share) of
+/// them ran clean (0.5: every second one, starting with the second). Clean episodes leave the
+/// adapted noise as it is.
+bool clean_episode(long e, double share);
 
 /// The smallest positive cap, or 0 when both are 0.
 long tighter_cap(long a, long b);

@@ -172,6 +172,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       no.target = o.demo_noise_target;
       no.max_lag = o.demo_lag;
       no.spread = o.demo_spread;
+      no.clean_share = o.clean_demo_share;
       no.success_is_terminal = o.success_is_terminal;
       std::vector<Eigen::VectorXd> starts;
       for (const auto& ep : req.demonstrations)
@@ -181,6 +182,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
       st.noisy_labels = noisy_labels.size();
       st.noisy_episodes = nr.episodes;
       st.noisy_failed = nr.failed;
+      st.clean_demos = nr.clean;
       st.noisy_final_std = nr.final_noise;
     }
     // Phase 3, the expert: BC by maximum likelihood, then the critic's warm-up on D_p.
@@ -338,6 +340,7 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
     res.stats["noisy_episodes"] = static_cast<double>(st.noisy_episodes);
     res.stats["noisy_failed"] = static_cast<double>(st.noisy_failed);
+    res.stats["clean_demos"] = static_cast<double>(st.clean_demos);
     res.stats["noisy_final_std"] = st.noisy_final_std;
   }
   if (select) {

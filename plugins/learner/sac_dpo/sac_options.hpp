@@ -54,6 +54,7 @@
   X(demo_noise_target, double, "double", "0.5", 0.05, 0.95, true, "demo_noise_adapt: the share of noisy episodes the adaptation aims to see succeed (0.5: the noise doubles after a success; 0.8: it grows by 2^0.25)") SEP() \
   X(demo_lag, int, "int", "0", 0, 1e6, true, "noisy_demos: each episode's gripper executes the planner's gripper action from d steps before (d uniform in [0, demo_lag] per episode), labelled with the current one") SEP() \
   X(demo_spread, int, "int", "1", 1, 1e6, true, "noisy_demos: each episode starts from the farthest (per-dimension standardised) of this many candidate starts from those already demonstrated; 1: the next seed") SEP() \
+  X(clean_demo_share, double, "double", "0", 0, 1, true, "noisy_demos: this share of those episodes runs without noise or lag, spread evenly among them (0.5: every second one): clean planner demonstrations from more starts") SEP() \
   X(demo_ratio, double, "double", "0", 0, 0.99, true, "share of every SAC batch drawn from the planner's demonstrations D_p, the rest from the replay buffer (RLPD's symmetric sampling at 0.5; 0: the replay buffer alone)") SEP() \
   X(critic_norm, bool, "bool", "false", 0, 0, true, "LayerNorm after every hidden layer of the critics (RLPD, IBRL), against Q overestimation") SEP() \
   X(ibrl, bool, "bool", "false", 0, 0, true, "dpo/bc: act, bootstrap and evaluate with whichever of the expert's mean action and the actor's action has the higher Q (IBRL's rule); the exported policy carries the expert and the critics") SEP() \
