@@ -51,7 +51,9 @@ if(LWM_WITH_MPI)
 endif()
 message(STATUS "lwm batch --mpi: ${LWM_HAVE_MPI}")
 
-# Every target that sees Boost.DLL types must agree on the filesystem flavour (plugin-architecture.md 3.2).
+# Boost 1.74's Boost.DLL uses boost::filesystem paths in its signatures unless BOOST_DLL_USE_STD_FS
+# is defined (boost/dll/config.hpp), so every target that sees its types must define it alike;
+# with it no Boost.Filesystem library is needed (cmake/lwmConfig.cmake.in passes it on).
 add_compile_definitions(BOOST_DLL_USE_STD_FS)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(LWM_FUZZ)

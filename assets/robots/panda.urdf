@@ -1,9 +1,9 @@
 <?xml version="1.0"?>
 <!-- Franka Emika Panda arm and hand, written for lwm from the joint table of franka_description
-     (panda_arm.xacro, hand.xacro), reference task-suites.md D.1: joint origins, limits, the
-     flange at 0.107 m, the hand yawed by -pi/4, fingers 0..0.04 m each (0.04 = open) at 0.0584 m,
-     and the tool centre point "panda_hand_tcp" at 0.1034 m on the hand. Masses are close to
-     Franka's published link masses; inertias are those of the primitive collision shapes at
+     (panda_arm.xacro, hand.xacro; docs/robots.md, "Panda and Sawyer kinematics"): joint origins,
+     limits, the flange at 0.107 m, the hand yawed by -pi/4, fingers 0..0.04 m each (0.04 = open) at
+     0.0584 m, and the tool centre point "panda_hand_tcp" at 0.1034 m on the hand. Masses are close
+     to Franka's published link masses; inertias are those of the primitive collision shapes at
      uniform density. A cylinder collision named "capsule..." is read by lwm as a capsule.
      <contact><lateral_friction> sets finger friction (the PyBullet convention). -->
 <robot name="panda">

@@ -1,11 +1,11 @@
 <?xml version="1.0"?>
 <!-- Sawyer-like 7-DoF arm with a Meta-World-style two-claw hand, written for lwm.
-     Joint origins and limits: Rethink sawyer_description (sawyer_base.urdf.xacro), reference
-     task-suites.md D.2, with the full Rethink range of right_j1 (Meta-World narrows it to
-     [-3.8, -0.5], which costs the far corners of its hand box; see docs/robots.md).
-     The hand frame hangs 0.12 m below right_hand as in Meta-World, same axes: z is the approach
-     direction. The claws slide along the hand's y axis, 0 = closed, 0.04 = open each, so the
-     claw bodies are 0.1 m apart when open. "tcp" is the tool centre point between the pads.
+     Joint origins and limits: Rethink sawyer_description (sawyer_base.urdf.xacro;
+     docs/robots.md, "Panda and Sawyer kinematics"), with the full Rethink range of right_j1
+     (Meta-World narrows it to [-3.8, -0.5], which costs the far corners of its hand box; see
+     docs/robots.md). The hand frame hangs 0.12 m below right_hand as in Meta-World, same axes: z is
+     the approach direction. The claws slide along the hand's y axis, 0 = closed, 0.04 = open each,
+     so the claw bodies are 0.1 m apart when open. "tcp" is the tool centre point between the pads.
      Collision shapes are primitives; a cylinder collision whose name starts with "capsule" is
      read by lwm as a capsule of that radius and straight length. Inertias are those of the
      collision shapes at uniform density. <contact><lateral_friction> sets pad friction

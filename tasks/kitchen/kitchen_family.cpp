@@ -1,5 +1,6 @@
 // The Franka-Kitchen family plugin: seven tasks in one kitchen scene, one row each below
-// (joints and goals from OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS, task-suites.md C.2).
+// (joints and goals from OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS;
+// docs/kitchen.md, "Franka Kitchen's definitions").
 #include "kitchen_task.hpp"
 
 #include <lwm/error.hpp>

@@ -10,7 +10,8 @@ namespace lwm::kitchen {
 
 namespace {
 
-// Franka Kitchen's element joints in qpos order 9..22 (task-suites.md C.2); the kettle follows.
+// Franka Kitchen's element joints in qpos order 9..22
+// (docs/kitchen.md, "Franka Kitchen's definitions"); the kettle follows.
 const char* const kObjectJoints[] = {
     "knob_Joint_1", "bottom_right_burner", "knob_Joint_2", "bottom_left_burner",
     "knob_Joint_3", "top_right_burner",    "knob_Joint_4", "top_left_burner",

@@ -1,9 +1,9 @@
 #pragma once
-// One Franka-Kitchen task (task-suites.md C): the Panda in the shared kitchen scene, driven by
-// 9-D joint velocities (JointVelocityController, 2 ms physics, 40 substeps, 280 steps), the
-// 59-D observation (robot qpos/qvel, element qpos/qvel), and one element to operate. The tasks
-// differ only by an Element row (kitchen_family.cpp): which joints count, their goals
-// (OBS_ELEMENT_GOALS), the point a program works with, and the texts.
+// One Franka-Kitchen task (docs/kitchen.md, "Franka Kitchen's definitions"): the Panda in the
+// shared kitchen scene, driven by 9-D joint velocities (JointVelocityController, 2 ms physics, 40
+// substeps, 280 steps), the 59-D observation (robot qpos/qvel, element qpos/qvel), and one element
+// to operate. The tasks differ only by an Element row (kitchen_family.cpp): which joints count,
+// their goals (OBS_ELEMENT_GOALS), the point a program works with, and the texts.
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>

@@ -1,5 +1,5 @@
-// assembly (sawyer_assembly_peg_v3, task-suites.md A.3), "nut on peg": pick the round nut up by
-// its handle and put it over the peg, down around it.
+// assembly (sawyer_assembly_peg_v3; docs/metaworld.md, "Meta-World's definitions"), "nut on peg":
+// pick the round nut up by its handle and put it over the peg, down around it.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,5 @@
-// basketball (sawyer_basketball_v3, task-suites.md A.3): grasp the ball and bring it into the
-// hoop's rim; the hoop stands at a place drawn per episode.
+// basketball (sawyer_basketball_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the ball
+// and bring it into the hoop's rim; the hoop stands at a place drawn per episode.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,5 @@
-// bin-picking (sawyer_bin_picking_v3, task-suites.md A.3): pick the cube out of bin A and put it
-// into bin B; the target is a fixed point on bin B's floor.
+// bin-picking (sawyer_bin_picking_v3; docs/metaworld.md, "Meta-World's definitions"): pick the cube
+// out of bin A and put it into bin B; the target is a fixed point on bin B's floor.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,5 @@
-// box-close (sawyer_box_close_v3, task-suites.md A.3): pick the lid up by its handle and put it
-// on the box; the box stands where the goal is drawn.
+// box-close (sawyer_box_close_v3; docs/metaworld.md, "Meta-World's definitions"): pick the lid up
+// by its handle and put it on the box; the box stands where the goal is drawn.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

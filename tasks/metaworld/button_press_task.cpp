@@ -1,8 +1,8 @@
 // The button tasks (sawyer_button_press_v3, _topdown_v3, _topdown_wall_v3, _wall_v3;
-// task-suites.md A.3): press a spring-loaded button into its box. The button slides 0.06 m; the
-// task's object is the centre of the button's cap face, its goal the site "hole", where that face
-// sits when the button is fully pressed, and success is the face within a threshold of the hole
-// along the press axis.
+// docs/metaworld.md, "Meta-World's definitions"): press a spring-loaded button into its box. The
+// button slides 0.06 m; the task's object is the centre of the button's cap face, its goal the site
+// "hole", where that face sits when the button is fully pressed, and success is the face within a
+// threshold of the hole along the press axis.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,5 @@
-// door-lock (sawyer_door_lock_v3, task-suites.md A.3): turn the lock lever on a safe's door down
-// until its tip is near the target below the lever's pin.
+// door-lock (sawyer_door_lock_v3; docs/metaworld.md, "Meta-World's definitions"): turn the lock
+// lever on a safe's door down until its tip is near the target below the lever's pin.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

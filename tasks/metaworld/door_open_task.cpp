@@ -1,5 +1,5 @@
-// door-open (sawyer_door_v3, task-suites.md A.3): swing a safe's door open by its handle until the
-// handle is near the target to the robot's left.
+// door-open (sawyer_door_v3; docs/metaworld.md, "Meta-World's definitions"): swing a safe's door
+// open by its handle until the handle is near the target to the robot's left.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,6 @@
-// drawer-open (sawyer_drawer_open_v3, task-suites.md A.3): pull a drawer out of its cabinet by the
-// handle until the handle is within 3 cm of the target 0.36 m in front of the cabinet.
+// drawer-open (sawyer_drawer_open_v3; docs/metaworld.md, "Meta-World's definitions"): pull a drawer
+// out of its cabinet by the handle until the handle is within 3 cm of the target 0.36 m in front of
+// the cabinet.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

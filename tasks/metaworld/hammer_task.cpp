@@ -1,5 +1,5 @@
-// hammer (sawyer_hammer_v3, task-suites.md A.3): pick the hammer up by its handle and drive the
-// nail into its box with the head.
+// hammer (sawyer_hammer_v3; docs/metaworld.md, "Meta-World's definitions"): pick the hammer up by
+// its handle and drive the nail into its box with the head.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,6 @@
-// hand-insert (sawyer_hand_insert_v3, task-suites.md A.3): carry the box to a hole in the table
-// and put it in; the goal lies below the table surface, on the floor of the hole's pocket.
+// hand-insert (sawyer_hand_insert_v3; docs/metaworld.md, "Meta-World's definitions"): carry the box
+// to a hole in the table and put it in; the goal lies below the table surface, on the floor of the
+// hole's pocket.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

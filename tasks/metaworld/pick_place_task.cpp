@@ -1,5 +1,6 @@
-// pick-place (sawyer_pick_place_v3, task-suites.md A.3): grasp the puck on the table and bring it
-// within 7 cm of a goal point in the air. The grasp holds by pad friction alone.
+// pick-place (sawyer_pick_place_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the puck
+// on the table and bring it within 7 cm of a goal point in the air. The grasp holds by pad friction
+// alone.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
 #include "tasks.hpp"

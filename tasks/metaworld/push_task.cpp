@@ -1,7 +1,7 @@
-// push and push-wall (sawyer_push_v3, sawyer_push_wall_v3; task-suites.md A.3): move the puck
-// over the table to a goal point on the table, in push-wall around a wall that stands between
-// them. Meta-World's scripted policies close the claws on the puck (grip 0.6) and slide it; so does
-// the reference program.
+// push and push-wall (sawyer_push_v3, sawyer_push_wall_v3;
+// docs/metaworld.md, "Meta-World's definitions"): move the puck over the table to a goal point on
+// the table, in push-wall around a wall that stands between them. Meta-World's scripted policies
+// close the claws on the puck (grip 0.6) and slide it; so does the reference program.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

@@ -1,6 +1,6 @@
-// reach and reach-wall (sawyer_reach_v3, sawyer_reach_wall_v3; task-suites.md A.3): bring the tool
-// centre point within 5 cm of a goal in the air, in reach-wall behind a wall; the puck on the
-// table is only a distractor.
+// reach and reach-wall (sawyer_reach_v3, sawyer_reach_wall_v3;
+// docs/metaworld.md, "Meta-World's definitions"): bring the tool centre point within 5 cm of a goal
+// in the air, in reach-wall behind a wall; the puck on the table is only a distractor.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "tasks.hpp"

@@ -1,5 +1,6 @@
 #pragma once
-// Meta-World's v2 reward building blocks (task-suites.md A.4), written from their definitions.
+// Meta-World's v2 reward building blocks (docs/metaworld.md, "Meta-World's definitions"), written
+// from their definitions.
 
 namespace lwm::metaworld {
 

@@ -1,8 +1,8 @@
 #pragma once
-// The part every Meta-World task shares (task-suites.md A.1-A.2): the Sawyer-like arm with its
-// two-claw hand driven by end-effector deltas, the table, the 50-iteration hand settling on
-// reset, the 39-D observation, the horizon. A task adds its scene file, how it samples objects
-// and goal, and its reward and success rule.
+// The part every Meta-World task shares (docs/metaworld.md, "Meta-World's definitions"): the
+// Sawyer-like arm with its two-claw hand driven by end-effector deltas, the table, the 50-iteration
+// hand settling on reset, the 39-D observation, the horizon. A task adds its scene file, how it
+// samples objects and goal, and its reward and success rule.
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>

@@ -1,9 +1,9 @@
-// door (robosuite door.py with use_latch, task-suites.md B.3): turn the handle to release the
-// latch, then pull the door open; success when the hinge is past 0.3 rad.
+// door (robosuite door.py with use_latch; docs/robosuite.md, "Robosuite's definitions"): turn the
+// handle to release the latch, then pull the door open; success when the hinge is past 0.3 rad.
 //
-// The latch: robosuite's blocking mechanism was not traced (B.3, unverified). Here the hinge is
-// held shut (a stiff servo at 0) until the handle has been turned past kUnlatch; from then on
-// the door swings freely for the rest of the episode (the bolt stays back).
+// The latch: how robosuite's door model blocks the door was not traced. Here the hinge is held
+// shut (a stiff servo at 0) until the handle has been turned past kUnlatch; from then on the door
+// swings freely for the rest of the episode (the bolt stays back).
 #include "panda_osc_task.hpp"
 #include "tasks.hpp"
 

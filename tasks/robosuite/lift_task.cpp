@@ -1,5 +1,6 @@
-// lift (robosuite lift.py, task-suites.md B.2): grasp the cube on the table and lift it; success
-// when its centre is more than 0.04 m above the table top. The grasp holds by pad friction alone.
+// lift (robosuite lift.py; docs/robosuite.md, "Robosuite's definitions"): grasp the cube on the
+// table and lift it; success when its centre is more than 0.04 m above the table top. The grasp
+// holds by pad friction alone.
 #include "panda_osc_task.hpp"
 #include "tasks.hpp"
 

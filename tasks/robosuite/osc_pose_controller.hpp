@@ -1,12 +1,12 @@
 #pragma once
-// Robosuite's OSC_POSE controller in delta mode (task-suites.md B.1), done with joint servos:
-// the commanded tool-centre-point pose moves by the scaled action each control step
-// (position += clip(a[0:3]) * 0.05 m, orientation = exp(clip(a[3:6]) * 0.5 rad) * orientation,
-// an axis-angle delta in the world frame), position clipped to a box; IK once per step (full
-// pose, warm-started, null-space pull to the rest posture) gives the joint targets, which the
-// servos follow along a straight joint-space line over the substeps, no faster than the joints'
-// rated velocities (URDF <limit velocity>). a[6] is the gripper:
-// -1 open, +1 closed, a position target in between, which the fingers approach at most at
+// Robosuite's OSC_POSE controller in delta mode (docs/robosuite.md, "Robosuite's definitions"),
+// done with joint servos: the commanded tool-centre-point pose moves by the scaled action each
+// control step (position += clip(a[0:3]) * 0.05 m,
+// orientation = exp(clip(a[3:6]) * 0.5 rad) * orientation, an axis-angle delta in the world frame),
+// position clipped to a box; IK once per step (full pose, warm-started, null-space pull to the rest
+// posture) gives the joint targets, which the servos follow along a straight joint-space line over
+// the substeps, no faster than the joints' rated velocities (URDF <limit velocity>). a[6] is the
+// gripper: -1 open, +1 closed, a position target in between, which the fingers approach at most at
 // `finger_speed` (the Franka hand's 0.2 m/s; slamming shut squirts light objects out).
 #include <lwm/controllers.hpp>
 

@@ -1,9 +1,9 @@
 #pragma once
-// What every Robosuite task shares (task-suites.md B.1): the Panda with its two-finger gripper
-// on a mount, driven by the OSC_POSE controller (7-D action) at 20 Hz over 2 ms physics steps,
-// robosuite's init posture with 0.02 rad Gaussian joint noise, the 500-step horizon, and the
-// proprioceptive part of the flat observation, robosuite's end-effector and gripper observables
-// (docs/robosuite.md, "Observation"):
+// What every Robosuite task shares (docs/robosuite.md, "Robosuite's definitions"): the Panda with
+// its two-finger gripper on a mount, driven by the OSC_POSE controller (7-D action) at 20 Hz over
+// 2 ms physics steps, robosuite's init posture with 0.02 rad Gaussian joint noise, the 500-step
+// horizon, and the proprioceptive part of the flat observation, robosuite's end-effector and
+// gripper observables (docs/robosuite.md, "Observation"):
 //   eef_pos (3), eef_quat (4, xyzw), gripper_qpos (2), gripper_qvel (2), then the task's object
 //   part from kProprioObs on.
 // A task adds its scene, how it places objects, the object observation, reward and success.

@@ -1,7 +1,8 @@
-// pick-place-{milk,bread,cereal,can} (robosuite pick_place.py, single-object mode, task-suites.md
-// B.4): carry the object from bin1 into its own quadrant of bin2 and let go. Success: the object's
-// centre is inside the quadrant (strictly), 0.8 < z < 0.9, and the gripper is not holding it
-// (tcp more than 0.0424 m away, robosuite's 1 - tanh(10 d) < 0.6).
+// pick-place-{milk,bread,cereal,can} (robosuite pick_place.py, single-object mode;
+// docs/robosuite.md, "Robosuite's definitions"): carry the object from bin1 into its own quadrant
+// of bin2 and let go. Success: the object's centre is inside the quadrant (strictly),
+// 0.8 < z < 0.9, and the gripper is not holding it (tcp more than 0.0424 m away, robosuite's
+// 1 - tanh(10 d) < 0.6).
 #include "panda_osc_task.hpp"
 #include "tasks.hpp"
 
@@ -12,7 +13,7 @@ namespace lwm::robosuite {
 
 namespace {
 
-/// One object of B.4's table, drawn here as a primitive (robosuite uses meshes).
+/// One of robosuite's PickPlace objects, drawn here as a primitive (robosuite uses meshes).
 struct PickObject {
   const char* name;     ///< task suffix and body name
   const char* shape;    ///< for the texts

@@ -22,7 +22,10 @@ using lwm::Vec3;
 
 using lwm_test::host;
 
-/// A task of each family, and its action space's dimension (task-suites.md A.1, B.1, C.1).
+/// A task of each family, and its action space's dimension as the suite defines it:
+/// docs/metaworld.md, "Meta-World's definitions";
+/// docs/robosuite.md, "Robosuite's definitions";
+/// docs/kitchen.md, "Franka Kitchen's definitions".
 struct Row {
   const char* task;
   int action_dim;

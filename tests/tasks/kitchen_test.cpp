@@ -1,8 +1,8 @@
 // The kitchen tasks through the family plugin, as the runner loads them, checked against
-// Franka Kitchen's facts (task-suites.md C) rather than the task's code: goals at
-// OBS_ELEMENT_GOALS, success iff the L2 error over OBS_ELEMENT_INDICES is below 0.3 (kettle:
-// its position), reset noise and determinism, the joint-velocity action model's Jacobian against
-// finite differences, and the reference programs succeeding through the whole LWM pipeline.
+// Franka Kitchen's facts (docs/kitchen.md, "Franka Kitchen's definitions") rather than the task's
+// code: goals at OBS_ELEMENT_GOALS, success iff the L2 error over OBS_ELEMENT_INDICES is below 0.3
+// (kettle: its position), reset noise and determinism, the joint-velocity action model's Jacobian
+// against finite differences, and the reference programs succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
@@ -25,7 +25,8 @@ using lwm_test::host;
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("kitchen/" + name); }
 
-/// Franka Kitchen's OBS_ELEMENT_INDICES (full qpos) and OBS_ELEMENT_GOALS (task-suites.md C.2).
+/// Franka Kitchen's OBS_ELEMENT_INDICES (full qpos) and OBS_ELEMENT_GOALS
+/// (docs/kitchen.md, "Franka Kitchen's definitions").
 struct Case {
   std::string name;
   std::vector<int> qpos;

@@ -24,8 +24,8 @@ using lwm::Vec3;
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
 
-/// What a test knows of a task, written from task-suites.md A.3 and the scene files, not from the
-/// task's code.
+/// What a test knows of a task, written from docs/metaworld.md, "Meta-World's definitions", and the
+/// scene files, not from the task's code.
 struct Case {
   std::string name;
   /// The randomised origin (puck or fixture) from the initial state, and its range.
@@ -208,8 +208,9 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
 INSTANTIATE_TEST_SUITE_P(MetaWorld, Articulated, ::testing::ValuesIn(cases()), lwm_test::ParamName());
 
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
-  // Meta-World's door-lock hand box reaches z = -0.15 (task-suites.md A.3); the tcp box is it
-  // shifted by the hand -> tcp offset. The others keep z = 0.05.
+  // Meta-World's door-lock hand box reaches z = -0.15
+  // (docs/metaworld.md, "Meta-World's definitions"); the tcp box is it shifted by the hand -> tcp
+  // offset. The others keep z = 0.05.
   EXPECT_NEAR(make("door-lock")->spec().workspace.lo.z(), -0.175, 1e-9);
   EXPECT_NEAR(make("drawer-open")->spec().workspace.lo.z(), 0.025, 1e-9);
 }

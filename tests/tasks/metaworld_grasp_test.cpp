@@ -201,7 +201,7 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
                                            Rule{"box-close", "top_link", 0.08}),
                          lwm_test::ParamName());
 
-// Reset ranges (task-suites.md A.3) over many seeds.
+// Reset ranges (docs/metaworld.md, "Meta-World's definitions") over many seeds.
 struct Ranges {
   const char* task;
   lwm::Box obj, goal;

@@ -259,7 +259,7 @@ namespace {
 
 struct PickCase {
   const char* object;
-  Vec3 quadrant_lo, quadrant_hi;  // B.4's table
+  Vec3 quadrant_lo, quadrant_hi;  // docs/robosuite.md, "Robosuite's definitions"
   double max_yaw;
   double radius;  // the object's whole footprint stays inside robosuite's sampling range
 };

@@ -1,17 +1,17 @@
-<!-- The Franka-Kitchen-like kitchen (task-suites.md C): one scene for every kitchen task. A Panda
-     stands on a 1.8 m pedestal at the origin facing +y (yaw 1.57), in front of a counter whose top
-     is z = 1.6. The elements carry the joints of Franka Kitchen, with its names and ranges:
-     burner knobs knob_Joint_1..4 (hinges -1.57..0) and their flame indicators
-     {bottom,top}_{right,left}_burner (slides -0.009..0), light_switch (hinge -0.7..0) and its lamp
-     light_joint (slide -0.05..0), slide_cabinet (slide along x, 0..0.44), left_hinge_cabinet
-     (-1.57..0), right_hinge_cabinet (0..1.57), microwave (-2.094..0), and the kettle (free).
-     The kettle starts where Franka Kitchen puts it, (-0.269, 0.35, 1.626), on the bottom-left
-     burner; its goal (-0.23, 0.75, 1.62) is the top-left burner. The microwave keeps Franka
-     Kitchen's yaw of 0.3 rad. The other elements are placed (not at Franka Kitchen's positions)
-     so that a gripper pointing down reaches every handle: the cabinets stand on the counter, not
-     on the wall. Each door carries a pin on top of its free edge that the fingertips pull; knobs
-     are dials with a fin on top; the light switch is an upright lever. Indicator slides are
-     visual only (the task couples them to their knob or switch). -->
+<!-- The Franka-Kitchen-like kitchen (docs/kitchen.md, "Franka Kitchen's definitions"): one scene
+     for every kitchen task. A Panda stands on a 1.8 m pedestal at the origin facing +y (yaw 1.57),
+     in front of a counter whose top is z = 1.6. The elements carry the joints of Franka Kitchen,
+     with its names and ranges: burner knobs knob_Joint_1..4 (hinges -1.57..0) and their flame
+     indicators {bottom,top}_{right,left}_burner (slides -0.009..0), light_switch (hinge -0.7..0)
+     and its lamp light_joint (slide -0.05..0), slide_cabinet (slide along x, 0..0.44),
+     left_hinge_cabinet (-1.57..0), right_hinge_cabinet (0..1.57), microwave (-2.094..0), and the
+     kettle (free). The kettle starts where Franka Kitchen puts it, (-0.269, 0.35, 1.626), on the
+     bottom-left burner; its goal (-0.23, 0.75, 1.62) is the top-left burner. The microwave keeps
+     Franka Kitchen's yaw of 0.3 rad. The other elements are placed (not at Franka Kitchen's
+     positions) so that a gripper pointing down reaches every handle: the cabinets stand on the
+     counter, not on the wall. Each door carries a pin on top of its free edge that the fingertips
+     pull; knobs are dials with a fin on top; the light switch is an upright lever. Indicator slides
+     are visual only (the task couples them to their knob or switch). -->
 <scene name="kitchen/kitchen">
   <robot name="panda" urdf="robots/panda.urdf" pos="0 0 1.8" euler="0 0 1.57"/>
   <body name="floor" pos="0 0 -0.05">

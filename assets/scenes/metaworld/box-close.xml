@@ -1,11 +1,11 @@
-<!-- Meta-World box-close (task-suites.md A.3): an open box and its lid. The lid (body "top_link",
-     0.2 kg) is a 0.14 x 0.14 x 0.02 m plate with a handle on top, a bar 0.1 m long in x, 0.02 m
-     thick in y and 0.04 m high, which the claws (closing along y) grip; the body's origin is the
-     middle of the plate's top face, 0.02 m above the table when the lid lies flat. The box (body
-     "box") is 0.14 x 0.14 m outside, its walls 0.01 m thick and 0.113 m high, so a lid resting on
-     them has its origin at z 0.133, the goal. A.3 gives a 0.23 m plate, but its ranges put the
-     lid's centre only 0.15 m in front of the box's at the closest: lid and box 0.14 m wide keep
-     apart. Reset re-places the box (goal x-y) and the lid. -->
+<!-- Meta-World box-close (docs/metaworld.md, "Meta-World's definitions"): an open box and its lid.
+     The lid (body "top_link", 0.2 kg) is a 0.14 x 0.14 x 0.02 m plate with a handle on top, a bar
+     0.1 m long in x, 0.02 m thick in y and 0.04 m high, which the claws (closing along y) grip; the
+     body's origin is the middle of the plate's top face, 0.02 m above the table when the lid lies
+     flat. The box (body "box") is 0.14 x 0.14 m outside, its walls 0.01 m thick and 0.113 m high,
+     so a lid resting on them has its origin at z 0.133, the goal. Meta-World's lid is a 0.23 m
+     plate, but its ranges put the lid's centre only 0.15 m in front of the box's at the closest:
+     lid and box 0.14 m wide keep apart. Reset re-places the box (goal x-y) and the lid. -->
 <scene name="metaworld/box-close">
   <include file="sawyer_table.xml"/>
   <body name="box" pos="0 0.75 0">

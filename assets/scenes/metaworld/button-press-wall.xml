@@ -1,6 +1,6 @@
-<!-- Meta-World button-press-wall (task-suites.md A.3): the button box of button-press (centre
-     drawn within x [-0.05, 0.05], y [0.85, 0.9], z 0.115) behind a wall that spans x [0, 0.2],
-     y [0.59, 0.61], z [0, 0.15], between the robot and the button. -->
+<!-- Meta-World button-press-wall (docs/metaworld.md, "Meta-World's definitions"): the button box of
+     button-press (centre drawn within x [-0.05, 0.05], y [0.85, 0.9], z 0.115) behind a wall that
+     spans x [0, 0.2], y [0.59, 0.61], z [0, 0.15], between the robot and the button. -->
 <scene name="metaworld/button-press-wall">
   <include file="sawyer_table.xml"/>
   <body name="wall" pos="0.1 0.6 0">

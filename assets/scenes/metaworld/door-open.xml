@@ -1,11 +1,12 @@
-<!-- Meta-World door-open (task-suites.md A.3): a safe whose door swings open towards the robot.
-     The door body (the safe's centre) is drawn within x [0, 0.1], y [0.85, 0.95] at z 0.15; the
-     safe is 0.44 m wide, 0.3 m tall. The hinge is vertical, at the door body + (-0.185, -0.1, 0),
-     range -2..0 rad (negative opens: the free edge swings towards -y, then -x). The handle is an L:
-     a post sticking out 0.14 m from the panel 0.3 m from the hinge, and a bar along the panel, at
-     the same height as the hinge's centre, 0.15 m in front of it, from 0.28 to 0.36 m from the
-     hinge (the free edge is at 0.365 m). Nothing on the door is more than 0.4 m from the hinge,
-     so the open door clears the robot's base. Site "handle" is the middle of the post. -->
+<!-- Meta-World door-open (docs/metaworld.md, "Meta-World's definitions"): a safe whose door swings
+     open towards the robot. The door body (the safe's centre) is drawn
+     within x [0, 0.1], y [0.85, 0.95] at z 0.15; the safe is 0.44 m wide, 0.3 m tall. The hinge is
+     vertical, at the door body + (-0.185, -0.1, 0), range -2..0 rad (negative opens: the free edge
+     swings towards -y, then -x). The handle is an L: a post sticking out 0.14 m from the panel
+     0.3 m from the hinge, and a bar along the panel, at the same height as the hinge's centre,
+     0.15 m in front of it, from 0.28 to 0.36 m from the hinge (the free edge is at 0.365 m).
+     Nothing on the door is more than 0.4 m from the hinge, so the open door clears the robot's
+     base. Site "handle" is the middle of the post. -->
 <scene name="metaworld/door-open">
   <include file="sawyer_table.xml"/>
   <body name="door" pos="0.1 0.95 0.15">

@@ -1,10 +1,10 @@
-<!-- Meta-World hammer (task-suites.md A.3): a hammer lying on the table and a nail sticking out
-     of a box. The hammer (0.3 kg, uniform density) is a handle, a capsule of radius 0.02 m along
-     x with a 0.28 m straight part, and a head 0.16 m along +x from the handle's middle (the
-     body's origin), a block 0.05 (x) x 0.08 (y) x 0.04 m: its faces at y +-0.04 strike. Lying
-     flat, the origin is 0.02 m above the table. The nail box stands fixed at (0.24, 0.85); its
-     front face is at y 0.81. The nail, at z 0.11, slides along +y into the box (joint
-     NailSlideJoint, 0..0.1 m, dry friction 3 N, damping 5 N s/m); out, its head's face is at
+<!-- Meta-World hammer (docs/metaworld.md, "Meta-World's definitions"): a hammer lying on the table
+     and a nail sticking out of a box. The hammer (0.3 kg, uniform density) is a handle, a capsule
+     of radius 0.02 m along x with a 0.28 m straight part, and a head 0.16 m along +x from the
+     handle's middle (the body's origin), a block 0.05 (x) x 0.08 (y) x 0.04 m: its faces
+     at y +-0.04 strike. Lying flat, the origin is 0.02 m above the table. The nail box stands fixed
+     at (0.24, 0.85); its front face is at y 0.81. The nail, at z 0.11, slides along +y into the box
+     (joint NailSlideJoint, 0..0.1 m, dry friction 3 N, damping 5 N s/m); out, its head's face is at
      y 0.68 (site "nail_head"). -->
 <scene name="metaworld/hammer">
   <include file="sawyer_table.xml"/>

@@ -1,5 +1,6 @@
-<!-- What every Meta-World scene shares (task-suites.md A.1): the table, whose surface is z = 0,
-     with its retaining walls, and the Sawyer-like arm on its riser (sawyer_arm.xml). Task scenes
+<!-- What every Meta-World scene shares (docs/metaworld.md, "Meta-World's definitions"): the table,
+     whose surface is z = 0, with its retaining walls, and the Sawyer-like arm on its riser
+     (sawyer_arm.xml). Task scenes
      <include> this file and add their objects. -->
 <scene name="metaworld/sawyer_table">
   <include file="sawyer_arm.xml"/>

@@ -1,9 +1,10 @@
-<!-- What every Robosuite pick-place scene shares (task-suites.md B.4, BinsArena): two open bins
-     whose floors are z = 0.8, 0.39 x 0.49 m, with 0.06 m high walls: bin1 (the source) centred at
-     (0.1, -0.25), bin2 (the target, four quadrants) at (0.1, 0.28); the floor; and the Panda on
-     its mount at (-0.35, -0.05, 0.912) (robosuite: x -0.5, y -0.1; moved in so that the gripper,
-     pointing straight down, reaches bin1's far corners and bin2's quadrant centres).
-     Task scenes <include> this file and add their object. -->
+<!-- What every Robosuite pick-place scene shares (robosuite's BinsArena;
+     docs/robosuite.md, "Robosuite's definitions"): two open bins whose floors are z = 0.8,
+     0.39 x 0.49 m, with 0.06 m high walls: bin1 (the source) centred at (0.1, -0.25), bin2 (the
+     target, four quadrants) at (0.1, 0.28); the floor; and the Panda on its mount at
+     (-0.35, -0.05, 0.912) (robosuite: x -0.5, y -0.1; moved in so that the gripper, pointing
+     straight down, reaches bin1's far corners and bin2's quadrant centres). Task scenes <include>
+     this file and add their object. -->
 <scene name="robosuite/bins">
   <robot name="panda" urdf="robots/panda.urdf" pos="-0.35 -0.05 0.912"/>
   <body name="mount" pos="-0.35 -0.05 0">

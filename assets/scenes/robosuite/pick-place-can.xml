@@ -1,5 +1,6 @@
-<!-- Robosuite PickPlaceCan (task-suites.md B.4, single-object mode): the can, a cylinder of radius 0.03 m and height 0.1 m, density 100 kg/m^3.
-     Reset re-places it in bin1 within x 0.1 +- 0.145, y -0.25 +- 0.195, random yaw; its target is
+<!-- Robosuite PickPlaceCan (single-object mode; docs/robosuite.md, "Robosuite's definitions"): the
+     can, a cylinder of radius 0.03 m and height 0.1 m, density 100 kg/m^3. Reset re-places it in
+     bin1 within x 0.1 +- 0.145, y -0.25 +- 0.195, random yaw; its target is
      the x [0.1, 0.295], y [0.28, 0.525] quadrant of bin2. -->
 <scene name="robosuite/pick-place-can">
   <include file="bins.xml"/>

@@ -1,5 +1,6 @@
-<!-- Robosuite PickPlaceMilk (task-suites.md B.4, single-object mode): the milk carton, a 0.046 x 0.046 x 0.16 m box of density 100 kg/m^3.
-     Reset re-places it in bin1 within x 0.1 +- 0.145, y -0.25 +- 0.195, yaw within 5 degrees; its target is
+<!-- Robosuite PickPlaceMilk (single-object mode; docs/robosuite.md, "Robosuite's definitions"): the
+     milk carton, a 0.046 x 0.046 x 0.16 m box of density 100 kg/m^3. Reset re-places it in bin1
+     within x 0.1 +- 0.145, y -0.25 +- 0.195, yaw within 5 degrees; its target is
      the x [-0.095, 0.1], y [0.035, 0.28] quadrant of bin2. -->
 <scene name="robosuite/pick-place-milk">
   <include file="bins.xml"/>
