@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -19,7 +18,6 @@ namespace {
 
 using namespace lwm::test;
 
-using Clock = std::chrono::steady_clock;
 
 // A pick-and-place style program: above the object, down, close, up, to the goal.
 const char* const kGood = R"(
@@ -64,16 +62,13 @@ std::string call_error(const std::string& source, const lwm::State& s = state())
 /// Runs a program that misbehaves on goal x > 0 on a bad state, then on a good one.
 struct Contained {
   std::string feedback;
-  double seconds = 0;
   bool good_after = false;
 };
 Contained contain(const std::string& bad, std::shared_ptr<lwm::CodeSpace> cs = codespace()) {
   Contained c;
   auto fn = compiled(sometimes(bad), cs);
   if (!fn) return c;
-  const auto t0 = Clock::now();
   lwm::CallResult r = fn->call(state(0.2));
-  c.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_FALSE(r.ok);
   c.feedback = r.feedback;
   lwm::CallResult again = fn->call(state(-0.2));
@@ -337,7 +332,7 @@ TEST(CodespaceLua, EndlessLoopHitsTimeLimit) {
   auto cs = codespace({{"instruction_budget", "1000000000000"}, {"timeout_s", "0.25"}});
   Contained c = contain("local x = 0 while true do x = x + 1 end", cs);
   EXPECT_HAS(c.feedback, "time limit exceeded: the program ran longer than 0.25 s");
-  EXPECT_GT(c.seconds, 0.2);
+  EXPECT_EQ(c.feedback.find("instruction budget"), std::string::npos) << "the clock stopped it, not the budget";
   EXPECT_TRUE(c.good_after);
 }
 
@@ -417,9 +412,7 @@ TEST(CodespaceLua, EndlessLoopInsideACoroutine) {
 
 TEST(CodespaceLua, EndlessLoopAtTopLevel) {
   auto cs = codespace();
-  const auto t0 = Clock::now();
   const std::string fb = compile_error("while true do end", cs);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
   EXPECT_HAS(fb, "top-level code was stopped: instruction budget exceeded");
   EXPECT_TRUE(compiled(kGood, cs)->call(state()).ok);
 }

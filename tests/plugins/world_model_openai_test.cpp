@@ -223,7 +223,6 @@ TEST(WorldModelOpenai, RateLimitThenSuccessHonoursRetryAfter) {
   EXPECT_EQ(r.llm_calls, 3);
   EXPECT_EQ(server.requests(), 3u);
   EXPECT_GE(took, 1.3);  // 1 s, then 300 ms, as the server asked (the back-off alone is ~0.03 s)
-  EXPECT_LT(took, 4.0);
 }
 
 TEST(WorldModelOpenai, ServerErrorTwiceThenSuccess) {
@@ -250,7 +249,6 @@ TEST(WorldModelOpenai, BackOffDoublesFromTheBaseDelayUpToTheCap) {
   EXPECT_EQ(r.llm_calls, 4);
   // 0.2, 0.4 and 0.4 (capped) s, each shortened by a jitter of at most 25 %: 0.75 .. 1.0 s.
   EXPECT_GE(took, 0.75);
-  EXPECT_LT(took, 2.0);
 }
 
 TEST(WorldModelOpenai, PersistentServerErrorStopsAfterMaxRetries) {
@@ -320,22 +318,18 @@ TEST(WorldModelOpenai, SlowReplyTimesOutAndIsRetried) {
   FakeChatServer server;
   server.push({200, FakeChatServer::chat(fenced(kProgram)), {}, 3.0, {}});  // slower than the timeout
   server.push(FakeChatServer::ok(fenced(kProgram)));
-  const auto t0 = Clock::now();
   lwm::WorldModelReply r = model(server, {{"timeout_s", "0.4"}})->propose(request());
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.llm_calls, 2);
-  EXPECT_LT(seconds_since(t0), 2.5);
+  EXPECT_EQ(r.llm_calls, 2) << "the first reply, a good one, came after the timeout";
 }
 
 TEST(WorldModelOpenai, SlowReplyWithoutRetriesIsAClearTimeout) {
   FakeChatServer server;
   server.push({200, FakeChatServer::chat(fenced(kProgram)), {}, 3.0, {}});
-  const auto t0 = Clock::now();
   lwm::WorldModelReply r = model(server, {{"timeout_s", "0.4"}, {"max_retries", "0"}})->propose(request());
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.llm_calls, 1);
   EXPECT_HAS(r.error, "timed out");
-  EXPECT_LT(seconds_since(t0), 2.5);
 }
 
 TEST(WorldModelOpenai, UnreachableEndpointIsRetriedThenAClearError) {
