@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -69,273 +70,347 @@ void held_channels(Env& env, const std::vector<EpisodeTransitions>& demos) {
     if (hi[k] - lo[k] <= 1e-9) env.held.push_back(static_cast<int>(k));
 }
 
-}  // namespace
+/// One unit's learning, as named phases over shared state. The constructor sizes everything from
+/// the options, the task and the demonstrations; learn() below runs the phases in order.
+class LearnerRun {
+ public:
+  LearnerRun(const LearnerOptions& o, const LearnRequest& req);
 
-LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
-  LearnResult res;
-  if (req.task == nullptr) {
-    res.error = "no task to learn on";
-    return res;
-  }
-  set_threads(o.threads);
-  keep_freed_memory();
-  const Method method = parse_method(o.method);
-  const std::uint64_t seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : req.seed;
-  Task& task = *req.task;
+  /// Loads the checkpoint when asked to and there is one; false when starting afresh.
+  bool resume();
+  /// Phase 1, the planner's demonstrations: D_p and D start with its transitions (actions
+  /// clipped as the task clips them); BC's labels are their actions.
+  void planner_demonstrations();
+  /// Phase 2, noisy demonstrations: more labels for BC, near the plan.
+  void noisy_demonstrations();
+  /// Phase 3, the expert: BC by maximum likelihood, then the critic's warm-up on D_p; then the
+  /// first evaluation.
+  void fit_expert();
+  /// Phase 4, interaction: SAC (with the method's regulariser) on the rest of the budget, with
+  /// the final choice of policy, evaluations, checkpoints and progress on the way.
+  void interact();
+  /// Phase 5, the results: the exported policy, traces and statistics.
+  LearnResult results();
+
+ private:
+  void begin_training_episode();
+  void training_step();
+  void updates();
+  void choose_final_policy(long total);
+  double reg_weight(long step) const;
+  std::string status() const;
+  void save() { save_checkpoint(ckpt_, fp_, agent_, replay_, planned_, labelled_, st_, act_dim_); }
+
+  const LearnerOptions& o_;
+  const LearnRequest& req_;
+  const Method method_;
+  const std::uint64_t seed_;
+  Task& task_;
+  Env env_;
+  int act_dim_ = 0, task_obs_dim_ = 0, obs_dim_ = 0;
+  long demo_steps_ = 0, longest_demo_ = 0, learner_budget_ = 0;
+  int final_episodes_ = 0;
+  AgentConfig ac_;
+  std::unique_ptr<Agent> agent_ptr_;
+  Agent& agent_;
+  ReplayBuffer replay_, planned_;
+  bool dagger_ = false;  ///< D_p plus the planner's labels of the learner's states: what π^E keeps learning
+  ReplayBuffer labelled_;
+  bool noisy_ = false;
+  ReplayBuffer noisy_labels_;
+  std::string fp_;
+  bool checkpoints_ = false;
+  fs::path ckpt_;
+  bool select_ = false, resumed_ = false;
+  LoopState st_;
+
+  static Env make_env(const LearnerOptions& o, Task& task);
+  static std::unique_ptr<Agent> make_agent(LearnerRun& r);
+};
+
+Env LearnerRun::make_env(const LearnerOptions& o, Task& task) {
   const TaskSpec& spec = task.spec();
-
   Env env{task, spec.action_low, spec.action_high, spec.horizon, o.terminate_on_success};
   if (env.low.size() == 0) {
     env.low = Eigen::VectorXd::Constant(task.action_model().dim(), -1.0);
     env.high = Eigen::VectorXd::Constant(task.action_model().dim(), 1.0);
   }
-  const int act_dim = static_cast<int>(env.low.size());
   env.prev_action_input = o.prev_action_input;
   env.time_input = o.time_input;
-  if (o.time_input && env.horizon <= 0) throw Error("learner.time_input needs a task with a horizon; " + spec.full_name() + " has none");
-  const int task_obs_dim = static_cast<int>(task.reset(episode_seed(seed, kTrainSeedBase)).size());
-  const int obs_dim = task_obs_dim + env.extra_inputs();  // what the networks see
+  if (o.time_input && env.horizon <= 0)
+    throw Error("learner.time_input needs a task with a horizon; " + spec.full_name() + " has none");
+  return env;
+}
 
-  long demo_steps = 0, longest_demo = 0;
-  for (const auto& ep : req.demonstrations) {
-    demo_steps += static_cast<long>(ep.size());
-    longest_demo = std::max(longest_demo, static_cast<long>(ep.size()));
+std::unique_ptr<Agent> LearnerRun::make_agent(LearnerRun& r) {
+  r.act_dim_ = static_cast<int>(r.env_.low.size());
+  r.task_obs_dim_ = static_cast<int>(r.task_.reset(episode_seed(r.seed_, kTrainSeedBase)).size());
+  r.obs_dim_ = r.task_obs_dim_ + r.env_.extra_inputs();  // what the networks see
+  for (const auto& ep : r.req_.demonstrations) {
+    r.demo_steps_ += static_cast<long>(ep.size());
+    r.longest_demo_ = std::max(r.longest_demo_, static_cast<long>(ep.size()));
   }
-  const long learner_budget = std::max(0L, req.budget - req.used);
-  if (o.hold_unused_channels && method != Method::Sac) held_channels(env, req.demonstrations);
-  const int final_episodes = o.final_eval_episodes > 0 ? o.final_eval_episodes : o.eval_episodes;
+  r.learner_budget_ = std::max(0L, r.req_.budget - r.req_.used);
+  if (r.o_.hold_unused_channels && r.method_ != Method::Sac) held_channels(r.env_, r.req_.demonstrations);
+  r.final_episodes_ = r.o_.final_eval_episodes > 0 ? r.o_.final_eval_episodes : r.o_.eval_episodes;
+  r.ac_ = agent_config(r.o_, r.method_, r.obs_dim_, r.act_dim_, r.demo_steps_ > 0, r.seed_);
+  r.ac_.horizon = r.env_.horizon;
+  return std::make_unique<Agent>(r.ac_);
+}
 
-  AgentConfig ac = agent_config(o, method, obs_dim, act_dim, demo_steps > 0, seed);
-  ac.horizon = env.horizon;
-  Agent agent(ac);
-  ReplayBuffer replay(obs_dim, act_dim, std::max(1L, std::min(o.buffer_size, demo_steps + learner_budget)));
-  ReplayBuffer planned(obs_dim, act_dim, std::max(1L, demo_steps));
-  // With dagger, D_p plus the planner's labels of the learner's states: what π^E keeps learning.
-  const bool dagger = o.dagger && method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
-  if (dagger) env.oracle = req.oracle.get();
-  ReplayBuffer labelled(obs_dim, act_dim, dagger ? demo_steps + learner_budget : 1);
-  const bool noisy = (o.noisy_demos > 0 || o.noisy_demo_budget > 0 || o.noisy_demo_share > 0) &&
-                     method != Method::Sac && req.oracle != nullptr && demo_steps > 0;
-  ReplayBuffer noisy_labels(obs_dim, act_dim, noisy ? std::max(1L, learner_budget) : 1);
-
+LearnerRun::LearnerRun(const LearnerOptions& o, const LearnRequest& req)
+    : o_(o),
+      req_(req),
+      method_(parse_method(o.method)),
+      seed_(o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : req.seed),
+      task_(*req.task),
+      env_(make_env(o, *req.task)),
+      agent_ptr_(make_agent(*this)),
+      agent_(*agent_ptr_),
+      replay_(obs_dim_, act_dim_, std::max(1L, std::min(o.buffer_size, demo_steps_ + learner_budget_))),
+      planned_(obs_dim_, act_dim_, std::max(1L, demo_steps_)),
+      dagger_(o.dagger && method_ != Method::Sac && req.oracle != nullptr && demo_steps_ > 0),
+      labelled_(obs_dim_, act_dim_, dagger_ ? demo_steps_ + learner_budget_ : 1),
+      noisy_((o.noisy_demos > 0 || o.noisy_demo_budget > 0 || o.noisy_demo_share > 0) && method_ != Method::Sac &&
+             req.oracle != nullptr && demo_steps_ > 0),
+      noisy_labels_(obs_dim_, act_dim_, noisy_ ? std::max(1L, learner_budget_) : 1) {
+  if (dagger_) env_.oracle = req.oracle.get();
   std::ostringstream fps;
-  fps << fingerprint(o) << "task=" << spec.full_name() << " run_seed=" << req.seed << " budget=" << req.budget
-      << " used=" << req.used << " demo_steps=" << demo_steps << " obs_dim=" << obs_dim;
-  const std::string fp = fps.str();
-  const bool checkpoints = !req.checkpoint_dir.empty();
-  const fs::path ckpt = req.checkpoint_dir / kCheckpointFile;
+  fps << fingerprint(o) << "task=" << task_.spec().full_name() << " run_seed=" << req.seed << " budget=" << req.budget
+      << " used=" << req.used << " demo_steps=" << demo_steps_ << " obs_dim=" << obs_dim_;
+  fp_ = fps.str();
+  checkpoints_ = !req.checkpoint_dir.empty();
+  ckpt_ = req.checkpoint_dir / kCheckpointFile;
+  select_ = o.select_episodes > 0 && method_ != Method::Sac && demo_steps_ > 0;
+  st_.target_entropy = ac_.target_entropy;
+}
 
-  const bool gated = o.kl_schedule == "gated";
-  auto reg_weight = [&](long step) {
-    if (o.kl_schedule != "linear-decay") return o.kl_weight;
-    const double horizon = static_cast<double>(o.kl_decay_steps > 0 ? o.kl_decay_steps : std::max(1L, learner_budget));
-    return o.kl_weight * std::max(0.0, 1.0 - static_cast<double>(step) / horizon);
-  };
+double LearnerRun::reg_weight(long step) const {
+  if (o_.kl_schedule != "linear-decay") return o_.kl_weight;
+  const double horizon =
+      static_cast<double>(o_.kl_decay_steps > 0 ? o_.kl_decay_steps : std::max(1L, learner_budget_));
+  return o_.kl_weight * std::max(0.0, 1.0 - static_cast<double>(step) / horizon);
+}
 
-  LoopState st;
-  st.target_entropy = ac.target_entropy;
-  bool resumed = false;
-  if (req.resume && checkpoints && fs::exists(ckpt)) {
-    load_checkpoint(ckpt, fp, agent, replay, planned, labelled, st);
-    agent.set_target_entropy(st.target_entropy);
-    resumed = true;
-    restore_episode(env, seed, st);
+std::string LearnerRun::status() const {
+  char b[200];
+  const LearningCurvePoint& p = st_.curve.back();
+  std::snprintf(b, sizeof b, "%s%s | eval@%ld success %.0f%% return %.1f | alpha %.3g | Q %.1f", o_.method.c_str(),
+                resumed_ ? " (resumed)" : "", p.env_steps, 100 * p.success_rate, p.mean_return, st_.last.alpha,
+                st_.last.q);
+  return b;
+}
+
+bool LearnerRun::resume() {
+  if (!(req_.resume && checkpoints_ && fs::exists(ckpt_))) return false;
+  load_checkpoint(ckpt_, fp_, agent_, replay_, planned_, labelled_, st_);
+  agent_.set_target_entropy(st_.target_entropy);
+  resumed_ = true;
+  restore_episode(env_, seed_, st_);
+  return true;
+}
+
+void LearnerRun::planner_demonstrations() {
+  for (const auto& ep : req_.demonstrations) {
+    Eigen::VectorXd prev;
+    long elapsed = 0;
+    for (const auto& t : ep) {
+      if (t.obs.size() != task_obs_dim_ || t.next_obs.size() != task_obs_dim_ || t.action.size() != act_dim_)
+        throw Error("a demonstration transition has other sizes than the task's observation and action");
+      const Eigen::VectorXd a = env_.to_unit(t.action);
+      const Eigen::VectorXd in = env_.input(t.obs, prev, elapsed), next_in = env_.input(t.next_obs, a, elapsed + 1);
+      ++elapsed;
+      const bool nb = !bootstraps(t, o_.success_is_terminal);
+      planned_.add(in, a, t.reward, next_in, nb);
+      replay_.add(in, a, t.reward, next_in, nb);
+      if (dagger_) labelled_.add(in, a, t.reward, next_in, nb);
+      prev = a;
+    }
+  }
+}
+
+void LearnerRun::noisy_demonstrations() {
+  if (!noisy_) return;
+  NoisyDemoOptions no;
+  no.episodes = o_.noisy_demos;
+  no.step_cap = tighter_cap(o_.noisy_demo_budget,
+                            o_.noisy_demo_share > 0 ? std::lround(o_.noisy_demo_share * learner_budget_) : 0);
+  no.max_steps = learner_budget_;
+  no.cut_length = o_.noisy_demo_cut > 0 ? std::max(1L, std::lround(o_.noisy_demo_cut * longest_demo_)) : 0;
+  no.noise = o_.demo_noise;
+  no.adapt = o_.demo_noise_adapt;
+  no.target = o_.demo_noise_target;
+  no.max_lag = o_.demo_lag;
+  no.spread = o_.demo_spread;
+  no.clean_share = o_.clean_demo_share;
+  no.success_is_terminal = o_.success_is_terminal;
+  std::vector<Eigen::VectorXd> starts;
+  for (const auto& ep : req_.demonstrations)
+    if (!ep.empty()) starts.push_back(ep.front().obs);  // the task's observations: spread_start compares resets
+  const NoisyDemoResult nr =
+      lwm::sac::noisy_demonstrations(env_, *req_.oracle, agent_.gen, seed_, no, starts, replay_, noisy_labels_);
+  st_.step = st_.noisy_demo_steps = nr.steps;
+  st_.noisy_labels = noisy_labels_.size();
+  st_.noisy_episodes = nr.episodes;
+  st_.noisy_failed = nr.failed;
+  st_.clean_demos = nr.clean;
+  st_.noisy_final_std = nr.final_noise;
+}
+
+void LearnerRun::fit_expert() {
+  if (planned_.size() > 0 && demo_steps_ > 0) {
+    const Batch demos = noisy_labels_.size() > 0 ? concat(planned_.all(), noisy_labels_.all()) : planned_.all();
+    if (o_.normalise_obs) agent_.set_obs_normaliser(demos.obs, o_.obs_std_floor);
+    if (method_ != Method::Sac) {
+      st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
+      if (o_.actor_from_expert) agent_.actor_from_expert();
+      if (o_.target_entropy == "expert" || o_.target_entropy == "expert-batch") {
+        // π is held near π^E by the KL; an entropy target the expert cannot meet would make
+        // α grow without bound and drown the reward in the soft values (docs/notes/learning-log-1.md).
+        st_.target_entropy = agent_.expert_entropy(demos.obs, 4);
+        agent_.set_target_entropy(st_.target_entropy);
+      }
+    }
+    // With the actor frozen, so that the first actor updates do not follow a random critic
+    // away from the BC initialisation.
+    for (long k = 0; k < o_.critic_warmup_steps; ++k) {
+      st_.warmup_loss = agent_.critic_step(mixed_sample(planned_, planned_, o_.batch, o_.demo_ratio, agent_.gen));
+      ++st_.warmup_updates;
+    }
+  }
+  st_.curve.push_back(evaluate(agent_, env_, seed_, learner_budget_ == 0 ? final_episodes_ : o_.eval_episodes,
+                               req_.used + st_.step));
+}
+
+void LearnerRun::begin_training_episode() {
+  st_.obs = task_.reset(episode_seed(seed_, kTrainSeedBase + static_cast<int>(st_.episode)));
+  st_.in_episode = true;
+  st_.ep_success = false;
+  st_.ep_return = 0;
+  st_.ep_length = 0;
+  st_.actions.clear();
+  if (dagger_ && env_.oracle->begin_episode()) ++st_.oracle_plans;
+}
+
+void LearnerRun::training_step() {
+  const Eigen::VectorXd in =
+      env_.input(st_.obs, st_.actions.empty() ? Eigen::VectorXd() : st_.actions.back(), st_.ep_length);
+  Eigen::VectorXd a;
+  if (st_.step < o_.learning_starts) {
+    const torch::Tensor u = torch::rand({act_dim_}, agent_.gen, torch::kFloat64) * 2.0 - 1.0;
+    a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim_);
   } else {
-    // Phase 1, the planner's demonstrations: D_p and D start with its transitions (actions
-    // clipped as the task clips them); BC's labels are their actions.
-    for (const auto& ep : req.demonstrations) {
-      Eigen::VectorXd prev;
-      long elapsed = 0;
-      for (const auto& t : ep) {
-        if (t.obs.size() != task_obs_dim || t.next_obs.size() != task_obs_dim || t.action.size() != act_dim)
-          throw Error("a demonstration transition has other sizes than the task's observation and action");
-        const Eigen::VectorXd a = env.to_unit(t.action);
-        const Eigen::VectorXd in = env.input(t.obs, prev, elapsed), next_in = env.input(t.next_obs, a, elapsed + 1);
-        ++elapsed;
-        const bool nb = !bootstraps(t, o.success_is_terminal);
-        planned.add(in, a, t.reward, next_in, nb);
-        replay.add(in, a, t.reward, next_in, nb);
-        if (dagger) labelled.add(in, a, t.reward, next_in, nb);
-        prev = a;
-      }
-    }
-    // Phase 2, noisy demonstrations: more labels for BC, near the plan.
-    if (noisy) {
-      NoisyDemoOptions no;
-      no.episodes = o.noisy_demos;
-      no.step_cap = tighter_cap(o.noisy_demo_budget,
-                                o.noisy_demo_share > 0 ? std::lround(o.noisy_demo_share * learner_budget) : 0);
-      no.max_steps = learner_budget;
-      no.cut_length = o.noisy_demo_cut > 0 ? std::max(1L, std::lround(o.noisy_demo_cut * longest_demo)) : 0;
-      no.noise = o.demo_noise;
-      no.adapt = o.demo_noise_adapt;
-      no.target = o.demo_noise_target;
-      no.max_lag = o.demo_lag;
-      no.spread = o.demo_spread;
-      no.clean_share = o.clean_demo_share;
-      no.success_is_terminal = o.success_is_terminal;
-      std::vector<Eigen::VectorXd> starts;
-      for (const auto& ep : req.demonstrations)
-        if (!ep.empty()) starts.push_back(ep.front().obs);  // the task's observations: spread_start compares resets
-      const NoisyDemoResult nr = noisy_demonstrations(env, *req.oracle, agent.gen, seed, no, starts, replay, noisy_labels);
-      st.step = st.noisy_demo_steps = nr.steps;
-      st.noisy_labels = noisy_labels.size();
-      st.noisy_episodes = nr.episodes;
-      st.noisy_failed = nr.failed;
-      st.clean_demos = nr.clean;
-      st.noisy_final_std = nr.final_noise;
-    }
-    // Phase 3, the expert: BC by maximum likelihood, then the critic's warm-up on D_p.
-    if (planned.size() > 0 && demo_steps > 0) {
-      const Batch demos = noisy_labels.size() > 0 ? concat(planned.all(), noisy_labels.all()) : planned.all();
-      if (o.normalise_obs) agent.set_obs_normaliser(demos.obs, o.obs_std_floor);
-      if (method != Method::Sac) {
-        st.bc_nll = agent.train_expert(demos, o.bc_epochs, o.batch, o.bc_action_clip, o.bc_weight_decay);
-        if (o.actor_from_expert) agent.actor_from_expert();
-        if (o.target_entropy == "expert" || o.target_entropy == "expert-batch") {
-          // π is held near π^E by the KL; an entropy target the expert cannot meet would make
-          // α grow without bound and drown the reward in the soft values (docs/notes/learning-log-1.md).
-          st.target_entropy = agent.expert_entropy(demos.obs, 4);
-          agent.set_target_entropy(st.target_entropy);
-        }
-      }
-      // With the actor frozen, so that the first actor updates do not follow a random critic
-      // away from the BC initialisation.
-      for (long k = 0; k < o.critic_warmup_steps; ++k) {
-        st.warmup_loss = agent.critic_step(mixed_sample(planned, planned, o.batch, o.demo_ratio, agent.gen));
-        ++st.warmup_updates;
-      }
-    }
-    st.curve.push_back(evaluate(agent, env, seed, learner_budget == 0 ? final_episodes : o.eval_episodes,
-                                req.used + st.step));
+    a = env_.hold(agent_.act(in, false));
   }
-
-  const bool select = o.select_episodes > 0 && method != Method::Sac && demo_steps > 0;
-  if (st.selected == 1) agent.act_as_expert(true);  // resumed after the choice
-  const long every = o.progress_every > 0 ? o.progress_every : std::max(1L, learner_budget / 200);
-  auto status = [&]() {
-    char b[200];
-    const LearningCurvePoint& p = st.curve.back();
-    std::snprintf(b, sizeof b, "%s%s | eval@%ld success %.0f%% return %.1f | alpha %.3g | Q %.1f", o.method.c_str(),
-                  resumed ? " (resumed)" : "", p.env_steps, 100 * p.success_rate, p.mean_return, st.last.alpha,
-                  st.last.q);
-    return std::string(b);
-  };
-  if (req.progress) req.progress(req.used + st.step, req.budget, status());
-
-  // Phase 4, interaction: SAC (with the method's regulariser) on the rest of the budget.
-  while (st.step < learner_budget) {
-    if (!st.in_episode) {
-      st.obs = task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
-      st.in_episode = true;
-      st.ep_success = false;
-      st.ep_return = 0;
-      st.ep_length = 0;
-      st.actions.clear();
-      if (dagger && env.oracle->begin_episode()) ++st.oracle_plans;
-    }
-    const Eigen::VectorXd in =
-        env.input(st.obs, st.actions.empty() ? Eigen::VectorXd() : st.actions.back(), st.ep_length);
-    Eigen::VectorXd a;
-    if (st.step < o.learning_starts) {
-      const torch::Tensor u = torch::rand({act_dim}, agent.gen, torch::kFloat64) * 2.0 - 1.0;
-      a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim);
-    } else {
-      a = env.hold(agent.act(in, false));
-    }
-    if (dagger) {
-      // The planner's action here is the label; only the state and the label are used.
-      if (const std::optional<Action> label = env.oracle->action())
-        labelled.add(in, env.to_unit(*label), 0.0, in, true);
-    }
-    const StepResult r = task.step(env.to_box(a));
-    if (dagger) env.oracle->stepped();
-    ++st.ep_length;
-    replay.add(in, a, r.reward, env.input(r.obs, a, st.ep_length),
-               !bootstraps(env.recorded(r, st.ep_length), o.success_is_terminal));
-    st.actions.push_back(a);
-    st.obs = r.obs;
-    st.ep_return += r.reward;
-    st.ep_success = st.ep_success || r.success;
-    if (env.ends(r, st.ep_length)) {
-      st.in_episode = false;
-      ++st.episode;
-      ++st.episodes_done;
-      st.train_successes += st.ep_success ? 1 : 0;
-    }
-    ++st.step;
-
-    if (st.step > o.learning_starts) {
-      st.credit += o.utd;
-      while (st.credit >= 1.0) {
-        const Batch b = mixed_sample(replay, planned, o.batch, o.demo_ratio, agent.gen);
-        Batch demos;
-        if (method == Method::Bc && planned.size() > 0 && demo_steps > 0) demos = planned.sample(o.batch, agent.gen);
-        st.last = agent.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st.step), gated);
-        if (dagger) st.expert_nll = agent.expert_step(labelled.sample(o.batch, agent.gen), o.bc_action_clip);
-        ++st.updates;
-        st.credit -= 1.0;
-      }
-    }
-
-    const long total = req.used + st.step;
-    if (st.step == learner_budget && select) {
-      // The final policy is the trained one or the expert, whichever succeeds more often from
-      // validation starts that no evaluation uses (a tie keeps the trained policy).
-      st.select_policy = evaluate(agent, env, seed, o.select_episodes, total, kSelectSeedBase).success_rate;
-      agent.act_as_expert(true);
-      st.select_expert = evaluate(agent, env, seed, o.select_episodes, total, kSelectSeedBase).success_rate;
-      st.selected = st.select_expert > st.select_policy ? 1 : 0;
-      agent.act_as_expert(st.selected == 1);
-    }
-    if (st.step == learner_budget || (o.eval_every > 0 && total % o.eval_every == 0)) {
-      st.curve.push_back(evaluate(agent, env, seed, st.step == learner_budget ? final_episodes : o.eval_episodes, total));
-      restore_episode(env, seed, st);
-    }
-    if (checkpoints && (st.step == learner_budget || (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0)))
-      save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
-    if (req.progress && (st.step % every == 0 || st.step == learner_budget)) req.progress(total, req.budget, status());
+  if (dagger_) {
+    // The planner's action here is the label; only the state and the label are used.
+    if (const std::optional<Action> label = env_.oracle->action())
+      labelled_.add(in, env_.to_unit(*label), 0.0, in, true);
   }
+  const StepResult r = task_.step(env_.to_box(a));
+  if (dagger_) env_.oracle->stepped();
+  ++st_.ep_length;
+  replay_.add(in, a, r.reward, env_.input(r.obs, a, st_.ep_length),
+              !bootstraps(env_.recorded(r, st_.ep_length), o_.success_is_terminal));
+  st_.actions.push_back(a);
+  st_.obs = r.obs;
+  st_.ep_return += r.reward;
+  st_.ep_success = st_.ep_success || r.success;
+  if (env_.ends(r, st_.ep_length)) {
+    st_.in_episode = false;
+    ++st_.episode;
+    ++st_.episodes_done;
+    st_.train_successes += st_.ep_success ? 1 : 0;
+  }
+  ++st_.step;
+}
 
-  // Phase 5, the results: the exported policy, traces and statistics.
-  if (checkpoints) {
-    if (learner_budget == 0) save_checkpoint(ckpt, fp, agent, replay, planned, labelled, st, act_dim);
-    res.policy_file = req.checkpoint_dir / kPolicyFile;
-    if (agent.acts_as_expert())  // the expert alone is the policy
-      export_actor(*agent.expert, ac, env.low, env.high, res.policy_file, nullptr, env.held, env.held_value);
+void LearnerRun::updates() {
+  if (st_.step <= o_.learning_starts) return;
+  const bool gated = o_.kl_schedule == "gated";
+  st_.credit += o_.utd;
+  while (st_.credit >= 1.0) {
+    const Batch b = mixed_sample(replay_, planned_, o_.batch, o_.demo_ratio, agent_.gen);
+    Batch demos;
+    if (method_ == Method::Bc && planned_.size() > 0 && demo_steps_ > 0) demos = planned_.sample(o_.batch, agent_.gen);
+    st_.last = agent_.update(b, demos.size() > 0 ? &demos : nullptr, reg_weight(st_.step), gated);
+    if (dagger_) st_.expert_nll = agent_.expert_step(labelled_.sample(o_.batch, agent_.gen), o_.bc_action_clip);
+    ++st_.updates;
+    st_.credit -= 1.0;
+  }
+}
+
+void LearnerRun::choose_final_policy(long total) {
+  // The final policy is the trained one or the expert, whichever succeeds more often from
+  // validation starts that no evaluation uses (a tie keeps the trained policy).
+  st_.select_policy = evaluate(agent_, env_, seed_, o_.select_episodes, total, kSelectSeedBase).success_rate;
+  agent_.act_as_expert(true);
+  st_.select_expert = evaluate(agent_, env_, seed_, o_.select_episodes, total, kSelectSeedBase).success_rate;
+  st_.selected = st_.select_expert > st_.select_policy ? 1 : 0;
+  agent_.act_as_expert(st_.selected == 1);
+}
+
+void LearnerRun::interact() {
+  if (st_.selected == 1) agent_.act_as_expert(true);  // resumed after the choice
+  const long every = o_.progress_every > 0 ? o_.progress_every : std::max(1L, learner_budget_ / 200);
+  if (req_.progress) req_.progress(req_.used + st_.step, req_.budget, status());
+  while (st_.step < learner_budget_) {
+    if (!st_.in_episode) begin_training_episode();
+    training_step();
+    updates();
+    const long total = req_.used + st_.step;
+    const bool last = st_.step == learner_budget_;
+    if (last && select_) choose_final_policy(total);
+    if (last || (o_.eval_every > 0 && total % o_.eval_every == 0)) {
+      st_.curve.push_back(evaluate(agent_, env_, seed_, last ? final_episodes_ : o_.eval_episodes, total));
+      restore_episode(env_, seed_, st_);
+    }
+    if (checkpoints_ && (last || (o_.checkpoint_every > 0 && st_.step % o_.checkpoint_every == 0))) save();
+    if (req_.progress && (st_.step % every == 0 || last)) req_.progress(total, req_.budget, status());
+  }
+}
+
+LearnResult LearnerRun::results() {
+  LearnResult res;
+  if (checkpoints_) {
+    if (learner_budget_ == 0) save();
+    res.policy_file = req_.checkpoint_dir / kPolicyFile;
+    if (agent_.acts_as_expert())  // the expert alone is the policy
+      export_actor(*agent_.expert, ac_, env_.low, env_.high, res.policy_file, nullptr, env_.held, env_.held_value);
     else
-      export_actor(*agent.actor, ac, env.low, env.high, res.policy_file, ac.ibrl ? &agent : nullptr, env.held,
-                   env.held_value);
+      export_actor(*agent_.actor, ac_, env_.low, env_.high, res.policy_file, ac_.ibrl ? &agent_ : nullptr, env_.held,
+                   env_.held_value);
   }
-  res.traces = trace_policy(agent, env, req.oracle.get(), seed, o.trace_episodes);
+  res.traces = trace_policy(agent_, env_, req_.oracle.get(), seed_, o_.trace_episodes);
   res.ok = true;
-  res.curve = st.curve;
-  res.env_steps = req.used + st.step;
-  res.updates = st.updates;
+  res.curve = st_.curve;
+  res.env_steps = req_.used + st_.step;
+  res.updates = st_.updates;
+  const LoopState& st = st_;
   res.stats = {{"critic_loss", st.last.critic_loss},
                {"actor_loss", st.last.actor_loss},
-               {"alpha", agent.alpha()},
+               {"alpha", agent_.alpha()},
                {"entropy", st.last.entropy},
                {"q", st.last.q},
-               {method == Method::Bc ? "bc_loss" : "kl", st.last.reg},
+               {method_ == Method::Bc ? "bc_loss" : "kl", st.last.reg},
                {"reg_active", st.last.reg_active},
-               {"reg_weight", method == Method::Sac ? 0.0 : reg_weight(st.step)},
+               {"reg_weight", method_ == Method::Sac ? 0.0 : reg_weight(st.step)},
                {"bc_nll", st.bc_nll},
                {"target_entropy", st.target_entropy},
                {"warmup_updates", static_cast<double>(st.warmup_updates)},
                {"warmup_critic_loss", st.warmup_loss},
-               {"demo_transitions", static_cast<double>(demo_steps)},
+               {"demo_transitions", static_cast<double>(demo_steps_)},
                {"train_episodes", static_cast<double>(st.episodes_done)},
                {"train_success_rate",
                 st.episodes_done > 0 ? static_cast<double>(st.train_successes) / st.episodes_done : 0.0},
                {"replay_mismatches", static_cast<double>(st.replay_mismatches)},
-               {"held_channels", static_cast<double>(env.held.size())}};
-  if (dagger) {
-    res.stats["labelled_states"] = static_cast<double>(labelled.size() - demo_steps);
+               {"held_channels", static_cast<double>(env_.held.size())}};
+  if (dagger_) {
+    res.stats["labelled_states"] = static_cast<double>(labelled_.size() - demo_steps_);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);
     res.stats["expert_nll"] = st.expert_nll;
   }
-  if (noisy) {
+  if (noisy_) {
     res.stats["noisy_demo_steps"] = static_cast<double>(st.noisy_demo_steps);
     res.stats["noisy_labels"] = static_cast<double>(st.noisy_labels);
     res.stats["noisy_episodes"] = static_cast<double>(st.noisy_episodes);
@@ -343,16 +418,36 @@ LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
     res.stats["clean_demos"] = static_cast<double>(st.clean_demos);
     res.stats["noisy_final_std"] = st.noisy_final_std;
   }
-  if (select) {
+  if (select_) {
     res.stats["selected_expert"] = st.selected == 1 ? 1.0 : 0.0;
     res.stats["select_policy_success"] = st.select_policy;
     res.stats["select_expert_success"] = st.select_expert;
   }
-  if (method == Method::Sac) {
+  if (method_ == Method::Sac) {
     res.stats.erase("kl");
     res.stats.erase("reg_active");
   }
   return res;
+}
+
+}  // namespace
+
+LearnResult learn(const LearnerOptions& o, const LearnRequest& req) {
+  if (req.task == nullptr) {
+    LearnResult res;
+    res.error = "no task to learn on";
+    return res;
+  }
+  set_threads(o.threads);
+  keep_freed_memory();
+  LearnerRun run(o, req);
+  if (!run.resume()) {
+    run.planner_demonstrations();
+    run.noisy_demonstrations();
+    run.fit_expert();
+  }
+  run.interact();
+  return run.results();
 }
 
 }  // namespace lwm::sac
