@@ -178,3 +178,46 @@ TEST(Learner, TheFinalPolicyIsTheBetterOfTheTrainedOneAndTheExpertOnValidationSt
   EXPECT_GT(chosen.curve.back().success_rate, plain.curve.back().success_rate)
       << "the final evaluation is the chosen policy's";
 }
+
+/// The point task with declared observation bounds: the point in [-1, 1]², the goal in a narrow
+/// box of width 0.1 (as a finger's opening is narrow next to a workspace).
+class BoundedPoint final : public lwm::test::PointTask {
+ public:
+  BoundedPoint() : spec_(PointTask::spec()) {
+    spec_.obs_low = (Eigen::VectorXd(4) << -1, -1, -0.05, -0.05).finished();
+    spec_.obs_high = (Eigen::VectorXd(4) << 1, 1, 0.05, 0.05).finished();
+  }
+  const lwm::TaskSpec& spec() const override { return spec_; }
+
+ private:
+  lwm::TaskSpec spec_;
+};
+
+TEST(Learner, ObservationFloorsFollowEachInputsDeclaredRange) {
+  BoundedPoint task;
+  Env env{task, task.spec().action_low, task.spec().action_high, 30, true};
+  ASSERT_EQ(task.reset(0).size(), 4);
+  EXPECT_EQ(env.std_floors(4, 0.0, 0.2), Eigen::VectorXd::Constant(4, 0.2)) << "share 0: the one floor";
+  const Eigen::VectorXd f = env.std_floors(4, 0.05, 0.2);
+  EXPECT_NEAR(f[0], 0.1, 1e-15);  // 5 % of a range of 2
+  EXPECT_NEAR(f[2], 0.005, 1e-15) << "a narrow range gets a small floor, so its changes stay visible";
+  env.prev_action_input = env.time_input = true;
+  const Eigen::VectorXd g = env.std_floors(4, 0.05, 0.2);
+  ASSERT_EQ(g.size(), 4 + 2 + 1);
+  EXPECT_NEAR(g[4], 0.1, 1e-15) << "a previous action spans [-1, 1]";
+  EXPECT_NEAR(g[6], 0.05, 1e-15) << "the time spans [0, 1]";
+  lwm::test::PointTask undeclared;
+  Env bare{undeclared, undeclared.spec().action_low, undeclared.spec().action_high, 30, true};
+  EXPECT_EQ(bare.std_floors(4, 0.05, 0.2), Eigen::VectorXd::Constant(4, 0.2)) << "no bounds: the one floor";
+
+  // Applied: a column that never varies in the data is scaled by 1 / its floor.
+  AgentConfig ac;
+  ac.obs_dim = 2;
+  ac.act_dim = 1;
+  ac.hidden = 8;
+  Agent agent(ac);
+  const torch::Tensor obs = torch::tensor({{0.0, 0.01}, {1.0, 0.01}, {2.0, 0.01}, {3.0, 0.01}}, torch::kFloat64);
+  agent.set_obs_normaliser(obs, torch::tensor({0.2, 0.005}, torch::kFloat64));
+  EXPECT_NEAR(agent.actor->obs_scale[0].item<double>(), 1.0 / std::sqrt(1.25), 1e-6) << "its std, above the floor (float32)";
+  EXPECT_NEAR(agent.actor->obs_scale[1].item<double>(), 200.0, 1e-4);
+}

@@ -298,7 +298,7 @@ TEST(Learner, OptionsAreChecked) {
       {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
       {"entropy", "squashed"}, {"backup_entropy", "true"},
       {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_noise_target", "0.5"}, {"clean_demo_share", "0"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"time_input", "false"}, {"hold_unused_channels", "false"}, {"select_episodes", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"},
+      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_noise_target", "0.5"}, {"clean_demo_share", "0"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"time_input", "false"}, {"hold_unused_channels", "false"}, {"select_episodes", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"}, {"obs_floor_share", "0"},
       {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
       {"buffer_size", "1000000"}};
   try {

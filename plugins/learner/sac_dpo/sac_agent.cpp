@@ -100,10 +100,10 @@ double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
   return sum / samples;
 }
 
-void Agent::set_obs_normaliser(const torch::Tensor& obs, double std_floor) {
+void Agent::set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& std_floor) {
   torch::NoGradGuard no_grad;
   const torch::Tensor mean = obs.mean(0);
-  const torch::Tensor scale = 1.0 / obs.std(0, /*unbiased=*/false).clamp_min(std_floor);
+  const torch::Tensor scale = 1.0 / torch::max(obs.std(0, /*unbiased=*/false), std_floor.to(obs.dtype()));
   for (auto* m : {&actor->obs_mean, &expert->obs_mean, &critic->obs_mean, &critic_target->obs_mean}) m->copy_(mean);
   for (auto* s : {&actor->obs_scale, &expert->obs_scale, &critic->obs_scale, &critic_target->obs_scale}) s->copy_(scale);
 }

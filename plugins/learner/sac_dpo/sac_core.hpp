@@ -228,8 +228,8 @@ class Agent {
   /// through the actor's own bounds.
   void actor_from_expert();
   /// Every network (actor, expert, critics) standardises its observations by the mean and
-  /// standard deviation (at least `std_floor`) of the rows of `obs`, from then on.
-  void set_obs_normaliser(const torch::Tensor& obs, double std_floor);
+  /// standard deviation (at least `std_floor`, one per column) of the rows of `obs`, from then on.
+  void set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& std_floor);
 
   /// One critic step on `batch` (TD targets from the target critic and the current actor).
   double critic_step(const Batch& batch);

@@ -3,6 +3,8 @@
 // the episode-seed ranges of the learner's own episodes.
 #include <lwm/stage.hpp>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace lwm::sac {
@@ -48,6 +50,24 @@ struct Env {
       x.segment(obs.size(), low.size()) = prev.size() == low.size() ? prev : Eigen::VectorXd::Zero(low.size());
     if (time_input) x[x.size() - 1] = static_cast<double>(elapsed) / static_cast<double>(horizon);
     return x;
+  }
+
+  /// The std floors of normalise_obs, one per input: with `share` > 0, that share of each input's
+  /// declared range (the task's obs_high - obs_low; 2 for a previous-action input, 1 for the time
+  /// input), and `floor` where a range is not positive and finite or the task declares no bounds
+  /// for its `obs_dim` observations; with `share` 0, `floor` for every input.
+  Eigen::VectorXd std_floors(int obs_dim, double share, double floor) const {
+    const TaskSpec& spec = task.spec();
+    const bool declared = spec.obs_low.size() == obs_dim && spec.obs_high.size() == obs_dim;
+    Eigen::VectorXd range(obs_dim + extra_inputs());
+    range.head(obs_dim) = declared ? Eigen::VectorXd(spec.obs_high - spec.obs_low)
+                                   : Eigen::VectorXd::Constant(obs_dim, std::numeric_limits<double>::quiet_NaN());
+    if (prev_action_input) range.segment(obs_dim, low.size()).setConstant(2.0);
+    if (time_input) range[range.size() - 1] = 1.0;
+    Eigen::VectorXd out(range.size());
+    for (Eigen::Index k = 0; k < range.size(); ++k)
+      out[k] = share > 0 && std::isfinite(range[k]) && range[k] > 0 ? share * range[k] : floor;
+    return out;
   }
 
   Eigen::VectorXd to_box(const Eigen::VectorXd& a) const {

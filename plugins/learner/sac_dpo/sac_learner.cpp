@@ -260,7 +260,8 @@ void LearnerRun::noisy_demonstrations() {
 void LearnerRun::fit_expert() {
   if (planned_.size() > 0 && demo_steps_ > 0) {
     const Batch demos = noisy_labels_.size() > 0 ? concat(planned_.all(), noisy_labels_.all()) : planned_.all();
-    if (o_.normalise_obs) agent_.set_obs_normaliser(demos.obs, o_.obs_std_floor);
+    if (o_.normalise_obs)
+      agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
       st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
       if (o_.actor_from_expert) agent_.actor_from_expert();

@@ -65,6 +65,7 @@
   X(trace_episodes, int, "int", "1", 0, 1e6, false, "after training: the policy's end-effector paths from this many evaluation starts, next to the planner's from the same starts (the x-z figures)") SEP() \
   X(normalise_obs, bool, "bool", "false", 0, 0, true, "with demonstrations: every network standardises observations by the mean and std of D_p") SEP() \
   X(obs_std_floor, double, "double", "0.2", 1e-12, LWM_SAC_INF, true, "normalise_obs: the smallest std used; smaller floors amplify dimensions that barely vary in D_p") SEP() \
+  X(obs_floor_share, double, "double", "0", 0, 1, true, "normalise_obs: when > 0, each input's std floor is this share of its declared range (the task's observation bounds) instead of obs_std_floor, so that a quantity with a small range (a finger's opening) is not shrunk as one with a wide range is") SEP() \
   X(bc_action_clip, double, "double", "0.995", 1e-9, 0.999999999, true, "demonstration actions are clipped to +-this before atanh (BC targets)") SEP() \
   X(buffer_size, long, "int", "1000000", 1, LWM_SAC_INF, true, "replay buffer capacity (transitions)")
 // clang-format on
