@@ -1,6 +1,7 @@
 // detour_waypoints (planning.hpp): the rest of a plan, with every segment the gripper cannot
 // follow straight replaced by an OMPL path.
 #include <lwm/planning.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <sstream>
@@ -8,13 +9,6 @@
 namespace lwm {
 
 namespace {
-
-std::string fmt(const Vec3& v) {
-  std::ostringstream o;
-  o.precision(3);
-  o << std::fixed << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return o.str();
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -69,8 +63,8 @@ DetourResult detour_waypoints(const GripperScene& scene, const State& now, const
       for (const Vec3& dir : dirs) {
         const Vec3 p = cur + d * dir;
         if (!bounds.contains(p, 1e-9) || scene.collides(p)) continue;
-        note << "escaped from " << fmt(cur) << " (in collision with " << colliding_bodies(scene, cur)
-             << ") to " << fmt(p) << "; ";
+        note << "escaped from " << fmt_fixed(cur, 3) << " (in collision with " << colliding_bodies(scene, cur)
+             << ") to " << fmt_fixed(p, 3) << "; ";
         Waypoint e = r.waypoints.back();
         e.ee = p;
         r.waypoints.push_back(e);
@@ -79,7 +73,7 @@ DetourResult detour_waypoints(const GripperScene& scene, const State& now, const
         break;
       }
     if (!found)
-      return fail("the gripper is in collision with " + colliding_bodies(scene, cur) + " at " + fmt(cur) +
+      return fail("the gripper is in collision with " + colliding_bodies(scene, cur) + " at " + fmt_fixed(cur, 3) +
                   " and no free point lies within " + std::to_string(o.escape_distance) + " m");
   }
 
@@ -88,10 +82,10 @@ DetourResult detour_waypoints(const GripperScene& scene, const State& now, const
     if (scene.collides(w.ee)) {
       const std::string with = colliding_bodies(scene, w.ee);
       if (k == n - 1)
-        return fail("the last waypoint " + std::to_string(k) + " " + fmt(w.ee) +
+        return fail("the last waypoint " + std::to_string(k) + " " + fmt_fixed(w.ee, 3) +
                     " puts the gripper into " + with);
       ++r.dropped;
-      note << "dropped waypoint " << k << " " << fmt(w.ee) << " (the gripper would be in " << with << "); ";
+      note << "dropped waypoint " << k << " " << fmt_fixed(w.ee, 3) << " (the gripper would be in " << with << "); ";
       continue;
     }
     const PathHit hit = scene.sweep({cur, w.ee}, o.check_step);
@@ -102,8 +96,9 @@ DetourResult detour_waypoints(const GripperScene& scene, const State& now, const
       r.plan_s += p.plan_s + p.simplify_s;
       r.plans.push_back(p);
       if (!p.ok)
-        return fail("no detour from " + fmt(cur) + " to waypoint " + std::to_string(k) + " " + fmt(w.ee) +
-                    " around " + joined(hit.bodies) + ": " + std::string(to_string(p.status)) + ": " + p.error);
+        return fail("no detour from " + fmt_fixed(cur, 3) + " to waypoint " + std::to_string(k) + " " +
+                    fmt_fixed(w.ee, 3) + " around " + joined(hit.bodies) + ": " +
+                    std::string(to_string(p.status)) + ": " + p.error);
       ++r.detours;
       note << "detour around " << joined(hit.bodies) << " to waypoint " << k << " through "
            << (p.path.size() - 2) << " new point(s) (" << o.planner.planner << ", " << p.status << ", "

@@ -4,6 +4,7 @@
 
 #include <lwm/error.hpp>
 #include <lwm/planning.hpp>
+#include <lwm/text.hpp>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -44,7 +45,6 @@
 #include <functional>
 #include <map>
 #include <mutex>
-#include <sstream>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -111,13 +111,6 @@ Vec3 to_vec(const ob::State* s) {
   return {r->values[0], r->values[1], r->values[2]};
 }
 
-std::string fmt(const Vec3& v) {
-  std::ostringstream o;
-  o.precision(3);
-  o << std::fixed << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return o.str();
-}
-
 std::string bodies_at(const GripperScene& scene, const Vec3& p) {
   std::vector<std::string> names;
   for (const CollisionContact& c : scene.contacts(p, 8)) names.push_back(c.body_b);
@@ -154,7 +147,7 @@ PathPlanResult plan_path(const GripperScene& scene, const Vec3& start, const Vec
                          const PathPlannerOptions& o) {
   const PlannerFactory& make_planner = planner_factory(o.planner);
   if (!start.allFinite() || !goal.allFinite())
-    throw Error("plan_path: start " + fmt(start) + " or goal " + fmt(goal) + " is not finite");
+    throw Error("plan_path: start " + fmt_fixed(start, 3) + " or goal " + fmt_fixed(goal, 3) + " is not finite");
   if (!(o.time_limit > 0)) throw Error("plan_path: time_limit must be > 0");
   if (!(o.resolution > 0)) throw Error("plan_path: resolution must be > 0");
   PathPlanResult result;
@@ -231,15 +224,15 @@ PathPlanResult plan_path(const GripperScene& scene, const Vec3& start, const Vec
   if (!exact && !(approximate && o.allow_approximate)) {
     if (result.error.empty()) {
       if (status == ob::PlannerStatus::INVALID_START)
-        result.error = "the gripper collides at the start " + fmt(start) + " with " + bodies_at(scene, start);
+        result.error = "the gripper collides at the start " + fmt_fixed(start, 3) + " with " + bodies_at(scene, start);
       else if (status == ob::PlannerStatus::INVALID_GOAL)
-        result.error = "the gripper collides at the goal " + fmt(goal) + " with " + bodies_at(scene, goal);
+        result.error = "the gripper collides at the goal " + fmt_fixed(goal, 3) + " with " + bodies_at(scene, goal);
       else if (approximate)
         result.error = o.planner + " found only an approximate path, ending " +
-                       std::to_string(pdef->getSolutionDifference()) + " m from the goal " + fmt(goal);
+                       std::to_string(pdef->getSolutionDifference()) + " m from the goal " + fmt_fixed(goal, 3);
       else
-        result.error = o.planner + " found no path from " + fmt(start) + " to " + fmt(goal) + " within " +
-                       std::to_string(o.time_limit) + " s";
+        result.error = o.planner + " found no path from " + fmt_fixed(start, 3) + " to " + fmt_fixed(goal, 3) +
+                       " within " + std::to_string(o.time_limit) + " s";
     }
     if (approximate) result.goal_gap = pdef->getSolutionDifference();
     return result;

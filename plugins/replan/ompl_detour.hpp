@@ -5,9 +5,9 @@
 #include <lwm/error.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/stage.hpp>
+#include <lwm/text.hpp>
 
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,18 +36,6 @@
       {"allowed_contacts", "string", "", "comma-separated bodies the gripper may touch besides the task's"}
 
 namespace lwm::replan {
-
-inline std::vector<std::string> split_names(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
 
 class OmplDetour {
  public:

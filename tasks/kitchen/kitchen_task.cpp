@@ -1,10 +1,10 @@
 #include "kitchen_task.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace lwm::kitchen {
 
@@ -47,16 +47,6 @@ constexpr double kArmSpeedBound = 10.0, kFingerSpeedBound = 1.0, kObjectSpeedBou
 /// Uniform in [lo, hi] from 53 bits of the generator, identical on every platform.
 double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + static_cast<double>(rng() >> 11) * 0x1.0p-53 * (hi - lo);
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << (std::abs(v) < 1e-9 ? 0.0 : v);
-  return s.str();
-}
-
-std::string fmt(const Vec3& v) {
-  return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")";
 }
 
 }  // namespace

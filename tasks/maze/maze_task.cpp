@@ -1,11 +1,11 @@
 #include "maze_task.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <sstream>
 
 namespace lwm::maze {
 
@@ -37,12 +37,6 @@ class GridActionModel final : public ActionModel {
 
 // Where the blocker of a dynamic maze waits until it appears: below the grid, out of the plane.
 const Vec3 kParked(-1.0, -1.0, -1.0);
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << (std::abs(v) < 1e-12 ? 0.0 : v);
-  return s.str();
-}
 
 Body box_body(const std::string& name, const Vec3& centre, const Vec3& half) {
   Body b;

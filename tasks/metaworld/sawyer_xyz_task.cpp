@@ -1,11 +1,11 @@
 #include "sawyer_xyz_task.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace lwm::metaworld {
 
@@ -28,14 +28,6 @@ const Vec3 kHandObsLow(-0.525, 0.348, -0.0525), kHandObsHigh(0.525, 1.025, 0.7);
 const Vec3 kObjObsLow(-1.0, -0.5, -0.5), kObjObsHigh(1.0, 1.5, 1.5);
 // Where a dynamic variant's obstacle waits until it appears: under the table, clear of everything.
 const Vec3 kParkedObstacle(0.0, 0.3, -1.0);
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << (std::abs(v) < 1e-9 ? 0.0 : v);
-  return s.str();
-}
-
-std::string fmt(const Vec3& v) { return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")"; }
 
 }  // namespace
 

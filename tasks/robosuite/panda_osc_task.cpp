@@ -1,11 +1,11 @@
 #include "panda_osc_task.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <new>
-#include <sstream>
 
 namespace lwm::robosuite {
 
@@ -29,16 +29,6 @@ PhysicsOptions physics_options() {
 }
 
 }  // namespace
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << (std::abs(v) < 1e-9 ? 0.0 : v);
-  return s.str();
-}
-
-std::string fmt(const Vec3& v) {
-  return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")";
-}
 
 Eigen::VectorXd PandaOscTask::init_qpos() {
   Eigen::VectorXd q(7);

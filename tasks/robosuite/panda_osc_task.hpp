@@ -119,8 +119,4 @@ class PandaOscTask : public Task {
   int finger_joints_[2] = {-1, -1};
 };
 
-/// "(x, y, z)" with short numbers, for task texts.
-std::string fmt(double v);
-std::string fmt(const Vec3& v);
-
 }  // namespace lwm::robosuite

@@ -5,6 +5,8 @@
 #include "panda_osc_task.hpp"
 #include "tasks.hpp"
 
+#include <lwm/text.hpp>
+
 #include <algorithm>
 #include <cmath>
 

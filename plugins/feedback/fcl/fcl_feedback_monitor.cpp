@@ -7,37 +7,17 @@
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/stage.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 #include <set>
-#include <sstream>
 
 namespace {
 
+using lwm::fmt;
+using lwm::split_names;
 using lwm::Vec3;
-
-std::vector<std::string> split_names(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-std::string fmt(double v, int digits = 3) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << std::fixed << (std::abs(v) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v);
-  return o.str();
-}
-
-std::string fmt(const Vec3& v) { return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + ")"; }
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -47,8 +27,8 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 std::string extent(const lwm::Box& b) {
-  return "x [" + fmt(b.lo.x()) + ", " + fmt(b.hi.x()) + "], y [" + fmt(b.lo.y()) + ", " + fmt(b.hi.y()) +
-         "], z [" + fmt(b.lo.z()) + ", " + fmt(b.hi.z()) + "]";
+  return "x [" + fmt(b.lo.x(), 3) + ", " + fmt(b.hi.x(), 3) + "], y [" + fmt(b.lo.y(), 3) + ", " + fmt(b.hi.y(), 3) +
+         "], z [" + fmt(b.lo.z(), 3) + ", " + fmt(b.hi.z(), 3) + "]";
 }
 
 class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
@@ -171,10 +151,10 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     const lwm::Box reach = lwm::bounding_box(scene_->gripper(), Eigen::Isometry3d::Identity());
     const std::string part = hit.gripper_part.substr(0, hit.gripper_part.find('/'));
     f.text = "The planned path runs the gripper" + (part.empty() ? "" : " (" + part + ")") + " into " +
-             joined(hit.bodies) + " when ee reaches " + fmt(hit.tcp) + " on the way from " + fmt(from) +
-             " to waypoint " + std::to_string(wp) + " at " + fmt(to) + " (" + fmt(1000 * hit.depth, 0) +
-             " mm deep)" + obstacles + "; the gripper extends " + fmt(-reach.lo.z()) + " m below ee and " +
-             fmt(std::max(-reach.lo.x(), reach.hi.x())) + " m / " + fmt(std::max(-reach.lo.y(), reach.hi.y())) +
+             joined(hit.bodies) + " when ee reaches " + fmt(hit.tcp, 3) + " on the way from " + fmt(from, 3) +
+             " to waypoint " + std::to_string(wp) + " at " + fmt(to, 3) + " (" + fmt(1000 * hit.depth, 0) +
+             " mm deep)" + obstacles + "; the gripper extends " + fmt(-reach.lo.z(), 3) + " m below ee and " +
+             fmt(std::max(-reach.lo.x(), reach.hi.x()), 3) + " m / " + fmt(std::max(-reach.lo.y(), reach.hi.y()), 3) +
              " m from it in x / y, so route ee around " + (hit.bodies.size() > 1 ? "them" : "it") +
              " with that clearance.";
     return f;
@@ -224,8 +204,8 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
         f.numbers = {{"distance", d}, {"steps", stall_steps_}, {"substate", substate},
                      {"x", s.ee.x()}, {"y", s.ee.y()},          {"z", s.ee.z()}};
         f.text = "At step " + std::to_string(step) + " the gripper stopped following the plan: ee stayed at " +
-                 fmt(s.ee) + ", more than " + fmt(stall_distance_) + " m from the commanded " + fmt(target.ee) +
-                 ", for " + std::to_string(stall_steps_) + " steps" +
+                 fmt(s.ee, 3) + ", more than " + fmt(stall_distance_, 3) + " m from the commanded " +
+                 fmt(target.ee, 3) + ", for " + std::to_string(stall_steps_) + " steps" +
                  (f.bodies.empty() ? "" : "; it is touching " + joined(f.bodies)) +
                  ": something blocks the way, so go around it or approach from another side.";
         return f;
@@ -249,7 +229,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
           f.text = "At step " + std::to_string(step) + " the gripper is jammed against " +
                    (bodies.empty() ? std::string("the scene") : joined(bodies)) + ": it pushes with " +
                    fmt(n, 0) + " N (more than " + fmt(jam_force_, 0) + " N) for " + std::to_string(jam_steps_) +
-                   " steps at ee " + fmt(s.ee) + " while heading for " + fmt(target.ee) +
+                   " steps at ee " + fmt(s.ee, 3) + " while heading for " + fmt(target.ee, 3) +
                    "; the push points the wrong way or the part is locked, so change the approach or the "
                    "direction of motion.";
           return f;
@@ -275,7 +255,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
         f.numbers = {{"distance", d},     {"substate", substate}, {"obj_x", s.obj.x()},
                      {"obj_y", s.obj.y()}, {"obj_z", s.obj.z()}};
         f.text = "At step " + std::to_string(step) + " the object slipped out of the gripper: it is at " +
-                 fmt(s.obj) + ", " + fmt(d) + " m from ee " + fmt(s.ee) +
+                 fmt(s.obj, 3) + ", " + fmt(d, 3) + " m from ee " + fmt(s.ee, 3) +
                  ", while the plan keeps the gripper closed (" + fmt(target.gripper, 2) +
                  "); grasp it again: open, move above it, descend and close before carrying it on.";
         return f;

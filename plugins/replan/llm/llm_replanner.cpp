@@ -6,11 +6,14 @@
 // does), the OMPL detour is the fallback.
 #include "../ompl_detour.hpp"
 
+#include <lwm/text.hpp>
+
 #include <optional>
 #include <sstream>
 
 namespace {
 
+using lwm::fmt_fixed;
 using lwm::Vec3;
 
 /// Why one attempt at a new program failed. Asking the world model again helps after some
@@ -43,13 +46,6 @@ struct Failure {
   /// False when asking again would give the same answer.
   bool retry_helps() const { return reason != AttemptFailure::unchanged && reason != AttemptFailure::world_model; }
 };
-
-std::string fmt(const Vec3& v) {
-  std::ostringstream o;
-  o.precision(3);
-  o << std::fixed << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return o.str();
-}
 
 class LlmReplanner final : public lwm::Replanner {
  public:
@@ -103,8 +99,8 @@ class LlmReplanner final : public lwm::Replanner {
     std::ostringstream o;
     o << "Replanning" << (f.step >= 0 ? " at step " + std::to_string(f.step) : std::string(" before execution"));
     if (f.waypoint >= 0) o << " (near waypoint " << f.waypoint << " of the previous program's output)";
-    o << ". Problem (" << f.kind << "): " << f.text << " Now ee is at " << fmt(r.now.ee) << ", obj at "
-      << fmt(r.now.obj) << ", goal at " << fmt(r.now.goal) << ", gripper closure " << r.now.gripper
+    o << ". Problem (" << f.kind << "): " << f.text << " Now ee is at " << fmt_fixed(r.now.ee, 3) << ", obj at "
+      << fmt_fixed(r.now.obj, 3) << ", goal at " << fmt_fixed(r.now.goal, 3) << ", gripper closure " << r.now.gripper
       << ". Rewrite generate_trajectory so that it avoids this; it will be called with this current state "
          "and must continue the task from here.";
     return o.str();
@@ -141,7 +137,7 @@ class LlmReplanner final : public lwm::Replanner {
       if (hit.hit) {
         std::string with;
         for (const auto& b : hit.bodies) with += (with.empty() ? "" : ", ") + b;
-        return Failure{AttemptFailure::still_collides, with + " at " + fmt(hit.tcp)};
+        return Failure{AttemptFailure::still_collides, with + " at " + fmt_fixed(hit.tcp, 3)};
       }
     }
     out.ok = true;
