@@ -83,4 +83,13 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
   return best;
 }
 
+Error unknown_task_error(const std::string& family, const std::string& name,
+                         const std::vector<std::string>& known) {
+  std::string list;
+  for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  const std::string hint = closest_name(name, known);
+  return Error(family + ": no task '" + name + "'" +
+               (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + list);
+}
+
 }  // namespace lwm

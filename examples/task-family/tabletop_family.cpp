@@ -28,9 +28,7 @@ class TabletopFamily final : public lwm::TaskFamily {
 
   std::unique_ptr<lwm::Task> make_task(const std::string& name) const override {
     if (name == "cube-on-pedestal") return make_cube_on_pedestal(options_);
-    const std::string hint = lwm::closest_name(name, task_names());
-    throw lwm::Error("tabletop: no task '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                     "; known: cube-on-pedestal");
+    throw lwm::unknown_task_error("tabletop", name, task_names());
   }
 
  private:

@@ -127,11 +127,7 @@ class KitchenFamily final : public TaskFamily {
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     for (const Element& e : elements_)
       if (e.name == name) return std::make_unique<KitchenTask>(assets_, e);
-    std::string list;
-    for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
-    const std::string hint = closest_name(name, task_names());
-    throw Error("kitchen: no task '" + name + "'" +
-                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + list);
+    throw unknown_task_error("kitchen", name, task_names());
   }
 
  private:

@@ -82,11 +82,7 @@ class MazeFamily final : public TaskFamily {
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     for (const auto& [known, make] : kTasks)
       if (name == known) return std::make_unique<MazeTask>(make());
-    std::string list;
-    for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
-    const std::string hint = closest_name(name, task_names());
-    throw Error("maze: no task '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                "; known: " + list);
+    throw unknown_task_error("maze", name, task_names());
   }
 };
 

@@ -127,11 +127,7 @@ class MetaWorldFamily final : public TaskFamily {
         o.dynamic = d.obstacle;
         return d.base(o);
       }
-    std::string list;
-    for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
-    std::string hint = closest_name(name, task_names());
-    throw Error("metaworld: no task '" + name + "'" +
-                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + list);
+    throw unknown_task_error("metaworld", name, task_names());
   }
 
  private:

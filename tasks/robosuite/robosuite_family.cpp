@@ -34,11 +34,7 @@ class RobosuiteFamily final : public TaskFamily {
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     for (const auto& [known, make] : kTasks)
       if (name == known) return make(options_);
-    std::string list;
-    for (const auto& n : task_names()) list += (list.empty() ? "" : ", ") + n;
-    std::string hint = closest_name(name, task_names());
-    throw Error("robosuite: no task '" + name + "'" +
-                (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + list);
+    throw unknown_task_error("robosuite", name, task_names());
   }
 
  private:

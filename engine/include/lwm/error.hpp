@@ -64,5 +64,9 @@ class PluginParamError : public PluginLoadError {
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The candidate closest to `word`, or "" when none is plausibly meant.
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+/// What a task family throws for a task it lacks: "<family>: no task '<name>' (did you mean
+/// '<closest>'?); known: <a>, <b>, ...", with the hint only when closest_name() finds one.
+Error unknown_task_error(const std::string& family, const std::string& name,
+                         const std::vector<std::string>& known);
 
 }  // namespace lwm
