@@ -1,3 +1,4 @@
+#include <lwm/kinds.hpp>
 #include <lwm/pipeline.hpp>
 
 #include <tinyxml2.h>
@@ -12,13 +13,12 @@ namespace fs = std::filesystem;
 namespace lwm {
 
 const std::vector<std::string>& stage_slots() {
-  static const std::vector<std::string> slots = {"world_model", "codespace", "upsample", "action",
-                                                 "feedback",    "replan",    "learner"};
+  static const std::vector<std::string> slots = kind_names([](const KindInfo& k) { return k.stage; });
   return slots;
 }
 
 const std::vector<std::string>& required_stage_slots() {
-  static const std::vector<std::string> slots = {"world_model", "codespace", "upsample", "action"};
+  static const std::vector<std::string> slots = kind_names([](const KindInfo& k) { return k.planner; });
   return slots;
 }
 
@@ -49,11 +49,15 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
   return out + ")";
 }
 
+/// The elements a pipeline file may hold: one per kind (kinds.hpp), <run> and <doc>.
 std::vector<std::string> element_names() {
-  std::vector<std::string> names = stage_slots();
-  names.insert(names.begin(), {"task", "run", "doc"});
+  std::vector<std::string> names;
+  for (const KindInfo& k : kKinds) names.emplace_back(k.element);
+  names.insert(names.begin() + 1, {"run", "doc"});
   return names;
 }
+
+const std::string kTaskElement(kind_info(PluginKind::family).element);
 
 }  // namespace
 
@@ -91,7 +95,7 @@ PipelineConfig load_pipeline(const fs::path& file) {
         fn(std::string(a->Name()), Setting{a->Value(), line, path});
     };
     if (tag == "doc") continue;
-    if (tag == "task") {
+    if (tag == kTaskElement) {
       attrs([&](const std::string& k, const Setting& s) {
         if (k == "name") c.task = s; else c.task_options[k] = s;
       });
@@ -102,18 +106,19 @@ PipelineConfig load_pipeline(const fs::path& file) {
       attrs([&](const std::string& k, const Setting& s) { c.run[k] = s; });
       continue;
     }
-    const auto& slots = stage_slots();
-    if (std::find(slots.begin(), slots.end(), tag) == slots.end())
+    const KindInfo* kind = find_kind_by_element(tag);
+    if (kind == nullptr || !kind->stage)
       throw ConfigError(path, line, tag, "unknown element" + suggestion(tag, element_names()));
-    if (c.stages.count(tag))
+    const std::string slot(kind->name);
+    if (c.stages.count(slot))
       throw ConfigError(path, line, tag, "slot given twice (first at line " +
-                                             std::to_string(c.stages[tag].where.line) + ")");
+                                             std::to_string(c.stages[slot].where.line) + ")");
     StageConfig st;
     attrs([&](const std::string& k, const Setting& s) {
       if (k == "plugin") { st.plugin = s.value; st.where = s; } else st.params[k] = s;
     });
-    if (st.plugin.empty()) throw ConfigError(path, line, tag + ".plugin", "missing plugin=\"NAME\"");
-    c.stages[tag] = std::move(st);
+    if (st.plugin.empty()) throw ConfigError(path, line, slot + ".plugin", "missing plugin=\"NAME\"");
+    c.stages[slot] = std::move(st);
   }
   return c;
 }
@@ -284,7 +289,7 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
                  ", with command-line overrides and every default").c_str());
   root->InsertEndChild(note);
   if (!c.task.value.empty()) {
-    auto* t = doc.NewElement("task");
+    auto* t = doc.NewElement(kTaskElement.c_str());
     t->SetAttribute("name", c.task.value.c_str());
     for (const auto& [k, s] : c.task_options) t->SetAttribute(k.c_str(), s.value.c_str());
     root->InsertEndChild(t);
@@ -306,7 +311,7 @@ std::string effective_pipeline_xml(const PipelineConfig& c, const PluginHost& ho
   for (const auto& slot : stage_slots()) {
     auto it = c.stages.find(slot);
     if (it == c.stages.end()) continue;
-    auto* e = doc.NewElement(slot.c_str());
+    auto* e = doc.NewElement(std::string(find_kind(slot)->element).c_str());
     e->SetAttribute("plugin", it->second.plugin.c_str());
     Params p = PluginHost::validate(host.find(slot, it->second.plugin), c.values(slot));
     for (const auto& [k, v] : p.values()) e->SetAttribute(k.c_str(), v.c_str());

@@ -1,3 +1,4 @@
+#include <lwm/kinds.hpp>
 #include <lwm/plugin_host.hpp>
 
 #include <boost/dll/import.hpp>
@@ -19,8 +20,11 @@ namespace lwm {
 
 namespace {
 
-const std::vector<std::string> kKinds = {"family",   "world_model", "codespace", "upsample",
-                                         "action",   "feedback",    "replan",    "learner"};
+/// Every kind's name (kinds.hpp), for messages that list them.
+const std::vector<std::string>& all_kinds() {
+  static const std::vector<std::string> names = kind_names([](const KindInfo&) { return true; });
+  return names;
+}
 
 std::string checked(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
 
@@ -119,7 +123,7 @@ HostContext PluginHost::default_context() {
 std::string kind_of_file(const fs::path& file) {
   const std::string f = file.filename().string();
   std::string best;
-  for (const auto& k : kKinds)
+  for (const auto& k : all_kinds())
     if (f.rfind("lwm_" + k + "_", 0) == 0 && k.size() > best.size()) best = k;
   return best;
 }
@@ -217,7 +221,7 @@ void PluginHost::load_kind(const std::string& kind) const {
 }
 
 void PluginHost::load_all() const {
-  for (const auto& k : kKinds) load_kind(k);
+  for (const auto& k : all_kinds()) load_kind(k);
   for (const auto& [file, file_kind] : candidates_)
     if (file_kind.empty() && unnamed_reported_.insert(file.string()).second)
       problems_.push_back(file.string() + ": its file name names no plugin kind (expected lwm_<kind>_<name>.so)");
@@ -250,10 +254,10 @@ const PluginInfo& PluginHost::find(const std::string& kind, const std::string& n
   PluginLoadError::Details d;
   d.requested = kind + "/" + name;
   for (const auto& s : search_path_) d.searched.push_back(s.string());
-  if (std::find(kKinds.begin(), kKinds.end(), kind) == kKinds.end()) {
+  if (find_kind(kind) == nullptr) {
     d.reason = "unknown plugin kind '" + kind + "'";
-    d.available = kKinds;
-    d.closest = closest_name(kind, kKinds);
+    d.available = all_kinds();
+    d.closest = closest_name(kind, all_kinds());
     throw PluginLoadError(d);
   }
   load_kind(kind);

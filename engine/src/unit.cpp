@@ -1,3 +1,4 @@
+#include <lwm/kinds.hpp>
 #include <lwm/unit.hpp>
 
 #include <chrono>
@@ -50,37 +51,42 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
   const std::string file = config.file.empty() ? "<pipeline>" : config.file;
 
   // Declared before the task: the task's code lives in the family's library.
-  auto family = create_located<TaskFamily>(host, "family", family_name, config.task_options, config.task, "task",
-                                           file);
+  const KindInfo& families = kind_info(PluginKind::family);
+  const std::string family_kind(families.name);
+  auto family = create_located<TaskFamily>(host, family_kind, family_name, config.task_options, config.task,
+                                           std::string(families.element), file);
   std::unique_ptr<Task> task = family->make_task(task_name);
   report.task = task->spec();
-  report.plugins.emplace_back("family", host.find("family", family_name));
+  report.plugins.emplace_back(family_kind, host.find(family_kind, family_name));
 
-  auto record = [&](const std::string& slot) {
+  auto has = [&](PluginKind k) { return config.stages.count(std::string(kind_name(k))) != 0; };
+  auto record = [&](PluginKind k) {
+    const std::string slot(kind_name(k));
     report.plugins.emplace_back(slot, host.find(slot, config.stages.at(slot).plugin));
   };
-  auto make = [&](const std::string& slot, auto& out) {
+  auto make = [&](PluginKind k, auto& out) {
     using T = typename std::decay_t<decltype(out)>::element_type;
+    const std::string slot(kind_name(k));
     const StageConfig& st = config.stages.at(slot);
     out = create_located<T>(host, slot, st.plugin, st.params, st.where, slot, file);
-    if (slot != "learner") record(slot);  // the learner's entry follows the planner's stages
+    if (k != PluginKind::learner) record(k);  // the learner's entry follows the planner's stages
   };
-  const bool learn = config.stages.count("learner") != 0;
+  const bool learn = has(PluginKind::learner);
   // Every stage is created before the first episode, so that a refused parameter of the learner
   // stops the run at configure time, not after the planner's episodes.
   std::shared_ptr<Learner> learner;
-  if (learn) make("learner", learner);
+  if (learn) make(PluginKind::learner, learner);
   std::vector<EpisodeTransitions> demonstrations;
   long used = 0;
   std::shared_ptr<PlannerOracle> oracle;
-  if (config.stages.count("world_model")) {
+  if (has(PluginKind::world_model)) {
     Stages stages;
-    make("world_model", stages.world_model);
-    make("codespace", stages.codespace);
-    make("upsample", stages.upsample);
-    make("action", stages.action);
-    if (config.stages.count("feedback")) make("feedback", stages.feedback);
-    if (config.stages.count("replan")) make("replan", stages.replan);
+    make(PluginKind::world_model, stages.world_model);
+    make(PluginKind::codespace, stages.codespace);
+    make(PluginKind::upsample, stages.upsample);
+    make(PluginKind::action, stages.action);
+    if (has(PluginKind::feedback)) make(PluginKind::feedback, stages.feedback);
+    if (has(PluginKind::replan)) make(PluginKind::replan, stages.replan);
     EpisodeRunner runner(*task, stages, config.run_config);
     report.program = runner.prepare();
     for (int e = 0; e < config.run_config.episodes; ++e) {
@@ -93,7 +99,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     if (learn) oracle = runner.oracle();
   }
   if (learn) {
-    record("learner");
+    record(PluginKind::learner);
     LearnRequest req;
     req.task = task.get();
     req.demonstrations = std::move(demonstrations);

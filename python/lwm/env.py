@@ -4,8 +4,8 @@ import numpy as np
 from . import _lwm
 from .spaces import _gymnasium, box
 
-# Stage slots of a pipeline file (engine/include/lwm/pipeline.hpp), plus run and task settings.
-SLOTS = ("world_model", "codespace", "upsample", "action", "feedback", "replan", "learner")
+# Stage slots of a pipeline file (engine/include/lwm/kinds.hpp), plus run and task settings.
+SLOTS = tuple(_lwm.stage_slots())
 SETTINGS = SLOTS + ("run", "task")
 
 _Base = _gymnasium.Env if _gymnasium is not None else object

@@ -1,5 +1,7 @@
 #include "env_core.hpp"
 
+#include <lwm/kinds.hpp>
+
 #include <cmath>
 #include <random>
 
@@ -23,18 +25,19 @@ std::uint64_t random_seed() {
 
 /// The planner stages of a validated pipeline, created through the host (host_mutex() held).
 Stages planner_stages(const PipelineConfig& c, const std::string& pipeline) {
-  if (c.stages.count("world_model") == 0)
+  if (c.stages.count(std::string(kind_name(PluginKind::world_model))) == 0)
     throw Error("pipeline '" + pipeline + "' has no planner stages (world_model, codespace, upsample, action)");
   PluginHost& h = host();
   Stages s;
-  auto make = [&](const std::string& slot, auto& out) {
+  auto make = [&](PluginKind kind, auto& out) {
     using T = typename std::decay_t<decltype(out)>::element_type;
+    const std::string slot(kind_name(kind));
     out = h.create<T>(slot, c.stages.at(slot).plugin, c.values(slot));
   };
-  make("world_model", s.world_model);
-  make("codespace", s.codespace);
-  make("upsample", s.upsample);
-  make("action", s.action);
+  make(PluginKind::world_model, s.world_model);
+  make(PluginKind::codespace, s.codespace);
+  make(PluginKind::upsample, s.upsample);
+  make(PluginKind::action, s.action);
   return s;
 }
 

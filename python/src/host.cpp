@@ -1,6 +1,7 @@
 #include "host.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/kinds.hpp>
 
 #include <cstdlib>
 
@@ -63,8 +64,9 @@ fs::path config_dir() {
 std::vector<std::string> task_names() {
   std::vector<std::string> out;
   PluginHost& h = host();
-  for (const auto& family : h.names("family")) {
-    auto f = h.create<TaskFamily>("family", family);
+  const std::string kind(kind_name(PluginKind::family));
+  for (const auto& family : h.names(kind)) {
+    auto f = h.create<TaskFamily>(kind, family);
     for (const auto& t : f->task_names()) out.push_back(family + "/" + t);
   }
   return out;
@@ -76,7 +78,7 @@ MadeTask make_task(const std::string& full, const std::map<std::string, std::str
     throw Error("'" + full + "' is not a task name: use family/task, e.g. metaworld/reach (lwm.tasks() lists them)");
   PluginHost& h = host();
   MadeTask m;
-  m.family = h.create<TaskFamily>("family", full.substr(0, slash), options);
+  m.family = h.create<TaskFamily>(std::string(kind_name(PluginKind::family)), full.substr(0, slash), options);
   m.task = m.family->make_task(full.substr(slash + 1));
   return m;
 }

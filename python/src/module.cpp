@@ -5,6 +5,7 @@
 #include "env_core.hpp"
 #include "vector_env.hpp"
 
+#include <lwm/kinds.hpp>
 #include <lwm/run_report.hpp>
 #include <lwm/unit.hpp>
 
@@ -223,6 +224,8 @@ PYBIND11_MODULE(_lwm, m) {
     for (const auto& p : host().search_path()) out.push_back(p.string());
     return out;
   });
+  m.def("stage_slots", [] { return lwm::kind_names([](const lwm::KindInfo& k) { return k.stage; }); },
+        "the pipeline's stage slots, in pipeline order (engine/include/lwm/kinds.hpp)");
   m.def("run_unit", &run_unit_to, arg("pipeline"), arg("stages"), arg("sets"), arg("out"), arg("quiet"),
         arg("resume"));
 

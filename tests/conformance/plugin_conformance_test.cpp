@@ -1,6 +1,7 @@
 // Conformance: every plugin the build ships, and every task of every family, checked against the
 // contracts of plugin.hpp, stage.hpp and task.hpp. New plugins and tasks are covered without
 // editing this file.
+#include <lwm/kinds.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
@@ -16,18 +17,6 @@
 namespace {
 
 using lwm_test::host;
-
-bool implements(const std::string& kind, lwm::Plugin* p) {
-  if (kind == "family") return dynamic_cast<lwm::TaskFamily*>(p) != nullptr;
-  if (kind == "world_model") return dynamic_cast<lwm::WorldModel*>(p) != nullptr;
-  if (kind == "codespace") return dynamic_cast<lwm::CodeSpace*>(p) != nullptr;
-  if (kind == "upsample") return dynamic_cast<lwm::Upsampler*>(p) != nullptr;
-  if (kind == "action") return dynamic_cast<lwm::ActionPlanner*>(p) != nullptr;
-  if (kind == "feedback") return dynamic_cast<lwm::FeedbackMonitor*>(p) != nullptr;
-  if (kind == "replan") return dynamic_cast<lwm::Replanner*>(p) != nullptr;
-  if (kind == "learner") return dynamic_cast<lwm::Learner*>(p) != nullptr;
-  return true;  // slots whose interfaces are not defined yet
-}
 
 std::vector<std::string> all_tasks() {
   std::vector<std::string> out;
@@ -62,9 +51,11 @@ TEST(Conformance, EveryPluginHasAManifestAndImplementsItsKind) {
       EXPECT_FALSE(p.doc.empty()) << p.name;
       EXPECT_TRUE(p.type == "int" || p.type == "double" || p.type == "bool" || p.type == "string") << p.name;
     }
+    const lwm::KindInfo* kind = lwm::find_kind(info.kind);
+    ASSERT_NE(kind, nullptr) << "the host only lists plugins of the kinds in kinds.hpp";
     std::shared_ptr<lwm::Plugin> product;
     ASSERT_NO_THROW(product = host().create_plugin(info.kind, info.name, {}));  // defaults suffice
-    EXPECT_TRUE(implements(info.kind, product.get()));
+    EXPECT_TRUE(kind->implemented_by(*product)) << "does not implement " << kind->interface_name;
   }
 }
 

@@ -19,9 +19,7 @@ namespace lwm {
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
 constexpr int kPluginAbi = 3;  // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums
 
-/// Plugin kinds: one task-family kind and one kind per pipeline stage slot.
-/// Strings used in manifests: "family", "world_model", "codespace", "upsample", "action",
-/// "feedback", "replan", "learner".
+/// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.
 extern "C" {
 struct ParamSpec {
   const char* name;
