@@ -89,10 +89,32 @@ std::string parameter_named_in(const PluginInfo& info, const std::map<std::strin
 }  // namespace
 
 /// One loaded library. It stays loaded while the host or any product created from it lives.
-struct PluginHost::Library {
+class PluginLibrary {
+ public:
   dll::shared_library lib;
   PluginInfo info;
 };
+
+namespace {
+/// The deleter of every product that holds its library: an engine class, so the control block
+/// that runs it is engine code, and the library is released only after the product is deleted.
+struct LibraryOwned {
+  void (*destroy)(void*);
+  LibraryHandle library;
+  void operator()(void* object) const { destroy(object); }  // `library` goes with the control block
+};
+}  // namespace
+
+namespace detail {
+std::shared_ptr<void> own_in_engine(void* object, void (*destroy)(void*), LibraryHandle library) {
+  return std::shared_ptr<void>(object, LibraryOwned{destroy, std::move(library)});
+}
+}  // namespace detail
+
+const PluginInfo* plugin_of(const std::shared_ptr<const void>& product) {
+  const LibraryOwned* owned = std::get_deleter<LibraryOwned>(product);
+  return owned != nullptr && owned->library != nullptr ? &owned->library->info : nullptr;
+}
 
 std::vector<fs::path> PluginHost::default_search_path(const std::vector<std::string>& cli_paths) {
   std::vector<fs::path> out;
@@ -153,7 +175,7 @@ void PluginHost::load_kind(const std::string& kind) const {
   std::set<std::string> ids;  // ids of this kind seen in this pass
   for (const auto& [file, file_kind] : candidates_) {
     if (file_kind != kind) continue;
-    auto library = std::make_shared<Library>();
+    auto library = std::make_shared<PluginLibrary>();
     try {
       // RTLD_NOW: an unresolved symbol fails here, not later when first called.
       library->lib.load(file, dll::load_mode::rtld_now | dll::load_mode::rtld_local);
@@ -315,14 +337,16 @@ std::shared_ptr<Plugin> PluginHost::create_plugin(const std::string& kind, const
                                                   const std::map<std::string, std::string>& values) {
   const PluginInfo& info = find(kind, name);
   Params params = validate(info, values);
-  std::shared_ptr<Library> library = libraries_.at(info.path.string());
+  std::shared_ptr<PluginLibrary> library = libraries_.at(info.path.string());
+  HostContext context = context_;
+  context.library = library;
   PluginLoadError::Details d;
   d.requested = info.id();
   d.resolved_path = info.path.string();
   Plugin* raw = nullptr;
   try {
     auto factory = dll::import_alias<Factory>(library->lib, "lwm_create");
-    raw = factory(params, context_);
+    raw = factory(params, context);
   } catch (const ParamError& e) {
     d.reason = "its factory refused parameter '" + e.key + "'";
     d.loader_message = info.id() + ": " + e.what();
@@ -342,9 +366,9 @@ std::shared_ptr<Plugin> PluginHost::create_plugin(const std::string& kind, const
     d.reason = "its factory returned nothing";
     throw PluginLoadError(d);
   }
-  // The product's vtable and destructor are code inside the library: the deleter holds the
-  // library, so it is released only after the product is gone.
-  return std::shared_ptr<Plugin>(raw, [library](Plugin* p) { delete p; });
+  // The product's vtable and destructor are code inside the library: it holds the library, which
+  // is released only after the product is gone.
+  return tie_to_library(std::unique_ptr<Plugin>(raw), context.library);
 }
 
 void PluginHost::throw_wrong_interface(const std::string& kind, const std::string& name) const {

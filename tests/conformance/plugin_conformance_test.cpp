@@ -56,6 +56,9 @@ TEST(Conformance, EveryPluginHasAManifestAndImplementsItsKind) {
     std::shared_ptr<lwm::Plugin> product;
     ASSERT_NO_THROW(product = host().create_plugin(info.kind, info.name, {}));  // defaults suffice
     EXPECT_TRUE(kind->implemented_by(*product)) << "does not implement " << kind->interface_name;
+    const lwm::PluginInfo* from = lwm::plugin_of(product);
+    ASSERT_NE(from, nullptr) << "the product holds its library";
+    EXPECT_EQ(from->id(), info.id());
   }
 }
 

@@ -167,6 +167,37 @@ TEST(PluginHost, ProductsOutliveTheHostAndHoldTheirLibrary) {
   EXPECT_FALSE(mapped("lwm_world_model_outlive.so"));
 }
 
+TEST(PluginHost, ACompiledProgramHoldsTheCodeSpacesLibraryAfterTheStageAndTheHostAreGone) {
+  // codespace/lua is linked without -z nodelete: its compiled programs (code of the library)
+  // hold the library themselves (lwm::tie_to_library).
+  std::shared_ptr<lwm::TrajectoryFn> fn;
+  {
+    PluginHost host({LWM_PLUGIN_DIR});
+    auto cs = host.create<lwm::CodeSpace>("codespace", "lua");
+    lwm::Program program;
+    program.source =
+        "function generate_trajectory(init_obj, goal, init_ee, init_gripper)\n"
+        "  return { {init_ee, init_obj, goal, 0}, {goal, init_obj, goal, 1} }\n"
+        "end\n";
+    lwm::CompileResult compiled = cs->compile(program, lwm::TaskSpec{});
+    ASSERT_TRUE(compiled.ok()) << compiled.feedback;
+    fn = compiled.fn;
+  }
+  // The code space and the host are gone; the program runs code of the library still.
+  ASSERT_TRUE(mapped("lwm_codespace_lua.so"));
+  const lwm::PluginInfo* from = lwm::plugin_of(fn);
+  ASSERT_NE(from, nullptr);
+  EXPECT_EQ(from->id(), "codespace/lua");
+  lwm::State s;
+  s.goal = lwm::Vec3(0.1, 0.2, 0.3);
+  lwm::CallResult r = fn->call(s);
+  ASSERT_TRUE(r.ok) << r.feedback;
+  ASSERT_EQ(r.waypoints.size(), 2u);
+  EXPECT_TRUE(r.waypoints[1].ee.isApprox(s.goal));
+  fn.reset();
+  EXPECT_FALSE(mapped("lwm_codespace_lua.so")) << "the last program released the library";
+}
+
 TEST(PluginHost, OpensOnlyTheKindsAskedFor) {
   // Asking for an upsampler must not map the task families (nor libtorch with a learner).
   PluginHost host({LWM_PLUGIN_DIR});

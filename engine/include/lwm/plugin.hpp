@@ -11,13 +11,15 @@
 #include <boost/dll/alias.hpp>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace lwm {
 
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
-constexpr int kPluginAbi = 3;  // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums
+// 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: HostContext::library.
+constexpr int kPluginAbi = 4;
 
 /// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.
 extern "C" {
@@ -57,9 +59,18 @@ class Params {
   std::map<std::string, std::string> values_;
 };
 
+/// A loaded plugin library (opaque; engine/src/plugin_host.cpp). The library stays loaded while a
+/// handle to it lives.
+class PluginLibrary;
+using LibraryHandle = std::shared_ptr<const PluginLibrary>;
+
 /// What the host tells every plugin it creates.
 struct HostContext {
   std::filesystem::path assets;  ///< root of assets/ (robots, scenes, programs, prompts)
+  /// The library the plugin is created from; null when it was not loaded by a PluginHost (a
+  /// class compiled into the program itself). A plugin keeps it to tie what it hands out to it
+  /// (tie_to_library).
+  LibraryHandle library;
 };
 
 /// Base of every plugin product. Its key function lives in the engine library, so RTTI and
@@ -70,6 +81,30 @@ class Plugin {
 };
 
 using Factory = Plugin*(const Params&, const HostContext&);
+
+namespace detail {
+/// Engine code, so that the control block's code is the engine's: owns `object`, which
+/// `destroy` deletes (also when this throws), and releases `library` after that.
+std::shared_ptr<void> own_in_engine(void* object, void (*destroy)(void*), LibraryHandle library);
+}  // namespace detail
+
+/// Every object a plugin hands out whose code is the plugin's (a compiled program, a closure: its
+/// vtable and destructor live in the library) holds the plugin's library, so that it works after
+/// the stage that made it, and the host, are gone:
+///
+///   result.fn = lwm::tie_to_library(std::make_unique<MyFn>(...), context.library);
+///
+/// The returned pointer deletes the product first and releases the library after, both from
+/// engine code (PluginHost::create holds stages the same way), so no code of the library runs
+/// once it may be unmapped. Hence the one rule: the last reference to a product must not be
+/// dropped by code of the product's own library. A null `library` only transfers ownership.
+template <class T>
+std::shared_ptr<T> tie_to_library(std::unique_ptr<T> product, const LibraryHandle& library) {
+  T* raw = product.release();  // own_in_engine deletes it from here on, even when it throws
+  std::shared_ptr<void> owner = detail::own_in_engine(
+      static_cast<void*>(raw), [](void* p) { delete static_cast<T*>(p); }, library);
+  return std::shared_ptr<T>(owner, raw);
+}
 
 }  // namespace lwm
 

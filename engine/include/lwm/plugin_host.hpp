@@ -28,6 +28,11 @@ struct PluginInfo {
   std::string id() const { return kind + "/" + name; }
 };
 
+/// The plugin whose library `product` holds: a product of PluginHost::create, or an object a
+/// plugin tied to its library (tie_to_library, plugin.hpp); nullptr for anything else (e.g. a
+/// stage compiled into the program). Valid while the product lives.
+const PluginInfo* plugin_of(const std::shared_ptr<const void>& product);
+
 class PluginHost {
  public:
   /// Search order: `cli_paths` (--plugin-path), then LWM_PLUGIN_PATH (colon-separated), then
@@ -76,7 +81,6 @@ class PluginHost {
                                         const std::map<std::string, std::string>& values);
 
  private:
-  struct Library;
   [[noreturn]] void throw_wrong_interface(const std::string& kind, const std::string& name) const;
   std::vector<std::filesystem::path> search_path_;
   HostContext context_;
@@ -94,7 +98,7 @@ class PluginHost {
   mutable std::vector<PluginInfo> listing_;
   mutable std::vector<std::string> problems_;
   mutable std::map<std::string, std::vector<std::filesystem::path>> duplicates_;  // id -> ambiguous
-  mutable std::map<std::string, std::shared_ptr<Library>> libraries_;             // path -> loaded
+  mutable std::map<std::string, std::shared_ptr<PluginLibrary>> libraries_;       // path -> loaded
 };
 
 }  // namespace lwm

@@ -74,7 +74,9 @@ struct CompileResult {
 class CodeSpace : public Plugin {
  public:
   ~CodeSpace() override;
-  /// `task` gives the bounds that returned waypoints are validated against.
+  /// `task` gives the bounds that returned waypoints are validated against. The returned function
+  /// may outlive this code space and the host: a plugin ties it to its library
+  /// (tie_to_library, plugin.hpp).
   virtual CompileResult compile(const Program& program, const TaskSpec& task) = 0;
 };
 

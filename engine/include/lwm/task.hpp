@@ -88,7 +88,8 @@ class Task {
   virtual const PhysicsWorld* physics() const { return nullptr; }
 };
 
-/// A family of tasks in one shared library.
+/// A family of tasks in one shared library. Its tasks run code of that library, which the family
+/// (a product of PluginHost::create) holds: keep it until its tasks are gone.
 class TaskFamily : public Plugin {
  public:
   ~TaskFamily() override;

@@ -2,7 +2,10 @@
 lwm_add_plugin(codespace_lua KIND codespace NAME lua
   SOURCES lua_codespace.cpp lua_server.cpp lua_runner.cpp lua_isolation.cpp lua_sandbox.cpp
           lua_environment.cpp trajectory_reader.cpp
-  LIBS PkgConfig::LUA)
-# Compiled programs (TrajectoryFn) are plugin objects that can outlive the CodeSpace that made
-# them; keep the library mapped once loaded so their code never disappears under them.
-target_link_options(codespace_lua PRIVATE -Wl,-z,nodelete)
+  LIBS PkgConfig::LUA
+  # Without STB_GNU_UNIQUE symbols (inline variables of the C++ headers) glibc really unmaps the
+  # library with its last user, so tests/engine/plugin_host_test.cpp sees a product that does not
+  # hold it fail.
+  FLAGS -fno-gnu-unique)
+# Compiled programs (TrajectoryFn) can outlive the CodeSpace that made them: each holds the
+# library (lwm::tie_to_library, engine/include/lwm/plugin.hpp), which stays mapped while one lives.

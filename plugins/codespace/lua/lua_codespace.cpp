@@ -32,7 +32,9 @@ struct Settings {
   std::size_t max_source_bytes = 256u << 10;
 };
 
-/// A program loaded in the server; calls go there. Outlives its CodeSpace (it shares the server).
+/// A program loaded in the server; calls go there. Outlives its CodeSpace (it shares the server)
+/// and holds this plugin's library (compile() ties it to it), so it works after the code space
+/// and the host are gone.
 class LuaTrajectoryFn final : public TrajectoryFn {
  public:
   LuaTrajectoryFn(std::shared_ptr<LuaServer> server, std::uint32_t id, SandboxConfig config)
@@ -49,7 +51,7 @@ class LuaTrajectoryFn final : public TrajectoryFn {
 
 class LuaCodeSpace final : public CodeSpace {
  public:
-  LuaCodeSpace(const Params& params, const HostContext&) {
+  LuaCodeSpace(const Params& params, const HostContext& context) : library_(context.library) {
     const long memory_mb = params.integer("memory_mb");
     const long budget = params.integer("instruction_budget");
     const double timeout = params.num("timeout_s");
@@ -118,10 +120,11 @@ class LuaCodeSpace final : public CodeSpace {
       result.feedback = std::move(compiled.result.feedback);
       return result;
     }
-    result.fn = std::make_shared<LuaTrajectoryFn>(server_, compiled.id, s_.sandbox);
+    result.fn = tie_to_library(std::make_unique<LuaTrajectoryFn>(server_, compiled.id, s_.sandbox), library_);
     return result;
   }
 
+  LibraryHandle library_;  ///< this plugin's library, for what compile() hands out
   Settings s_;
   std::shared_ptr<LuaServer> server_;
 };
