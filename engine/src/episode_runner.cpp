@@ -1,5 +1,6 @@
 #include <lwm/episode_runner.hpp>
-#include <lwm/planning.hpp>
+#include <lwm/error.hpp>
+#include <lwm/plugin_host.hpp>
 #include <lwm/text_limits.hpp>
 
 #include <chrono>
@@ -13,6 +14,17 @@ std::uint64_t episode_seed(std::uint64_t run_seed, int index) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
+}
+
+Upsampled upsample_checked(const std::shared_ptr<Upsampler>& upsampler, const Trajectory& waypoints) {
+  Upsampled plan = upsampler->upsample(waypoints);
+  const std::string breach = upsample_contract_breach(plan, waypoints.size());
+  if (breach.empty()) return plan;
+  const PluginInfo* info = plugin_of(upsampler);
+  const std::string who = info != nullptr ? "plugin " + info->id() + " (" + info->path.string() + ")" : "the upsample stage";
+  throw Error(who + " broke the upsampler's contract (Upsampled, engine/include/lwm/stage.hpp) on " +
+              std::to_string(waypoints.size()) + " waypoints: " + breach + ". This is a bug of the " +
+              (info != nullptr ? "plugin" : "stage") + ": feedback and replanning cannot use its plan");
 }
 
 EpisodeRunner::EpisodeRunner(Task& task, Stages stages, RunConfig run)
@@ -56,7 +68,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// The end-effector positions of a plan's sub-states.
-std::vector<Vec3> ee_path(const Trajectory& subs) {
+std::vector<Vec3> ee_path(const Upsampled& plan) {
+  const Trajectory& subs = plan.substates;
   std::vector<Vec3> out;
   out.reserve(subs.size());
   for (const auto& w : subs) out.push_back(w.ee);
@@ -107,27 +120,27 @@ class RunnerOracle final : public PlannerOracle {
       : task_(task), stages_(std::move(stages)), run_(run), fn_(std::move(fn)) {}
 
   bool begin_episode() override {
-    subs_.clear();
+    subs_ = Upsampled{};
     at_ = SubstateProgress{};
     try {
       CallResult call = fn_->call(task_.state());
-      if (call.ok) subs_ = stages_.upsample->upsample(call.waypoints);
+      if (call.ok) subs_ = upsample_checked(stages_.upsample, call.waypoints);
     } catch (const std::exception&) {
-      subs_.clear();
+      subs_ = Upsampled{};
     }
-    return !subs_.empty();
+    return !subs_.substates.empty();
   }
   std::optional<Action> action() override {
-    if (subs_.empty()) return std::nullopt;
+    if (subs_.substates.empty()) return std::nullopt;
     try {
       at_.before_step(task_);
-      return stages_.action->plan(task_.action_model(), task_.state(), subs_[at_.i]);
+      return stages_.action->plan(task_.action_model(), task_.state(), subs_.substates[at_.i]);
     } catch (const std::exception&) {
       return std::nullopt;
     }
   }
   void stepped() override {
-    if (!subs_.empty()) at_.stepped(task_, subs_, run_);
+    if (!subs_.substates.empty()) at_.stepped(task_, subs_.substates, run_);
   }
   std::vector<Vec3> planned() const override { return ee_path(subs_); }
 
@@ -136,7 +149,7 @@ class RunnerOracle final : public PlannerOracle {
   Stages stages_;
   RunConfig run_;
   std::shared_ptr<TrajectoryFn> fn_;
-  Trajectory subs_;
+  Upsampled subs_;
   SubstateProgress at_;
 };
 
@@ -156,14 +169,13 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     Replanner* replanner = monitor != nullptr ? stages_.replan.get() : nullptr;
     if (monitor != nullptr) monitor->begin_episode(task_);
 
-    Trajectory waypoints, subs;
-    std::vector<int> waypoint_of;
-    auto upsample = [&]() {
-      subs = stages_.upsample->upsample(waypoints);
-      waypoint_of = waypoint_of_substates(waypoints, subs);
-    };
+    Trajectory waypoints;
+    Upsampled plan;  // of `waypoints`
+    const Trajectory& subs = plan.substates;
+    const std::vector<int>& waypoint_of = plan.waypoint_of;
+    auto upsample = [&]() { plan = upsample_checked(stages_.upsample, waypoints); };
     // Records feedback and, while replans are left, asks the replanner; true when the plan was
-    // replaced (waypoints, subs and waypoint_of then hold the new one).
+    // replaced (waypoints and plan then hold the new one).
     auto handle = [&](Feedback f, int at_waypoint) {
       ++rec.feedback_count;
       FeedbackRecord fr;
@@ -189,17 +201,15 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
         fr.note = capped_text(result.note, kMaxNoteBytes);
         if (result.ok && !result.waypoints.empty()) {
           waypoints = std::move(result.waypoints);
-          upsample();
-          if (!subs.empty()) {
-            fr.replan_ok = true;
-            ++rec.replans_ok;
-            fr.waypoints = static_cast<int>(waypoints.size());
-            fr.plan = ee_path(subs);
-            if (result.fn) {
-              fn_ = result.fn;  // later episodes use the repaired program too
-              current_ = result.program;
-              fr.program_origin = result.program.origin;
-            }
+          upsample();  // waypoints, so sub-states (the contract)
+          fr.replan_ok = true;
+          ++rec.replans_ok;
+          fr.waypoints = static_cast<int>(waypoints.size());
+          fr.plan = ee_path(plan);
+          if (result.fn) {
+            fn_ = result.fn;  // later episodes use the repaired program too
+            current_ = result.program;
+            fr.program_origin = result.program.origin;
           }
         } else if (result.ok) {
           fr.note += " (no waypoints came back)";
@@ -214,7 +224,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     // Before executing a plan: check it, and check every replacement in turn.
     auto check_plan = [&]() {
       while (monitor != nullptr && !subs.empty()) {
-        std::optional<Feedback> f = monitor->check_plan(task_, subs, waypoint_of);
+        std::optional<Feedback> f = monitor->check_plan(task_, plan);
         if (!f) return;
         if (f->waypoint < 0) f->waypoint = waypoint_of.empty() ? -1 : waypoint_of.front();
         if (!handle(std::move(*f), waypoint_of.empty() ? 0 : waypoint_of.front())) return;
@@ -250,12 +260,12 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     rec.waypoints = static_cast<int>(waypoints.size());
     if (subs.empty()) {
       rec.status = EpisodeStatus::stage_error;
-      rec.feedback = "the upsampler returned no sub-states";
+      rec.feedback = "the program returned no waypoints, so there are no sub-states to follow";
       rec.wall_s = seconds_since(t0);
       return rec;
     }
     rec.substates = static_cast<int>(subs.size());
-    rec.planned = ee_path(subs);
+    rec.planned = ee_path(plan);
     check_plan();
 
     const int horizon = task_.spec().horizon;

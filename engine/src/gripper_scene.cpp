@@ -287,20 +287,4 @@ Vec3 GripperScene::tcp() const { return impl_->tcp; }
 const std::string& GripperScene::held() const { return impl_->held; }
 const std::vector<Shape>& GripperScene::held_shapes() const { return impl_->held_shapes; }
 
-std::vector<int> waypoint_of_substates(const Trajectory& waypoints, const Trajectory& substates,
-                                       double tolerance) {
-  std::vector<int> out(substates.size(), 0);
-  if (waypoints.empty()) return out;
-  const int last = static_cast<int>(waypoints.size()) - 1;
-  int k = 0;
-  for (std::size_t j = 0; j < substates.size(); ++j) {
-    out[j] = std::min(k, last);
-    const Waypoint& w = waypoints[static_cast<std::size_t>(std::min(k, last))];
-    if (k <= last && (substates[j].ee - w.ee).norm() <= tolerance &&
-        std::abs(substates[j].gripper - w.gripper) <= tolerance)
-      ++k;
-  }
-  return out;
-}
-
 }  // namespace lwm

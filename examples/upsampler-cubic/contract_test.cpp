@@ -1,6 +1,8 @@
-// Checks upsample/cubic, loaded as lwm loads it, against the upsampler's contract on random plans
-// with stops (a waypoint repeated in place, as the reference programs close the gripper): the
-// first sub-state is the first waypoint, every waypoint is a sub-state in order, consecutive
+// Checks upsample/cubic, loaded as lwm loads it, on random plans with stops (a waypoint repeated
+// in place, as the reference programs close the gripper): the upsampler's contract as the engine
+// checks it (lwm::upsample_contract_breach, lwm/stage.hpp: one waypoint index per sub-state, from
+// 0 to the last, never decreasing), and this upsampler's own promises: the first sub-state is the
+// first waypoint, the last sub-state heading for each waypoint is that waypoint, consecutive
 // sub-states are at most max_step apart, the gripper stays within its waypoints' range; and
 // tension 1 keeps every sub-state on the straight leg between its waypoints.
 //   cubic_contract <folder holding lwm_upsample_cubic.so>
@@ -41,29 +43,35 @@ lwm::Trajectory random_plan(std::mt19937_64& rng) {
   return w;
 }
 
-/// Checks one plan's sub-states; `straight`: every sub-state must lie on its leg's chord.
-void check(const lwm::Trajectory& w, const lwm::Trajectory& subs, double max_step, bool straight, int plan) {
-  expect(!subs.empty() && subs.front().ee == w.front().ee && subs.front().gripper == w.front().gripper,
+/// Checks one upsampled plan; `straight`: every sub-state must lie on its leg's chord.
+void check(const lwm::Trajectory& w, const lwm::Upsampled& up, double max_step, bool straight, int plan) {
+  const std::string breach = lwm::upsample_contract_breach(up, w.size());
+  expect(breach.empty(), "the upsampler's contract: " + breach, plan);
+  if (!breach.empty()) return;
+  const lwm::Trajectory& subs = up.substates;
+  expect(subs.front().ee == w.front().ee && subs.front().gripper == w.front().gripper,
          "the first sub-state is not the first waypoint", plan);
-  std::size_t k = 1;  // the next waypoint to meet
   for (std::size_t j = 1; j < subs.size(); ++j) {
     const double step = (subs[j].ee - subs[j - 1].ee).norm();
     expect(step <= max_step * (1 + 1e-12), "sub-states " + std::to_string(step) + " m apart", plan);
-    if (k < w.size()) {
-      const lwm::Waypoint& a = w[k - 1];
-      const lwm::Waypoint& b = w[k];
-      const double lo = std::min(a.gripper, b.gripper), hi = std::max(a.gripper, b.gripper);
-      expect(subs[j].gripper >= lo && subs[j].gripper <= hi, "the gripper leaves its waypoints' range", plan);
-      if (straight && (b.ee - a.ee).norm() > 0) {
-        const lwm::Vec3 d = (b.ee - a.ee).normalized();
-        const lwm::Vec3 off = (subs[j].ee - a.ee) - d * d.dot(subs[j].ee - a.ee);
-        expect(off.norm() < 1e-9, "tension 1 leaves the straight leg", plan);
-      }
-      if (subs[j].ee == b.ee && subs[j].gripper == b.gripper) ++k;
+    const std::size_t k = static_cast<std::size_t>(up.waypoint_of[j]);  // the leg from k - 1 to k
+    const lwm::Waypoint& b = w[k];
+    if (j + 1 == subs.size() || up.waypoint_of[j + 1] != up.waypoint_of[j])
+      expect(subs[j].ee == b.ee && subs[j].gripper == b.gripper,
+             "the last sub-state heading for waypoint " + std::to_string(k) + " is not that waypoint", plan);
+    if (k == 0) continue;
+    const lwm::Waypoint& a = w[k - 1];
+    const double lo = std::min(a.gripper, b.gripper), hi = std::max(a.gripper, b.gripper);
+    expect(subs[j].gripper >= lo && subs[j].gripper <= hi, "the gripper leaves its waypoints' range", plan);
+    if (straight && (b.ee - a.ee).norm() > 0) {
+      const lwm::Vec3 d = (b.ee - a.ee).normalized();
+      const lwm::Vec3 off = (subs[j].ee - a.ee) - d * d.dot(subs[j].ee - a.ee);
+      expect(off.norm() < 1e-9, "tension 1 leaves the straight leg", plan);
     }
   }
-  expect(k == w.size(), "waypoint " + std::to_string(k) + " of " + std::to_string(w.size()) + " is not a sub-state",
-         plan);
+  for (std::size_t k = 1; k < w.size(); ++k)
+    expect(std::count(up.waypoint_of.begin(), up.waypoint_of.end(), static_cast<int>(k)) > 0,
+           "no sub-state heads for waypoint " + std::to_string(k), plan);
 }
 
 }  // namespace

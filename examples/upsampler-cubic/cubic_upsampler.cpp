@@ -1,11 +1,11 @@
 // upsample/cubic: a smooth path through every waypoint. Each leg between two waypoints is a cubic
 // Hermite curve whose tangents are Catmull-Rom's, taken over the legs' end-effector lengths, so
-// the curve bends through a waypoint instead of turning a corner there. It keeps the contract of
-// upsample/linear (plugins/upsample/linear/linear_upsampler.cpp): the first sub-state is the
-// first waypoint, every waypoint is itself a sub-state, in order (the engine's feedback and
-// replanning find waypoints among sub-states that way, waypoint_of_substates in
-// engine/include/lwm/planning.hpp), and consecutive sub-states are at most max_step apart in
-// end-effector position.
+// the curve bends through a waypoint instead of turning a corner there. Like upsample/linear
+// (plugins/upsample/linear/linear_upsampler.cpp) the first sub-state is the first waypoint, every
+// waypoint is itself a sub-state, in order, and consecutive sub-states are at most max_step apart
+// in end-effector position. It says which waypoint each sub-state heads for, as the upsampler's
+// contract asks (Upsampled, engine/include/lwm/stage.hpp): the sub-states of the leg into
+// waypoint k, it included, head for k. The engine's feedback and replanning read those indices.
 //
 // Object, goal and gripper follow with the same weights as the end effector, so an object the
 // program carries at a fixed offset from the end effector keeps that offset; the gripper stays
@@ -35,28 +35,32 @@ class CubicUpsampler final : public lwm::Upsampler {
       throw lwm::ParamError("tension", "must be in [0, 1], got " + p.str("tension"));
   }
 
-  lwm::Trajectory upsample(const lwm::Trajectory& w) const override {
-    lwm::Trajectory out;
+  lwm::Upsampled upsample(const lwm::Trajectory& w) const override {
+    lwm::Upsampled out;
     if (w.empty()) return out;
     const std::size_t n = w.size();
     std::vector<double> length(n, 0.0);  // length[k]: end-effector length of the leg into k
     for (std::size_t k = 1; k < n; ++k) length[k] = (w[k].ee - w[k - 1].ee).norm();
     std::vector<lwm::Waypoint> slope(n);  // d(waypoint)/d(metre of end-effector path) at each one
     for (std::size_t k = 0; k < n; ++k) slope[k] = tangent(w, length, k);
-    out.push_back(w.front());
+    auto add = [&out](const lwm::Waypoint& s, std::size_t heads_for) {
+      out.substates.push_back(s);
+      out.waypoint_of.push_back(static_cast<int>(heads_for));
+    };
+    add(w.front(), 0);
     for (std::size_t k = 1; k < n; ++k) {
       if (length[k] <= kStill) {
-        out.push_back(w[k]);
+        add(w[k], k);
         continue;
       }
       const long steps = leg_steps(w[k - 1], w[k], slope[k - 1], slope[k], length[k]);
-      if (!(static_cast<double>(out.size() + steps) <= kMaxSubstates))
+      if (!(static_cast<double>(out.substates.size() + steps) <= kMaxSubstates))
         throw lwm::Error("upsample/cubic: max_step=" + std::to_string(max_step_) + " would make more than " +
                          std::to_string(static_cast<long>(kMaxSubstates)) + " sub-states from " +
                          std::to_string(n) + " waypoints: raise max_step");
       for (long j = 1; j < steps; ++j)
-        out.push_back(point(w[k - 1], w[k], slope[k - 1], slope[k], length[k], double(j) / double(steps)));
-      out.push_back(w[k]);  // the waypoint itself, exactly
+        add(point(w[k - 1], w[k], slope[k - 1], slope[k], length[k], double(j) / double(steps)), k);
+      add(w[k], k);  // the waypoint itself, exactly
     }
     return out;
   }

@@ -206,7 +206,7 @@ PlanResult EnvCore::plan(const std::string& pipeline, const std::vector<std::str
   CallResult call = compiled.fn->call(initial_);
   if (!call.ok) throw PlannerError("the program failed on this initial state: " + call.feedback);
   out.waypoints = std::move(call.waypoints);
-  out.substates = s.upsample->upsample(out.waypoints);
+  out.substates = upsample_checked(s.upsample, out.waypoints).substates;
   return out;
 }
 

@@ -108,16 +108,20 @@ struct FakeCodeSpace : lwm::CodeSpace {
   lwm::CompileResult compile(const lwm::Program&, const lwm::TaskSpec&) override { return {fn, ""}; }
 };
 
+/// Ten sub-states per leg: waypoint k, then nine on the way to k + 1 (which they head for).
 struct Densify : lwm::Upsampler {
-  lwm::Trajectory upsample(const lwm::Trajectory& w) const override {
-    lwm::Trajectory out;
+  lwm::Upsampled upsample(const lwm::Trajectory& w) const override {
+    lwm::Upsampled out;
+    if (w.empty()) return out;
     for (std::size_t k = 0; k + 1 < w.size(); ++k)
       for (int j = 0; j < 10; ++j) {
         lwm::Waypoint s = w[k];
         s.ee = w[k].ee + (w[k + 1].ee - w[k].ee) * (j / 10.0);
-        out.push_back(s);
+        out.substates.push_back(s);
+        out.waypoint_of.push_back(static_cast<int>(j == 0 ? k : k + 1));
       }
-    out.push_back(w.back());
+    out.substates.push_back(w.back());
+    out.waypoint_of.push_back(static_cast<int>(w.size()) - 1);
     return out;
   }
 };
@@ -330,11 +334,10 @@ struct FakeMonitor : lwm::FeedbackMonitor {
   int begins = 0, checks = 0, watches = 0;
   std::vector<std::size_t> checked_sizes;
   void begin_episode(const lwm::Task&) override { ++begins; }
-  std::optional<lwm::Feedback> check_plan(const lwm::Task&, const lwm::Trajectory& subs,
-                                          const std::vector<int>& waypoint_of) override {
+  std::optional<lwm::Feedback> check_plan(const lwm::Task&, const lwm::Upsampled& plan) override {
     ++checks;
-    checked_sizes.push_back(subs.size());
-    EXPECT_EQ(waypoint_of.size(), subs.size());
+    checked_sizes.push_back(plan.substates.size());
+    EXPECT_EQ(plan.waypoint_of.size(), plan.substates.size());
     if (checks > flag_plans) return std::nullopt;
     lwm::Feedback f;
     f.kind = lwm::FeedbackKind::collision;

@@ -268,20 +268,3 @@ TEST(GripperScene, LeavingAStartContactIsNotACollision) {
   EXPECT_TRUE(h.hit);
   EXPECT_EQ(h.index, 2);
 }
-
-TEST(WaypointOfSubstates, FollowsAnUpsamplerThatPassesThroughItsWaypoints) {
-  lwm::Trajectory w(3);
-  w[0].ee = Vec3(0, 0, 0);
-  w[1].ee = Vec3(0.03, 0, 0);
-  w[2].ee = Vec3(0.03, 0, 0);  // a hold: the same place twice
-  w[2].gripper = 1;
-  lwm::Trajectory subs;
-  subs.push_back(w[0]);
-  for (int j = 1; j <= 3; ++j) {
-    lwm::Waypoint s = w[0];
-    s.ee = w[0].ee + (w[1].ee - w[0].ee) * (j / 3.0);
-    subs.push_back(s);
-  }
-  subs.push_back(w[2]);
-  EXPECT_EQ(lwm::waypoint_of_substates(w, subs), (std::vector<int>{0, 1, 1, 1, 2}));
-}

@@ -164,6 +164,21 @@ TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
   EXPECT_FALSE(fs::exists(dir / "o" / "result.json"));
 }
 
+TEST(Cli, AnUpsamplerThatBreaksItsContractFailsItsEpisodesNamingIt) {
+  const fs::path out = scratch_dir("cli", "off-waypoints");
+  Cmd c = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task metaworld/reach --stage upsample=off_waypoints "
+                  "--episodes 2 --out " + out.string());
+  ASSERT_TRUE(fs::exists(out / "result.json")) << c.out;
+  const json r = read_json(out / "result.json");
+  ASSERT_EQ(r["episodes"].size(), 2u);
+  for (const json& e : r["episodes"]) {
+    EXPECT_EQ(e["status"], "stage_error");
+    const std::string why = e["feedback"];
+    EXPECT_NE(why.find("plugin upsample/off_waypoints ("), std::string::npos) << why;
+    EXPECT_NE(why.find("broke the upsampler's contract"), std::string::npos) << why;
+  }
+}
+
 TEST(Cli, AResultThatDoesNotFitIsAClearErrorWithNothingHalfWritten) {
   // RLIMIT_FSIZE stands in for a full disk (no root, no mount): the 0.8 kB pipeline.xml fits,
   // result.json does not. lwm ignores SIGXFSZ, so the write fails and says so.

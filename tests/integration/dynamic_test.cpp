@@ -51,7 +51,7 @@ lwm::Trajectory reference_substates(const lwm::Task& task, std::string* origin) 
   if (!compiled.ok()) return {};
   const lwm::CallResult call = compiled.fn->call(task.state());
   EXPECT_TRUE(call.ok) << call.feedback;
-  return up->upsample(call.waypoints);
+  return up->upsample(call.waypoints).substates;
 }
 
 std::string obstacle_of(const std::string& variant) {

@@ -38,30 +38,28 @@ WallTask reach_wall() {
 }
 
 /// Linear sub-states at most 1 cm apart through `points`, from the task's current state.
-struct Plan {
-  lwm::Trajectory waypoints, subs;
-  std::vector<int> waypoint_of;
-};
-
-Plan plan_through(const lwm::State& s, const std::vector<Vec3>& points) {
-  Plan p;
+lwm::Upsampled plan_through(const lwm::State& s, const std::vector<Vec3>& points) {
+  lwm::Trajectory waypoints;
   lwm::Waypoint w = s;
-  p.waypoints.push_back(w);
+  waypoints.push_back(w);
   for (const Vec3& q : points) {
     w.ee = q;
-    p.waypoints.push_back(w);
+    waypoints.push_back(w);
   }
-  p.subs.push_back(p.waypoints.front());
-  for (std::size_t k = 1; k < p.waypoints.size(); ++k) {
-    const Vec3 a = p.waypoints[k - 1].ee, b = p.waypoints[k].ee;
+  lwm::Upsampled p;
+  p.substates.push_back(waypoints.front());
+  p.waypoint_of.push_back(0);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const Vec3 a = waypoints[k - 1].ee, b = waypoints[k].ee;
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
     for (int j = 1; j <= n; ++j) {
-      lwm::Waypoint x = p.waypoints[k];
+      lwm::Waypoint x = waypoints[k];
       x.ee = a + (b - a) * (static_cast<double>(j) / n);
-      p.subs.push_back(x);
+      p.substates.push_back(x);
+      p.waypoint_of.push_back(static_cast<int>(k));
     }
   }
-  p.waypoint_of = lwm::waypoint_of_substates(p.waypoints, p.subs);
+  EXPECT_EQ(lwm::upsample_contract_breach(p, waypoints.size()), "");
   return p;
 }
 
@@ -116,8 +114,8 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   m->begin_episode(task);
 
   // Down in front of the wall, then straight through it to a low point behind.
-  Plan through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
-  std::optional<lwm::Feedback> f = m->check_plan(task, through.subs, through.waypoint_of);
+  lwm::Upsampled through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
+  std::optional<lwm::Feedback> f = m->check_plan(task, through);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->kind, lwm::FeedbackKind::collision);
   EXPECT_EQ(f->step, -1);
@@ -134,19 +132,19 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   EXPECT_NE(f->text.find("below ee"), std::string::npos) << f->text;
 
   // Over the top, with the claws' reach: clear.
-  Plan over = plan_through(s, {Vec3(0.1, 0.62, 0.2), Vec3(0.1, 0.85, 0.2), Vec3(0.1, 0.85, 0.08)});
-  EXPECT_FALSE(m->check_plan(task, over.subs, over.waypoint_of).has_value());
+  lwm::Upsampled over = plan_through(s, {Vec3(0.1, 0.62, 0.2), Vec3(0.1, 0.85, 0.2), Vec3(0.1, 0.85, 0.08)});
+  EXPECT_FALSE(m->check_plan(task, over).has_value());
 
   // Low, but the claws just clear the top (it is 0.12 high, they reach 0.015 below ee)?
-  Plan skim = plan_through(s, {Vec3(0.1, 0.62, 0.13), Vec3(0.1, 0.85, 0.13)});
-  f = m->check_plan(task, skim.subs, skim.waypoint_of);
+  lwm::Upsampled skim = plan_through(s, {Vec3(0.1, 0.62, 0.13), Vec3(0.1, 0.85, 0.13)});
+  f = m->check_plan(task, skim);
   ASSERT_TRUE(f.has_value()) << "0.13 - 0.015 is below the wall's top";
   EXPECT_EQ(f->bodies, std::vector<std::string>{"wall"});
 
   // An allowed contact is no collision.
   auto allowing = monitor({{"allowed_contacts", "wall"}});
   allowing->begin_episode(task);
-  EXPECT_FALSE(allowing->check_plan(task, through.subs, through.waypoint_of).has_value());
+  EXPECT_FALSE(allowing->check_plan(task, through).has_value());
 }
 
 TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
@@ -158,10 +156,10 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
   ASSERT_EQ(task.spec().allowed_contacts, std::vector<std::string>{"puck"});
   // Slide the open gripper along y onto the puck at its height: the claws (0.05 m either side
   // of ee along y) cut through it. (Along x the puck would pass between them.)
-  Plan p = plan_through(s, {s.obj + Vec3(0, -0.1, 0.01), s.obj + Vec3(0, 0, 0.01)});
+  lwm::Upsampled p = plan_through(s, {s.obj + Vec3(0, -0.1, 0.01), s.obj + Vec3(0, 0, 0.01)});
   auto m = monitor();
   m->begin_episode(task);
-  EXPECT_FALSE(m->check_plan(task, p.subs, p.waypoint_of).has_value()) << "the task object is allowed";
+  EXPECT_FALSE(m->check_plan(task, p).has_value()) << "the task object is allowed";
   // A task whose spec allows nothing: the same path hits the puck.
   auto strict = monitor({{"padding", "0"}});
   class NoAllowed : public lwm::Task {
@@ -179,7 +177,7 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
     lwm::TaskSpec spec_;
   } bare(task);
   strict->begin_episode(bare);
-  std::optional<lwm::Feedback> f = strict->check_plan(bare, p.subs, p.waypoint_of);
+  std::optional<lwm::Feedback> f = strict->check_plan(bare, p);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->bodies, std::vector<std::string>{"puck"});
 }
@@ -266,7 +264,7 @@ TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
   EXPECT_FALSE(m->watch(task, {}, target, 25, 3).has_value()) << "counts again from zero";
   // A new plan starts the count afresh.
   for (int t = 26; t < 29; ++t) m->watch(task, {}, target, t, 3);
-  m->check_plan(task, {}, {});
+  m->check_plan(task, {});
   EXPECT_FALSE(m->watch(task, {}, target, 29, 0).has_value());
 }
 

@@ -69,14 +69,31 @@ lwm::Waypoint at(const Vec3& ee, double grip = 0) {
 TEST(UpsampleLinear, RespectsMaxStepAndKeepsEndpoints) {
   auto up = host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0.01"}});
   lwm::Trajectory w = {at({0, 0, 0}, 0), at({0.1, 0, 0}, 1), at({0.1, 0.05, 0.0}, 1)};
-  lwm::Trajectory s = up->upsample(w);
+  const lwm::Upsampled plan = up->upsample(w);
+  const lwm::Trajectory& s = plan.substates;
   ASSERT_EQ(s.size(), 1u + 10u + 5u);
   EXPECT_TRUE(s.front().ee.isApprox(w[0].ee));
   EXPECT_TRUE(s.back().ee.isApprox(w[2].ee));
   EXPECT_TRUE(s[10].ee.isApprox(w[1].ee));
   for (std::size_t i = 1; i < s.size(); ++i) EXPECT_LE((s[i].ee - s[i - 1].ee).norm(), 0.01 + 1e-12);
   EXPECT_NEAR(s[5].gripper, 0.5, 1e-12);  // the gripper is interpolated with the position
-  EXPECT_TRUE(up->upsample({}).empty());
+  EXPECT_TRUE(up->upsample({}).substates.empty());
+  EXPECT_TRUE(up->upsample({}).waypoint_of.empty());
+}
+
+TEST(UpsampleLinear, SaysWhichWaypointEachSubstateHeadsFor) {
+  auto up = host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0.01"}});
+  // Three legs: 3 cm, a hold (the same place, the gripper closing), 1 cm.
+  const lwm::Trajectory w = {at({0, 0, 0}), at({0.03, 0, 0}), at({0.03, 0, 0}, 1), at({0.04, 0, 0}, 1)};
+  const lwm::Upsampled plan = up->upsample(w);
+  EXPECT_EQ(plan.waypoint_of, (std::vector<int>{0, 1, 1, 1, 2, 3}));
+  EXPECT_EQ(lwm::upsample_contract_breach(plan, w.size()), "");
+  // Each waypoint is the last sub-state that heads for it.
+  for (std::size_t i = 0; i < plan.substates.size(); ++i)
+    if (i + 1 == plan.substates.size() || plan.waypoint_of[i + 1] != plan.waypoint_of[i]) {
+      const lwm::Waypoint& k = w[static_cast<std::size_t>(plan.waypoint_of[i])];
+      EXPECT_TRUE(plan.substates[i].ee.isApprox(k.ee) && plan.substates[i].gripper == k.gripper) << i;
+    }
 }
 
 TEST(UpsampleLinear, RejectsNonPositiveStep) {
@@ -106,7 +123,7 @@ TEST(UpsampleLinear, ATinyStepIsAnErrorNamingMaxStepAndTheCountNotAnOverflow) {
   }
   // At the bound exactly: 99,999 steps of 2^-16 m plus the first sub-state (binary-exact values).
   auto fine = host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0.0000152587890625"}});
-  EXPECT_EQ(fine->upsample({at({0, 0, 0}), at({1.5258636474609375, 0, 0})}).size(), 100000u);
+  EXPECT_EQ(fine->upsample({at({0, 0, 0}), at({1.5258636474609375, 0, 0})}).substates.size(), 100000u);
   EXPECT_THROW(fine->upsample({at({0, 0, 0}), at({1.52587890625, 0, 0})}), lwm::Error);  // one more
 }
 

@@ -73,7 +73,7 @@ TEST_P(Tracking, EndEffectorFollowsEverySubStateWithinOneCentimetre) {
 
   task->reset(3);
   lwm::State s = task->state();
-  const lwm::Trajectory subs = upsample->upsample(reference_style(s));
+  const lwm::Trajectory subs = upsample->upsample(reference_style(s)).substates;
   ASSERT_GT(subs.size(), 20u);
   double worst = 0.0;
   int steps = 0;

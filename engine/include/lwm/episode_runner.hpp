@@ -2,7 +2,8 @@
 // Algorithm 1 of the paper without learning (the "LWM" method): the world model writes one
 // program per task; every episode calls it on that episode's initial state, upsamples the
 // waypoints into sub-states, and the action planner turns each (state, next sub-state) pair into
-// an action. Every stage call is guarded: a throw or a bad result is recorded, never propagated.
+// an action. Every stage call of an episode is guarded: a throw or a bad result (an upsampled plan
+// that breaks its contract among them) is recorded as the episode's, never propagated.
 #include <lwm/outcomes.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/stage.hpp>
@@ -63,6 +64,11 @@ struct EpisodeRecord {
   double wall_s = 0.0;         ///< not deterministic; excluded when comparing runs
   static constexpr int kMaxFeedbackRecords = 32;
 };
+
+/// Upsamples `waypoints` with `upsampler` and checks the result against the contract of Upsampled
+/// (stage.hpp). A plan that breaks it throws lwm::Error naming the plugin (plugin_of), since
+/// feedback and replanning would otherwise act on wrong waypoints without a word.
+Upsampled upsample_checked(const std::shared_ptr<Upsampler>& upsampler, const Trajectory& waypoints);
 
 /// Episode seeds derive from the run seed and the episode index (splitmix64).
 std::uint64_t episode_seed(std::uint64_t run_seed, int index);

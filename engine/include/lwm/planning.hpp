@@ -182,10 +182,4 @@ struct DetourResult {
 DetourResult detour_waypoints(const GripperScene& scene, const State& now, const Trajectory& waypoints,
                               int at_waypoint, const Box& bounds, const DetourOptions& options = {});
 
-/// Index of the waypoint each sub-state heads for, for upsamplers that pass through every
-/// waypoint (as upsample/linear does): sub-states up to and including the one at waypoint k get
-/// k. Matching is within `tolerance` (m, and in closure).
-std::vector<int> waypoint_of_substates(const Trajectory& waypoints, const Trajectory& substates,
-                                       double tolerance = 1e-7);
-
 }  // namespace lwm

@@ -80,11 +80,35 @@ class CodeSpace : public Plugin {
   virtual CompileResult compile(const Program& program, const TaskSpec& task) = 0;
 };
 
+/// An upsampled plan: the sub-states the action planner heads for in turn and, for each, the
+/// index of the waypoint it stands for. Sub-state i "heads for" waypoint waypoint_of[i]: it lies
+/// on the way from the waypoint before to that one (or is that one). Feedback names that
+/// waypoint, and a replanner continues from it, so an upsampler that does not pass through every
+/// waypoint (one that smooths corners away) still says where each sub-state belongs.
+///
+/// The contract, for W waypoints (upsample_contract_breach checks it; the engine checks every
+/// plan it uses with upsample_checked, episode_runner.hpp, which names the plugin that broke it):
+///  - substates.size() == waypoint_of.size();
+///  - no sub-states exactly when there are no waypoints (W == 0);
+///  - waypoint_of.front() == 0 and waypoint_of.back() == W - 1: the plan starts at the first
+///    waypoint and ends heading for the last;
+///  - every index lies in [0, W), and the indices never decrease.
+struct Upsampled {
+  Trajectory substates;
+  std::vector<int> waypoint_of;
+};
+
+/// Why `plan` breaks the contract of Upsampled for `waypoints` waypoints (one sentence naming
+/// the first breach), or "" when it keeps it.
+std::string upsample_contract_breach(const Upsampled& plan, std::size_t waypoints);
+
 /// Slot "upsample": densifies waypoints into sub-states.
 class Upsampler : public Plugin {
  public:
   ~Upsampler() override;
-  virtual Trajectory upsample(const Trajectory& waypoints) const = 0;
+  /// Keeps the contract of Upsampled. May throw lwm::Error for waypoints it cannot upsample
+  /// (too many sub-states): that episode is then a stage_error.
+  virtual Upsampled upsample(const Trajectory& waypoints) const = 0;
 };
 
 /// Slot "action": turns (current state, next sub-state) into an action of the task's space.
@@ -195,10 +219,9 @@ class FeedbackMonitor : public Plugin {
   ~FeedbackMonitor() override;
   /// After the task's reset, before the first check_plan.
   virtual void begin_episode(const Task& task) = 0;
-  /// Before executing `substates` (the upsampled plan, from the current state on); called again
-  /// for every replanned path. waypoint_of_substate[i] is the waypoint sub-state i heads for.
-  virtual std::optional<Feedback> check_plan(const Task& task, const Trajectory& substates,
-                                             const std::vector<int>& waypoint_of_substate) = 0;
+  /// Before executing `plan` (upsampled, from the current state on); called again for every
+  /// replanned path.
+  virtual std::optional<Feedback> check_plan(const Task& task, const Upsampled& plan) = 0;
   /// After every step: `result` of task.step, the commanded sub-state `target` (index `substate`
   /// of the last checked plan), `step` the episode step.
   virtual std::optional<Feedback> watch(const Task& task, const StepResult& result,

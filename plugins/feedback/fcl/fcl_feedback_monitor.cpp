@@ -109,12 +109,10 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     }
   }
 
-  std::optional<lwm::Feedback> check_plan(const lwm::Task& task, const lwm::Trajectory& subs,
-                                          const std::vector<int>& waypoint_of) override {
+  std::optional<lwm::Feedback> check_plan(const lwm::Task& task, const lwm::Upsampled& plan) override {
     reset_watch();
-    plan_ = subs;
-    waypoint_of_ = waypoint_of;
-    if (!sweep_ || !scene_ || subs.empty()) return std::nullopt;
+    plan_ = plan;
+    if (!sweep_ || !scene_ || plan.substates.empty()) return std::nullopt;
     return sweep_rest(task, 0);
   }
 
@@ -139,8 +137,8 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
   std::optional<lwm::Feedback> sweep_rest(const lwm::Task& task, int first) {
     scene_->update(task);
     remember_poses(task);
-    const lwm::Trajectory& subs = plan_;
-    const std::vector<int>& waypoint_of = waypoint_of_;
+    const lwm::Trajectory& subs = plan_.substates;
+    const std::vector<int>& waypoint_of = plan_.waypoint_of;
     if (first >= static_cast<int>(subs.size())) return std::nullopt;
     std::vector<Vec3> path;
     path.reserve(subs.size() + 1 - static_cast<std::size_t>(first));
@@ -339,8 +337,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
   std::unique_ptr<lwm::GripperScene> scene_;
   const lwm::Task* scene_task_ = nullptr;
   std::vector<char> robot_;  ///< by physics body id: a robot link
-  lwm::Trajectory plan_;     ///< the last checked plan
-  std::vector<int> waypoint_of_;
+  lwm::Upsampled plan_;      ///< the last checked plan
   std::vector<int> watched_;         ///< body ids resweep watches
   bool watched_built_ = false;
   std::vector<lwm::Pose> poses_;     ///< their poses at the last sweep

@@ -1,5 +1,7 @@
 // Linear interpolation between waypoints, so that consecutive sub-states are at most max_step
-// apart in end-effector position. Object, goal and gripper are interpolated alongside.
+// apart in end-effector position. Object, goal and gripper are interpolated alongside. Every
+// waypoint is itself a sub-state; the sub-states of the leg into waypoint k, it included, head
+// for k (Upsampled, engine/include/lwm/stage.hpp).
 #include <lwm/error.hpp>
 #include <lwm/stage.hpp>
 
@@ -20,8 +22,8 @@ class LinearUpsampler final : public lwm::Upsampler {
     if (!(max_step_ > 0)) throw lwm::ParamError("max_step", "must be > 0 (metres), got " + p.str("max_step"));
   }
 
-  lwm::Trajectory upsample(const lwm::Trajectory& w) const override {
-    lwm::Trajectory out;
+  lwm::Upsampled upsample(const lwm::Trajectory& w) const override {
+    lwm::Upsampled out;
     if (w.empty()) return out;
     // Counted in double first: a tiny max_step would overflow an int.
     std::vector<long> steps(w.size(), 0);
@@ -39,8 +41,10 @@ class LinearUpsampler final : public lwm::Upsampler {
       }
       steps[k] = static_cast<long>(n);
     }
-    out.reserve(static_cast<std::size_t>(total));
-    out.push_back(w.front());
+    out.substates.reserve(static_cast<std::size_t>(total));
+    out.waypoint_of.reserve(static_cast<std::size_t>(total));
+    out.substates.push_back(w.front());
+    out.waypoint_of.push_back(0);
     for (std::size_t k = 1; k < w.size(); ++k) {
       const lwm::Waypoint& a = w[k - 1];
       const lwm::Waypoint& b = w[k];
@@ -52,7 +56,8 @@ class LinearUpsampler final : public lwm::Upsampler {
         s.obj = a.obj + t * (b.obj - a.obj);
         s.goal = a.goal + t * (b.goal - a.goal);
         s.gripper = a.gripper + t * (b.gripper - a.gripper);
-        out.push_back(s);
+        out.substates.push_back(s);
+        out.waypoint_of.push_back(static_cast<int>(k));
       }
     }
     return out;
