@@ -28,7 +28,9 @@ Upsampled upsample_checked(const std::shared_ptr<Upsampler>& upsampler, const Tr
 }
 
 EpisodeRunner::EpisodeRunner(Task& task, Stages stages, RunConfig run)
-    : task_(task), stages_(std::move(stages)), run_(run) {}
+    : task_(task), stages_(std::move(stages)), run_(run) {
+  if (stages_.feedback) stages_.feedback->prepare(task_);
+}
 
 const ProgramRecord& EpisodeRunner::prepare() {
   program_ = ProgramRecord{};

@@ -118,33 +118,51 @@ struct GripperScene::Impl {
   }
 };
 
-GripperScene::GripperScene(const Task& task, GripperSceneOptions options) {
+namespace {
+
+/// The gripper bodies (or, `allowed`, the allowed contacts) of `task` with `options`' extras.
+std::vector<std::string> named_bodies(const Task& task, const GripperSceneOptions& options, bool allowed) {
+  std::vector<std::string> out = allowed ? task.spec().allowed_contacts : task.spec().gripper_bodies;
+  append_unique(out, allowed ? options.extra_allowed : options.extra_gripper_bodies);
+  return out;
+}
+
+}  // namespace
+
+void GripperScene::check(const Task& task, const GripperSceneOptions& options) {
   const TaskSpec& spec = task.spec();
   const PhysicsWorld* physics = task.physics();
   if (physics == nullptr)
     throw Error("task " + spec.full_name() + " has no physics world to mirror (Task::physics())");
-  impl_ = std::make_unique<Impl>(physics->scene());
+  const std::vector<std::string> gripper = named_bodies(task, options, false);
+  if (gripper.empty())
+    throw Error("task " + spec.full_name() + " names no gripper bodies (TaskSpec::gripper_bodies)");
+  // The mirror's bodies are the scene's bodies, then its robots' links (collision_mirror.cpp).
+  const SceneDesc& scene = physics->scene();
+  std::vector<std::string> bodies;
+  for (const Body& b : scene.bodies) bodies.push_back(b.name);
+  for (const RobotRef& r : scene.robots)
+    for (const Body& link : r.links) bodies.push_back(link.name);
+  auto require = [&](const std::string& body, const char* role) {
+    if (std::find(bodies.begin(), bodies.end(), body) != bodies.end()) return;
+    std::string known;
+    for (const std::string& n : bodies) known += " " + n;
+    std::string c = closest_name(body, bodies);
+    throw Error("task " + spec.full_name() + ": " + role + " '" + body + "' is not a body of scene '" + scene.name +
+                "'" + (c.empty() ? "" : "; did you mean '" + c + "'?") + " (bodies:" + known + ")");
+  };
+  for (const std::string& b : gripper) require(b, "gripper body");
+  for (const std::string& b : named_bodies(task, options, true)) require(b, "allowed contact");
+}
+
+GripperScene::GripperScene(const Task& task, GripperSceneOptions options) {
+  check(task, options);
+  impl_ = std::make_unique<Impl>(task.physics()->scene());
   Impl& m = *impl_;
   m.options = std::move(options);
-  m.task_name = spec.full_name();
-  m.gripper_bodies = spec.gripper_bodies;
-  append_unique(m.gripper_bodies, m.options.extra_gripper_bodies);
-  if (m.gripper_bodies.empty())
-    throw Error("task " + spec.full_name() + " names no gripper bodies (TaskSpec::gripper_bodies)");
-  m.allowed = spec.allowed_contacts;
-  append_unique(m.allowed, m.options.extra_allowed);
-  auto require = [&](const std::string& body, const char* role) {
-    if (!m.mirror.has_body(body)) {
-      std::string known;
-      for (const std::string& n : m.mirror.body_names()) known += " " + n;
-      std::string c = closest_name(body, m.mirror.body_names());
-      throw Error("task " + spec.full_name() + ": " + role + " '" + body + "' is not a body of scene '" +
-                  m.scene.name + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?") +
-                  " (bodies:" + known + ")");
-    }
-  };
-  for (const std::string& b : m.gripper_bodies) require(b, "gripper body");
-  for (const std::string& b : m.allowed) require(b, "allowed contact");
+  m.task_name = task.spec().full_name();
+  m.gripper_bodies = named_bodies(task, m.options, false);
+  m.allowed = named_bodies(task, m.options, true);
   for (const RobotRef& r : m.scene.robots) append_unique(m.ignored, m.mirror.robot_links(r.name));
   append_unique(m.ignored, m.allowed);
   update(task);

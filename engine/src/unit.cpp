@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 namespace lwm {
 
@@ -15,8 +16,18 @@ std::string now_iso8601() {
   return buf;
 }
 
+/// A ConfigError for parameter `key` of a plugin, at where it was set (`settings`; `fallback` when
+/// it was left at its default), named `prefix.key`.
+[[noreturn]] void throw_at_parameter(const std::map<std::string, Setting>& settings, const Setting& fallback,
+                                     const std::string& prefix, const std::string& file, const std::string& key,
+                                     const std::string& problem) {
+  auto it = settings.find(key);
+  const Setting& at = it != settings.end() ? it->second : fallback;
+  throw ConfigError(at.origin.empty() ? file : at.origin, at.line, prefix + "." + key, problem);
+}
+
 /// Creates a product; a parameter its factory refuses becomes a ConfigError naming where that
-/// parameter was set (`settings`; `fallback` when it was left at its default), `prefix.key`.
+/// parameter was set.
 template <class T>
 std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, const std::string& name,
                                   const std::map<std::string, Setting>& settings, const Setting& fallback,
@@ -26,10 +37,8 @@ std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, con
   try {
     return host.create<T>(kind, name, values);
   } catch (const PluginParamError& e) {
-    auto it = settings.find(e.key);
-    const Setting& at = it != settings.end() ? it->second : fallback;
-    throw ConfigError(at.origin.empty() ? file : at.origin, at.line, prefix + "." + e.key,
-                      "plugin " + kind + "/" + name + " refused the value: " + e.problem);
+    throw_at_parameter(settings, fallback, prefix, file, e.key,
+                       "plugin " + kind + "/" + name + " refused the value: " + e.problem);
   }
 }
 
@@ -87,7 +96,19 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     make(PluginKind::action, stages.action);
     if (has(PluginKind::feedback)) make(PluginKind::feedback, stages.feedback);
     if (has(PluginKind::replan)) make(PluginKind::replan, stages.replan);
-    EpisodeRunner runner(*task, stages, config.run_config);
+    // The runner has the feedback stage check the task (configure time): a monitor that cannot
+    // watch it stops the run here, before the world model is asked.
+    std::optional<EpisodeRunner> made;
+    try {
+      made.emplace(*task, stages, config.run_config);
+    } catch (const ParamError& e) {  // only the feedback stage's prepare() throws there
+      if (!stages.feedback) throw;
+      const std::string slot(kind_name(PluginKind::feedback));
+      const StageConfig& st = config.stages.at(slot);
+      throw_at_parameter(st.params, st.where, slot, file, e.key,
+                         "plugin " + slot + "/" + st.plugin + ": " + e.problem);
+    }
+    EpisodeRunner& runner = *made;
     report.program = runner.prepare();
     for (int e = 0; e < config.run_config.episodes; ++e) {
       EpisodeTransitions* record = nullptr;

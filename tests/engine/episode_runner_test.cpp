@@ -331,9 +331,13 @@ namespace {
 /// Flags the first `flag_plans` checked plans as colliding, and fires a stall at step `stall_at`.
 struct FakeMonitor : lwm::FeedbackMonitor {
   int flag_plans = 0, stall_at = -1;
-  int begins = 0, checks = 0, watches = 0;
+  int prepares = 0, begins = 0, checks = 0, watches = 0;
   std::vector<std::size_t> checked_sizes;
-  void begin_episode(const lwm::Task&) override { ++begins; }
+  void prepare(const lwm::Task&) override { ++prepares; }
+  void begin_episode(const lwm::Task&) override {
+    EXPECT_GE(prepares, 1) << "prepare() before the first episode";
+    ++begins;
+  }
   std::optional<lwm::Feedback> check_plan(const lwm::Task&, const lwm::Upsampled& plan) override {
     ++checks;
     checked_sizes.push_back(plan.substates.size());

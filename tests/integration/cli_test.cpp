@@ -164,6 +164,34 @@ TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
   EXPECT_FALSE(fs::exists(dir / "o" / "result.json"));
 }
 
+TEST(Cli, AFeedbackStageThatCannotWatchTheTaskStopsTheRunBeforeAnyEpisode) {
+  // feedback/fcl's prepare() (configure time) refuses what begin_episode used to throw in every
+  // episode: a sweep through a task without physics (family/bare, a test plugin), a gripper body
+  // the scene lacks.
+  const fs::path dir = scratch_dir("cli", "feedback");
+  const std::string pipeline = std::string(LWM_CONFIG_DIR) + "/pipelines/lwm-feedback.xml";
+  Cmd bare = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task bare/point --pipeline " + pipeline +
+                     " --out " + (dir / "bare").string());
+  EXPECT_EQ(bare.rc, 1) << bare.out;
+  EXPECT_NE(bare.out.find("lwm: error: " + pipeline + ":" + std::to_string(line_of(read_text(pipeline), "\"fcl\"")) +
+                          ": feedback.sweep: plugin feedback/fcl: task bare/point has no physics world to sweep the "
+                          "gripper through (set feedback.sweep=false to watch execution only)"),
+            std::string::npos)
+      << bare.out;
+  EXPECT_FALSE(fs::exists(dir / "bare" / "result.json"));
+  Cmd body = run_lwm("run --task metaworld/reach --pipeline lwm-feedback --set feedback.gripper_bodies=rightclaw,claw "
+                     "--out " + (dir / "body").string());
+  EXPECT_EQ(body.rc, 1) << body.out;
+  EXPECT_NE(body.out.find("feedback/fcl: task metaworld/reach: gripper body 'claw' is not a body of scene"),
+            std::string::npos)
+      << body.out;
+  EXPECT_FALSE(fs::exists(dir / "body" / "result.json"));
+  // Watching execution only needs no physics: the run goes ahead (the program is another matter).
+  Cmd watch = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task bare/point --pipeline " + pipeline +
+                      " --set feedback.sweep=false --episodes 1 --out " + (dir / "watch").string());
+  EXPECT_TRUE(fs::exists(dir / "watch" / "result.json")) << watch.out;
+}
+
 TEST(Cli, AnUpsamplerThatBreaksItsContractFailsItsEpisodesNamingIt) {
   const fs::path out = scratch_dir("cli", "off-waypoints");
   Cmd c = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task metaworld/reach --stage upsample=off_waypoints "

@@ -63,6 +63,12 @@ lwm::Upsampled plan_through(const lwm::State& s, const std::vector<Vec3>& points
   return p;
 }
 
+/// What the engine does before an episode: prepare (once per task), then begin_episode.
+void start(lwm::FeedbackMonitor& m, const lwm::Task& task) {
+  m.prepare(task);
+  m.begin_episode(task);
+}
+
 /// Steps the task towards `target` (1 cm per unit action), at most `steps` times; calls `each`
 /// after every step and stops when it returns true.
 template <class F>
@@ -111,7 +117,7 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   task.reset(3);
   const lwm::State s = task.state();
   auto m = monitor();
-  m->begin_episode(task);
+  start(*m, task);
 
   // Down in front of the wall, then straight through it to a low point behind.
   lwm::Upsampled through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
@@ -143,7 +149,7 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
 
   // An allowed contact is no collision.
   auto allowing = monitor({{"allowed_contacts", "wall"}});
-  allowing->begin_episode(task);
+  start(*allowing, task);
   EXPECT_FALSE(allowing->check_plan(task, through).has_value());
 }
 
@@ -158,7 +164,7 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
   // of ee along y) cut through it. (Along x the puck would pass between them.)
   lwm::Upsampled p = plan_through(s, {s.obj + Vec3(0, -0.1, 0.01), s.obj + Vec3(0, 0, 0.01)});
   auto m = monitor();
-  m->begin_episode(task);
+  start(*m, task);
   EXPECT_FALSE(m->check_plan(task, p).has_value()) << "the task object is allowed";
   // A task whose spec allows nothing: the same path hits the puck.
   auto strict = monitor({{"padding", "0"}});
@@ -176,7 +182,7 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
     lwm::Task& t_;
     lwm::TaskSpec spec_;
   } bare(task);
-  strict->begin_episode(bare);
+  start(*strict, bare);
   std::optional<lwm::Feedback> f = strict->check_plan(bare, p);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->bodies, std::vector<std::string>{"puck"});
@@ -219,7 +225,7 @@ TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {
   lwm::Task& task = *w.task;
   task.reset(3);
   auto m = monitor({{"stall_steps", "0"}, {"lost_distance", "0"}});
-  m->begin_episode(task);
+  start(*m, task);
   // Down in front of the wall, clear of it and of the puck: nothing fires.
   const Vec3 front(0.1, 0.62, 0.07);
   lwm::Waypoint target = task.state();
@@ -247,7 +253,7 @@ TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {
 TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
   ScriptedTask task;
   auto m = monitor({{"sweep", "false"}, {"stall_steps", "5"}, {"stall_distance", "0.03"}});
-  m->begin_episode(task);
+  start(*m, task);
   lwm::Waypoint target;
   target.ee = Vec3(0.0, 0.0, 0.0);
   task.now.ee = Vec3(0.02, 0, 0);  // close enough: following
@@ -271,7 +277,7 @@ TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
 TEST(FeedbackFcl, LostObjectOnlyWhileThePlanHoldsIt) {
   ScriptedTask task;
   auto m = monitor({{"sweep", "false"}, {"stall_steps", "0"}});
-  m->begin_episode(task);
+  start(*m, task);
   lwm::Waypoint target;
   target.gripper = 0.6;
   task.now.ee = Vec3(0, 0.6, 0.1);
@@ -298,15 +304,35 @@ TEST(FeedbackFcl, LostObjectOnlyWhileThePlanHoldsIt) {
   EXPECT_FALSE(m->watch(task, {}, target, 5, 0).has_value());
 }
 
-TEST(FeedbackFcl, SweepNeedsPhysicsUnlessSwitchedOff) {
+TEST(FeedbackFcl, SweepNeedsPhysicsUnlessSwitchedOffAndPrepareSaysSo) {
   ScriptedTask task;
   try {
-    monitor()->begin_episode(task);
+    monitor()->prepare(task);  // configure time, before any episode
     FAIL() << "expected an error";
-  } catch (const lwm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has no physics world"), std::string::npos) << e.what();
+  } catch (const lwm::ParamError& e) {
+    EXPECT_EQ(e.key, "sweep");
+    EXPECT_NE(e.problem.find("task fake/scripted has no physics world"), std::string::npos) << e.problem;
+    EXPECT_NE(e.problem.find("feedback.sweep=false"), std::string::npos) << e.problem;
   }
-  EXPECT_NO_THROW(monitor({{"sweep", "false"}})->begin_episode(task));
+  auto watching = monitor({{"sweep", "false"}});
+  EXPECT_NO_THROW(start(*watching, task));
+  EXPECT_FALSE(watching->check_plan(task, plan_through(task.now, {Vec3(0.1, 0, 0)})).has_value());
+}
+
+TEST(FeedbackFcl, PrepareRefusesBodiesTheSceneLacks) {
+  auto task = lwm_test::make_task("metaworld/reach");
+  for (const char* key : {"gripper_bodies", "allowed_contacts"}) {
+    SCOPED_TRACE(key);
+    try {
+      monitor({{key, "rightclaw, no_such_link"}})->prepare(*task);
+      FAIL() << "expected an error";
+    } catch (const lwm::Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("feedback/fcl: task metaworld/reach: "), std::string::npos) << m;
+      EXPECT_NE(m.find("'no_such_link' is not a body of scene"), std::string::npos) << m;
+    }
+  }
+  EXPECT_NO_THROW(monitor()->prepare(*task)) << "before the task's first reset";
 }
 
 TEST(FeedbackFcl, BadParametersAreConfigureTimeErrors) {

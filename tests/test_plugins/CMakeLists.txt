@@ -2,7 +2,8 @@
 # the real search path never sees them.
 set(test_plugins
   lwm_test_good lwm_test_wrong_abi lwm_test_unresolved lwm_test_duplicate_a lwm_test_duplicate_b
-  lwm_test_throwing lwm_test_outlive lwm_test_crashing lwm_test_other_abi lwm_test_off_waypoints)
+  lwm_test_throwing lwm_test_outlive lwm_test_crashing lwm_test_other_abi lwm_test_bare_family
+  lwm_test_off_waypoints)
 lwm_add_plugin(lwm_test_good KIND world_model NAME good SOURCES good.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_wrong_abi KIND world_model NAME wrong_abi SOURCES wrong_abi.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_unresolved KIND world_model NAME unresolved SOURCES unresolved.cpp TEST_ONLY)
@@ -11,6 +12,8 @@ lwm_add_plugin(lwm_test_duplicate_a KIND world_model NAME duplicate SOURCES dupl
 lwm_add_plugin(lwm_test_duplicate_b KIND world_model NAME duplicate_copy SOURCES duplicate.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_crashing KIND world_model NAME crashing SOURCES crashing.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_throwing KIND world_model NAME throwing SOURCES throwing.cpp TEST_ONLY)
+# A task without a physics world, which feedback/fcl's sweep refuses at configure time.
+lwm_add_plugin(lwm_test_bare_family KIND family NAME bare SOURCES bare_family.cpp TEST_ONLY)
 # An upsampler that breaks the contract of lwm::Upsampled, which the engine names.
 lwm_add_plugin(lwm_test_off_waypoints KIND upsample NAME off_waypoints SOURCES off_waypoints.cpp TEST_ONLY)
 # Without STB_GNU_UNIQUE symbols glibc really unmaps the library at dlclose: products must hold it.

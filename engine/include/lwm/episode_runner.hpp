@@ -75,6 +75,8 @@ std::uint64_t episode_seed(std::uint64_t run_seed, int index);
 
 class EpisodeRunner {
  public:
+  /// Configure time: the feedback stage, when there is one, checks that it can watch `task`
+  /// (FeedbackMonitor::prepare), and its lwm::ParamError or lwm::Error propagates.
   EpisodeRunner(Task& task, Stages stages, RunConfig run);
   /// Asks the world model for the task's program and compiles it. Once per task.
   const ProgramRecord& prepare();

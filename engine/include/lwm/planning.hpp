@@ -58,6 +58,9 @@ class GripperScene {
   /// state. Throws lwm::Error when the task has no physics, no gripper bodies, or names bodies its
   /// scene lacks.
   explicit GripperScene(const Task& task, GripperSceneOptions options = {});
+  /// Throws the lwm::Error the constructor would throw for `task` and `options`, without building
+  /// anything or reading the task's state: for configure time, before the task's first reset.
+  static void check(const Task& task, const GripperSceneOptions& options);
   /// For tests and tools: a scene without a task. `gripper` is in a frame at the tcp with world
   /// axes; `ignored` bodies never collide with it.
   GripperScene(const SceneDesc& scene, std::vector<Shape> gripper, std::vector<std::string> ignored,

@@ -18,8 +18,8 @@
 namespace lwm {
 
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
-// 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: HostContext::library,
-// Upsampled (sub-states with their waypoints).
+// 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: Upsampled (sub-states
+// with their waypoints), FeedbackMonitor::prepare, HostContext::library.
 constexpr int kPluginAbi = 4;
 
 /// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.

@@ -1,6 +1,11 @@
 #pragma once
-// One small interface per pipeline stage. Stages throw lwm::Error only while being created
-// (configure time); at run time they return results with a status and a text for feedback.
+// One small interface per pipeline stage (kinds.hpp lists them). A stage refuses a bad
+// configuration at configure time, before any episode runs: its factory throws lwm::ParamError or
+// lwm::Error for its parameters, and FeedbackMonitor::prepare for the task it is to watch. At run
+// time stages return results with a status and a text for feedback. What a stage throws anyway
+// at run time (a limit it has no result for, such as an upsampler asked for more sub-states than
+// it makes, or a bug) ends that episode as a stage_error (engine/src/episode_runner.cpp); the run
+// goes on.
 #include <lwm/outcomes.hpp>
 #include <lwm/plugin.hpp>
 #include <lwm/state.hpp>
@@ -217,7 +222,13 @@ struct Feedback {
 class FeedbackMonitor : public Plugin {
  public:
   ~FeedbackMonitor() override;
-  /// After the task's reset, before the first check_plan.
+  /// Configure time, once per task and before its first episode (EpisodeRunner's constructor):
+  /// throws lwm::ParamError (naming the parameter) or lwm::Error when this monitor, as
+  /// configured, cannot watch `task`, e.g. a sweep through a task without a physics world or a
+  /// gripper body the task's scene lacks. The task may not have been reset yet.
+  virtual void prepare(const Task& task) = 0;
+  /// After the task's reset, before the first check_plan; only for a task prepare() accepted.
+  /// Does not throw for anything prepare() could have found.
   virtual void begin_episode(const Task& task) = 0;
   /// Before executing `plan` (upsampled, from the current state on); called again for every
   /// replanned path.

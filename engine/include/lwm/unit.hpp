@@ -19,7 +19,9 @@ struct UnitOptions {
 /// Creates the task and every stage named by a validated config and runs it: the planner
 /// episodes (world model, code space, upsampler, action planner: the LWM method) when the
 /// pipeline has them, then the learner on their transitions when it has one. Plugin or task
-/// creation problems throw (configure time); everything after that is recorded in the report.
+/// creation problems, and a feedback stage that cannot watch the task (FeedbackMonitor::prepare),
+/// throw (configure time: a parameter at fault is a ConfigError naming where it was set);
+/// everything after that is recorded in the report.
 RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOptions& options = {});
 
 }  // namespace lwm

@@ -83,15 +83,27 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
     need(lost_distance_ >= 0, "lost_distance must be >= 0 (0: no lost-object detection)");
   }
 
+  // Configure time: what begin_episode would find wrong with the task, found before any episode.
+  void prepare(const lwm::Task& task) override {
+    if (task.physics() == nullptr) {
+      if (sweep_)
+        throw lwm::ParamError("sweep", "task " + task.spec().full_name() +
+                                           " has no physics world to sweep the gripper through (set "
+                                           "feedback.sweep=false to watch execution only)");
+      return;
+    }
+    try {
+      lwm::GripperScene::check(task, scene_options_);
+    } catch (const lwm::Error& e) {
+      throw lwm::Error(std::string("feedback/fcl: ") + e.what());
+    }
+  }
+
   void begin_episode(const lwm::Task& task) override {
     reset_watch();
-    if (task.physics() == nullptr) {
+    if (task.physics() == nullptr) {  // prepare() accepted it: sweep is off
       scene_.reset();
       robot_.clear();
-      if (sweep_)
-        throw lwm::Error("feedback/fcl: task " + task.spec().full_name() +
-                         " has no physics world to sweep the gripper through (set feedback.sweep=false "
-                         "to watch execution only)");
       return;
     }
     // The mirror is built once per task instance; episodes only move its bodies.
