@@ -1,3 +1,4 @@
+#include <lwm/kinds.hpp>
 #include <lwm/plugin_host.hpp>
 
 #include <boost/dll/import.hpp>
@@ -19,8 +20,11 @@ namespace lwm {
 
 namespace {
 
-const std::vector<std::string> kKinds = {"family",   "world_model", "codespace", "upsample",
-                                         "action",   "feedback",    "replan",    "learner"};
+/// Every kind's name (kinds.hpp), for messages that list them.
+const std::vector<std::string>& all_kinds() {
+  static const std::vector<std::string> names = kind_names([](const KindInfo&) { return true; });
+  return names;
+}
 
 std::string checked(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
 
@@ -85,10 +89,32 @@ std::string parameter_named_in(const PluginInfo& info, const std::map<std::strin
 }  // namespace
 
 /// One loaded library. It stays loaded while the host or any product created from it lives.
-struct PluginHost::Library {
+class PluginLibrary {
+ public:
   dll::shared_library lib;
   PluginInfo info;
 };
+
+namespace {
+/// The deleter of every product that holds its library: an engine class, so the control block
+/// that runs it is engine code, and the library is released only after the product is deleted.
+struct LibraryOwned {
+  void (*destroy)(void*);
+  LibraryHandle library;
+  void operator()(void* object) const { destroy(object); }  // `library` goes with the control block
+};
+}  // namespace
+
+namespace detail {
+std::shared_ptr<void> own_in_engine(void* object, void (*destroy)(void*), LibraryHandle library) {
+  return std::shared_ptr<void>(object, LibraryOwned{destroy, std::move(library)});
+}
+}  // namespace detail
+
+const PluginInfo* plugin_of(const std::shared_ptr<const void>& product) {
+  const LibraryOwned* owned = std::get_deleter<LibraryOwned>(product);
+  return owned != nullptr && owned->library != nullptr ? &owned->library->info : nullptr;
+}
 
 std::vector<fs::path> PluginHost::default_search_path(const std::vector<std::string>& cli_paths) {
   std::vector<fs::path> out;
@@ -119,7 +145,7 @@ HostContext PluginHost::default_context() {
 std::string kind_of_file(const fs::path& file) {
   const std::string f = file.filename().string();
   std::string best;
-  for (const auto& k : kKinds)
+  for (const auto& k : all_kinds())
     if (f.rfind("lwm_" + k + "_", 0) == 0 && k.size() > best.size()) best = k;
   return best;
 }
@@ -149,7 +175,7 @@ void PluginHost::load_kind(const std::string& kind) const {
   std::set<std::string> ids;  // ids of this kind seen in this pass
   for (const auto& [file, file_kind] : candidates_) {
     if (file_kind != kind) continue;
-    auto library = std::make_shared<Library>();
+    auto library = std::make_shared<PluginLibrary>();
     try {
       // RTLD_NOW: an unresolved symbol fails here, not later when first called.
       library->lib.load(file, dll::load_mode::rtld_now | dll::load_mode::rtld_local);
@@ -217,7 +243,7 @@ void PluginHost::load_kind(const std::string& kind) const {
 }
 
 void PluginHost::load_all() const {
-  for (const auto& k : kKinds) load_kind(k);
+  for (const auto& k : all_kinds()) load_kind(k);
   for (const auto& [file, file_kind] : candidates_)
     if (file_kind.empty() && unnamed_reported_.insert(file.string()).second)
       problems_.push_back(file.string() + ": its file name names no plugin kind (expected lwm_<kind>_<name>.so)");
@@ -250,10 +276,10 @@ const PluginInfo& PluginHost::find(const std::string& kind, const std::string& n
   PluginLoadError::Details d;
   d.requested = kind + "/" + name;
   for (const auto& s : search_path_) d.searched.push_back(s.string());
-  if (std::find(kKinds.begin(), kKinds.end(), kind) == kKinds.end()) {
+  if (find_kind(kind) == nullptr) {
     d.reason = "unknown plugin kind '" + kind + "'";
-    d.available = kKinds;
-    d.closest = closest_name(kind, kKinds);
+    d.available = all_kinds();
+    d.closest = closest_name(kind, all_kinds());
     throw PluginLoadError(d);
   }
   load_kind(kind);
@@ -311,14 +337,16 @@ std::shared_ptr<Plugin> PluginHost::create_plugin(const std::string& kind, const
                                                   const std::map<std::string, std::string>& values) {
   const PluginInfo& info = find(kind, name);
   Params params = validate(info, values);
-  std::shared_ptr<Library> library = libraries_.at(info.path.string());
+  std::shared_ptr<PluginLibrary> library = libraries_.at(info.path.string());
+  HostContext context = context_;
+  context.library = library;
   PluginLoadError::Details d;
   d.requested = info.id();
   d.resolved_path = info.path.string();
   Plugin* raw = nullptr;
   try {
     auto factory = dll::import_alias<Factory>(library->lib, "lwm_create");
-    raw = factory(params, context_);
+    raw = factory(params, context);
   } catch (const ParamError& e) {
     d.reason = "its factory refused parameter '" + e.key + "'";
     d.loader_message = info.id() + ": " + e.what();
@@ -338,9 +366,9 @@ std::shared_ptr<Plugin> PluginHost::create_plugin(const std::string& kind, const
     d.reason = "its factory returned nothing";
     throw PluginLoadError(d);
   }
-  // The product's vtable and destructor are code inside the library: the deleter holds the
-  // library, so it is released only after the product is gone.
-  return std::shared_ptr<Plugin>(raw, [library](Plugin* p) { delete p; });
+  // The product's vtable and destructor are code inside the library: it holds the library, which
+  // is released only after the product is gone.
+  return tie_to_library(std::unique_ptr<Plugin>(raw), context.library);
 }
 
 void PluginHost::throw_wrong_interface(const std::string& kind, const std::string& name) const {

@@ -1,7 +1,9 @@
+#include <lwm/kinds.hpp>
 #include <lwm/unit.hpp>
 
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 namespace lwm {
 
@@ -14,8 +16,18 @@ std::string now_iso8601() {
   return buf;
 }
 
+/// A ConfigError for parameter `key` of a plugin, at where it was set (`settings`; `fallback` when
+/// it was left at its default), named `prefix.key`.
+[[noreturn]] void throw_at_parameter(const std::map<std::string, Setting>& settings, const Setting& fallback,
+                                     const std::string& prefix, const std::string& file, const std::string& key,
+                                     const std::string& problem) {
+  auto it = settings.find(key);
+  const Setting& at = it != settings.end() ? it->second : fallback;
+  throw ConfigError(at.origin.empty() ? file : at.origin, at.line, prefix + "." + key, problem);
+}
+
 /// Creates a product; a parameter its factory refuses becomes a ConfigError naming where that
-/// parameter was set (`settings`; `fallback` when it was left at its default), `prefix.key`.
+/// parameter was set.
 template <class T>
 std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, const std::string& name,
                                   const std::map<std::string, Setting>& settings, const Setting& fallback,
@@ -25,10 +37,8 @@ std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, con
   try {
     return host.create<T>(kind, name, values);
   } catch (const PluginParamError& e) {
-    auto it = settings.find(e.key);
-    const Setting& at = it != settings.end() ? it->second : fallback;
-    throw ConfigError(at.origin.empty() ? file : at.origin, at.line, prefix + "." + e.key,
-                      "plugin " + kind + "/" + name + " refused the value: " + e.problem);
+    throw_at_parameter(settings, fallback, prefix, file, e.key,
+                       "plugin " + kind + "/" + name + " refused the value: " + e.problem);
   }
 }
 
@@ -50,38 +60,55 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
   const std::string file = config.file.empty() ? "<pipeline>" : config.file;
 
   // Declared before the task: the task's code lives in the family's library.
-  auto family = create_located<TaskFamily>(host, "family", family_name, config.task_options, config.task, "task",
-                                           file);
+  const KindInfo& families = kind_info(PluginKind::family);
+  const std::string family_kind(families.name);
+  auto family = create_located<TaskFamily>(host, family_kind, family_name, config.task_options, config.task,
+                                           std::string(families.element), file);
   std::unique_ptr<Task> task = family->make_task(task_name);
   report.task = task->spec();
-  report.plugins.emplace_back("family", host.find("family", family_name));
+  report.plugins.emplace_back(family_kind, host.find(family_kind, family_name));
 
-  auto record = [&](const std::string& slot) {
+  auto has = [&](PluginKind k) { return config.stages.count(std::string(kind_name(k))) != 0; };
+  auto record = [&](PluginKind k) {
+    const std::string slot(kind_name(k));
     report.plugins.emplace_back(slot, host.find(slot, config.stages.at(slot).plugin));
   };
-  auto make = [&](const std::string& slot, auto& out) {
+  auto make = [&](PluginKind k, auto& out) {
     using T = typename std::decay_t<decltype(out)>::element_type;
+    const std::string slot(kind_name(k));
     const StageConfig& st = config.stages.at(slot);
     out = create_located<T>(host, slot, st.plugin, st.params, st.where, slot, file);
-    if (slot != "learner") record(slot);  // the learner's entry follows the planner's stages
+    if (k != PluginKind::learner) record(k);  // the learner's entry follows the planner's stages
   };
-  const bool learn = config.stages.count("learner") != 0;
+  const bool learn = has(PluginKind::learner);
   // Every stage is created before the first episode, so that a refused parameter of the learner
   // stops the run at configure time, not after the planner's episodes.
   std::shared_ptr<Learner> learner;
-  if (learn) make("learner", learner);
+  if (learn) make(PluginKind::learner, learner);
   std::vector<EpisodeTransitions> demonstrations;
   long used = 0;
   std::shared_ptr<PlannerOracle> oracle;
-  if (config.stages.count("world_model")) {
+  if (has(PluginKind::world_model)) {
     Stages stages;
-    make("world_model", stages.world_model);
-    make("codespace", stages.codespace);
-    make("upsample", stages.upsample);
-    make("action", stages.action);
-    if (config.stages.count("feedback")) make("feedback", stages.feedback);
-    if (config.stages.count("replan")) make("replan", stages.replan);
-    EpisodeRunner runner(*task, stages, config.run_config);
+    make(PluginKind::world_model, stages.world_model);
+    make(PluginKind::codespace, stages.codespace);
+    make(PluginKind::upsample, stages.upsample);
+    make(PluginKind::action, stages.action);
+    if (has(PluginKind::feedback)) make(PluginKind::feedback, stages.feedback);
+    if (has(PluginKind::replan)) make(PluginKind::replan, stages.replan);
+    // The runner has the feedback stage check the task (configure time): a monitor that cannot
+    // watch it stops the run here, before the world model is asked.
+    std::optional<EpisodeRunner> made;
+    try {
+      made.emplace(*task, stages, config.run_config);
+    } catch (const ParamError& e) {  // only the feedback stage's prepare() throws there
+      if (!stages.feedback) throw;
+      const std::string slot(kind_name(PluginKind::feedback));
+      const StageConfig& st = config.stages.at(slot);
+      throw_at_parameter(st.params, st.where, slot, file, e.key,
+                         "plugin " + slot + "/" + st.plugin + ": " + e.problem);
+    }
+    EpisodeRunner& runner = *made;
     report.program = runner.prepare();
     for (int e = 0; e < config.run_config.episodes; ++e) {
       EpisodeTransitions* record = nullptr;
@@ -93,7 +120,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     if (learn) oracle = runner.oracle();
   }
   if (learn) {
-    record("learner");
+    record(PluginKind::learner);
     LearnRequest req;
     req.task = task.get();
     req.demonstrations = std::move(demonstrations);

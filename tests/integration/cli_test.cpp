@@ -164,6 +164,49 @@ TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
   EXPECT_FALSE(fs::exists(dir / "o" / "result.json"));
 }
 
+TEST(Cli, AFeedbackStageThatCannotWatchTheTaskStopsTheRunBeforeAnyEpisode) {
+  // feedback/fcl's prepare() (configure time) refuses what begin_episode used to throw in every
+  // episode: a sweep through a task without physics (family/bare, a test plugin), a gripper body
+  // the scene lacks.
+  const fs::path dir = scratch_dir("cli", "feedback");
+  const std::string pipeline = std::string(LWM_CONFIG_DIR) + "/pipelines/lwm-feedback.xml";
+  Cmd bare = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task bare/point --pipeline " + pipeline +
+                     " --out " + (dir / "bare").string());
+  EXPECT_EQ(bare.rc, 1) << bare.out;
+  EXPECT_NE(bare.out.find("lwm: error: " + pipeline + ":" + std::to_string(line_of(read_text(pipeline), "\"fcl\"")) +
+                          ": feedback.sweep: plugin feedback/fcl: task bare/point has no physics world to sweep the "
+                          "gripper through (set feedback.sweep=false to watch execution only)"),
+            std::string::npos)
+      << bare.out;
+  EXPECT_FALSE(fs::exists(dir / "bare" / "result.json"));
+  Cmd body = run_lwm("run --task metaworld/reach --pipeline lwm-feedback --set feedback.gripper_bodies=rightclaw,claw "
+                     "--out " + (dir / "body").string());
+  EXPECT_EQ(body.rc, 1) << body.out;
+  EXPECT_NE(body.out.find("feedback/fcl: task metaworld/reach: gripper body 'claw' is not a body of scene"),
+            std::string::npos)
+      << body.out;
+  EXPECT_FALSE(fs::exists(dir / "body" / "result.json"));
+  // Watching execution only needs no physics: the run goes ahead (the program is another matter).
+  Cmd watch = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task bare/point --pipeline " + pipeline +
+                      " --set feedback.sweep=false --episodes 1 --out " + (dir / "watch").string());
+  EXPECT_TRUE(fs::exists(dir / "watch" / "result.json")) << watch.out;
+}
+
+TEST(Cli, AnUpsamplerThatBreaksItsContractFailsItsEpisodesNamingIt) {
+  const fs::path out = scratch_dir("cli", "off-waypoints");
+  Cmd c = run_lwm("--plugin-path " LWM_TEST_PLUGIN_DIR " run --task metaworld/reach --stage upsample=off_waypoints "
+                  "--episodes 2 --out " + out.string());
+  ASSERT_TRUE(fs::exists(out / "result.json")) << c.out;
+  const json r = read_json(out / "result.json");
+  ASSERT_EQ(r["episodes"].size(), 2u);
+  for (const json& e : r["episodes"]) {
+    EXPECT_EQ(e["status"], "stage_error");
+    const std::string why = e["feedback"];
+    EXPECT_NE(why.find("plugin upsample/off_waypoints ("), std::string::npos) << why;
+    EXPECT_NE(why.find("broke the upsampler's contract"), std::string::npos) << why;
+  }
+}
+
 TEST(Cli, AResultThatDoesNotFitIsAClearErrorWithNothingHalfWritten) {
   // RLIMIT_FSIZE stands in for a full disk (no root, no mount): the 0.8 kB pipeline.xml fits,
   // result.json does not. lwm ignores SIGXFSZ, so the write fails and says so.

@@ -38,31 +38,35 @@ WallTask reach_wall() {
 }
 
 /// Linear sub-states at most 1 cm apart through `points`, from the task's current state.
-struct Plan {
-  lwm::Trajectory waypoints, subs;
-  std::vector<int> waypoint_of;
-};
-
-Plan plan_through(const lwm::State& s, const std::vector<Vec3>& points) {
-  Plan p;
+lwm::Upsampled plan_through(const lwm::State& s, const std::vector<Vec3>& points) {
+  lwm::Trajectory waypoints;
   lwm::Waypoint w = s;
-  p.waypoints.push_back(w);
+  waypoints.push_back(w);
   for (const Vec3& q : points) {
     w.ee = q;
-    p.waypoints.push_back(w);
+    waypoints.push_back(w);
   }
-  p.subs.push_back(p.waypoints.front());
-  for (std::size_t k = 1; k < p.waypoints.size(); ++k) {
-    const Vec3 a = p.waypoints[k - 1].ee, b = p.waypoints[k].ee;
+  lwm::Upsampled p;
+  p.substates.push_back(waypoints.front());
+  p.waypoint_of.push_back(0);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const Vec3 a = waypoints[k - 1].ee, b = waypoints[k].ee;
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
     for (int j = 1; j <= n; ++j) {
-      lwm::Waypoint x = p.waypoints[k];
+      lwm::Waypoint x = waypoints[k];
       x.ee = a + (b - a) * (static_cast<double>(j) / n);
-      p.subs.push_back(x);
+      p.substates.push_back(x);
+      p.waypoint_of.push_back(static_cast<int>(k));
     }
   }
-  p.waypoint_of = lwm::waypoint_of_substates(p.waypoints, p.subs);
+  EXPECT_EQ(lwm::upsample_contract_breach(p, waypoints.size()), "");
   return p;
+}
+
+/// What the engine does before an episode: prepare (once per task), then begin_episode.
+void start(lwm::FeedbackMonitor& m, const lwm::Task& task) {
+  m.prepare(task);
+  m.begin_episode(task);
 }
 
 /// Steps the task towards `target` (1 cm per unit action), at most `steps` times; calls `each`
@@ -113,11 +117,11 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   task.reset(3);
   const lwm::State s = task.state();
   auto m = monitor();
-  m->begin_episode(task);
+  start(*m, task);
 
   // Down in front of the wall, then straight through it to a low point behind.
-  Plan through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
-  std::optional<lwm::Feedback> f = m->check_plan(task, through.subs, through.waypoint_of);
+  lwm::Upsampled through = plan_through(s, {Vec3(0.1, 0.62, 0.08), Vec3(0.1, 0.85, 0.08)});
+  std::optional<lwm::Feedback> f = m->check_plan(task, through);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->kind, lwm::FeedbackKind::collision);
   EXPECT_EQ(f->step, -1);
@@ -134,19 +138,19 @@ TEST(FeedbackFcl, SweepFindsTheWallBetweenStartAndGoal) {
   EXPECT_NE(f->text.find("below ee"), std::string::npos) << f->text;
 
   // Over the top, with the claws' reach: clear.
-  Plan over = plan_through(s, {Vec3(0.1, 0.62, 0.2), Vec3(0.1, 0.85, 0.2), Vec3(0.1, 0.85, 0.08)});
-  EXPECT_FALSE(m->check_plan(task, over.subs, over.waypoint_of).has_value());
+  lwm::Upsampled over = plan_through(s, {Vec3(0.1, 0.62, 0.2), Vec3(0.1, 0.85, 0.2), Vec3(0.1, 0.85, 0.08)});
+  EXPECT_FALSE(m->check_plan(task, over).has_value());
 
   // Low, but the claws just clear the top (it is 0.12 high, they reach 0.015 below ee)?
-  Plan skim = plan_through(s, {Vec3(0.1, 0.62, 0.13), Vec3(0.1, 0.85, 0.13)});
-  f = m->check_plan(task, skim.subs, skim.waypoint_of);
+  lwm::Upsampled skim = plan_through(s, {Vec3(0.1, 0.62, 0.13), Vec3(0.1, 0.85, 0.13)});
+  f = m->check_plan(task, skim);
   ASSERT_TRUE(f.has_value()) << "0.13 - 0.015 is below the wall's top";
   EXPECT_EQ(f->bodies, std::vector<std::string>{"wall"});
 
   // An allowed contact is no collision.
   auto allowing = monitor({{"allowed_contacts", "wall"}});
-  allowing->begin_episode(task);
-  EXPECT_FALSE(allowing->check_plan(task, through.subs, through.waypoint_of).has_value());
+  start(*allowing, task);
+  EXPECT_FALSE(allowing->check_plan(task, through).has_value());
 }
 
 TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
@@ -158,10 +162,10 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
   ASSERT_EQ(task.spec().allowed_contacts, std::vector<std::string>{"puck"});
   // Slide the open gripper along y onto the puck at its height: the claws (0.05 m either side
   // of ee along y) cut through it. (Along x the puck would pass between them.)
-  Plan p = plan_through(s, {s.obj + Vec3(0, -0.1, 0.01), s.obj + Vec3(0, 0, 0.01)});
+  lwm::Upsampled p = plan_through(s, {s.obj + Vec3(0, -0.1, 0.01), s.obj + Vec3(0, 0, 0.01)});
   auto m = monitor();
-  m->begin_episode(task);
-  EXPECT_FALSE(m->check_plan(task, p.subs, p.waypoint_of).has_value()) << "the task object is allowed";
+  start(*m, task);
+  EXPECT_FALSE(m->check_plan(task, p).has_value()) << "the task object is allowed";
   // A task whose spec allows nothing: the same path hits the puck.
   auto strict = monitor({{"padding", "0"}});
   class NoAllowed : public lwm::Task {
@@ -178,8 +182,8 @@ TEST(FeedbackFcl, SweepSeesTheTaskObjectOnlyWhenNotAllowed) {
     lwm::Task& t_;
     lwm::TaskSpec spec_;
   } bare(task);
-  strict->begin_episode(bare);
-  std::optional<lwm::Feedback> f = strict->check_plan(bare, p.subs, p.waypoint_of);
+  start(*strict, bare);
+  std::optional<lwm::Feedback> f = strict->check_plan(bare, p);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->bodies, std::vector<std::string>{"puck"});
 }
@@ -221,7 +225,7 @@ TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {
   lwm::Task& task = *w.task;
   task.reset(3);
   auto m = monitor({{"stall_steps", "0"}, {"lost_distance", "0"}});
-  m->begin_episode(task);
+  start(*m, task);
   // Down in front of the wall, clear of it and of the puck: nothing fires.
   const Vec3 front(0.1, 0.62, 0.07);
   lwm::Waypoint target = task.state();
@@ -249,7 +253,7 @@ TEST(FeedbackFcl, DrivingIntoTheWallIsAJam) {
 TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
   ScriptedTask task;
   auto m = monitor({{"sweep", "false"}, {"stall_steps", "5"}, {"stall_distance", "0.03"}});
-  m->begin_episode(task);
+  start(*m, task);
   lwm::Waypoint target;
   target.ee = Vec3(0.0, 0.0, 0.0);
   task.now.ee = Vec3(0.02, 0, 0);  // close enough: following
@@ -266,14 +270,14 @@ TEST(FeedbackFcl, StallFiresAfterStallStepsFarFromTheTarget) {
   EXPECT_FALSE(m->watch(task, {}, target, 25, 3).has_value()) << "counts again from zero";
   // A new plan starts the count afresh.
   for (int t = 26; t < 29; ++t) m->watch(task, {}, target, t, 3);
-  m->check_plan(task, {}, {});
+  m->check_plan(task, {});
   EXPECT_FALSE(m->watch(task, {}, target, 29, 0).has_value());
 }
 
 TEST(FeedbackFcl, LostObjectOnlyWhileThePlanHoldsIt) {
   ScriptedTask task;
   auto m = monitor({{"sweep", "false"}, {"stall_steps", "0"}});
-  m->begin_episode(task);
+  start(*m, task);
   lwm::Waypoint target;
   target.gripper = 0.6;
   task.now.ee = Vec3(0, 0.6, 0.1);
@@ -300,15 +304,35 @@ TEST(FeedbackFcl, LostObjectOnlyWhileThePlanHoldsIt) {
   EXPECT_FALSE(m->watch(task, {}, target, 5, 0).has_value());
 }
 
-TEST(FeedbackFcl, SweepNeedsPhysicsUnlessSwitchedOff) {
+TEST(FeedbackFcl, SweepNeedsPhysicsUnlessSwitchedOffAndPrepareSaysSo) {
   ScriptedTask task;
   try {
-    monitor()->begin_episode(task);
+    monitor()->prepare(task);  // configure time, before any episode
     FAIL() << "expected an error";
-  } catch (const lwm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has no physics world"), std::string::npos) << e.what();
+  } catch (const lwm::ParamError& e) {
+    EXPECT_EQ(e.key, "sweep");
+    EXPECT_NE(e.problem.find("task fake/scripted has no physics world"), std::string::npos) << e.problem;
+    EXPECT_NE(e.problem.find("feedback.sweep=false"), std::string::npos) << e.problem;
   }
-  EXPECT_NO_THROW(monitor({{"sweep", "false"}})->begin_episode(task));
+  auto watching = monitor({{"sweep", "false"}});
+  EXPECT_NO_THROW(start(*watching, task));
+  EXPECT_FALSE(watching->check_plan(task, plan_through(task.now, {Vec3(0.1, 0, 0)})).has_value());
+}
+
+TEST(FeedbackFcl, PrepareRefusesBodiesTheSceneLacks) {
+  auto task = lwm_test::make_task("metaworld/reach");
+  for (const char* key : {"gripper_bodies", "allowed_contacts"}) {
+    SCOPED_TRACE(key);
+    try {
+      monitor({{key, "rightclaw, no_such_link"}})->prepare(*task);
+      FAIL() << "expected an error";
+    } catch (const lwm::Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("feedback/fcl: task metaworld/reach: "), std::string::npos) << m;
+      EXPECT_NE(m.find("'no_such_link' is not a body of scene"), std::string::npos) << m;
+    }
+  }
+  EXPECT_NO_THROW(monitor()->prepare(*task)) << "before the task's first reset";
 }
 
 TEST(FeedbackFcl, BadParametersAreConfigureTimeErrors) {

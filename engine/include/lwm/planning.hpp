@@ -58,6 +58,9 @@ class GripperScene {
   /// state. Throws lwm::Error when the task has no physics, no gripper bodies, or names bodies its
   /// scene lacks.
   explicit GripperScene(const Task& task, GripperSceneOptions options = {});
+  /// Throws the lwm::Error the constructor would throw for `task` and `options`, without building
+  /// anything or reading the task's state: for configure time, before the task's first reset.
+  static void check(const Task& task, const GripperSceneOptions& options);
   /// For tests and tools: a scene without a task. `gripper` is in a frame at the tcp with world
   /// axes; `ignored` bodies never collide with it.
   GripperScene(const SceneDesc& scene, std::vector<Shape> gripper, std::vector<std::string> ignored,
@@ -181,11 +184,5 @@ struct DetourResult {
 /// waypoint before them.
 DetourResult detour_waypoints(const GripperScene& scene, const State& now, const Trajectory& waypoints,
                               int at_waypoint, const Box& bounds, const DetourOptions& options = {});
-
-/// Index of the waypoint each sub-state heads for, for upsamplers that pass through every
-/// waypoint (as upsample/linear does): sub-states up to and including the one at waypoint k get
-/// k. Matching is within `tolerance` (m, and in closure).
-std::vector<int> waypoint_of_substates(const Trajectory& waypoints, const Trajectory& substates,
-                                       double tolerance = 1e-7);
 
 }  // namespace lwm

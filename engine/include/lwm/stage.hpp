@@ -1,6 +1,11 @@
 #pragma once
-// One small interface per pipeline stage. Stages throw lwm::Error only while being created
-// (configure time); at run time they return results with a status and a text for feedback.
+// One small interface per pipeline stage (kinds.hpp lists them). A stage refuses a bad
+// configuration at configure time, before any episode runs: its factory throws lwm::ParamError or
+// lwm::Error for its parameters, and FeedbackMonitor::prepare for the task it is to watch. At run
+// time stages return results with a status and a text for feedback. What a stage throws anyway
+// at run time (a limit it has no result for, such as an upsampler asked for more sub-states than
+// it makes, or a bug) ends that episode as a stage_error (engine/src/episode_runner.cpp); the run
+// goes on.
 #include <lwm/outcomes.hpp>
 #include <lwm/plugin.hpp>
 #include <lwm/state.hpp>
@@ -74,15 +79,41 @@ struct CompileResult {
 class CodeSpace : public Plugin {
  public:
   ~CodeSpace() override;
-  /// `task` gives the bounds that returned waypoints are validated against.
+  /// `task` gives the bounds that returned waypoints are validated against. The returned function
+  /// may outlive this code space and the host: a plugin ties it to its library
+  /// (tie_to_library, plugin.hpp).
   virtual CompileResult compile(const Program& program, const TaskSpec& task) = 0;
 };
+
+/// An upsampled plan: the sub-states the action planner heads for in turn and, for each, the
+/// index of the waypoint it stands for. Sub-state i "heads for" waypoint waypoint_of[i]: it lies
+/// on the way from the waypoint before to that one (or is that one). Feedback names that
+/// waypoint, and a replanner continues from it, so an upsampler that does not pass through every
+/// waypoint (one that smooths corners away) still says where each sub-state belongs.
+///
+/// The contract, for W waypoints (upsample_contract_breach checks it; the engine checks every
+/// plan it uses with upsample_checked, episode_runner.hpp, which names the plugin that broke it):
+///  - substates.size() == waypoint_of.size();
+///  - no sub-states exactly when there are no waypoints (W == 0);
+///  - waypoint_of.front() == 0 and waypoint_of.back() == W - 1: the plan starts at the first
+///    waypoint and ends heading for the last;
+///  - every index lies in [0, W), and the indices never decrease.
+struct Upsampled {
+  Trajectory substates;
+  std::vector<int> waypoint_of;
+};
+
+/// Why `plan` breaks the contract of Upsampled for `waypoints` waypoints (one sentence naming
+/// the first breach), or "" when it keeps it.
+std::string upsample_contract_breach(const Upsampled& plan, std::size_t waypoints);
 
 /// Slot "upsample": densifies waypoints into sub-states.
 class Upsampler : public Plugin {
  public:
   ~Upsampler() override;
-  virtual Trajectory upsample(const Trajectory& waypoints) const = 0;
+  /// Keeps the contract of Upsampled. May throw lwm::Error for waypoints it cannot upsample
+  /// (too many sub-states): that episode is then a stage_error.
+  virtual Upsampled upsample(const Trajectory& waypoints) const = 0;
 };
 
 /// Slot "action": turns (current state, next sub-state) into an action of the task's space.
@@ -191,12 +222,17 @@ struct Feedback {
 class FeedbackMonitor : public Plugin {
  public:
   ~FeedbackMonitor() override;
-  /// After the task's reset, before the first check_plan.
+  /// Configure time, once per task and before its first episode (EpisodeRunner's constructor):
+  /// throws lwm::ParamError (naming the parameter) or lwm::Error when this monitor, as
+  /// configured, cannot watch `task`, e.g. a sweep through a task without a physics world or a
+  /// gripper body the task's scene lacks. The task may not have been reset yet.
+  virtual void prepare(const Task& task) = 0;
+  /// After the task's reset, before the first check_plan; only for a task prepare() accepted.
+  /// Does not throw for anything prepare() could have found.
   virtual void begin_episode(const Task& task) = 0;
-  /// Before executing `substates` (the upsampled plan, from the current state on); called again
-  /// for every replanned path. waypoint_of_substate[i] is the waypoint sub-state i heads for.
-  virtual std::optional<Feedback> check_plan(const Task& task, const Trajectory& substates,
-                                             const std::vector<int>& waypoint_of_substate) = 0;
+  /// Before executing `plan` (upsampled, from the current state on); called again for every
+  /// replanned path.
+  virtual std::optional<Feedback> check_plan(const Task& task, const Upsampled& plan) = 0;
   /// After every step: `result` of task.step, the commanded sub-state `target` (index `substate`
   /// of the last checked plan), `step` the episode step.
   virtual std::optional<Feedback> watch(const Task& task, const StepResult& result,
