@@ -93,3 +93,17 @@ if(TARGET engine_path_planner_test)
   target_include_directories(engine_path_planner_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(engine_path_planner_test PRIVATE ${ompl_library})
 endif()
+
+# The replay viewer in a real headless browser (tests/viewer/browser_test.mjs): Debian's chromium
+# driven by puppeteer-core from tools/viewer/node_modules, both installed by tools/install-deps.
+# It exits 77, a skip, only when chromium is absent.
+find_program(LWM_NODE node)
+if(LWM_NODE)
+  add_test(NAME viewer.browser
+           COMMAND ${LWM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs --lwm $<TARGET_FILE:lwm>
+                   --work ${CMAKE_BINARY_DIR}/tests/viewer-browser
+                   --screenshot ${CMAKE_BINARY_DIR}/tests/viewer-browser/view.png)
+  set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+else()
+  message(WARNING "node not found: the viewer's browser test is left out (tools/install-deps installs it)")
+endif()

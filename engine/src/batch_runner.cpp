@@ -47,6 +47,7 @@ pid_t start_worker(const Experiment& e, const Unit& u, const BatchOptions& o, co
   args.insert(args.end(), {"run", "--task", u.task, "--pipeline", pipeline_argument(e, u.pipeline),
                            "--seed", std::to_string(u.seed), "--out", dir.string(), "--quiet"});
   for (const auto& s : e.sets_for(u.task, u.pipeline)) args.insert(args.end(), {"--set", s});
+  if (o.record) args.push_back("--record");
   const std::string out = (dir / "stdout.log").string(), err = (dir / "stderr.log").string();
   const pid_t parent = ::getpid();
   pid_t pid = ::fork();

@@ -142,7 +142,7 @@ class RunnerOracle final : public PlannerOracle {
 
 }  // namespace
 
-EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions) {
+EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions, EpisodeObserver* observer) {
   const auto t0 = std::chrono::steady_clock::now();
   EpisodeRecord rec;
   rec.index = index;
@@ -155,12 +155,15 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     FeedbackMonitor* monitor = stages_.feedback.get();
     Replanner* replanner = monitor != nullptr ? stages_.replan.get() : nullptr;
     if (monitor != nullptr) monitor->begin_episode(task_);
+    if (observer != nullptr) observer->reset(task_);
+    int steps_done = 0;  // what the observer is told plans and feedback came after
 
     Trajectory waypoints, subs;
     std::vector<int> waypoint_of;
     auto upsample = [&]() {
       subs = stages_.upsample->upsample(waypoints);
       waypoint_of = waypoint_of_substates(waypoints, subs);
+      if (observer != nullptr && !subs.empty()) observer->plan(task_, waypoints, subs, steps_done);
     };
     // Records feedback and, while replans are left, asks the replanner; true when the plan was
     // replaced (waypoints, subs and waypoint_of then hold the new one).
@@ -207,6 +210,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
         fr.replan_s = seconds_since(r0);
       }
       const bool replaced = fr.replan_ok;
+      if (observer != nullptr) observer->feedback(task_, fr, steps_done);
       if (static_cast<int>(rec.feedback_records.size()) < EpisodeRecord::kMaxFeedbackRecords)
         rec.feedback_records.push_back(std::move(fr));
       return replaced;
@@ -276,6 +280,8 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       rec.ret += r.reward;
       s = task_.state();
       rec.executed.push_back(s.ee);
+      steps_done = t + 1;
+      if (observer != nullptr) observer->stepped(task_, t, r);
       if (r.physics_fault) {
         rec.status = EpisodeStatus::physics_fault;
         rec.feedback = "the simulation became unstable at step " + std::to_string(t);

@@ -1,5 +1,8 @@
 #include <lwm/unit.hpp>
 
+#include <lwm/error.hpp>
+#include <lwm/replay.hpp>
+
 #include <chrono>
 #include <ctime>
 
@@ -32,6 +35,18 @@ std::shared_ptr<T> create_located(PluginHost& host, const std::string& kind, con
   }
 }
 
+/// Where replays go (UnitOptions::record): out_dir/replays, emptied of an earlier run's replays.
+std::filesystem::path replay_dir(const UnitOptions& options) {
+  if (!options.record) return {};
+  if (options.out_dir.empty()) throw Error("recording replays needs a result folder (UnitOptions::out_dir)");
+  const std::filesystem::path dir = options.out_dir / "replays";
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec))
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".lwmr") std::filesystem::remove(e.path());
+  return dir;
+}
+
 }  // namespace
 
 RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOptions& options) {
@@ -48,6 +63,7 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
   const std::string family_name = full.substr(0, full.find('/'));
   const std::string task_name = full.substr(full.find('/') + 1);
   const std::string file = config.file.empty() ? "<pipeline>" : config.file;
+  const std::filesystem::path replays = replay_dir(options);
 
   // Declared before the task: the task's code lives in the family's library.
   auto family = create_located<TaskFamily>(host, "family", family_name, config.task_options, config.task, "task",
@@ -86,7 +102,12 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
     for (int e = 0; e < config.run_config.episodes; ++e) {
       EpisodeTransitions* record = nullptr;
       if (learn) record = &demonstrations.emplace_back();
-      report.episodes.push_back(runner.run_episode(e, record));
+      ReplayRecorder recorder;
+      report.episodes.push_back(runner.run_episode(e, record, replays.empty() ? nullptr : &recorder));
+      if (!replays.empty()) {
+        const Replay replay = recorder.finish(report.episodes.back());
+        write_replay(replays / replay_file_name(replay), replay);
+      }
       used += report.episodes.back().length;
       if (options.on_episode) options.on_episode(report.episodes.back());
     }
@@ -110,6 +131,17 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
       report.learning = LearnResult{};
       report.learning->error = std::string("the learner threw: ") + e.what();
     }
+    // The learned policy's evaluation traces, and the planner's from the same starts, replayed
+    // from their actions.
+    if (!replays.empty())
+      for (std::size_t i = 0; i < report.learning->traces.size(); ++i) {
+        const PolicyTrace& trace = report.learning->traces[i];
+        for (bool planner : {false, true}) {
+          if ((planner ? trace.planner_actions : trace.actions).empty()) continue;
+          const Replay replay = replay_trace(*task, trace, static_cast<int>(i), planner);
+          write_replay(replays / replay_file_name(replay), replay);
+        }
+      }
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;

@@ -1,4 +1,4 @@
-add_executable(lwm lwm.cpp)
+add_executable(lwm lwm.cpp view_page.cpp)
 target_link_libraries(lwm PRIVATE lwm_engine)
 target_include_directories(lwm PRIVATE /usr/include)  # CLI11 is header-only
 target_compile_definitions(lwm PRIVATE LWM_DEFAULT_CONFIG_DIR="${LWM_CONFIG_DIR}"

@@ -1,4 +1,6 @@
-// The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed).
+// The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed), view runs.
+#include "view_page.hpp"
+
 #include <lwm/batch.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/plugin_host.hpp>
@@ -109,6 +111,7 @@ struct RunArgs {
   std::string episodes, seed;  ///< as typed; "" when not given (range-checked in run())
   std::vector<std::string> stages, sets;
   bool quiet = false;
+  bool record = false;  ///< replays of every episode (lwm/replay.hpp)
 };
 
 /// The learner's progress: a bar with ETA on a terminal, otherwise a plain line every 10 s.
@@ -196,6 +199,7 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   options.out_dir = out;
   options.on_episode = on_episode;
   options.resume = !a.resume.empty();
+  options.record = a.record;
   ProgressDisplay progress(tty);
   if (!a.quiet) options.on_progress = std::ref(progress);
   lwm::RunReport report = lwm::run_unit(host, config, options);
@@ -207,13 +211,14 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   lwm::write_result_file(out / "result.json", report);
   std::printf("\nresult: %s\neffective pipeline: %s\n", (out / "result.json").c_str(),
               (out / "pipeline.xml").c_str());
+  if (a.record) std::printf("replays: %s (see them with `lwm view %s`)\n", (out / "replays").c_str(), out.c_str());
   return report.learning && !report.learning->ok ? 1 : 0;  // the result file keeps the planner's episodes
 }
 
 struct BatchArgs {
   std::string experiment, out, shard;
   std::string jobs;  ///< as typed; "" when not given
-  bool list = false, mpi = false;
+  bool list = false, mpi = false, record = false;
 };
 
 /// With --mpi every rank runs one shard (its rank of the world size); rank 0 writes the report
@@ -262,6 +267,7 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
   for (const auto& p : plugin_paths) o.plugin_paths.push_back(fs::absolute(p).string());
   if (!assets.empty()) o.assets = fs::absolute(assets).string();
   o.tty = ::isatty(STDERR_FILENO) != 0;
+  o.record = a.record;
   if (a.list) {
     lwm::check_batch_folder(e, units, o.out);
     for (const auto& u : units)
@@ -301,6 +307,20 @@ int report(const std::string& folder, bool figures) {
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
+struct ViewArgs {
+  std::string dir;
+  bool serve = false;
+  std::string port = "8765";
+};
+
+int view(const ViewArgs& a) {
+  const int port = parse_whole<int>("--port", a.port, 0, 65535, "a TCP port (0: any free one)");
+  const fs::path page = lwm_cli::write_view_page(a.dir, installed_or("tools", LWM_TOOLS_DIR) / "viewer");
+  std::printf("viewer: %s (open it in a browser; it needs no server and no network)\n", page.c_str());
+  std::fflush(stdout);
+  return a.serve ? lwm_cli::serve_page(page, port) : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -333,6 +353,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--stage", ra.stages, "SLOT=PLUGIN: put another plugin in a stage slot");
   run_cmd->add_option("--set", ra.sets, "SLOT.PARAM=VALUE: set a parameter (SLOT may be run or task)");
   run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines and no learning progress");
+  run_cmd->add_flag("--record", ra.record,
+                    "write a replay of every episode (and learner trace) into <out>/replays, for `lwm view`");
   run_cmd->add_option("--resume", ra.resume,
                       "DIR: continue the run in DIR (its pipeline.xml) from the learner's last checkpoint");
 
@@ -344,12 +366,14 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", ba.shard, "K/N: run only the units i with i mod N == K (job arrays)");
   batch_cmd->add_flag("--list", ba.list, "list the units (and which are complete), run nothing");
   batch_cmd->add_flag("--mpi", ba.mpi, "under mpirun: every rank runs its share of the units");
+  batch_cmd->add_flag("--record", ba.record, "every unit writes replays of its episodes (lwm run --record)");
 
-  auto* report_cmd = app.add_subcommand("report", "tables (Markdown, CSV) and figures from a batch folder");
-  std::string report_dir;
-  bool no_figures = false;
-  report_cmd->add_option("folder", report_dir, "batch folder")->required();
-  report_cmd->add_flag("--no-figures", no_figures, "tables only");
+  auto* view_cmd = app.add_subcommand("view", "write RESULT_DIR/view.html: the run's replays in a browser viewer");
+  ViewArgs va;
+  view_cmd->add_option("result", va.dir, "result folder of `lwm run --record`")->required();
+  view_cmd->add_flag("--serve", va.serve, "also serve the page on 127.0.0.1 and print its URL");
+  view_cmd->add_option("--port", va.port, "port for --serve (0: any free one)")->capture_default_str();
+
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -361,6 +385,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return run(host, ra);
     if (batch_cmd->parsed()) return batch(host, ba, plugin_paths, assets);
     if (report_cmd->parsed()) return report(report_dir, !no_figures);
+    if (view_cmd->parsed()) return view(va);
   } catch (const lwm::Error& e) {
     std::fprintf(stderr, "lwm: error: %s\n", e.what());
     return 1;

@@ -93,6 +93,7 @@ struct BatchOptions {
   std::vector<std::string> plugin_paths;    ///< passed on as --plugin-path
   std::string assets;                       ///< passed on as --assets when set
   bool tty = false;                         ///< progress bar (else plain periodic lines)
+  bool record = false;                      ///< workers get --record (replays, lwm/replay.hpp)
 };
 
 /// What happened to one unit.

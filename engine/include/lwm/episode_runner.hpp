@@ -3,6 +3,7 @@
 // program per task; every episode calls it on that episode's initial state, upsamples the
 // waypoints into sub-states, and the action planner turns each (state, next sub-state) pair into
 // an action. Every stage call is guarded: a throw or a bad result is recorded, never propagated.
+#include <lwm/episode_observer.hpp>
 #include <lwm/outcomes.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/stage.hpp>
@@ -73,8 +74,10 @@ class EpisodeRunner {
   /// Asks the world model for the task's program and compiles it. Once per task.
   const ProgramRecord& prepare();
   /// Runs one episode with the compiled program (prepare() first). With `transitions`, also
-  /// records every step for the replay buffers.
-  EpisodeRecord run_episode(int index, EpisodeTransitions* transitions = nullptr);
+  /// records every step for the replay buffers; with `observer`, tells it every reset, plan, step
+  /// and feedback (lwm/episode_observer.hpp).
+  EpisodeRecord run_episode(int index, EpisodeTransitions* transitions = nullptr,
+                            EpisodeObserver* observer = nullptr);
   /// The compiled program, upsampler and action planner as an oracle on the runner's task
   /// (no feedback or replanning); null when there is no compiled program.
   std::shared_ptr<PlannerOracle> oracle() const;

@@ -12,6 +12,9 @@ namespace lwm {
 struct UnitOptions {
   std::filesystem::path out_dir;  ///< where checkpoints go (out_dir/checkpoints); empty: none
   bool resume = false;            ///< continue a learner from its newest checkpoint
+  /// Writes a replay of every planner episode, and of the learner's evaluation traces, into
+  /// out_dir/replays (lwm/replay.hpp, docs/replay-format.md). Needs out_dir.
+  bool record = false;
   std::function<void(const EpisodeRecord&)> on_episode;  ///< after each planner episode
   std::function<void(long steps, long budget, const std::string& status)> on_progress;  ///< learner
 };
