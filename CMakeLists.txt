@@ -79,6 +79,7 @@ set(LWM_IN_TREE ON)
 include(cmake/LwmAddPlugin.cmake)
 
 add_subdirectory(engine)
+add_subdirectory(render)
 add_subdirectory(plugins)
 add_subdirectory(tasks)
 add_subdirectory(tools)
@@ -86,6 +87,13 @@ add_subdirectory(python)
 install(DIRECTORY assets/ DESTINATION share/lwm/assets)
 install(DIRECTORY config/ DESTINATION share/lwm/config)
 install(DIRECTORY tools/plot DESTINATION share/lwm/tools FILES_MATCHING PATTERN "*.py")
+# `lwm view`'s page template and the two three.js files it inlines (tools/cli/view_page.cpp).
+install(FILES tools/viewer/view.html tools/viewer/viewer.js tools/viewer/replay_reader.js
+        DESTINATION share/lwm/tools/viewer)
+install(FILES tools/viewer/node_modules/three/build/three.min.js
+        DESTINATION share/lwm/tools/viewer/node_modules/three/build OPTIONAL)
+install(FILES tools/viewer/node_modules/three/examples/js/controls/OrbitControls.js
+        DESTINATION share/lwm/tools/viewer/node_modules/three/examples/js/controls OPTIONAL)
 include(cmake/LwmPackage.cmake)  # the exported CMake package: find_package(lwm)
 if(LWM_BUILD_TESTS)
   enable_testing()

@@ -24,6 +24,9 @@ foreach(src ${LWM_TEST_SOURCES})
   if(area STREQUAL "learning")
     target_link_libraries(${target} PRIVATE lwm_sac_core)
   endif()
+  if(area STREQUAL "render")
+    target_link_libraries(${target} PRIVATE lwm_render)
+  endif()
   target_compile_definitions(${target} PRIVATE
     LWM_TEST_PLUGIN_DIR="${LWM_TEST_PLUGIN_DIR}"
     LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}"

@@ -24,3 +24,5 @@ endif()
 # Benchmarks with their own executables live in subfolders.
 add_subdirectory(replan)
 add_subdirectory(codespace)
+add_subdirectory(render)
+

@@ -1,5 +1,5 @@
-add_executable(lwm lwm.cpp view_page.cpp)
-target_link_libraries(lwm PRIVATE lwm_engine)
+add_executable(lwm lwm.cpp view_page.cpp render_video.cpp)
+target_link_libraries(lwm PRIVATE lwm_engine lwm_render)
 target_include_directories(lwm PRIVATE /usr/include)  # CLI11 is header-only
 target_compile_definitions(lwm PRIVATE LWM_DEFAULT_CONFIG_DIR="${LWM_CONFIG_DIR}"
                                       LWM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")

@@ -1,4 +1,5 @@
 // The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed), view runs.
+#include "render_video.hpp"
 #include "view_page.hpp"
 
 #include <lwm/batch.hpp>
@@ -374,6 +375,23 @@ int main(int argc, char** argv) {
   view_cmd->add_flag("--serve", va.serve, "also serve the page on 127.0.0.1 and print its URL");
   view_cmd->add_option("--port", va.port, "port for --serve (0: any free one)")->capture_default_str();
 
+  auto* render_cmd = app.add_subcommand("render", "draw a recorded episode offscreen: an MP4 video or PNG frames");
+  lwm_cli::RenderArgs rda;
+  std::string render_size = "640x480", render_episode = "0", render_fps;
+  render_cmd->add_option("result", rda.dir, "result folder of `lwm run --record`")->required();
+  render_cmd->add_option("--episode", render_episode, "planner episode")->capture_default_str();
+  render_cmd->add_option("--replay", rda.replay, "or a replay file name in RESULT_DIR/replays (e.g. trace-00-policy.lwmr)");
+  render_cmd->add_option("--camera", rda.camera, "a camera of the task's family (default: its first)");
+  render_cmd->add_option("--size", render_size, "WIDTHxHEIGHT, even numbers")->capture_default_str();
+  render_cmd->add_option("--fps", render_fps, "frames per second of the video (default: real time)");
+  render_cmd->add_option("--out", rda.out, "the MP4 video to write");
+  render_cmd->add_option("--png", rda.png, "a new folder for frame-0000.png, frame-0001.png, ...");
+
+  auto* report_cmd = app.add_subcommand("report", "tables (Markdown, CSV) and figures from a batch folder");
+  std::string report_dir;
+  bool no_figures = false;
+  report_cmd->add_option("folder", report_dir, "batch folder")->required();
+  report_cmd->add_flag("--no-figures", no_figures, "tables only");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -386,6 +404,12 @@ int main(int argc, char** argv) {
     if (batch_cmd->parsed()) return batch(host, ba, plugin_paths, assets);
     if (report_cmd->parsed()) return report(report_dir, !no_figures);
     if (view_cmd->parsed()) return view(va);
+    if (render_cmd->parsed()) {
+      lwm_cli::parse_size(render_size, rda.width, rda.height);
+      rda.episode = parse_whole<int>("--episode", render_episode, 0, std::numeric_limits<int>::max(), "an episode index");
+      if (!render_fps.empty()) rda.fps = parse_whole<int>("--fps", render_fps, 1, 1000, "frames per second");
+      return lwm_cli::render_command(rda);
+    }
   } catch (const lwm::Error& e) {
     std::fprintf(stderr, "lwm: error: %s\n", e.what());
     return 1;
