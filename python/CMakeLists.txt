@@ -29,7 +29,7 @@ set(LWM_PYTHON_PACKAGE ${LWM_PYTHON_BUILD_DIR}/lwm)
 
 file(GLOB LWM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(lwm_python MODULE ${LWM_PYTHON_SOURCES})
-target_link_libraries(lwm_python PRIVATE lwm_engine)
+target_link_libraries(lwm_python PRIVATE lwm_engine lwm_render)
 target_include_directories(lwm_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(lwm_python PROPERTIES
   OUTPUT_NAME _lwm

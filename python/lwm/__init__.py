@@ -6,7 +6,7 @@ from . import _lwm
 
 _lwm.configure([_paths.PLUGIN_DIR], _paths.ASSET_DIR, _paths.CONFIG_DIR)
 
-from ._lwm import PlannerError, episode_seed  # noqa: E402
+from ._lwm import PlannerError, cameras, episode_seed  # noqa: E402
 from ._gym import gym_id, register_all as _register_all  # noqa: E402
 from .env import Env, VectorEnv, make  # noqa: E402
 from .policy import Policy, load_policy  # noqa: E402

@@ -51,14 +51,31 @@ class Env(_Base):
     lwm.episode_seed(s, k): the CLI's k-th planner episode with --seed s.
     options={"task_seed": t} resets the task with exactly t (the seeds result files record).
     terminated: the task ended (a physics fault; a success with terminate_on_success);
-    truncated: the task's horizon was reached."""
+    truncated: the task's horizon was reached.
 
-    metadata = {"render_modes": []}
+    render_mode="rgb_array": render() returns the scene as an (height, width, 3) uint8 array,
+    drawn offscreen from `camera`, one of lwm.cameras(family) (Meta-World: corner, corner2,
+    corner3, topview, front; the first is the default)."""
+
+    metadata = {"render_modes": ["rgb_array"]}
     render_mode = None
 
-    def __init__(self, name, seed=None, terminate_on_success=False, **family_options):
+    def __init__(self, name, seed=None, terminate_on_success=False, render_mode=None, camera=None,
+                 width=480, height=480, **family_options):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode {render_mode!r}: lwm renders only 'rgb_array' (or None)")
+        for what, v in (("width", width), ("height", height)):
+            if isinstance(v, bool) or not isinstance(v, int) or not 16 <= v <= 4096:
+                raise ValueError(f"{what} {v!r}: give a whole number of pixels from 16 to 4096")
         self._core = _lwm.EnvCore(str(name), seed, bool(terminate_on_success), family_options)
         s = self._core.spec
+        family = str(name).split("/", 1)[0]
+        known = _lwm.cameras(family)
+        if camera is not None and camera not in known:
+            raise ValueError(f"no camera {camera!r} for task family {family} (known: {', '.join(known)})")
+        self.render_mode = render_mode
+        self.camera = camera if camera is not None else known[0]
+        self.render_size = (int(height), int(width))
         self.name = self._core.name
         self.task_spec = s
         self.horizon = s["horizon"]
@@ -122,7 +139,12 @@ class Env(_Base):
         return self._core.run_planner(seed)
 
     def render(self):
-        return None
+        """With render_mode="rgb_array", the current scene as an (height, width, 3) uint8 array
+        from self.camera; None otherwise (Gymnasium's rule)."""
+        if self.render_mode != "rgb_array":
+            return None
+        h, w = self.render_size
+        return _lwm.render(self._core, self.camera, w, h)
 
     def close(self):
         pass

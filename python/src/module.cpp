@@ -3,6 +3,7 @@
 // around every call into a task.
 #include "convert.hpp"
 #include "env_core.hpp"
+#include "env_render.hpp"
 #include "vector_env.hpp"
 
 #include <lwm/run_report.hpp>
@@ -205,6 +206,7 @@ PYBIND11_MODULE(_lwm, m) {
   m.doc() = "lwm's engine for Python: tasks, the planner as an oracle, vector stepping, units (python/lwm/)";
 
   static pyb::exception<PlannerError> planner_error(m, "PlannerError", PyExc_RuntimeError);
+  bind_render(m);
   pyb::register_exception_translator([](std::exception_ptr p) { translate(p, planner_error.ptr()); });
 
   m.def("configure", [](std::vector<std::string> plugin_dirs, std::string assets, std::string config) {
