@@ -4,6 +4,7 @@
 #include <lwm/replay.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 
 namespace lwm {
@@ -138,8 +139,12 @@ RunReport run_unit(PluginHost& host, const PipelineConfig& config, const UnitOpt
         const PolicyTrace& trace = report.learning->traces[i];
         for (bool planner : {false, true}) {
           if ((planner ? trace.planner_actions : trace.actions).empty()) continue;
-          const Replay replay = replay_trace(*task, trace, static_cast<int>(i), planner);
-          write_replay(replays / replay_file_name(replay), replay);
+          try {  // a trace that cannot be replayed costs its replay, never the unit's result
+            const Replay replay = replay_trace(*task, trace, static_cast<int>(i), planner);
+            write_replay(replays / replay_file_name(replay), replay);
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "lwm: no replay of learner trace %zu: %s\n", i, e.what());
+          }
         }
       }
   }
