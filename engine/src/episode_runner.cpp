@@ -157,7 +157,7 @@ class RunnerOracle final : public PlannerOracle {
 
 }  // namespace
 
-EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions) {
+EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transitions, EpisodeObserver* observer) {
   const auto t0 = std::chrono::steady_clock::now();
   EpisodeRecord rec;
   rec.index = index;
@@ -170,12 +170,17 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
     FeedbackMonitor* monitor = stages_.feedback.get();
     Replanner* replanner = monitor != nullptr ? stages_.replan.get() : nullptr;
     if (monitor != nullptr) monitor->begin_episode(task_);
+    if (observer != nullptr) observer->reset(task_);
+    int steps_done = 0;  // what the observer is told plans and feedback came after
 
     Trajectory waypoints;
     Upsampled plan;  // of `waypoints`
     const Trajectory& subs = plan.substates;
     const std::vector<int>& waypoint_of = plan.waypoint_of;
-    auto upsample = [&]() { plan = upsample_checked(stages_.upsample, waypoints); };
+    auto upsample = [&]() {
+      plan = upsample_checked(stages_.upsample, waypoints);
+      if (observer != nullptr && !subs.empty()) observer->plan(task_, waypoints, subs, steps_done);
+    };
     // Records feedback and, while replans are left, asks the replanner; true when the plan was
     // replaced (waypoints and plan then hold the new one).
     auto handle = [&](Feedback f, int at_waypoint) {
@@ -219,6 +224,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
         fr.replan_s = seconds_since(r0);
       }
       const bool replaced = fr.replan_ok;
+      if (observer != nullptr) observer->feedback(task_, fr, steps_done);
       if (static_cast<int>(rec.feedback_records.size()) < EpisodeRecord::kMaxFeedbackRecords)
         rec.feedback_records.push_back(std::move(fr));
       return replaced;
@@ -288,6 +294,8 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
       rec.ret += r.reward;
       s = task_.state();
       rec.executed.push_back(s.ee);
+      steps_done = t + 1;
+      if (observer != nullptr) observer->stepped(task_, t, r);
       if (r.physics_fault) {
         rec.status = EpisodeStatus::physics_fault;
         rec.feedback = "the simulation became unstable at step " + std::to_string(t);

@@ -1,4 +1,7 @@
-// The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed).
+// The lwm command line: list plugins and tasks, run one unit (task × pipeline × seed), view runs.
+#include "render_video.hpp"
+#include "view_page.hpp"
+
 #include <lwm/batch.hpp>
 #include <lwm/pipeline.hpp>
 #include <lwm/plugin_host.hpp>
@@ -109,6 +112,7 @@ struct RunArgs {
   std::string episodes, seed;  ///< as typed; "" when not given (range-checked in run())
   std::vector<std::string> stages, sets;
   bool quiet = false;
+  bool record = false;  ///< replays of every episode (lwm/replay.hpp)
 };
 
 /// The learner's progress: a bar with ETA on a terminal, otherwise a plain line every 10 s.
@@ -196,6 +200,7 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   options.out_dir = out;
   options.on_episode = on_episode;
   options.resume = !a.resume.empty();
+  options.record = a.record;
   ProgressDisplay progress(tty);
   if (!a.quiet) options.on_progress = std::ref(progress);
   lwm::RunReport report = lwm::run_unit(host, config, options);
@@ -207,13 +212,14 @@ int run(lwm::PluginHost& host, const RunArgs& a) {
   lwm::write_result_file(out / "result.json", report);
   std::printf("\nresult: %s\neffective pipeline: %s\n", (out / "result.json").c_str(),
               (out / "pipeline.xml").c_str());
+  if (a.record) std::printf("replays: %s (see them with `lwm view %s`)\n", (out / "replays").c_str(), out.c_str());
   return report.learning && !report.learning->ok ? 1 : 0;  // the result file keeps the planner's episodes
 }
 
 struct BatchArgs {
   std::string experiment, out, shard;
   std::string jobs;  ///< as typed; "" when not given
-  bool list = false, mpi = false;
+  bool list = false, mpi = false, record = false;
 };
 
 /// With --mpi every rank runs one shard (its rank of the world size); rank 0 writes the report
@@ -262,6 +268,7 @@ int batch(lwm::PluginHost& host, const BatchArgs& a, const std::vector<std::stri
   for (const auto& p : plugin_paths) o.plugin_paths.push_back(fs::absolute(p).string());
   if (!assets.empty()) o.assets = fs::absolute(assets).string();
   o.tty = ::isatty(STDERR_FILENO) != 0;
+  o.record = a.record;
   if (a.list) {
     lwm::check_batch_folder(e, units, o.out);
     for (const auto& u : units)
@@ -301,6 +308,20 @@ int report(const std::string& folder, bool figures) {
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
+struct ViewArgs {
+  std::string dir;
+  bool serve = false;
+  std::string port = "8765";
+};
+
+int view(const ViewArgs& a) {
+  const int port = parse_whole<int>("--port", a.port, 0, 65535, "a TCP port (0: any free one)");
+  const fs::path page = lwm_cli::write_view_page(a.dir, installed_or("tools", LWM_TOOLS_DIR) / "viewer");
+  std::printf("viewer: %s (open it in a browser; it needs no server and no network)\n", page.c_str());
+  std::fflush(stdout);
+  return a.serve ? lwm_cli::serve_page(page, port) : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -333,6 +354,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--stage", ra.stages, "SLOT=PLUGIN: put another plugin in a stage slot");
   run_cmd->add_option("--set", ra.sets, "SLOT.PARAM=VALUE: set a parameter (SLOT may be run or task)");
   run_cmd->add_flag("--quiet,-q", ra.quiet, "no per-episode lines and no learning progress");
+  run_cmd->add_flag("--record", ra.record,
+                    "write a replay of every episode (and learner trace) into <out>/replays, for `lwm view`");
   run_cmd->add_option("--resume", ra.resume,
                       "DIR: continue the run in DIR (its pipeline.xml) from the learner's last checkpoint");
 
@@ -344,6 +367,25 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", ba.shard, "K/N: run only the units i with i mod N == K (job arrays)");
   batch_cmd->add_flag("--list", ba.list, "list the units (and which are complete), run nothing");
   batch_cmd->add_flag("--mpi", ba.mpi, "under mpirun: every rank runs its share of the units");
+  batch_cmd->add_flag("--record", ba.record, "every unit writes replays of its episodes (lwm run --record)");
+
+  auto* view_cmd = app.add_subcommand("view", "write RESULT_DIR/view.html: the run's replays in a browser viewer");
+  ViewArgs va;
+  view_cmd->add_option("result", va.dir, "result folder of `lwm run --record`")->required();
+  view_cmd->add_flag("--serve", va.serve, "also serve the page on 127.0.0.1 and print its URL");
+  view_cmd->add_option("--port", va.port, "port for --serve (0: any free one)")->capture_default_str();
+
+  auto* render_cmd = app.add_subcommand("render", "draw a recorded episode offscreen: an MP4 video or PNG frames");
+  lwm_cli::RenderArgs rda;
+  std::string render_size = "640x480", render_episode = "0", render_fps;
+  render_cmd->add_option("result", rda.dir, "result folder of `lwm run --record`")->required();
+  render_cmd->add_option("--episode", render_episode, "planner episode")->capture_default_str();
+  render_cmd->add_option("--replay", rda.replay, "or a replay file name in RESULT_DIR/replays (e.g. trace-00-policy.lwmr)");
+  render_cmd->add_option("--camera", rda.camera, "a camera of the task's family (default: its first)");
+  render_cmd->add_option("--size", render_size, "WIDTHxHEIGHT, even numbers")->capture_default_str();
+  render_cmd->add_option("--fps", render_fps, "frames per second of the video (default: real time)");
+  render_cmd->add_option("--out", rda.out, "the MP4 video to write");
+  render_cmd->add_option("--png", rda.png, "a new folder for frame-0000.png, frame-0001.png, ...");
 
   auto* report_cmd = app.add_subcommand("report", "tables (Markdown, CSV) and figures from a batch folder");
   std::string report_dir;
@@ -361,6 +403,13 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return run(host, ra);
     if (batch_cmd->parsed()) return batch(host, ba, plugin_paths, assets);
     if (report_cmd->parsed()) return report(report_dir, !no_figures);
+    if (view_cmd->parsed()) return view(va);
+    if (render_cmd->parsed()) {
+      lwm_cli::parse_size(render_size, rda.width, rda.height);
+      rda.episode = parse_whole<int>("--episode", render_episode, 0, std::numeric_limits<int>::max(), "an episode index");
+      if (!render_fps.empty()) rda.fps = parse_whole<int>("--fps", render_fps, 1, 1000, "frames per second");
+      return lwm_cli::render_command(rda);
+    }
   } catch (const lwm::Error& e) {
     std::fprintf(stderr, "lwm: error: %s\n", e.what());
     return 1;
