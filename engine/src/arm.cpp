@@ -25,6 +25,8 @@ Action Controller::run_step(PhysicsWorld& world, const Action& action, const std
   return a;
 }
 
+void Controller::add_diagnostics(std::map<std::string, double>&) const {}
+
 Arm::Arm(PhysicsWorld& world, const std::vector<Body>& links, ArmSpec spec)
     : world_(&world),
       spec_(std::move(spec)),

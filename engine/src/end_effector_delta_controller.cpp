@@ -62,6 +62,10 @@ void EndEffectorDeltaController::apply(const Action& a) {
   solve();
 }
 
+void EndEffectorDeltaController::add_diagnostics(std::map<std::string, double>& info) const {
+  info["ik_error"] = ik_.position_error;
+}
+
 void EndEffectorDeltaController::substep(int k) {
   const double s = static_cast<double>(k + 1) / config_.substeps;
   const double span = config_.substeps * arm_->world().options().dt;

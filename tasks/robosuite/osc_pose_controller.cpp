@@ -76,6 +76,10 @@ void OscPoseController::apply(const Action& a) {
   solve();
 }
 
+void OscPoseController::add_diagnostics(std::map<std::string, double>& info) const {
+  info["ik_error"] = ik_.position_error;
+}
+
 void OscPoseController::substep(int k) {
   const double s = static_cast<double>(k + 1) / config_.substeps;
   const double span = config_.substeps * arm_->world().options().dt;

@@ -40,6 +40,8 @@ class OscPoseController : public Controller {
   const Eigen::Isometry3d& target() const { return target_; }
   const Config& config() const { return config_; }
   const IkResult& last_ik() const { return ik_; }
+  /// info["ik_error"]: last_ik()'s position error, m.
+  void add_diagnostics(std::map<std::string, double>& info) const override;
 
  private:
   void solve();

@@ -10,6 +10,7 @@
 #include <lwm/task.hpp>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +85,9 @@ class Controller : public ActionModel {
   /// `task` when the action does not have dim() values.
   Action run_step(PhysicsWorld& world, const Action& action, const std::string& task,
                   const std::function<void()>& after_physics_step = {});
+  /// Adds what the controller knows of its last control step to a step's diagnostics
+  /// (StepResult::info); nothing by default. The IK-driven controllers add "ik_error".
+  virtual void add_diagnostics(std::map<std::string, double>& info) const;
 };
 
 /// Meta-World style: a target point for the hand moves by clip(a, -1, 1) * scale per step,
@@ -118,6 +122,8 @@ class EndEffectorDeltaController : public Controller {
   Vec3 tcp_offset_world() const { return config_.rotation * arm_->tcp_offset(); }
   const Config& config() const { return config_; }
   const IkResult& last_ik() const { return ik_; }
+  /// info["ik_error"]: last_ik()'s position error, m.
+  void add_diagnostics(std::map<std::string, double>& info) const override;
 
  private:
   void solve();

@@ -19,8 +19,9 @@ namespace lwm {
 
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
 // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: Upsampled (sub-states
-// with their waypoints), FeedbackMonitor::prepare, HostContext::library.
-constexpr int kPluginAbi = 4;
+// with their waypoints), FeedbackMonitor::prepare, HostContext::library; 5:
+// Controller::add_diagnostics.
+constexpr int kPluginAbi = 5;
 
 /// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.
 extern "C" {
