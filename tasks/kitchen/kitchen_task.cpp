@@ -184,7 +184,7 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
   k += 4;
   spec_.obs_low.tail(20).setConstant(-kObjectSpeedBound);
   spec_.obs_high.tail(20).setConstant(kObjectSpeedBound);
-  last_obs_ = Eigen::VectorXd::Zero(dim);
+  bind(*world_, *arm_, *controller_, who);
 }
 
 KitchenTask::~KitchenTask() = default;
@@ -215,25 +215,13 @@ Eigen::VectorXd KitchenTask::reset(std::uint64_t seed) {
                                    uniform(rng, -kKettleNoise, kKettleNoise), 0.0);
   world_->set_body_pose(kettle_, kettle);
   controller_->reset();
-  steps_ = 0;
   initial_error_ = std::max(error(), 1e-6);
-  last_obs_ = observation();
-  return last_obs_;
+  return begin_episode();
 }
 
-StepResult KitchenTask::step(const Action& action) {
-  controller_->run_step(*world_, action, "kitchen/" + element_.name);
-  ++steps_;
-  StepResult r;
-  r.truncated = steps_ >= kHorizon;
-  if (!world_->healthy()) {
-    r.physics_fault = true;
-    r.obs = last_obs_;
-    return r;
-  }
-  couple_indicators();
-  r.obs = observation();
-  last_obs_ = r.obs;
+void KitchenTask::after_control_step(StepResult&) { couple_indicators(); }
+
+void KitchenTask::evaluate(const Action&, StepResult& r) {
   // Shaped reward on Meta-World's 0-10 scale: 2 for the fingertips at the element's point,
   // 8 for the fraction of the initial error removed; 10 on success (Franka Kitchen's own reward
   // is the sparse count of completed tasks).
@@ -243,12 +231,10 @@ StepResult KitchenTask::step(const Action& action) {
   const double progress = std::clamp(1.0 - err / initial_error_, 0.0, 1.0);
   r.success = err < kSuccessError;
   r.reward = r.success ? 10.0 : 2.0 * near + 8.0 * progress;
-  r.info["success"] = r.success ? 1.0 : 0.0;
   r.info["element_error"] = err;
   r.info["tcp_to_obj"] = d;
   for (std::size_t i = 0; i < joints_.size(); ++i)
     r.info[element_.joints[i]] = world_->joint_position(joints_[i]);
-  return r;
 }
 
 double KitchenTask::error() const {
@@ -265,16 +251,7 @@ Vec3 KitchenTask::object_position() const {
   return site_ >= 0 ? world_->site_position(site_) : world_->body_pose(kettle_).pos;
 }
 
-State KitchenTask::state() const {
-  State s;
-  s.ee = arm_->tcp_position();
-  s.obj = object_position();
-  s.goal = goal_;
-  s.gripper = arm_->closure();
-  return s;
-}
-
-Eigen::VectorXd KitchenTask::observation() const {
+Eigen::VectorXd KitchenTask::observe() {
   const int n = arm_->dof(), f = static_cast<int>(arm_->spec().fingers.size());
   Eigen::VectorXd o(spec_.obs_low.size());
   int k = 0;

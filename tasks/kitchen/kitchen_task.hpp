@@ -3,7 +3,9 @@
 // shared kitchen scene, driven by 9-D joint velocities (JointVelocityController, 2 ms physics, 40
 // substeps, 280 steps), the 59-D observation (robot qpos/qvel, element qpos/qvel), and one element
 // to operate. The tasks differ only by an Element row (kitchen_family.cpp): which joints count,
-// their goals (OBS_ELEMENT_GOALS), the point a program works with, and the texts.
+// their goals (OBS_ELEMENT_GOALS), the point a program works with, and the texts. The control
+// step and state() are ArmTask's (lwm/arm_task.hpp).
+#include <lwm/arm_task.hpp>
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
@@ -32,7 +34,7 @@ struct Element {
 /// The kettle's goal position (OBS_ELEMENT_GOALS, position part).
 inline const Vec3 kKettleGoal{-0.23, 0.75, 1.62};
 
-class KitchenTask final : public Task {
+class KitchenTask final : public ArmTask {
  public:
   static constexpr int kHorizon = 280;
   static constexpr int kFrameSkip = 40;
@@ -48,21 +50,19 @@ class KitchenTask final : public Task {
 
   const TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t seed) override;
-  StepResult step(const Action& a) override;
-  State state() const override;
-  const ActionModel& action_model() const override { return *controller_; }
-  const PhysicsWorld* physics() const override { return world_.get(); }
-
 
  private:
   /// L2 distance of the element's joints from their goals (the kettle: of its position from
   /// kKettleGoal); success is error() < kSuccessError.
   double error() const;
-  Vec3 object_position() const;
-  /// Where the object point is with the element's joints at their goals (kettle: the goal).
-  Vec3 goal_position();
+  Vec3 object_position() const override;
   void couple_indicators();
-  Eigen::VectorXd observation() const;
+  /// The indicator joints follow their knob or switch after every control step.
+  void after_control_step(StepResult& r) override;
+  /// The 59-D observation: robot qpos and qvel, element qpos and qvel.
+  Eigen::VectorXd observe() override;
+  /// Shaped reward on Meta-World's 0-10 scale; success is error() < kSuccessError.
+  void evaluate(const Action& a, StepResult& r) override;
 
   Element element_;
   TaskSpec spec_;
@@ -76,10 +76,7 @@ class KitchenTask final : public Task {
   std::vector<int> object_joints_;  ///< all element joints of the scene, Franka Kitchen's order
   std::vector<std::pair<int, int>> indicators_;  ///< (driver, follower) joint ids
   int kettle_ = -1, site_ = -1;
-  Vec3 goal_ = Vec3::Zero();
   double initial_error_ = 1.0;
-  int steps_ = 0;
-  Eigen::VectorXd last_obs_;
 };
 
 }  // namespace lwm::kitchen

@@ -124,7 +124,7 @@ SawyerXyzTask::SawyerXyzTask(const FamilyOptions& family, TaskConfig config)
   spec_.obs_low << lo, lo, goal_lo;
   spec_.obs_high << hi, hi, goal_hi;
   previous_ = Eigen::VectorXd::Zero(18);
-  last_obs_ = Eigen::VectorXd::Zero(39);
+  bind(*world_, *arm_, *controller_, "metaworld/" + config_.name);
 }
 
 SawyerXyzTask::~SawyerXyzTask() = default;
@@ -212,41 +212,14 @@ Eigen::VectorXd SawyerXyzTask::reset(std::uint64_t seed) {
   }
   init_tcp_ = tcp();
   if (obstacle_ >= 0) draw_obstacle(rng);
-  steps_ = 0;
   previous_ = current_obs_part();
-  last_obs_ = observation();
-  return last_obs_;
+  return begin_episode();
 }
 
-StepResult SawyerXyzTask::step(const Action& action) {
-  const Action a = controller_->run_step(*world_, action, "metaworld/" + config_.name);
-  ++steps_;
-  StepResult r;
-  r.truncated = steps_ >= kHorizon;
-  if (!world_->healthy()) {
-    r.physics_fault = true;
-    r.obs = last_obs_;  // the world holds NaNs or runaway values; keep the last good frame
-    return r;
-  }
-  if (obstacle_ >= 0) {
-    maybe_place_obstacle();
-    r.info["obstacle"] = obstacle_episode_.placed ? 1.0 : 0.0;
-  }
-  r.obs = observation();
-  last_obs_ = r.obs;
-  evaluate(a, r);
-  r.info["success"] = r.success ? 1.0 : 0.0;
-  r.info["ik_error"] = controller_->last_ik().position_error;
-  return r;
-}
-
-State SawyerXyzTask::state() const {
-  State s;
-  s.ee = tcp();
-  s.obj = object_position();
-  s.goal = goal_;
-  s.gripper = arm_->closure();
-  return s;
+void SawyerXyzTask::after_control_step(StepResult& r) {
+  if (obstacle_ < 0) return;
+  maybe_place_obstacle();
+  r.info["obstacle"] = obstacle_episode_.placed ? 1.0 : 0.0;
 }
 
 void SawyerXyzTask::add_obstacle_body() {
@@ -302,7 +275,7 @@ Eigen::VectorXd SawyerXyzTask::current_obs_part() const {
   return f;  // 11..17: no second object
 }
 
-Eigen::VectorXd SawyerXyzTask::observation() {
+Eigen::VectorXd SawyerXyzTask::observe() {
   const Eigen::VectorXd now = current_obs_part();
   Eigen::VectorXd obs(39);
   obs << now, previous_, (family_.partially_observable ? Vec3::Zero() : goal_);

@@ -1,8 +1,10 @@
 #pragma once
 // The part every Meta-World task shares (docs/metaworld.md, "Meta-World's definitions"): the
 // Sawyer-like arm with its two-claw hand driven by end-effector deltas, the table, the 50-iteration
-// hand settling on reset, the 39-D observation, the horizon. A task adds its scene file, how it
-// samples objects and goal, and its reward and success rule.
+// hand settling on reset, the 39-D observation, the horizon; the control step and state() are
+// ArmTask's (lwm/arm_task.hpp). A task adds its scene file, how it samples objects and goal, and
+// its reward (Meta-World's 0-10 scale) and success rule (ArmTask::evaluate).
+#include <lwm/arm_task.hpp>
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
@@ -54,7 +56,7 @@ struct TaskConfig {
   std::string description, description_detailed;
 };
 
-class SawyerXyzTask : public Task {
+class SawyerXyzTask : public ArmTask {
  public:
   static constexpr int kHorizon = 500;
   static constexpr int kFrameSkip = 5;
@@ -67,19 +69,12 @@ class SawyerXyzTask : public Task {
 
   const TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t seed) override;
-  StepResult step(const Action& a) override;
-  State state() const override;
-  const ActionModel& action_model() const override { return *controller_; }
-  const PhysicsWorld* physics() const override { return world_.get(); }
 
  protected:
   /// Places objects and sets goal_ for a new episode; the hand settles afterwards.
   virtual void reset_model(std::mt19937_64& rng) = 0;
-  /// Reward (Meta-World's 0-10 scale), success and diagnostics after a step; step() adds
-  /// info["success"] (1 or 0) from r.success.
-  virtual void evaluate(const Action& a, StepResult& r) = 0;
-  /// Observation object 1 (default: the pose of config.object).
-  virtual Vec3 object_position() const;
+  /// Observation object 1 and State::obj (default: the position of config.object).
+  Vec3 object_position() const override;
   virtual Eigen::Quaterniond object_orientation() const;
 
   PhysicsWorld& world() { return *world_; }
@@ -104,11 +99,13 @@ class SawyerXyzTask : public Task {
   /// fixture the task operates; the task object is allowed already.
   void allow_contact(const std::string& body) { spec_.allowed_contacts.push_back(body); }
 
-  Vec3 goal_ = Vec3::Zero();
 
  private:
   Eigen::VectorXd current_obs_part() const;  ///< the 18 values of one frame
-  Eigen::VectorXd observation();
+  /// The 39-D observation: this frame, the one before, the goal; this frame becomes the one before.
+  Eigen::VectorXd observe() override;
+  /// Dynamic variants: places the obstacle when its time has come; info["obstacle"].
+  void after_control_step(StepResult& r) override;
   void add_obstacle_body();                      ///< dynamic variants: the parked panel
   void draw_obstacle(std::mt19937_64& rng);      ///< its leg and seeded timing, per episode
   void maybe_place_obstacle();                   ///< after each step
@@ -131,9 +128,8 @@ class SawyerXyzTask : public Task {
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<EndEffectorDeltaController> controller_;
   Eigen::VectorXd q_init_;
-  Eigen::VectorXd previous_, last_obs_;
+  Eigen::VectorXd previous_;
   Vec3 init_tcp_ = Vec3::Zero();
-  int steps_ = 0;
   int object_ = -1, right_claw_ = -1, left_claw_ = -1;
 };
 

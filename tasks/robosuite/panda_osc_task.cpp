@@ -105,7 +105,7 @@ PandaOscTask::PandaOscTask(const FamilyOptions& family, TaskConfig config)
       config_.object_obs_low;
   spec_.obs_high << kEefHigh, Eigen::VectorXd::Ones(4), 0.05, 0.05, kFingerSpeed, kFingerSpeed,
       config_.object_obs_high;
-  last_obs_ = Eigen::VectorXd::Zero(n);
+  bind(*world_, *arm_, *controller_, "robosuite/" + config_.name);
 }
 
 PandaOscTask::~PandaOscTask() = default;
@@ -203,40 +203,10 @@ Eigen::VectorXd PandaOscTask::reset(std::uint64_t seed) {
     controller_->substep(kSubsteps - 1);
     world_->step();
   }
-  steps_ = 0;
-  last_obs_ = observation();
-  return last_obs_;
+  return begin_episode();
 }
 
-StepResult PandaOscTask::step(const Action& action) {
-  const Action a = controller_->run_step(*world_, action, "robosuite/" + config_.name,
-                                         [this] { after_physics_step(); });
-  ++steps_;
-  StepResult r;
-  r.truncated = steps_ >= kHorizon;
-  if (!world_->healthy()) {
-    r.physics_fault = true;
-    r.obs = last_obs_;
-    return r;
-  }
-  r.obs = observation();
-  last_obs_ = r.obs;
-  evaluate(a, r);
-  r.info["success"] = r.success ? 1.0 : 0.0;
-  r.info["ik_error"] = controller_->last_ik().position_error;
-  return r;
-}
-
-State PandaOscTask::state() const {
-  State s;
-  s.ee = tcp();
-  s.obj = object_position();
-  s.goal = goal_;
-  s.gripper = arm_->closure();
-  return s;
-}
-
-Eigen::VectorXd PandaOscTask::observation() const {
+Eigen::VectorXd PandaOscTask::observe() {
   Eigen::VectorXd obs(spec_.obs_low.size());
   const Eigen::Quaterniond q = tcp_orientation();
   obs << tcp(), q.x(), q.y(), q.z(), q.w(), world_->joint_position(finger_joints_[0]),

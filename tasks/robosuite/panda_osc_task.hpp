@@ -6,9 +6,12 @@
 // gripper observables (docs/robosuite.md, "Observation"):
 //   eef_pos (3), eef_quat (4, xyzw), gripper_qpos (2), gripper_qvel (2), then the task's object
 //   part from kProprioObs on.
-// A task adds its scene, how it places objects, the object observation, reward and success.
+// The control step and state() are ArmTask's (lwm/arm_task.hpp). A task adds its scene, how it
+// places objects, the object observation, and its reward (robosuite's shaped reward, scaled to at
+// most 1) and success (ArmTask::evaluate).
 #include "osc_pose_controller.hpp"
 
+#include <lwm/arm_task.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
 
@@ -36,7 +39,7 @@ struct TaskConfig {
   Eigen::VectorXd object_obs_low, object_obs_high;
 };
 
-class PandaOscTask : public Task {
+class PandaOscTask : public ArmTask {
  public:
   static constexpr int kHorizon = 500;
   static constexpr int kSubsteps = 25;         ///< 20 Hz control
@@ -51,10 +54,6 @@ class PandaOscTask : public Task {
 
   const TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t seed) override;
-  StepResult step(const Action& a) override;
-  State state() const override;
-  const ActionModel& action_model() const override { return *controller_; }
-  const PhysicsWorld* physics() const override { return world_.get(); }
 
   /// Robosuite's Panda init_qpos.
   static Eigen::VectorXd init_qpos();
@@ -62,14 +61,8 @@ class PandaOscTask : public Task {
  protected:
   /// Places objects and sets goal_ for a new episode (the arm is placed already).
   virtual void reset_model(std::mt19937_64& rng) = 0;
-  /// Reward (robosuite's shaped reward, scaled to at most 1), success and diagnostics.
-  virtual void evaluate(const Action& a, StepResult& r) = 0;
   /// The task's part of the observation (config.object_obs values).
   virtual Eigen::VectorXd object_observation() const = 0;
-  /// State::obj: the point the program works with.
-  virtual Vec3 object_position() const = 0;
-  /// Called after every physics step of a control step (e.g. a latch that reacts at once).
-  virtual void after_physics_step() {}
   /// Called before the physics world is rebuilt for a new episode; a task may edit the scene
   /// (e.g. the cube's size) and return true to rebuild, false to keep the scene as it is.
   virtual bool edit_scene(SceneDesc& scene, std::mt19937_64& rng);
@@ -98,10 +91,9 @@ class PandaOscTask : public Task {
   /// Standard normal (Box-Muller on two uniforms), identical on every platform.
   static double gaussian(std::mt19937_64& rng);
 
-  Vec3 goal_ = Vec3::Zero();
-
  private:
-  Eigen::VectorXd observation() const;
+  /// The proprioceptive part, then object_observation(), clipped to the declared bounds.
+  Eigen::VectorXd observe() override;
   void build_world();
 
   FamilyOptions family_;
@@ -112,8 +104,6 @@ class PandaOscTask : public Task {
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<OscPoseController> controller_;
   Eigen::VectorXd q_start_;  ///< init_qpos turned so that the gripper points down
-  Eigen::VectorXd last_obs_;
-  int steps_ = 0;
   int tcp_body_ = -1;
   int fingers_[2] = {-1, -1};
   int finger_joints_[2] = {-1, -1};
