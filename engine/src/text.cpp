@@ -1,4 +1,5 @@
 // Name lists and number formats of lwm's texts (lwm/text.hpp).
+#include <lwm/demand.hpp>
 #include <lwm/text.hpp>
 
 #include <cmath>
@@ -48,6 +49,19 @@ std::string fmt(const Vec3& v, int decimals) {
 }
 std::string fmt_fixed(const Vec3& v, int decimals) {
   return point(v, [decimals](double x) { return fmt_fixed(x, decimals); });
+}
+
+std::string fmt_interval(double lo, double hi) { return "[" + fmt(lo) + ", " + fmt(hi) + "]"; }
+
+std::string fmt_ranges(const Box& box, std::string_view axes) {
+  std::string out;
+  for (const char axis : axes) {
+    const int i = axis - 'x';
+    LWM_DEMAND(i >= 0 && i < 3);
+    if (!out.empty()) out += ", ";
+    out += std::string(1, axis) + " in " + fmt_interval(box.lo[i], box.hi[i]);
+  }
+  return out;
 }
 
 }  // namespace lwm

@@ -43,6 +43,16 @@ TEST(Text, FmtFixedWritesWhatTheStreamWrites) {
   EXPECT_EQ(lwm::fmt_fixed(Vec3(0.0196, -0.0001, 0.175), 3), "(0.020, -0.000, 0.175)");
 }
 
+TEST(Text, IntervalsAndRangesAsTheTaskTextsWriteThem) {
+  EXPECT_EQ(lwm::fmt_interval(-0.1, 0.1), "[-0.1, 0.1]");
+  EXPECT_EQ(lwm::fmt_interval(0.0, 0.1 + 0.2), "[0, 0.3]");
+  const lwm::Box b{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.3}};
+  EXPECT_EQ(lwm::fmt_ranges(b, "xy"), "x in [-0.1, 0.1], y in [0.6, 0.7]");
+  EXPECT_EQ(lwm::fmt_ranges(b, "xyz"), "x in [-0.1, 0.1], y in [0.6, 0.7], z in [0.02, 0.3]");
+  EXPECT_EQ(lwm::fmt_ranges(b, "z"), "z in [0.02, 0.3]");
+  EXPECT_EQ(lwm::fmt_ranges(b, ""), "");
+}
+
 TEST(Text, UnknownTaskErrorNamesTheFamilyTheHintAndTheKnownTasks) {
   const std::vector<std::string> known{"reach", "push", "pick-place"};
   EXPECT_STREQ(lwm::unknown_task_error("metaworld", "reahc", known).what(),

@@ -5,6 +5,7 @@
 #include <lwm/state.hpp>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lwm {
@@ -29,5 +30,11 @@ std::string fmt(const Vec3& v);
 std::string fmt(const Vec3& v, int decimals);
 /// "(x, y, z)", each coordinate as fmt_fixed(double, decimals) writes it.
 std::string fmt_fixed(const Vec3& v, int decimals);
+
+/// "[lo, hi]", each bound as fmt(double) writes it: fmt_interval(-0.1, 0.1) is "[-0.1, 0.1]".
+std::string fmt_interval(double lo, double hi);
+/// `box` on the axes named in `axes` (of "xyz", in the order given), each as "<axis> in [lo, hi]"
+/// (fmt_interval), joined by ", ": fmt_ranges(b, "xy") is "x in [-0.1, 0.1], y in [0.6, 0.7]".
+std::string fmt_ranges(const Box& box, std::string_view axes);
 
 }  // namespace lwm
