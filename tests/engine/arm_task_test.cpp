@@ -102,7 +102,7 @@ std::vector<std::string> one_step_calls(int substeps) {
 TEST(ArmTask, AStepRunsTheControllerThenTheHooksInTheirOrder) {
   ProbeTask task(100);
   const Eigen::VectorXd first = task.reset(0);
-  EXPECT_EQ(first, Eigen::VectorXd(task.arm().tcp_position())) << "the reset's observation is observe()'s";
+  EXPECT_EQ(first, Eigen::VectorXd(task.arm().tcp_position())) << "the reset's observation";
   lwm::Action a(4);
   a << 2.0, kNaN, -0.5, -3.0;
   const lwm::StepResult r = task.step(a);
@@ -154,7 +154,8 @@ TEST(ArmTask, AnActionOfTheWrongSizeThrowsNamingTheTaskAndCountsNoStep) {
     task.step(lwm::Action::Zero(3));
     FAIL() << "no error for a 3-D action";
   } catch (const lwm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("test/probe: actions have 4 values, got 3"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("test/probe: actions have 4 values, got 3"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_TRUE(task.calls.empty()) << "no hook ran";
