@@ -27,6 +27,11 @@ foreach(src ${LWM_TEST_SOURCES})
   if(area STREQUAL "render")
     target_link_libraries(${target} PRIVATE lwm_render)
   endif()
+  # Task tests read each task's ranges and radii from its family's one definition of them
+  # (tasks/<family>/task_ranges.hpp: header-only data, nothing of the plugin is linked).
+  if(area STREQUAL "tasks")
+    target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tasks)
+  endif()
   target_compile_definitions(${target} PRIVATE
     LWM_TEST_PLUGIN_DIR="${LWM_TEST_PLUGIN_DIR}"
     LWM_PLUGIN_DIR="${LWM_PLUGIN_DIR}"

@@ -2,7 +2,10 @@
 // pick the round nut up by its handle and put it over the peg, down around it.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,14 +24,16 @@ class AssemblyTask final : public SawyerGraspTask {
     describe(
         "Assembly: pick the round nut up by its handle, carry it over the peg and put it down "
         "around the peg (the goal is the peg's top).",
-        "Success: the nut's centre is within 0.02 m of the peg's axis (in x-y) and below the "
-        "peg's top. obj is a point on the handle. The nut lies flat at a fixed place: its centre "
-        "at (0, 0.6, 0.019). It is a ring 0.038 m thick whose hole has a radius of 0.029 m "
-        "(outside 0.067 m), with a handle, a bar along +x from the ring, 0.02 m thick in y and "
-        "0.03 m high, out to 0.16 m from the centre; obj is on the handle's axis 0.13 m along +x "
-        "from the centre, level with it. The peg is a cylinder of radius 0.02 m standing 0.1 m "
-        "tall; the goal, its top's centre, is drawn with x in [-0.1, 0.1], y in [0.75, 0.85] at "
-        "z 0.1. Grip the handle at obj with ee 0.005 m above it (the claws close along y; the "
+        "Success: the nut's centre is within " + fmt(kAssembly.success) + " m of the peg's axis "
+        "(in x-y) and below the peg's top. obj is a point on the handle. The nut lies flat at a "
+        "fixed place: its centre at " + fmt(kAssembly.object.lo) + ". It is a ring 0.038 m thick "
+        "whose hole has a radius of 0.029 m (outside 0.067 m), with a handle, a bar along +x from "
+        "the ring, 0.02 m thick in y and 0.03 m high, out to 0.16 m from the centre; obj is on the "
+        "handle's axis 0.13 m along +x from the centre, level with it. The peg is a cylinder of "
+        "radius 0.02 m standing 0.1 m "
+        "tall; the goal, its top's centre, is drawn with " + fmt_ranges(kAssembly.goal, "xy") +
+            " at z " + fmt(kAssembly.goal.lo.z()) + ". Grip the handle at obj with ee 0.005 m "
+            "above it (the claws close along y; the "
         "0.02 m bar stops them at a closure of about 0.78); held so, the nut's centre stays "
         "0.13 m along -x from ee, 0.005 m below it, and the ring hangs 0.024 m below ee. Over "
         "the peg, lower it straight down: the hole leaves 0.009 m around the peg.");
@@ -39,7 +44,7 @@ class AssemblyTask final : public SawyerGraspTask {
     TaskConfig c;
     c.name = "assembly";
     c.scene = "scenes/metaworld/assembly.xml";
-    c.goal_space = {{-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}};
+    c.goal_space = kAssembly.goal;
     c.object = "RoundNut";
     return c;
   }
@@ -47,11 +52,11 @@ class AssemblyTask final : public SawyerGraspTask {
   Vec3 object_position() const override { return world().site_position(handle_); }
 
   void reset_model(std::mt19937_64& rng) override {
-    const Vec3 nut(0.0, 0.6, 0.019);
+    const Vec3 nut = kAssembly.object.lo;
     Vec3 peg_top;
     do {
       peg_top = uniform(rng, config().goal_space.lo, config().goal_space.hi);
-    } while ((peg_top - nut).head<2>().norm() < 0.1);
+    } while ((peg_top - nut).head<2>().norm() < kAssembly.apart);
     place_body("peg", Vec3(peg_top.x(), peg_top.y(), 0.0));
     place_body("RoundNut", nut);
     handle_init_ = world().site_position(handle_);
@@ -63,7 +68,7 @@ class AssemblyTask final : public SawyerGraspTask {
     const Vec3 centre = world().site_position(centre_);
     Vec3 error = goal_ - centre;
     const double radius = error.head<2>().norm();
-    r.success = radius < kAligned && error.z() > 0.0;
+    r.success = radius < kAssembly.success && error.z() > 0.0;
     // Meta-World's shaping: a funnel over the peg for the nut's centre, a caging term for the
     // handle, both weighted by how flat the nut is.
     const double threshold = r.success ? 0.02 : 0.01;
@@ -86,7 +91,6 @@ class AssemblyTask final : public SawyerGraspTask {
     report_grasp(r, grab, in_place);
   }
 
-  static constexpr double kAligned = 0.02;
   int handle_ = -1, centre_ = -1, peg_top_ = -1;
   Vec3 handle_init_ = Vec3::Zero();
 };

@@ -2,7 +2,10 @@
 // and bring it into the hoop's rim; the hoop stands at a place drawn per episode.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <algorithm>
 
@@ -18,10 +21,12 @@ class BasketballTask final : public SawyerGraspTask {
     describe(
         "Basketball: grasp the ball lying on the table, lift it and put it into the hoop's rim "
         "(the goal is the centre of the rim).",
-        "Success: the ball's centre is within 0.08 m of the goal. The ball is a sphere of radius "
-        "0.03 m (0.1 kg) resting on the table, drawn with x in [-0.1, 0.1], y in [0.6, 0.7]. The "
-        "hoop stands on the table at a point drawn with x in [-0.1, 0.1], y in [0.85, 0.9], at "
-        "least 0.15 m from the ball in x-y: a backboard 0.2 m wide (x), 0.01 m thick and "
+        "Success: the ball's centre is within " + fmt(kBasketball.success) + " m of the goal. The "
+        "ball is a sphere of radius 0.03 m (0.1 kg) resting on the table, drawn with " +
+            fmt_ranges(kBasketball.object, "xy") + ". The hoop stands on the table at a point "
+            "drawn with " + fmt_ranges(kBasketballHoop, "xy") + ", at least " +
+            fmt(kBasketball.apart) + " m from the ball in x-y: a backboard 0.2 m wide (x), 0.01 m "
+            "thick and "
         "spanning z [0.22, 0.36] on a post, and the rim, a horizontal ring of radius 0.05 m "
         "(0.09 m clear inside, its tube 0.01 m thick) whose centre, the goal, is 0.083 m in "
         "front of the board (-y) and 0.25 m above the table. The claws close along y and hold by "
@@ -37,14 +42,14 @@ class BasketballTask final : public SawyerGraspTask {
     TaskConfig c;
     c.name = "basketball";
     c.scene = "scenes/metaworld/basketball.xml";
-    c.goal_space = {{-0.1, 0.85 - 0.083, 0.25}, {0.1, 0.9 - 0.083, 0.25}};
+    c.goal_space = kBasketball.goal;  // the rim over the hoop's range
     c.object = "ball";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    const auto [ball, hoop] = uniform_apart(rng, {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}},
-                                            {{-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0}}, 0.15);
+    const auto [ball, hoop] =
+        uniform_apart(rng, kBasketball.object, kBasketballHoop, kBasketball.apart);
     place_body("basket_goal", hoop);
     place_body("ball", ball);
     obj_init_ = ball;
@@ -67,13 +72,13 @@ class BasketballTask final : public SawyerGraspTask {
     if (held) reward += 1.0 + 5.0 * in_place;
     if ((obj - aim).norm() < kInPlaceRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
-    r.success = to_goal <= kSuccessRadius;
+    r.success = to_goal <= kBasketball.success;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
     report_grasp(r, grasp, in_place);
   }
 
-  static constexpr double kSuccessRadius = 0.08, kInPlaceRadius = 0.08;
+  static constexpr double kInPlaceRadius = 0.08;
   int goal_site_ = -1;
   Vec3 obj_init_ = Vec3::Zero();
 };

@@ -2,7 +2,10 @@
 // out of bin A and put it into bin B; the target is a fixed point on bin B's floor.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,10 +22,12 @@ class BinPickingTask final : public SawyerGraspTask {
     describe(
         "Bin picking: grasp the cube in the left bin (A), lift it out over the bin walls, move it "
         "over the right bin (B) and put it down there.",
-        "Success: the cube's centre is within 0.05 m of the goal, a fixed point (0.12, 0.7, 0.024) "
-        "where the cube rests on the middle of bin B's floor. The cube (half size 0.02 m, 0.1 kg) "
-        "starts upright with x in [-0.21, -0.03], y in [0.65, 0.75], its centre 0.024 m above "
-        "the table. Bin A spans x [-0.235, -0.005], bin B x [0.005, 0.235], both y [0.6, 0.8]; "
+        "Success: the cube's centre is within " + fmt(kBinPicking.success) + " m of the goal, a "
+        "fixed point " + fmt(kBinPickingGoal) + " where the cube rests on the middle of bin B's "
+        "floor. The cube (half size 0.02 m, 0.1 kg) starts upright with " +
+            fmt_ranges(kBinPicking.object, "xy") + ", its centre " +
+            fmt(kBinPicking.object.lo.z()) + " m above the table. Bin A spans x [-0.235, -0.005], "
+            "bin B x [0.005, 0.235], both y [0.6, 0.8]; "
         "their walls are 0.06 m high and 0.005 m thick, and their floors 0.004 m thick. The hand "
         "may not go lower than ee z = 0.045, so grasp the cube's upper half. Open, the claws span "
         "y +-0.055 m around ee: keep ee y within [0.665, 0.735] inside a bin so that they clear "
@@ -37,13 +42,13 @@ class BinPickingTask final : public SawyerGraspTask {
     c.name = "bin-picking";
     c.scene = "scenes/metaworld/bin-picking.xml";
     c.hand_box = {{-0.5, 0.40, 0.07}, {0.5, 1.0, 0.5}};
-    c.goal_space = {kGoal, kGoal};
+    c.goal_space = kBinPicking.goal;
     c.object = "cube";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    const Vec3 obj = uniform(rng, {-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024});
+    const Vec3 obj = uniform(rng, kBinPicking.object.lo, kBinPicking.object.hi);
     place_body("cube", obj);
     obj_init_ = obj;
     goal_ = world().site_position(world().site_id("bin_goal"));
@@ -53,7 +58,8 @@ class BinPickingTask final : public SawyerGraspTask {
     const Vec3 obj = object_position();
     const Vec3 h = hand();
     const double to_goal = (obj - goal_).norm();
-    const double in_place = tolerance(to_goal, 0.0, kTargetRadius, (obj_init_ - goal_).norm());
+    const double in_place =
+        tolerance(to_goal, 0.0, kBinPicking.success, (obj_init_ - goal_).norm());
     // A floor made of two funnels around the start and the target keeps the hand above the
     // bin walls while it travels between them.
     double floor = 1e9;
@@ -71,16 +77,14 @@ class BinPickingTask final : public SawyerGraspTask {
     const bool lifted = obj.z() - 0.02 > obj_init_.z();
     const bool grasp_success = near_object && lifted && !pinched_without_object;
     if (grasp_success) reward += 1.0 + 5.0 * hamacher_product(above_floor, in_place);
-    if (to_goal < kTargetRadius) reward = 10.0;
+    if (to_goal < kBinPicking.success) reward = 10.0;
     r.reward = std::min(reward, 10.0);
-    r.success = to_goal <= kTargetRadius;
+    r.success = to_goal <= kBinPicking.success;
     r.info["obj_to_target"] = to_goal;
     r.info["grasp_success"] = grasp_success ? 1.0 : 0.0;
     report_grasp(r, grasp, in_place);
   }
 
-  static constexpr double kTargetRadius = 0.05;
-  static inline const Vec3 kGoal{0.12, 0.7, 0.024};
   Vec3 obj_init_ = Vec3::Zero();
 };
 

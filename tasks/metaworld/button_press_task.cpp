@@ -5,7 +5,10 @@
 // threshold of the hole along the press axis.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <cmath>
 #include <string>
@@ -17,67 +20,76 @@ namespace {
 struct ButtonVariant {
   const char* name;
   const char* scene;
-  Vec3 box_lo, box_hi;  ///< where the box's centre is drawn
-  int axis;             ///< 1: the button faces -y and is pressed along +y; 2: faces up, pressed down
-  double threshold;     ///< success: |hole - face| along the axis at most this
+  const FixtureRanges& ranges;  ///< where the box's centre is drawn; the success threshold
+  int axis;  ///< 1: the button faces -y and is pressed along +y; 2: faces up, pressed down
   const char* text;
   std::string geometry;
 };
 
-const ButtonVariant kButtonPress{
-    "button-press", "scenes/metaworld/button-press.xml",
-    {-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115}, 1, 0.02,
+// The button's travel (the scenes' joint range -0.06..0).
+constexpr double kTravel = 0.06;
+
+// "Success: |goal <axis> - obj <axis>| <= <threshold>, i.e. pressed by at least <the rest>."
+std::string success_text(const FixtureRanges& r, const char* axis) {
+  return "Success: |goal " + std::string(axis) + " - obj " + axis + "| <= " + fmt(r.success) +
+         ", i.e. pressed by at least " + fmt(kTravel - r.success) + " m.";
+}
+
+const ButtonVariant kButtonPressVariant{
+    "button-press", "scenes/metaworld/button-press.xml", kButtonPress, 1,
     "Button press: press the button on the front of the box, which faces the robot, into the box. "
     "obj is the centre of the button's cap face; goal is where that face is when fully pressed.",
-    "The box (0.24 m wide, 0.23 m tall, standing on the table) has its centre drawn with x in "
-    "[-0.1, 0.1], y in [0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the "
-    "centre of the button's cap face, 0.194 m in front of the box centre (-y) at the centre's "
-    "height; the cap is a disc of radius 0.043 m. The button slides into the box (+y) by up to "
-    "0.06 m; goal is where the cap face is when fully pressed (obj + (0, 0.06, 0) at the start). "
-    "Success: |goal y - obj y| <= 0.02, i.e. pressed by at least 0.04 m. Press with the closed "
-    "claws moving along +y, ee about 0.015 m above the cap's centre so that the palm clears the "
-    "cap's top."};
+    "The box (0.24 m wide, 0.23 m tall, standing on the table) has its centre drawn with " +
+        fmt_ranges(kButtonPress.fixture, "xy") + ", z = " + fmt(kButtonPress.fixture.lo.z()) +
+        "; its front face is at centre y - 0.06. obj is the centre of the button's cap face, 0.194 "
+        "m in front of the box centre (-y) at the centre's height; the cap is a disc of radius "
+        "0.043 m. The button slides into the box (+y) by up to 0.06 m; goal is where the "
+        "cap face is when fully pressed (obj + (0, 0.06, 0) at the start). " +
+        success_text(kButtonPress, "y") + " Press with the closed claws moving along +y, ee "
+        "about 0.015 m above the cap's centre so that the palm clears the cap's top."};
 
-const ButtonVariant kButtonPressWall{
-    "button-press-wall", "scenes/metaworld/button-press-wall.xml",
-    {-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115}, 1, 0.03,
+const ButtonVariant kButtonPressWallVariant{
+    "button-press-wall", "scenes/metaworld/button-press-wall.xml", kButtonPressWall, 1,
     "Button press with a wall: press the button on the front of the box, which faces the robot, "
     "into the box; a low wall stands between the robot and the button. obj is the centre of the "
     "button's cap face; goal is where that face is when fully pressed.",
     "A wall (a box) stands on the table spanning x [0, 0.2], y [0.59, 0.61], z [0, 0.15]. The "
-    "button box (0.24 m wide, 0.23 m tall) has its centre drawn with x in [-0.05, 0.05], y in "
-    "[0.85, 0.9], z = 0.115; its front face is at centre y - 0.06. obj is the centre of the "
-    "button's cap face, 0.194 m in front of the box centre (-y) at the centre's height, so between "
-    "0.047 and 0.097 m behind the wall; the cap is a disc of radius 0.043 m. The button slides "
-    "into the box (+y) by up to 0.06 m; goal is where the cap face is when fully pressed (obj + "
-    "(0, 0.06, 0) at the start). Success: |goal y - obj y| <= 0.03, i.e. pressed by at least "
-    "0.03 m. Go over the wall, lower the closed claws into the gap between the wall and the cap "
-    "with ee about 0.015 m above the cap's centre (the palm then clears the wall and the cap), "
-    "and press along +y."};
+    "button box (0.24 m wide, 0.23 m tall) has its centre drawn with " +
+        fmt_ranges(kButtonPressWall.fixture, "xy") + ", z = " +
+        fmt(kButtonPressWall.fixture.lo.z()) + "; its front face is at centre y - 0.06. obj is "
+        "the centre of the button's cap face, 0.194 m in front of the box centre (-y) at the "
+        "centre's height, so between 0.047 and 0.097 m behind the wall; the cap is a disc of "
+        "radius 0.043 m. The button slides into the box (+y) by up to 0.06 m; goal is where the "
+        "cap face is when fully pressed (obj + (0, 0.06, 0) at the start). " +
+        success_text(kButtonPressWall, "y") + " Go over the wall, lower the closed claws into "
+        "the gap between the wall and the cap with ee about 0.015 m above the cap's centre (the "
+        "palm then clears the wall and the cap), and press along +y."};
 
 // The top-down variants' box, cap and success rule, as the detailed texts describe them.
-const std::string kTopdownBox =
-    " (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn with x in "
-    "[-0.1, 0.1], y in [0.8, 0.9], z = 0.115. obj is the centre of the button's cap face, 0.194 m "
-    "above the box centre (z = 0.309); the cap is a disc of radius 0.043 m. The button slides down "
-    "by up to 0.06 m; goal is where the cap face is when fully pressed (obj - (0, 0, 0.06) at the "
-    "start). Success: |goal z - obj z| <= 0.024, i.e. pressed by at least 0.036 m. ";
+std::string topdown_box(const FixtureRanges& r) {
+  return " (0.24 m wide in x, 0.17 m deep in y, its top at z = 0.175) has its centre drawn with " +
+         fmt_ranges(r.fixture, "xy") + ", z = " + fmt(r.fixture.lo.z()) +
+         ". obj is the centre of the button's cap face, 0.194 m above the box centre (z = 0.309); "
+         "the cap is a disc of radius 0.043 m. The button slides down by up to 0.06 m; goal is "
+         "where the cap face is when fully pressed (obj - (0, 0, 0.06) at the start). " +
+         success_text(r, "z") + " ";
+}
 
-const ButtonVariant kButtonPressTopdown{
-    "button-press-topdown", "scenes/metaworld/button-press-topdown.xml",
-    {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
+const ButtonVariant kButtonPressTopdownVariant{
+    "button-press-topdown", "scenes/metaworld/button-press-topdown.xml", kButtonPressTopdown, 2,
     "Button press from the top: press the button on top of the box down into the box. obj is the "
     "centre of the button's cap face; goal is where that face is when fully pressed.",
-    "The box" + kTopdownBox + "Press down with the closed claws centred over the cap."};
+    "The box" + topdown_box(kButtonPressTopdown) +
+        "Press down with the closed claws centred over the cap."};
 
-const ButtonVariant kButtonPressTopdownWall{
+const ButtonVariant kButtonPressTopdownWallVariant{
     "button-press-topdown-wall", "scenes/metaworld/button-press-topdown-wall.xml",
-    {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}, 2, 0.024,
+    kButtonPressTopdownWall, 2,
     "Button press from the top with a wall: press the button on top of the box down into the box; "
     "a low wall stands in front of the box. obj is the centre of the button's cap face; goal is "
     "where that face is when fully pressed.",
     "A wall (a box) stands on the table spanning x [0, 0.2], y [0.69, 0.71], z [0, 0.15]. The "
-    "button box" + kTopdownBox +
+    "button box" + topdown_box(kButtonPressTopdownWall) +
         "Stay above the wall, then press down with the closed claws centred over the cap."};
 
 class ButtonPressTask final : public SawyerFixtureTask {
@@ -102,7 +114,7 @@ class ButtonPressTask final : public SawyerFixtureTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    place_fixture(uniform(rng, v_.box_lo, v_.box_hi));
+    place_fixture(uniform(rng, v_.ranges.fixture.lo, v_.ranges.fixture.hi));
     goal_ = site_position(hole_);
     to_target_init_ = std::abs(goal_[v_.axis] - object_init()[v_.axis]);
   }
@@ -118,7 +130,7 @@ class ButtonPressTask final : public SawyerFixtureTask {
     double reward = 2.0 * hamacher_product(state().gripper, near);
     if (tcp_to_obj <= 0.05) reward += 8.0 * pressed;
     r.reward = reward;
-    r.success = to_target <= v_.threshold;
+    r.success = to_target <= v_.ranges.success;
     r.info["obj_to_target"] = to_target;
     r.info["tcp_to_obj"] = tcp_to_obj;
     r.info["button_q"] = joint_position();
@@ -127,7 +139,7 @@ class ButtonPressTask final : public SawyerFixtureTask {
     if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
   }
 
-  ButtonVariant v_;
+  const ButtonVariant& v_;
   int hole_ = -1, wall_ = -1;
   double to_target_init_ = 0.06;
 };
@@ -135,16 +147,16 @@ class ButtonPressTask final : public SawyerFixtureTask {
 }  // namespace
 
 std::unique_ptr<Task> make_button_press(const FamilyOptions& family) {
-  return std::make_unique<ButtonPressTask>(family, kButtonPress);
+  return std::make_unique<ButtonPressTask>(family, kButtonPressVariant);
 }
 std::unique_ptr<Task> make_button_press_wall(const FamilyOptions& family) {
-  return std::make_unique<ButtonPressTask>(family, kButtonPressWall);
+  return std::make_unique<ButtonPressTask>(family, kButtonPressWallVariant);
 }
 std::unique_ptr<Task> make_button_press_topdown(const FamilyOptions& family) {
-  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdown);
+  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdownVariant);
 }
 std::unique_ptr<Task> make_button_press_topdown_wall(const FamilyOptions& family) {
-  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdownWall);
+  return std::make_unique<ButtonPressTask>(family, kButtonPressTopdownWallVariant);
 }
 
 }  // namespace lwm::metaworld

@@ -1,9 +1,12 @@
 // drawer-open (sawyer_drawer_open_v3; docs/metaworld.md, "Meta-World's definitions"): pull a drawer
-// out of its cabinet by the handle until the handle is within 3 cm of the target 0.36 m in front of
-// the cabinet.
+// out of its cabinet by the handle until the handle is near the target in front of the cabinet
+// (ranges and radius: task_ranges.hpp).
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 namespace lwm::metaworld {
 
@@ -18,13 +21,16 @@ class DrawerOpenTask final : public SawyerFixtureTask {
         "is the middle of the handle; goal is where the handle must be brought.",
         std::string(
             "The cabinet (0.236 m wide, 0.2 m deep, 0.168 m tall, standing on the table) has its "
-            "centre drawn with x in [-0.1, 0.1] at y = 0.9; its front is at y = 0.8. The drawer "
+            "centre drawn with " + fmt_ranges(kDrawerOpen.fixture, "x") + " at y = " +
+            fmt(kDrawerOpen.fixture.lo.y()) + "; its front is at y = 0.8. The drawer "
             "slides out along -y by up to 0.16 m. obj is the middle of the handle, a horizontal "
             "bar along x (radius 0.01 m, 0.12 m long) 0.11 m in front of the drawer front, held "
             "by two posts at obj x +- 0.05: at (cabinet x, 0.69, 0.09) when closed. goal = (cabinet "
-            "x, 0.54, 0.09). Success: |obj - goal| <= 0.03, i.e. the drawer pulled out by at least "
-            "0.12 m. Hook the closed claws behind the bar (between bar and drawer front): lower "
-            "them from above to obj + (0, 0.033, -0.005) (the palm passes over the bar) and pull "
+            "x, " + fmt(kDrawerOpen.fixture.lo.y() + kDrawerOpenGoal.y()) + ", " +
+            fmt(kDrawerOpenGoal.z()) + "). Success: |obj - goal| <= " + fmt(kDrawerOpen.success) +
+            ", i.e. the drawer pulled out by at least 0.12 m. Hook the closed claws behind the bar "
+            "(between bar and drawer front): lower them from above to obj + (0, 0.033, -0.005) "
+            "(the palm passes over the bar) and pull "
             "along -y.") + kGripperShape);
   }
 
@@ -39,9 +45,9 @@ class DrawerOpenTask final : public SawyerFixtureTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    const Vec3 cabinet = uniform(rng, {-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0});
+    const Vec3 cabinet = uniform(rng, kDrawerOpen.fixture.lo, kDrawerOpen.fixture.hi);
     place_fixture(cabinet);
-    goal_ = cabinet + Vec3(0.0, -0.16 - 0.2, 0.09);
+    goal_ = cabinet + kDrawerOpenGoal;
   }
 
   void evaluate(const Action&, StepResult& r) override {
@@ -52,7 +58,7 @@ class DrawerOpenTask final : public SawyerFixtureTask {
     const double tcp_to_handle = (handle - tcp()).norm();
     const double reach = tolerance(tcp_to_handle, 0.0, 0.05, (object_init() - init_tcp()).norm());
     const double opened = tolerance(to_target, 0.0, 0.02, (object_init() - goal_).norm());
-    r.success = to_target <= kTargetRadius;
+    r.success = to_target <= kDrawerOpen.success;
     r.reward = r.success ? 10.0 : 5.0 * hamacher_product(reach, state().gripper) + 5.0 * opened;
     r.info["obj_to_target"] = to_target;
     r.info["tcp_to_obj"] = tcp_to_handle;
@@ -60,8 +66,6 @@ class DrawerOpenTask final : public SawyerFixtureTask {
     r.info["near_object"] = reach;
     r.info["in_place_reward"] = opened;
   }
-
-  static constexpr double kTargetRadius = 0.03;
 };
 
 }  // namespace

@@ -1,9 +1,12 @@
 // pick-place (sawyer_pick_place_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the puck
-// on the table and bring it within 7 cm of a goal point in the air. The grasp holds by pad friction
-// alone.
+// on the table and bring it near a goal point in the air (ranges and radius: task_ranges.hpp). The
+// grasp holds by pad friction alone.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 namespace lwm::metaworld {
 
@@ -15,11 +18,12 @@ class PickPlaceTask final : public SawyerGraspTask {
     describe(
         "Pick and place: grasp the puck standing on the table, lift it and carry it to the goal "
         "position in the air, and hold it there.",
-        "Success: the puck's centre is within 0.07 m of the goal. The puck is a cylinder of "
-        "radius 0.02 m and height 0.04 m (centre 0.02 m above the table, 0.75 kg), drawn with "
-        "x in [-0.1, 0.1], y in [0.6, 0.7]; the goal with x in [-0.1, 0.1], y in [0.8, 0.9], "
-        "z in [0.05, 0.3], at least 0.15 m from the puck in x-y. The claws close along y and "
-        "hold by friction: close them with the pads around the puck's middle (ee about 0.005 m "
+        "Success: the puck's centre is within " + fmt(kPickPlace.success) + " m of the goal. The "
+        "puck is a cylinder of radius 0.02 m and height 0.04 m (centre 0.02 m above the table, "
+        "0.75 kg), drawn with " + fmt_ranges(kPickPlace.object, "xy") + "; the goal with " +
+            fmt_ranges(kPickPlace.goal, "xyz") + ", at least " + fmt(kPickPlace.apart) +
+            " m from the puck in x-y. The claws close along y and hold by friction: close them "
+            "with the pads around the puck's middle (ee about 0.005 m "
         "above the puck's centre) and let the grip settle before lifting.");
   }
 
@@ -28,14 +32,14 @@ class PickPlaceTask final : public SawyerGraspTask {
     TaskConfig c;
     c.name = "pick-place";
     c.scene = "scenes/metaworld/pick-place.xml";
-    c.goal_space = {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}};
+    c.goal_space = kPickPlace.goal;
     c.object = "puck";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
     const auto [obj, goal] =
-        uniform_apart(rng, {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, config().goal_space, 0.15);
+        uniform_apart(rng, kPickPlace.object, config().goal_space, kPickPlace.apart);
     place_body("puck", obj);
     obj_init_ = obj;
     goal_ = goal;
@@ -52,13 +56,13 @@ class PickPlaceTask final : public SawyerGraspTask {
     if (tcp_to_obj < 0.02 && r.obs[3] > 0 && lifted) reward += 1.0 + 5.0 * in_place;
     if (to_goal < kTargetRadius) reward = 10.0;
     r.reward = reward;
-    r.success = to_goal <= kSuccessRadius;
+    r.success = to_goal <= kPickPlace.success;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
     report_grasp(r, grasp, in_place);
   }
 
-  static constexpr double kTargetRadius = 0.05, kSuccessRadius = 0.07;
+  static constexpr double kTargetRadius = 0.05;  // the reward's full marks
   Vec3 obj_init_ = Vec3::Zero();
 };
 

@@ -2,7 +2,10 @@
 // pick-place with a wall between the puck and the goal; the puck has to be carried over it.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <algorithm>
 
@@ -18,10 +21,11 @@ class PickPlaceWallTask final : public SawyerGraspTask {
         "Pick and place over a wall: grasp the puck standing on the table, lift it over the wall "
         "that stands between it and the goal, carry it to the goal position in the air and hold "
         "it there.",
-        "Success: the puck's centre is within 0.07 m of the goal. The puck is a cylinder of "
-        "radius 0.02 m and height 0.04 m (centre 0.02 m above the table, 0.75 kg), drawn with "
-        "x in [-0.05, 0.05], y in [0.6, 0.65]; the goal with x in [-0.05, 0.05], y in [0.85, 0.9], "
-        "z in [0.05, 0.3]. The wall is a box spanning x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]: "
+        "Success: the puck's centre is within " + fmt(kPickPlaceWall.success) + " m of the goal. "
+        "The puck is a cylinder of radius 0.02 m and height 0.04 m (centre 0.02 m above the table, "
+        "0.75 kg), drawn with " + fmt_ranges(kPickPlaceWall.object, "xy") + "; the goal with " +
+            fmt_ranges(kPickPlaceWall.goal, "xyz") + ". The wall is a box spanning x [-0.02, "
+            "0.22], y [0.74, 0.76], z [0, 0.12]: "
         "the gripper and the held puck (which hangs about 0.025 m below ee) must pass above "
         "z = 0.12 between y 0.74 and 0.76 or go round its ends. The claws close along y and hold "
         "by friction: close them with the pads around the puck's middle (ee about 0.005 m above "
@@ -33,14 +37,14 @@ class PickPlaceWallTask final : public SawyerGraspTask {
     TaskConfig c;
     c.name = "pick-place-wall";
     c.scene = "scenes/metaworld/pick-place-wall.xml";
-    c.goal_space = {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}};
+    c.goal_space = kPickPlaceWall.goal;
     c.object = "puck";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
     const auto [obj, goal] =
-        uniform_apart(rng, {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, config().goal_space, 0.15);
+        uniform_apart(rng, kPickPlaceWall.object, config().goal_space, kPickPlaceWall.apart);
     place_body("puck", obj);
     obj_init_ = obj;
     goal_ = goal;
@@ -66,13 +70,13 @@ class PickPlaceWallTask final : public SawyerGraspTask {
     }
     if (to_goal < kTargetRadius) reward = 10.0;
     r.reward = std::min(reward, 10.0);
-    r.success = to_goal <= kSuccessRadius;
+    r.success = to_goal <= kPickPlaceWall.success;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
     report_grasp(r, grasp, in_place_2);
   }
 
-  static constexpr double kTargetRadius = 0.05, kSuccessRadius = 0.07;
+  static constexpr double kTargetRadius = 0.05;  // the reward's full marks
   Vec3 obj_init_ = Vec3::Zero();
 };
 

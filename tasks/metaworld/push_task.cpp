@@ -4,7 +4,12 @@
 // close the claws on the puck (grip 0.6) and slide it; so does the reference program.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
+
+#include <string>
 
 namespace lwm::metaworld {
 
@@ -13,36 +18,35 @@ namespace {
 struct PushVariant {
   const char* name;
   const char* scene;
-  Box obj_box, goal_space;
-  double target_radius;
+  const DrawnRanges& ranges;
   const char* text;
-  const char* geometry;
+  std::string geometry;
 };
 
-const PushVariant kPush{
-    "push", "scenes/metaworld/push.xml",
-    {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.1, 0.8, 0.02}, {0.1, 0.9, 0.02}}, 0.05,
+const PushVariant kPushVariant{
+    "push", "scenes/metaworld/push.xml", kPush,
     "Push: move the puck standing on the table to the goal position on the table.",
-    "Success: the puck's centre is within 0.05 m of the goal. The puck is a cylinder of radius "
-    "0.02 m and height 0.04 m (its centre 0.02 m above the table, 0.75 kg), drawn with x in "
-    "[-0.1, 0.1], y in [0.6, 0.7]; the goal (z = 0.02, the puck's centre height) with x in "
-    "[-0.1, 0.1], y in [0.8, 0.9], at least 0.15 m from the puck in x-y. The claws close along y; "
-    "closed around the puck with ee about 0.01 m above its centre they hold it while it slides. "
-    "The gripper's lowest point is 0.015 m below ee."};
+    "Success: the puck's centre is within " + fmt(kPush.success) + " m of the goal. The puck is "
+    "a cylinder of radius 0.02 m and height 0.04 m (its centre 0.02 m above the table, 0.75 kg), "
+    "drawn with " + fmt_ranges(kPush.object, "xy") + "; the goal (z = " + fmt(kPush.goal.lo.z()) +
+        ", the puck's centre height) with " + fmt_ranges(kPush.goal, "xy") + ", at least " +
+        fmt(kPush.apart) + " m from the puck in x-y. The claws close along y; closed around the "
+        "puck with ee about 0.01 m above its centre they hold it while it slides. The gripper's "
+        "lowest point is 0.015 m below ee."};
 
-const PushVariant kPushWall{
-    "push-wall", "scenes/metaworld/push-wall.xml",
-    {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, {{-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}}, 0.07,
+const PushVariant kPushWallVariant{
+    "push-wall", "scenes/metaworld/push-wall.xml", kPushWall,
     "Push with a wall: move the puck standing on the table to the goal position on the table; a "
     "wall stands between them.",
-    "Success: the puck's centre is within 0.07 m of the goal. A wall (a box) stands on the table "
-    "spanning x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; keep the puck and the gripper clear of "
-    "it, e.g. pass it on the -x side. The puck is a cylinder of radius 0.02 m and height 0.04 m "
-    "(its centre 0.02 m above the table, 0.75 kg), drawn with x in [-0.05, 0.05], y in "
-    "[0.6, 0.65]; the goal (z = 0.02) with x in [-0.05, 0.05], y in [0.85, 0.9]. The claws close "
-    "along y; closed around the puck with ee about 0.01 m above its centre they hold it while it "
-    "slides. Around ee the gripper spans x +-0.025 m and y +-0.065 m (the palm, from 0.035 m "
-    "above ee up) and reaches 0.015 m below ee."};
+    "Success: the puck's centre is within " + fmt(kPushWall.success) + " m of the goal. A wall (a "
+    "box) stands on the table spanning x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; keep the puck "
+    "and the gripper clear of it, e.g. pass it on the -x side. The puck is a cylinder of radius "
+    "0.02 m and height 0.04 m (its centre 0.02 m above the table, 0.75 kg), drawn with " +
+        fmt_ranges(kPushWall.object, "xy") + "; the goal (z = " + fmt(kPushWall.goal.lo.z()) +
+        ") with " + fmt_ranges(kPushWall.goal, "xy") + ". The claws close along y; closed around "
+        "the puck with ee about 0.01 m above its centre they hold it while it slides. Around ee "
+        "the gripper spans x +-0.025 m and y +-0.065 m (the palm, from 0.035 m above ee up) and "
+        "reaches 0.015 m below ee."};
 
 class PushTask final : public SawyerXyzTask {
  public:
@@ -57,13 +61,13 @@ class PushTask final : public SawyerXyzTask {
     TaskConfig c;
     c.name = v.name;
     c.scene = v.scene;
-    c.goal_space = v.goal_space;
+    c.goal_space = v.ranges.goal;
     c.object = "puck";
     return c;
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    const auto [obj, goal] = uniform_apart(rng, v_.obj_box, v_.goal_space, 0.15);
+    const auto [obj, goal] = uniform_apart(rng, v_.ranges.object, v_.ranges.goal, v_.ranges.apart);
     place_body("puck", obj);
     obj_init_ = obj;
     goal_ = goal;
@@ -77,10 +81,10 @@ class PushTask final : public SawyerXyzTask {
     const double tcp_to_obj = (tcp() - obj).norm();
     const double at_obj = tolerance(tcp_to_obj, 0.0, 0.02, (init_tcp() - obj_init_).norm());
     const double in_place =
-        tolerance(to_goal, 0.0, v_.target_radius, (obj_init_ - goal_).norm());
+        tolerance(to_goal, 0.0, v_.ranges.success, (obj_init_ - goal_).norm());
     double reward = 2.0 * at_obj;
     if (tcp_to_obj < 0.02) reward += 1.0 + reward + 5.0 * in_place;
-    r.success = to_goal <= v_.target_radius;
+    r.success = to_goal <= v_.ranges.success;
     r.reward = r.success ? 10.0 : reward;
     r.info["obj_to_target"] = to_goal;
     r.info["tcp_to_obj"] = tcp_to_obj;
@@ -89,7 +93,7 @@ class PushTask final : public SawyerXyzTask {
     if (wall_ >= 0) r.info["wall_contact"] = robot_touches(world(), wall_) ? 1.0 : 0.0;
   }
 
-  PushVariant v_;
+  const PushVariant& v_;
   int wall_ = -1;
   Vec3 obj_init_ = Vec3::Zero();
 };
@@ -97,11 +101,11 @@ class PushTask final : public SawyerXyzTask {
 }  // namespace
 
 std::unique_ptr<Task> make_push(const FamilyOptions& family) {
-  return std::make_unique<PushTask>(family, kPush);
+  return std::make_unique<PushTask>(family, kPushVariant);
 }
 
 std::unique_ptr<Task> make_push_wall(const FamilyOptions& family) {
-  return std::make_unique<PushTask>(family, kPushWall);
+  return std::make_unique<PushTask>(family, kPushWallVariant);
 }
 
 }  // namespace lwm::metaworld

@@ -14,18 +14,21 @@
 #include <functional>
 #include <limits>
 
+#include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
 
 using lwm::Vec3;
+namespace mw = lwm::metaworld;
 
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
 
-/// What a test knows of a task, written from docs/metaworld.md, "Meta-World's definitions", and the
-/// scene files, not from the task's code.
+/// What a test knows of a task: its ranges and thresholds from the task's one definition of them
+/// (metaworld/task_ranges.hpp), the rest written from docs/metaworld.md, "Meta-World's
+/// definitions", and the scene files, not from the task's code.
 struct Case {
   std::string name;
   /// The randomised origin (puck or fixture) from the initial state, and its range.
@@ -47,59 +50,70 @@ Vec3 goal(const Eigen::VectorXd& o) { return o.segment<3>(36); }
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const Vec3 kDrawn(kNaN, kNaN, kNaN);
 
+// The button's travel (the scenes' joint range): pressed by at least this minus the threshold.
+constexpr double kButtonTravel = 0.06;
+
 std::vector<Case> cases() {
   auto at = [](const lwm::State& s) { return s.obj; };
   auto drawn = [](const Vec3&) { return kDrawn; };
+  // The puck tasks: the puck (or, for reach-wall, the tcp) within the radius of a drawn goal.
+  auto puck = [&](const char* name, const mw::DrawnRanges& r, bool tcp, bool wall) {
+    const double radius = r.success;
+    std::function<bool(const Eigen::VectorXd&, const lwm::State&)> success;
+    if (tcp)
+      success = [radius](const auto& o, const lwm::State& s) {
+        return (s.ee - goal(o)).norm() <= radius;
+      };
+    else
+      success = [radius](const auto& o, const auto&) {
+        return (obj(o) - goal(o)).norm() <= radius;
+      };
+    return Case{name, at, r.object.lo, r.object.hi, drawn, r.goal.lo, r.goal.hi, r.apart, success,
+                "", 0, wall};
+  };
+  // The fixture tasks: the object within the threshold of the goal along one axis (or all).
+  auto along = [](int axis, double threshold) {
+    return [axis, threshold](const Eigen::VectorXd& o, const lwm::State&) {
+      return std::abs(obj(o)[axis] - goal(o)[axis]) <= threshold;
+    };
+  };
   std::vector<Case> c;
-  c.push_back({"push", at, {-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}, drawn, {-0.1, 0.8, 0.02},
-               {0.1, 0.9, 0.02}, 0.15,
-               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.05; }, "", 0,
-               false});
-  c.push_back({"push-wall", at, {-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}, drawn,
-               {-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}, 0.15,
-               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.07; }, "", 0,
-               true});
-  c.push_back({"reach-wall", at, {-0.05, 0.6, 0.015}, {0.05, 0.65, 0.015}, drawn,
-               {-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}, 0.15,
-               [](const auto& o, const lwm::State& s) { return (s.ee - goal(o)).norm() <= 0.05; },
-               "", 0, true});
+  c.push_back(puck("push", mw::kPush, false, false));
+  c.push_back(puck("push-wall", mw::kPushWall, false, true));
+  c.push_back(puck("reach-wall", mw::kReachWall, true, true));
   // Buttons: the object is the cap face, 0.194 m in front of (or above) the box centre; the goal
-  // is where the face sits after the full 0.06 m of travel.
+  // is where the face sits after the full travel.
   auto front = [](const lwm::State& s) { return Vec3(s.obj + Vec3(0, 0.194, 0)); };
   auto top = [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, 0, 0.194)); };
-  c.push_back({"button-press", front, {-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115},
-               [](const Vec3& b) { return Vec3(b + Vec3(0, -0.134, 0)); }, {}, {}, 0,
-               [](const auto& o, const auto&) { return std::abs(obj(o).y() - goal(o).y()) <= 0.02; },
-               "button_q", 0.04, false});
-  c.push_back({"button-press-wall", front, {-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115},
-               [](const Vec3& b) { return Vec3(b + Vec3(0, -0.134, 0)); }, {}, {}, 0,
-               [](const auto& o, const auto&) { return std::abs(obj(o).y() - goal(o).y()) <= 0.03; },
-               "button_q", 0.03, true});
-  for (const char* name : {"button-press-topdown", "button-press-topdown-wall"})
-    c.push_back({name, top, {-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115},
-                 [](const Vec3& b) { return Vec3(b + Vec3(0, 0, 0.134)); }, {}, {}, 0,
-                 [](const auto& o, const auto&) {
-                   return std::abs(obj(o).z() - goal(o).z()) <= 0.024;
-                 },
-                 "button_q", 0.036, std::string(name).find("wall") != std::string::npos});
+  auto pressed_in = [](const Vec3& b) { return Vec3(b + Vec3(0, -0.194 + kButtonTravel, 0)); };
+  auto pressed_down = [](const Vec3& b) { return Vec3(b + Vec3(0, 0, 0.194 - kButtonTravel)); };
+  for (const auto& [name, r, wall] :
+       {std::tuple{"button-press", mw::kButtonPress, false},
+        std::tuple{"button-press-wall", mw::kButtonPressWall, true}})
+    c.push_back({name, front, r.fixture.lo, r.fixture.hi, pressed_in, {}, {}, 0,
+                 along(1, r.success), "button_q", kButtonTravel - r.success, wall});
+  for (const auto& [name, r, wall] :
+       {std::tuple{"button-press-topdown", mw::kButtonPressTopdown, false},
+        std::tuple{"button-press-topdown-wall", mw::kButtonPressTopdownWall, true}})
+    c.push_back({name, top, r.fixture.lo, r.fixture.hi, pressed_down, {}, {}, 0,
+                 along(2, r.success), "button_q", kButtonTravel - r.success, wall});
   // door-open: the handle site is at hinge + (0.3, -0.08, 0), the hinge at door + (-0.185, -0.1, 0).
   c.push_back({"door-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.115, -0.18, 0)); },
-               {0.0, 0.85, 0.15}, {0.1, 0.95, 0.15},
-               [](const Vec3& d) { return Vec3(d + Vec3(-0.3, -0.45, 0)); }, {}, {}, 0,
-               [](const auto& o, const auto&) { return std::abs(obj(o).x() - goal(o).x()) <= 0.08; },
-               "door_angle", 1.4, false});
+               mw::kDoorOpen.fixture.lo, mw::kDoorOpen.fixture.hi,
+               [](const Vec3& d) { return Vec3(d + mw::kDoorOpenGoal); }, {}, {}, 0,
+               along(0, mw::kDoorOpen.success), "door_angle", 1.4, false});
   // door-lock: the pin at door + (0, -0.185, -0.01), the object 0.09 m out along the lever, on its
-  // top front edge; the goal at pin + (0, -0.04, -0.1).
+  // top front edge; the goal relative to the pin.
   c.push_back({"door-lock", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.09, -0.2, 0.0)); },
-               {-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15},
-               [](const Vec3& d) { return Vec3(d + Vec3(0, -0.225, -0.11)); }, {}, {}, 0,
-               [](const auto& o, const auto&) { return std::abs(obj(o).z() - goal(o).z()) <= 0.02; },
-               "lock_angle", 1.15, false});
-  // drawer-open: the handle 0.21 m in front of the cabinet centre, 0.09 m up; the goal 0.36 m.
+               mw::kDoorLock.fixture.lo, mw::kDoorLock.fixture.hi,
+               [](const Vec3& d) { return Vec3(d + Vec3(0, -0.185, -0.01) + mw::kDoorLockGoal); },
+               {}, {}, 0, along(2, mw::kDoorLock.success), "lock_angle", 1.15, false});
+  // drawer-open: the handle 0.21 m in front of the cabinet centre, 0.09 m up.
+  const double drawer = mw::kDrawerOpen.success;
   c.push_back({"drawer-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, -0.21, 0.09)); },
-               {-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0},
-               [](const Vec3& d) { return Vec3(d + Vec3(0, -0.36, 0.09)); }, {}, {}, 0,
-               [](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= 0.03; },
+               mw::kDrawerOpen.fixture.lo, mw::kDrawerOpen.fixture.hi,
+               [](const Vec3& d) { return Vec3(d + mw::kDrawerOpenGoal); }, {}, {}, 0,
+               [drawer](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= drawer; },
                "drawer_q", 0.12, false});
   return c;
 }

@@ -1,6 +1,7 @@
 // The Meta-World grasping tasks through the family plugin: a scripted grasp lifts the puck by pad
 // friction alone and carries it without slipping; success rules on constructed states (objects
-// teleported next to the goal); reset ranges and rejection radii over many seeds.
+// teleported next to the goal); reset ranges and rejection radii over many seeds. The ranges and
+// radii are the tasks' own (metaworld/task_ranges.hpp).
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -13,10 +14,13 @@
 #include <cstdio>
 #include <functional>
 
+#include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
+
+namespace mw = lwm::metaworld;
 
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
@@ -193,12 +197,13 @@ TEST_P(GraspSuccessRule, HoldsExactlyWithinTheRadius) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
-                         ::testing::Values(Rule{"pick-place", "puck", 0.07},
-                                           Rule{"pick-place-wall", "puck", 0.07},
-                                           Rule{"bin-picking", "cube", 0.05},
-                                           Rule{"hand-insert", "box", 0.05},
-                                           Rule{"basketball", "ball", 0.08},
-                                           Rule{"box-close", "top_link", 0.08}),
+                         ::testing::Values(
+                             Rule{"pick-place", "puck", mw::kPickPlace.success},
+                             Rule{"pick-place-wall", "puck", mw::kPickPlaceWall.success},
+                             Rule{"bin-picking", "cube", mw::kBinPicking.success},
+                             Rule{"hand-insert", "box", mw::kHandInsert.success},
+                             Rule{"basketball", "ball", mw::kBasketball.success},
+                             Rule{"box-close", "top_link", mw::kBoxClose.success}),
                          lwm_test::ParamName());
 
 // Reset ranges (docs/metaworld.md, "Meta-World's definitions") over many seeds.
@@ -210,6 +215,15 @@ struct Ranges {
 };
 
 void PrintTo(const Ranges& r, std::ostream* os) { *os << r.task; }
+
+Ranges ranges(const char* task, const mw::DrawnRanges& r) {
+  return {task, r.object, r.goal, r.apart};
+}
+
+lwm::Box shifted(const lwm::Box& b, const lwm::Vec3& by) { return {b.lo + by, b.hi + by}; }
+
+// assembly's obj is the nut's handle, 0.13 m along +x from its centre (the scene's RoundNut-8).
+const lwm::Vec3 kNutHandle(0.13, 0.0, 0.0);
 
 class GraspResetRanges : public ::testing::TestWithParam<Ranges> {};
 
@@ -247,16 +261,15 @@ TEST_P(GraspResetRanges, ObjectAndGoalStayInTheirRanges) {
 INSTANTIATE_TEST_SUITE_P(
     Tasks, GraspResetRanges,
     ::testing::Values(
-        Ranges{"pick-place", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}}, 0.15},
-        Ranges{"pick-place-wall", {{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}}, {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}}, 0.15},
-        Ranges{"bin-picking", {{-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024}}, {{0.12, 0.7, 0.024}, {0.12, 0.7, 0.024}}, 0.0},
-        Ranges{"hand-insert", {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15},
-        // the goal is the rim's centre, hoop + (0, -0.083, 0.25); the rejection is from the hoop
-        Ranges{"basketball", {{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}}, {{-0.1, 0.767, 0.25}, {0.1, 0.817, 0.25}}, 0.15, {0, 0.083, 0}},
-        Ranges{"box-close", {{-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02}}, {{-0.1, 0.7, 0.133}, {0.1, 0.8, 0.133}}, 0.25},
-        Ranges{"hammer", {{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {{0.24, 0.68, 0.11}, {0.24, 0.68, 0.11}}, 0.0},
-        // the nut lies at a fixed place; obj is its handle, 0.13 m along +x from its centre
-        Ranges{"assembly", {{0.13, 0.6, 0.019}, {0.13, 0.6, 0.019}}, {{-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}}, 0.1, {0.13, 0, 0}}),
+        ranges("pick-place", mw::kPickPlace), ranges("pick-place-wall", mw::kPickPlaceWall),
+        ranges("bin-picking", mw::kBinPicking), ranges("hand-insert", mw::kHandInsert),
+        // the goal is the rim's centre, hoop + rim; the rejection is from the hoop
+        Ranges{"basketball", mw::kBasketball.object, mw::kBasketball.goal, mw::kBasketball.apart,
+               -mw::kBasketballRim},
+        ranges("box-close", mw::kBoxClose), ranges("hammer", mw::kHammer),
+        // the nut lies at a fixed place; obj is its handle
+        Ranges{"assembly", shifted(mw::kAssembly.object, kNutHandle), mw::kAssembly.goal,
+               mw::kAssembly.apart, kNutHandle}),
     lwm_test::ParamName());
 
 TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
@@ -283,7 +296,8 @@ TEST(MetaWorldGrasp, TheBoxDroppedOverTheHoleLandsOnTheGoal) {
   lwm::StepResult r;
   for (int t = 0; t < 40 && !r.success; ++t) r = task->step(lwm::Action::Zero(4));
   for (int t = 0; t < 40; ++t) r = task->step(lwm::Action::Zero(4));
-  EXPECT_NEAR(task->state().obj.z(), -0.02, 0.003) << "resting on the pocket floor";
+  EXPECT_NEAR(task->state().obj.z(), mw::kHandInsert.goal.lo.z(), 0.003)
+      << "resting on the pocket floor";
   EXPECT_TRUE(r.success);
 }
 
@@ -298,12 +312,12 @@ TEST(MetaWorldGrasp, HammerSucceedsOnceTheNailIsInBeyondNineCentimetres) {
     const lwm::StepResult r = task->step(lwm::Action::Zero(4));
     SCOPED_TRACE("nail at " + std::to_string(q));
     EXPECT_NEAR(r.info.at("nail_driven"), q, 1e-3) << "the nail's friction holds it";
-    EXPECT_EQ(r.success, q > 0.09);
+    EXPECT_EQ(r.success, q > mw::kHammerDriven);
   }
   // The goal is the nail head's face while it is out; the reset pulls the nail out again.
   task->reset(3);
   EXPECT_NEAR(w.joint_position(nail), 0.0, 1e-9);
-  EXPECT_TRUE(task->state().goal.isApprox(lwm::Vec3(0.24, 0.68, 0.11), 1e-6));
+  EXPECT_TRUE(task->state().goal.isApprox(mw::kHammerGoal, 1e-6));
 }
 
 TEST(MetaWorldGrasp, TheLidRestsOnTheBoxAtTheGoal) {

@@ -1,18 +1,22 @@
 // metaworld/reach through the family plugin, as the runner loads it: reset ranges, the 39-D
-// observation, determinism, the success rule and reward, and a scripted straight-line policy.
+// observation, determinism, the success rule and reward, and a scripted straight-line policy. The
+// ranges and the radius are the task's own (metaworld/task_ranges.hpp).
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/task.hpp>
+#include <lwm/text.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
+#include "metaworld/task_ranges.hpp"
 #include "support/plugins.hpp"
 
 namespace {
 
+using lwm::metaworld::kReach;
 using lwm_test::host;
 
 std::unique_ptr<lwm::Task> reach(const std::map<std::string, std::string>& params = {}) {
@@ -44,9 +48,10 @@ TEST(MetaWorldReach, SpecFollowsMetaWorld) {
   // The tcp box is the hand box shifted by the hand -> tcp offset.
   EXPECT_TRUE(s.workspace.lo.isApprox(lwm::Vec3(-0.5, 0.4, 0.025), 1e-9));
   EXPECT_TRUE(s.workspace.hi.isApprox(lwm::Vec3(0.5, 1.0, 0.475), 1e-9));
-  EXPECT_TRUE(s.obs_low.segment<3>(36).isApprox(lwm::Vec3(-0.1, 0.8, 0.05)));
-  EXPECT_TRUE(s.obs_high.segment<3>(36).isApprox(lwm::Vec3(0.1, 0.9, 0.3)));
-  EXPECT_NE(s.description_detailed.find("0.05 m"), std::string::npos);
+  EXPECT_EQ(s.obs_low.segment<3>(36), kReach.goal.lo) << "the goal's bounds are its range";
+  EXPECT_EQ(s.obs_high.segment<3>(36), kReach.goal.hi);
+  EXPECT_NE(s.description_detailed.find("at most " + lwm::fmt(kReach.success) + " m"),
+            std::string::npos);
   EXPECT_NE(s.state_space.find("gripper"), std::string::npos);
   EXPECT_THROW(task->step(lwm::Action::Zero(3)), lwm::Error);
 }
@@ -57,18 +62,10 @@ TEST(MetaWorldReach, ResetSamplesMetaWorldRangesAndSettlesTheHand) {
     const Eigen::VectorXd obs = task->reset(seed);
     const lwm::State s = task->state();
     SCOPED_TRACE("seed " + std::to_string(seed));
-    EXPECT_GE(s.goal.x(), -0.1);
-    EXPECT_LE(s.goal.x(), 0.1);
-    EXPECT_GE(s.goal.y(), 0.8);
-    EXPECT_LE(s.goal.y(), 0.9);
-    EXPECT_GE(s.goal.z(), 0.05);
-    EXPECT_LE(s.goal.z(), 0.3);
-    EXPECT_GE(s.obj.x(), -0.1 - 1e-3);
-    EXPECT_LE(s.obj.x(), 0.1 + 1e-3);
-    EXPECT_GE(s.obj.y(), 0.6 - 1e-3);
-    EXPECT_LE(s.obj.y(), 0.7 + 1e-3);
-    EXPECT_NEAR(s.obj.z(), 0.02, 1e-3) << "the puck stands on the table";
-    EXPECT_GE((s.obj - s.goal).head<2>().norm(), 0.15 - 1e-3) << "rejection sampling";
+    EXPECT_TRUE(kReach.goal.contains(s.goal)) << s.goal.transpose();
+    EXPECT_TRUE(kReach.object.contains(s.obj, 1e-3)) << s.obj.transpose();
+    EXPECT_NEAR(s.obj.z(), kReach.object.lo.z(), 1e-3) << "the puck stands on the table";
+    EXPECT_GE((s.obj - s.goal).head<2>().norm(), kReach.apart - 1e-3) << "rejection sampling";
     // After the 50 settling steps the hand is at hand_init with the gripper open.
     EXPECT_LT((obs.head<3>() - lwm::Vec3(0, 0.6, 0.2)).norm(), 0.002);
     EXPECT_NEAR(obs[3], 1.0, 0.02) << "claws 0.1 m apart";
@@ -127,16 +124,16 @@ TEST(MetaWorldReach, SuccessRuleAndReward) {
     const lwm::StepResult r = task->step(straight_at_goal(*task));
     const double d = (task->state().ee - goal).norm();
     EXPECT_NEAR(r.info.at("tcp_to_goal"), d, 1e-12);
-    EXPECT_EQ(r.success, d <= 0.05) << "success iff the tcp is within 5 cm of the goal";
+    EXPECT_EQ(r.success, d <= kReach.success) << "success iff the tcp is within the radius";
     EXPECT_GE(r.reward, 0.0);
     EXPECT_LE(r.reward, 10.0);
-    if (d <= 0.05) {
+    if (d <= kReach.success) {
       inside_seen = true;
       EXPECT_DOUBLE_EQ(r.reward, 10.0);
     } else {
       outside_seen = true;
-      // long-tail tolerance: 1 / (1 + (9 x^2)) with x = (d - 0.05) / margin (value 0.1 at margin)
-      const double x = (d - 0.05) / margin;
+      // long-tail tolerance: 1 / (1 + (9 x^2)) with x = (d - radius) / margin (0.1 at margin)
+      const double x = (d - kReach.success) / margin;
       EXPECT_NEAR(r.reward, 10.0 / (1.0 + 9.0 * x * x), 1e-9);
       EXPECT_GT(r.reward, last_reward - 1e-9) << "approaching the goal raises the reward";
     }

@@ -1,12 +1,12 @@
 <!-- Meta-World assembly (docs/metaworld.md, "Meta-World's definitions"), "nut on peg": a round nut
-     with a handle lies on the table at a fixed place, (0, 0.6), and a peg stands where the goal is
-     drawn. The nut (body "RoundNut", 0.05 kg at uniform density) is a ring of 8 capsules of radius
-     0.019 m whose axes form an octagon 0.048 m from its centre (site "RoundNut") at the sides'
-     middles, so its hole (0.029 m in radius) fits over the peg (radius 0.02 m); its handle is a bar
-     along +x from the ring, 0.1 m long (x 0.06..0.16), 0.02 m thick in y and 0.03 m high, with
-     site "RoundNut-8" on it 0.13 m from the centre, where the claws (closing along y) grip it.
-     The peg (body "peg") is a cylinder of radius 0.02 m standing 0.1 m tall; its top is site
-     "pegTop", the goal. -->
+     with a handle lies on the table at a fixed place, and a peg stands where the goal is drawn
+     (both in tasks/metaworld/task_ranges.hpp). The nut (body "RoundNut", 0.05 kg at uniform
+     density) is a ring of 8 capsules of radius 0.019 m whose axes form an octagon 0.048 m from its
+     centre (site "RoundNut") at the sides' middles, so its hole (0.029 m in radius) fits over the
+     peg (radius 0.02 m); its handle is a bar along +x from the ring, 0.1 m long (x 0.06..0.16),
+     0.02 m thick in y and 0.03 m high, with site "RoundNut-8" on it 0.13 m from the centre, where
+     the claws (closing along y) grip it. The peg (body "peg") is a cylinder of radius 0.02 m
+     standing 0.1 m tall; its top is site "pegTop", the goal. -->
 <scene name="metaworld/assembly">
   <include file="sawyer_table.xml"/>
   <body name="peg" pos="0 0.8 0">

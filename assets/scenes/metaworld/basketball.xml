@@ -1,6 +1,6 @@
 <!-- Meta-World basketball (docs/metaworld.md, "Meta-World's definitions"): the ball (a sphere of
      radius 0.03 m, 0.1 kg) on the table, and a hoop: a post and a backboard standing at the hoop
-     body's origin (drawn within x [-0.1, 0.1], y [0.85, 0.9] on the table), with a rim, a ring of
+     body's origin (drawn on the table, tasks/metaworld/task_ranges.hpp), with a rim, a ring of
      radius 0.05 m (12 capsules of radius 0.005 m, so 0.09 m clear inside), 0.25 m above the table
      and 0.083 m in front of the board. The goal is site "goal", the rim's centre. -->
 <scene name="metaworld/basketball">

@@ -1,9 +1,9 @@
 <!-- Meta-World bin-picking (docs/metaworld.md, "Meta-World's definitions"): two open bins side by
      side on the table, bin A (source) centred at (-0.12, 0.7) and bin B (target) at (0.12, 0.7);
      each a thin floor with walls 0.06 m high and 0.005 m thick. Meta-World's bins have 0.2 x 0.2 m
-     floors, but its cube range (x in [-0.21, -0.03], a cube of half size 0.02) needs 0.23 m inside
-     in x, so the bins are 0.23 m wide in x (0.2 m in y) and nearly touch in the middle. The cube
-     (half size 0.02 m, 0.1 kg) starts in bin A. -->
+     floors, but its cube range (tasks/metaworld/task_ranges.hpp), for a cube of half size 0.02,
+     needs 0.23 m inside in x, so the bins are 0.23 m wide in x (0.2 m in y) and nearly touch in the
+     middle. The cube (half size 0.02 m, 0.1 kg) starts in bin A. -->
 <scene name="metaworld/bin-picking">
   <include file="sawyer_table.xml"/>
   <body name="binA" pos="-0.12 0.7 0">

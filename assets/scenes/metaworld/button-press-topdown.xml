@@ -1,5 +1,5 @@
 <!-- Meta-World button-press-topdown (docs/metaworld.md, "Meta-World's definitions"): the button box
-     turned to face up. Its centre is drawn within x [-0.1, 0.1], y [0.8, 0.9] at z 0.115; the
+     turned to face up. Its centre is drawn as tasks/metaworld/task_ranges.hpp says; the
      housing's top is at z 0.175. The button slides down by up to 0.06 m (joint range -0.06..0 along
      +z, a weak spring towards springref 0.5 holds it up); its cap, a disc of radius 0.043 m, has
      its top face 0.194 m above the box centre. Site "hole" marks where the cap face sits when fully

@@ -1,5 +1,5 @@
 <!-- Meta-World button-press-wall (docs/metaworld.md, "Meta-World's definitions"): the button box of
-     button-press (centre drawn within x [-0.05, 0.05], y [0.85, 0.9], z 0.115) behind a wall that
+     button-press (centre drawn as tasks/metaworld/task_ranges.hpp says) behind a wall that
      spans x [0, 0.2], y [0.59, 0.61], z [0, 0.15], between the robot and the button. -->
 <scene name="metaworld/button-press-wall">
   <include file="sawyer_table.xml"/>

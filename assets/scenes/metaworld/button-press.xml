@@ -1,6 +1,6 @@
 <!-- Meta-World button-press (docs/metaworld.md, "Meta-World's definitions"): a button box on the
      table, the button facing the robot (-y). The box's centre is drawn
-     within x [-0.1, 0.1], y [0.85, 0.9] at z 0.115. The button slides along +y into the box by up
+     as tasks/metaworld/task_ranges.hpp says. The button slides along +y into the box by up
      to 0.06 m (joint range -0.06..0 along -y, a weak spring towards springref 0.5 holds it out).
      Its cap, a disc of radius 0.043 m, faces the robot 0.194 m in front of the box centre; site
      "hole" marks where the cap face sits when the button is fully pressed. -->

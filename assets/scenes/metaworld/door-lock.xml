@@ -1,6 +1,6 @@
 <!-- Meta-World door-lock (docs/metaworld.md, "Meta-World's definitions"): a locked safe door with a
      lock lever to turn down. The door body (the safe's centre) is drawn
-     within x [-0.1, 0.1], y [0.8, 0.85] at z 0.15; the door itself does not move. The lever hangs
+     as tasks/metaworld/task_ranges.hpp says; the door itself does not move. The lever hangs
      on a pin 0.075 m in front of the door panel (so that the palm clears the panel), at the door
      body + (0, -0.185, -0.01) (Meta-World has it 0.07 m higher; here that would be inside the
      hand's start pose). It points +x, reaching 0.12 m out from the pin (0.03 m wide, 0.02 m thick),

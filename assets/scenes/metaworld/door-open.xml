@@ -1,6 +1,6 @@
 <!-- Meta-World door-open (docs/metaworld.md, "Meta-World's definitions"): a safe whose door swings
      open towards the robot. The door body (the safe's centre) is drawn
-     within x [0, 0.1], y [0.85, 0.95] at z 0.15; the safe is 0.44 m wide, 0.3 m tall. The hinge is
+     as tasks/metaworld/task_ranges.hpp says; the safe is 0.44 m wide, 0.3 m tall. The hinge is
      vertical, at the door body + (-0.185, -0.1, 0), range -2..0 rad (negative opens: the free edge
      swings towards -y, then -x). The handle is an L: a post sticking out 0.14 m from the panel
      0.3 m from the hinge, and a bar along the panel, at the same height as the hinge's centre,

@@ -1,10 +1,10 @@
 <!-- Meta-World drawer-open (docs/metaworld.md, "Meta-World's definitions"): a drawer in a cabinet
-     on the table. The cabinet (body "drawer", origin on the table under its centre) is drawn
-     within x [-0.1, 0.1] at y 0.9; it is 0.236 m wide, 0.2 m deep, 0.168 m tall, open at the front
-     (y = 0.8). The drawer slides out along -y by up to 0.16 m (joint range -0.16..0 along +y). Its
-     handle is a bar along x (radius 0.01 m, 0.12 m long) 0.11 m in front of the drawer front, held
-     by two posts at x = +-0.05; site "handle" is the bar's middle, 0.21 m in front of the cabinet
-     centre, 0.09 m above the table. -->
+     on the table. The cabinet (body "drawer", origin on the table under its centre) is drawn as
+     tasks/metaworld/task_ranges.hpp says; it is 0.236 m wide, 0.2 m deep, 0.168 m tall, open at the
+     front (y = 0.8). The drawer slides out along -y by up to 0.16 m (joint range -0.16..0 along
+     +y). Its handle is a bar along x (radius 0.01 m, 0.12 m long) 0.11 m in front of the drawer
+     front, held by two posts at x = +-0.05; site "handle" is the bar's middle, 0.21 m in front of
+     the cabinet centre, 0.09 m above the table. -->
 <scene name="metaworld/drawer-open">
   <include file="sawyer_table.xml"/>
   <body name="drawer" pos="0 0.9 0">

@@ -1,10 +1,10 @@
 <!-- Meta-World hand-insert (docs/metaworld.md, "Meta-World's definitions"): the table has a square
      hole, 0.2 x 0.2 m, centred at (0, 0.84), with a pocket whose floor is 0.04 m below the surface
      (x [-0.1, 0.1], y [0.74, 0.94], z [-0.04, 0]); the goal, drawn
-     within x [-0.04, 0.04], y [0.8, 0.88] at z -0.02, is where the box's centre rests on the pocket
+     as tasks/metaworld/task_ranges.hpp says, is where the box's centre rests on the pocket
      floor. The table is sawyer_table.xml's (same extent, surface and walls) made of slabs around
      the hole. The box (half size 0.02 m, 0.01 kg) stands on the table
-     within x [-0.1, 0.1], y [0.6, 0.7]. -->
+     (tasks/metaworld/task_ranges.hpp). -->
 <scene name="metaworld/hand-insert">
   <include file="sawyer_arm.xml"/>
   <body name="table" pos="0 0.6 0">

@@ -1,6 +1,7 @@
 <!-- Meta-World push-wall (docs/metaworld.md, "Meta-World's definitions"): push with a wall between
      the puck and the goal. The wall spans x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; the puck
-     (radius 0.02 m, half height 0.02 m, 0.75 kg) starts within x [-0.05, 0.05], y [0.6, 0.65]. -->
+     (radius 0.02 m, half height 0.02 m, 0.75 kg) starts where
+     tasks/metaworld/task_ranges.hpp says. -->
 <scene name="metaworld/push-wall">
   <include file="sawyer_table.xml"/>
   <body name="wall" pos="0.1 0.75 0.06">

@@ -1,6 +1,6 @@
 <!-- Meta-World reach (docs/metaworld.md, "Meta-World's definitions"): the puck stands on the table
      as a distractor; the goal is a point of the task, not a body. Reset moves the puck
-     within x [-0.1, 0.1], y [0.6, 0.7]. -->
+     (tasks/metaworld/task_ranges.hpp). -->
 <scene name="metaworld/reach">
   <include file="sawyer_table.xml"/>
   <body name="puck" pos="0 0.6 0.02" mass="0.75">

@@ -1,0 +1,115 @@
+#pragma once
+// Where each Meta-World task's reset puts its object (or fixture) and goal, and the radius or
+// threshold of its success rule: the one definition that the task's reset, its success rule, its
+// texts for the world model and the tests (tests/tasks/metaworld_*_test.cpp) all read. The values
+// are Meta-World v3's (docs/metaworld.md, "Meta-World's definitions") unless a task's file says
+// otherwise. Boxes are drawn uniformly per axis; an axis with lo == hi is fixed. The geometry of
+// objects and fixtures is the scene files' (assets/scenes/metaworld/).
+#include <lwm/state.hpp>
+
+namespace lwm::metaworld {
+
+/// The ranges of a task that places an object and a goal on reset; most succeed when the object
+/// (reach: the tool centre point) comes within `success` of the goal. The comment at each task
+/// says what its rule bounds where it differs.
+struct DrawnRanges {
+  Box object;             ///< the object's centre on reset
+  Box goal;               ///< the goal (Meta-World's goal_low / goal_high)
+  double apart = 0.0;     ///< object and goal drawn again while closer than this in x-y (0: never)
+  double success = 0.0;   ///< success radius (m)
+};
+
+/// A task that draws where its fixture stands; the goal follows from the fixture, and success is
+/// its object (a point on the fixture) within a threshold of the goal, along what the rule
+/// measures.
+struct FixtureRanges {
+  Box fixture;            ///< the fixture's root on reset
+  double success = 0.0;   ///< success threshold (m)
+};
+
+// reach, reach-wall (reach_task.cpp): the tcp within `success` of the goal; the puck is only a
+// distractor.
+inline const DrawnRanges kReach{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                                {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}}, 0.15, 0.05};
+inline const DrawnRanges kReachWall{{{-0.05, 0.6, 0.015}, {0.05, 0.65, 0.015}},
+                                    {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}}, 0.15, 0.05};
+
+// push, push-wall (push_task.cpp): the puck's centre within `success` of a goal on the table.
+inline const DrawnRanges kPush{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                               {{-0.1, 0.8, 0.02}, {0.1, 0.9, 0.02}}, 0.15, 0.05};
+inline const DrawnRanges kPushWall{{{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}},
+                                   {{-0.05, 0.85, 0.02}, {0.05, 0.9, 0.02}}, 0.15, 0.07};
+
+// pick-place (pick_place_task.cpp), pick-place-wall (pick_place_wall_task.cpp): the puck's
+// centre within `success` of a goal in the air.
+inline const DrawnRanges kPickPlace{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                                    {{-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}}, 0.15, 0.07};
+inline const DrawnRanges kPickPlaceWall{{{-0.05, 0.6, 0.02}, {0.05, 0.65, 0.02}},
+                                        {{-0.05, 0.85, 0.05}, {0.05, 0.9, 0.3}}, 0.15, 0.07};
+
+// hand-insert (hand_insert_task.cpp): the box's centre within `success` of a goal on the floor of
+// the table's pocket.
+inline const DrawnRanges kHandInsert{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                                     {{-0.04, 0.8, -0.02}, {0.04, 0.88, -0.02}}, 0.15, 0.05};
+
+// bin-picking (bin_picking_task.cpp): the cube's centre within `success` of a fixed goal on bin
+// B's floor (the scene's site "bin_goal"); nothing is drawn apart.
+inline const Vec3 kBinPickingGoal{0.12, 0.7, 0.024};
+inline const DrawnRanges kBinPicking{{{-0.21, 0.65, 0.024}, {-0.03, 0.75, 0.024}},
+                                     {kBinPickingGoal, kBinPickingGoal}, 0.0, 0.05};
+
+// box-close (box_close_task.cpp): the lid's reference point within `success` of the goal; the
+// box stands under the goal.
+inline const DrawnRanges kBoxClose{{{-0.05, 0.5, 0.02}, {0.05, 0.55, 0.02}},
+                                   {{-0.1, 0.7, 0.133}, {0.1, 0.8, 0.133}}, 0.25, 0.08};
+
+// assembly (assembly_task.cpp): the nut lies at a fixed place (`object`, its centre) and the peg's
+// top, the goal, is drawn at least `apart` from it in x-y; success is the nut's centre within
+// `success` of the peg's axis in x-y and below its top.
+inline const DrawnRanges kAssembly{{{0.0, 0.6, 0.019}, {0.0, 0.6, 0.019}},
+                                   {{-0.1, 0.75, 0.1}, {0.1, 0.85, 0.1}}, 0.1, 0.02};
+
+// hammer (hammer_task.cpp): the hammer's handle centre is drawn, the goal is the nail head while
+// the nail is out (fixed); success is the nail driven in more than kHammerDriven.
+inline const Vec3 kHammerGoal{0.24, 0.68, 0.11};
+inline const DrawnRanges kHammer{{{-0.1, 0.4, 0.02}, {0.1, 0.5, 0.02}}, {kHammerGoal, kHammerGoal}};
+inline constexpr double kHammerDriven = 0.09;  ///< m of the nail's 0.1 m travel
+
+// basketball (basketball_task.cpp): the ball is drawn in `object`, the hoop's origin on the table
+// in kBasketballHoop, at least `apart` from the ball in x-y; the goal is the rim's centre, the hoop
+// + kBasketballRim (so `goal` is the hoop's range shifted by it); success is the ball's centre
+// within `success` of it.
+inline const Box kBasketballHoop{{-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0}};
+inline const Vec3 kBasketballRim{0.0, -0.083, 0.25};
+inline const DrawnRanges kBasketball{{{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}},
+                                     {kBasketballHoop.lo + kBasketballRim,
+                                      kBasketballHoop.hi + kBasketballRim},
+                                     0.15, 0.08};
+
+// The button tasks (button_press_task.cpp): the box's centre is drawn; the goal is where the
+// button's cap face sits fully pressed (the scene's site "hole"); success is the face within
+// `success` of it along the press axis.
+inline const FixtureRanges kButtonPress{{{-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115}}, 0.02};
+inline const FixtureRanges kButtonPressWall{{{-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115}}, 0.03};
+inline const FixtureRanges kButtonPressTopdown{{{-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}}, 0.024};
+inline const FixtureRanges kButtonPressTopdownWall{{{-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}}, 0.024};
+
+// door-open (door_open_task.cpp): the safe's centre is drawn, goal = centre + kDoorOpenGoal;
+// success is the handle within `success` of the goal in x. kDoorOpenGoalSpace is Meta-World's
+// declared goal range (the observation's bounds).
+inline const FixtureRanges kDoorOpen{{{0.0, 0.85, 0.15}, {0.1, 0.95, 0.15}}, 0.08};
+inline const Vec3 kDoorOpenGoal{-0.3, -0.45, 0.0};
+inline const Box kDoorOpenGoalSpace{{-0.3, 0.4, 0.15}, {-0.2, 0.5, 0.15}};
+
+// door-lock (door_lock_task.cpp): the safe's centre is drawn, goal = the lever's pin (body
+// "lock_link") + kDoorLockGoal; success is the lever's tip within `success` of the goal in z.
+inline const FixtureRanges kDoorLock{{{-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15}}, 0.02};
+inline const Vec3 kDoorLockGoal{0.0, -0.04, -0.1};
+
+// drawer-open (drawer_open_task.cpp): the cabinet (its origin on the table under its centre) is
+// drawn, goal = cabinet + kDrawerOpenGoal (the handle's height, 0.36 m in front of the centre);
+// success is the handle within `success` of the goal.
+inline const FixtureRanges kDrawerOpen{{{-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0}}, 0.03};
+inline const Vec3 kDrawerOpenGoal{0.0, -0.16 - 0.2, 0.09};
+
+}  // namespace lwm::metaworld
