@@ -1,13 +1,16 @@
 // door (robosuite door.py with use_latch; docs/robosuite.md, "Robosuite's definitions"): turn the
-// handle to release the latch, then pull the door open; success when the hinge is past 0.3 rad.
+// handle to release the latch, then pull the door open; success when the hinge is open far enough
+// (ranges and angle: task_ranges.hpp).
 //
 // The latch: how robosuite's door model blocks the door was not traced. Here the hinge is held
 // shut (a stiff servo at 0) until the handle has been turned past kUnlatch; from then on the door
 // swings freely for the rest of the episode (the bolt stays back).
 #include "panda_osc_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +21,6 @@ namespace {
 
 class DoorTask final : public PandaOscTask {
  public:
-  static constexpr double kSuccess = 0.3;   ///< rad of the hinge
   static constexpr double kUnlatch = 0.35;  ///< rad of the handle that releases the latch
   static constexpr double kHandleZ = 0.12;   ///< handle above the table top (door frame origin)
 
@@ -36,18 +38,18 @@ class DoorTask final : public PandaOscTask {
         "the middle of the handle's bar.",
         "the point on the door's hinge axis at the handle's height (the door turns about the "
         "vertical line through it).",
-        "Success: the door is open more than 0.3 rad (it opens up to 0.4 rad). The door panel "
-        "(0.44 m wide, 0.04 m thick) faces the robot 0.1 m behind the vertical line through goal "
-        "and spans 0.44 m from it, roughly along +y; it opens towards the robot (-x), turning "
-        "counter-clockwise seen from above when the handle lies at +y from the hinge. The "
-        "handle is a lever: a spindle sticks 0.1 m out of the panel, 0.4 m from the hinge line, "
-        "and a bar of radius 0.012 m runs from it 0.1 m back towards the hinge, in the plane "
-        "through the hinge line (obj is the bar's middle, 0.35 m from the hinge line). The "
-        "latch holds the door shut until the bar's free end has been pushed down so that the "
-        "lever turns more than 0.35 rad (0.03 m down at 0.085 m from the spindle); a spring "
-        "turns it back up when let go, and the door stays unlatched. Between the bar and the "
-        "panel is a 0.088 m gap: with the fingers closed (a 0.02 x 0.036 m block) the gripper "
-        "fits into it (its palm, 0.06 m thick, 0.048 m above ee, passes over the bar) and can "
+        "Success: the door is open more than " + fmt(kDoor.success) + " rad (it opens up to "
+        "0.4 rad). The door panel (0.44 m wide, 0.04 m thick) faces the robot 0.1 m behind the "
+        "vertical line through goal and spans 0.44 m from it, roughly along +y; it opens towards "
+        "the robot (-x), turning counter-clockwise seen from above when the handle lies at +y from "
+        "the hinge. The handle is a lever: a spindle sticks 0.1 m out of the panel, 0.4 m from the "
+        "hinge line, and a bar of radius 0.012 m runs from it 0.1 m back towards the hinge, in the "
+        "plane through the hinge line (obj is the bar's middle, 0.35 m from the hinge line). The "
+        "latch holds the door shut until the bar's free end has been pushed down so that the lever "
+        "turns more than 0.35 rad (0.03 m down at 0.085 m from the spindle); a spring turns it "
+        "back up when let go, and the door stays unlatched. Between the bar and the panel is a "
+        "0.088 m gap: with the fingers closed (a 0.02 x 0.036 m block) the gripper fits into it "
+        "(its palm, 0.06 m thick, 0.048 m above ee, passes over the bar) and can "
         "pull the bar along the door's circle. The finger tips are 0.01 m below ee.");
   }
 
@@ -70,8 +72,11 @@ class DoorTask final : public PandaOscTask {
 
   void reset_model(std::mt19937_64& rng) override {
     Pose p;
-    p.pos = Vec3(-0.2 + uniform(rng, 0.07, 0.09), -0.35 + uniform(rng, -0.01, 0.01), 0.8);
-    p.rot = Eigen::Quaterniond(Eigen::AngleAxisd(uniform(rng, -0.25, 0.0), Vec3::UnitZ()));
+    const Box& d = kDoor.offset;
+    p.pos = Vec3(kDoor.origin.x() + uniform(rng, d.lo.x(), d.hi.x()),
+                 kDoor.origin.y() + uniform(rng, d.lo.y(), d.hi.y()), kDoor.origin.z());
+    p.rot = Eigen::Quaterniond(
+        Eigen::AngleAxisd(uniform(rng, kDoor.yaw_lo, kDoor.yaw_hi), Vec3::UnitZ()));
     world().set_body_pose(frame_, p);
     goal_ = p.pos + Vec3(0, 0, kHandleZ);
     latched_ = true;
@@ -102,7 +107,7 @@ class DoorTask final : public PandaOscTask {
     const double hinge = world().joint_position(hinge_);
     const double handle = world().joint_position(latch_);
     const double d = (object_position() - tcp()).norm();
-    r.success = hinge > kSuccess;
+    r.success = hinge > kDoor.success;
     const double reach = 0.25 * (1.0 - std::tanh(10.0 * d));
     const double turn = std::clamp(0.25 * std::abs(handle) / (M_PI / 2), -0.25, 0.25);
     r.reward = r.success ? 1.0 : reach + turn;

@@ -1,8 +1,11 @@
 // lift (robosuite lift.py; docs/robosuite.md, "Robosuite's definitions"): grasp the cube on the
-// table and lift it; success when its centre is more than 0.04 m above the table top. The grasp
-// holds by pad friction alone.
+// table and lift it; success when its centre is high enough above the table top (ranges and
+// height: task_ranges.hpp). The grasp holds by pad friction alone.
 #include "panda_osc_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
+
+#include <lwm/text.hpp>
 
 #include <cmath>
 
@@ -12,18 +15,20 @@ namespace {
 
 class LiftTask final : public PandaOscTask {
  public:
-  static constexpr double kTableZ = 0.8, kLift = 0.04;
+  static constexpr double kTableZ = 0.8;  ///< the table's top (the scene's)
 
   explicit LiftTask(const FamilyOptions& family) : PandaOscTask(family, make_config()) {
     cube_ = require_body("cube");
     describe(
         "Lift: grasp the cube standing on the table and lift it.",
         "the centre of the cube.",
-        "a point 0.04 m above the cube's start (the cube counts as lifted once its centre is "
-        "more than 0.04 m above the table's top).",
-        "Success: the cube's centre is higher than z = 0.84 (0.04 m above the table top at "
-        "z = 0.8). The cube's edge is 0.040-0.044 m; it stands within 0.03 m of (0, 0) on a "
-        "0.8 x 0.8 m table centred at (0, 0), turned by a random yaw. The pads are 0.05 m tall "
+        "a point " + fmt(kLift.lift) + " m above the cube's start (the cube counts as lifted once "
+        "its centre is more than " + fmt(kLift.lift) + " m above the table's top).",
+        "Success: the cube's centre is higher than z = " + fmt(kTableZ + kLift.lift) + " (" +
+            fmt(kLift.lift) + " m above the table top at z = " + fmt(kTableZ) + "). The cube's "
+            "edge is " + fmt(2 * kLift.half_lo, 3) + "-" + fmt(2 * kLift.half_hi, 3) + " m; it "
+            "stands within " + fmt(kLift.xy) + " m of (0, 0) on a 0.8 x 0.8 m table centred at "
+            "(0, 0), turned by a random yaw. The pads are 0.05 m tall "
         "and end 0.01 m below ee: grasp with ee about 0.002 m above the cube's centre.");
   }
 
@@ -48,7 +53,7 @@ class LiftTask final : public PandaOscTask {
 
   // The cube's size is drawn per episode, so its shape (and mass, density 1000) change.
   bool edit_scene(SceneDesc& scene, std::mt19937_64& rng) override {
-    half_ = uniform(rng, 0.020, 0.022);
+    half_ = uniform(rng, kLift.half_lo, kLift.half_hi);
     for (Body& b : scene.bodies)
       if (b.name == "cube") {
         b.shapes.front().size = Vec3::Constant(half_);
@@ -58,10 +63,10 @@ class LiftTask final : public PandaOscTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    const double x = uniform(rng, -0.03, 0.03), y = uniform(rng, -0.03, 0.03);
+    const double x = uniform(rng, -kLift.xy, kLift.xy), y = uniform(rng, -kLift.xy, kLift.xy);
     const double yaw = uniform(rng, -M_PI, M_PI);
     place_free(cube_, {x, y, kTableZ + half_}, yaw);
-    goal_ = Vec3(x, y, kTableZ + half_ + kLift);
+    goal_ = Vec3(x, y, kTableZ + half_ + kLift.lift);
   }
 
   Vec3 object_position() const override { return world().body_pose(cube_).pos; }
@@ -79,7 +84,7 @@ class LiftTask final : public PandaOscTask {
     const Vec3 cube = object_position();
     const double d = (cube - tcp()).norm();
     const bool grasped = pads_touch(cube_);
-    r.success = cube.z() > kTableZ + kLift;
+    r.success = cube.z() > kTableZ + kLift.lift;
     double reward = 1.0 - std::tanh(10.0 * d) + (grasped ? 0.25 : 0.0);
     if (r.success) reward = 2.25;
     r.reward = reward / 2.25;

@@ -1,9 +1,10 @@
 // pick-place-{milk,bread,cereal,can} (robosuite pick_place.py, single-object mode;
 // docs/robosuite.md, "Robosuite's definitions"): carry the object from bin1 into its own quadrant
-// of bin2 and let go. Success: the object's centre is inside the quadrant (strictly),
-// 0.8 < z < 0.9, and the gripper is not holding it (tcp more than 0.0424 m away, robosuite's
-// 1 - tanh(10 d) < 0.6).
+// of bin2 and let go. Success: the object's centre is inside the quadrant (strictly, in its z range
+// too), and the gripper is not holding it (the objects, ranges and release distance:
+// task_ranges.hpp).
 #include "panda_osc_task.hpp"
+#include "task_ranges.hpp"
 #include "tasks.hpp"
 
 #include <lwm/text.hpp>
@@ -15,33 +16,7 @@ namespace lwm::robosuite {
 
 namespace {
 
-/// One of robosuite's PickPlace objects, drawn here as a primitive (robosuite uses meshes).
-struct PickObject {
-  const char* name;     ///< task suffix and body name
-  const char* shape;    ///< for the texts
-  double half_height;   ///< centre above the bin floor when standing
-  double yaw_range;     ///< yaw drawn in [-yaw_range, yaw_range]
-  double radius;        ///< horizontal bounding radius: the centre stays this far inside the range
-  Vec3 quadrant_lo, quadrant_hi;  ///< target quadrant of bin2 (x, y) and z range
-};
-
-constexpr double kBinZ = 0.8;
-constexpr double kFree = 0.0424;  // tcp-object distance beyond which it is not held
-
-// Boxes stand with their thin side across the fingers (y), turned at most 5 degrees (robosuite:
-// any yaw). Programs speak positions only, so the gripper cannot turn to meet a box, and pads of
-// friction 2 keep a box gripped across its corners as it was gripped instead of squaring it up;
-// its width between the pads, hence the closure at which the fingers stop, would then vary with
-// the yaw (docs/robosuite.md). The can is round and takes any yaw.
-constexpr double kBoxYaw = M_PI / 36;
-const PickObject kMilk{"milk", "a carton, a box 0.046 x 0.046 x 0.16 m (34 g)", 0.08, kBoxYaw, 0.0325,
-                       {-0.095, 0.035, 0.8}, {0.1, 0.28, 0.9}};
-const PickObject kBread{"bread", "a loaf, a box 0.08 (x) x 0.04 (y) x 0.07 m (11 g)", 0.035,
-                        kBoxYaw, 0.0447, {0.1, 0.035, 0.8}, {0.295, 0.28, 0.9}};
-const PickObject kCereal{"cereal", "a box 0.08 (x) x 0.04 (y) x 0.13 m (62 g)", 0.065, kBoxYaw, 0.0447,
-                         {-0.095, 0.28, 0.8}, {0.1, 0.525, 0.9}};
-const PickObject kCan{"can", "a cylinder of radius 0.03 m, 0.1 m tall (28 g)", 0.05, M_PI, 0.03,
-                      {0.1, 0.28, 0.8}, {0.295, 0.525, 0.9}};
+constexpr double kBinZ = 0.8;  // the bins' floor (the scenes')
 
 class PickPlaceTask final : public PandaOscTask {
  public:
@@ -58,10 +33,13 @@ class PickPlaceTask final : public PandaOscTask {
         "stands on bin2's floor, " + fmt(Vec3(c.x(), c.y(), kBinZ + o.half_height)) + ".",
         "Success: the " + name + "'s centre is inside x (" + fmt(o.quadrant_lo.x()) + ", " +
             fmt(o.quadrant_hi.x()) + "), y (" + fmt(o.quadrant_lo.y()) + ", " +
-            fmt(o.quadrant_hi.y()) + "), z (0.8, 0.9) and ee is more than 0.0424 m from it "
+            fmt(o.quadrant_hi.y()) + "), z (" + fmt(o.quadrant_lo.z()) + ", " +
+            fmt(o.quadrant_hi.z()) + ") and ee is more than " + fmt(kReleased) + " m from it "
         "(released). The " + name + " is " + o.shape + "; it stands upright (centre " +
-            fmt(o.half_height) + " m above the floor) in bin1 within x [-0.045, 0.245], "
-        "y [-0.445, -0.055]. Both bins have floors at z = 0.8 and 0.06 m high walls (top "
+            fmt(o.half_height) + " m above the floor) in bin1 within x " +
+            fmt_interval(kBin1.x - kBin1.half_x, kBin1.x + kBin1.half_x) + ", y " +
+            fmt_interval(kBin1.y - kBin1.half_y, kBin1.y + kBin1.half_y) + ". Both bins have "
+            "floors at z = 0.8 and 0.06 m high walls (top "
         "z = 0.86): bin1 spans x [-0.095, 0.295], y [-0.495, -0.005]; bin2 x [-0.095, 0.295], "
         "y [0.035, 0.525]. Carry the object with its bottom above z = 0.89 between the bins. The "
         "pads are 0.05 m tall and end 0.01 m below ee, and the palm is 0.048 m above ee: grasp "
@@ -92,8 +70,10 @@ class PickPlaceTask final : public PandaOscTask {
 
   void reset_model(std::mt19937_64& rng) override {
     // Robosuite's ensure_object_boundary_in_range: the whole object inside the sampling range.
-    const double x = uniform(rng, 0.1 - 0.145 + o_.radius, 0.1 + 0.145 - o_.radius);
-    const double y = uniform(rng, -0.25 - 0.195 + o_.radius, -0.25 + 0.195 - o_.radius);
+    const double x =
+        uniform(rng, kBin1.x - kBin1.half_x + o_.radius, kBin1.x + kBin1.half_x - o_.radius);
+    const double y =
+        uniform(rng, kBin1.y - kBin1.half_y + o_.radius, kBin1.y + kBin1.half_y - o_.radius);
     const double yaw = uniform(rng, -o_.yaw_range, o_.yaw_range);
     place_free(body_, {x, y, kBinZ + o_.half_height}, yaw);
     const Vec3 c = quadrant_centre();
@@ -122,7 +102,7 @@ class PickPlaceTask final : public PandaOscTask {
     const Vec3 obj = object_position();
     const double d = (obj - tcp()).norm();
     const bool grasped = pads_touch(body_);
-    r.success = in_quadrant(obj) && d > kFree;
+    r.success = in_quadrant(obj) && d > kReleased;
     const double xy = (obj - quadrant_centre()).head<2>().norm();
     const double reach = 0.1 * (1.0 - std::tanh(10.0 * d));
     const double grasp = grasped ? 0.35 : 0.0;
@@ -136,7 +116,7 @@ class PickPlaceTask final : public PandaOscTask {
     r.info["grasped"] = grasped ? 1.0 : 0.0;
   }
 
-  PickObject o_;
+  const PickObject& o_;
   int body_ = -1;
 };
 

@@ -1,7 +1,7 @@
 // The Robosuite tasks through the family plugin: the OSC_POSE controller's step semantics; the
 // reference programs solve lift, door and the pick-place tasks by pad friction; success rules on
 // constructed states (the door's hinge angle behind its latch, each object's own quadrant); reset
-// ranges over many seeds.
+// ranges over many seeds. The ranges and thresholds are the tasks' own (robosuite/task_ranges.hpp).
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -14,11 +14,22 @@
 #include <cmath>
 #include <functional>
 
+#include "robosuite/task_ranges.hpp"
 #include "support/plugins.hpp"
+
+namespace lwm::robosuite {
+
+// gtest prints a pick-place case by its object's name, not as raw bytes.
+void PrintTo(const PickObject& o, std::ostream* os) { *os << o.name; }
+
+}  // namespace lwm::robosuite
 
 namespace {
 
 using lwm::Vec3;
+namespace rs = lwm::robosuite;
+
+constexpr double kTableZ = 0.8;  // the top of lift's table and of door's, and the bins' floors
 
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("robosuite/" + name); }
@@ -128,11 +139,11 @@ TEST(RobosuiteLift, ResetDrawsTheCubeWithinThreeCentimetresWithRandomYawAndSize)
     SCOPED_TRACE("seed " + std::to_string(seed));
     const Eigen::VectorXd o = task->reset(seed);
     const lwm::State s = task->state();
-    EXPECT_LE(std::abs(s.obj.x()), 0.03 + 1e-3);
-    EXPECT_LE(std::abs(s.obj.y()), 0.03 + 1e-3);
-    EXPECT_GE(s.obj.z(), 0.8 + 0.020 - 1e-3) << "half size at least 0.020";
-    EXPECT_LE(s.obj.z(), 0.8 + 0.022 + 1e-3) << "half size at most 0.022";
-    EXPECT_NEAR(s.goal.z(), s.obj.z() + 0.04, 2e-3);
+    EXPECT_LE(std::abs(s.obj.x()), rs::kLift.xy + 1e-3);
+    EXPECT_LE(std::abs(s.obj.y()), rs::kLift.xy + 1e-3);
+    EXPECT_GE(s.obj.z(), kTableZ + rs::kLift.half_lo - 1e-3) << "the smallest half size";
+    EXPECT_LE(s.obj.z(), kTableZ + rs::kLift.half_hi + 1e-3) << "the largest half size";
+    EXPECT_NEAR(s.goal.z(), s.obj.z() + rs::kLift.lift, 2e-3);
     EXPECT_LT((o.segment<3>(kObject) - s.obj).norm(), 1e-12) << "the object part starts with the cube";
     EXPECT_LT((o.segment<3>(kObject + 7) - (s.obj - s.ee)).norm(), 1e-12) << "gripper to cube";
     zmin = std::min(zmin, s.obj.z());
@@ -171,7 +182,8 @@ TEST(RobosuiteLift, ReferenceProgramLiftsTheCubeByPadFriction) {
   run_reference("lift", 5, 3, [](const Recorder& rec, const lwm::EpisodeRecord& e) {
     EXPECT_TRUE(e.success) << e.status << ": " << e.feedback;
     for (std::size_t t = 0; t < rec.steps.size(); ++t)
-      ASSERT_EQ(rec.steps[t].success, rec.states[t].obj.z() > 0.84) << "step " << t;
+      ASSERT_EQ(rec.steps[t].success, rec.states[t].obj.z() > kTableZ + rs::kLift.lift)
+          << "step " << t;
     if (!e.success) return;
     EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "both pads hold the cube";
     EXPECT_LT((rec.states.back().obj - rec.states.back().ee).norm(), 0.03) << "it is in the hand";
@@ -212,7 +224,7 @@ TEST(RobosuiteDoor, SuccessIsTheHingeAnglePastPointThree) {
     w.set_joint_state(hinge, q);
     const lwm::StepResult r = task->step(zero());
     EXPECT_NEAR(r.info.at("hinge_qpos"), q, 0.005) << "the door stays where it was put";
-    EXPECT_EQ(r.success, r.info.at("hinge_qpos") > 0.3) << "hinge " << q;
+    EXPECT_EQ(r.success, r.info.at("hinge_qpos") > rs::kDoor.success) << "hinge " << q;
   }
 }
 
@@ -224,13 +236,12 @@ TEST(RobosuiteDoor, ResetPlacesAndTurnsTheDoorWithinRobosuitesRanges) {
     task->reset(seed);
     const lwm::PhysicsWorld& w = *task->physics();
     const lwm::Pose frame = w.body_pose(w.body_id("door_frame"));
-    EXPECT_GE(frame.pos.x(), -0.2 + 0.07 - 1e-9);
-    EXPECT_LE(frame.pos.x(), -0.2 + 0.09 + 1e-9);
-    EXPECT_GE(frame.pos.y(), -0.35 - 0.01 - 1e-9);
-    EXPECT_LE(frame.pos.y(), -0.35 + 0.01 + 1e-9);
+    const lwm::Box at{rs::kDoor.origin + rs::kDoor.offset.lo,
+                      rs::kDoor.origin + rs::kDoor.offset.hi};
+    EXPECT_TRUE(at.contains(frame.pos, 1e-9)) << frame.pos.transpose();
     const double yaw = yaw_of(frame.rot);
-    EXPECT_GE(yaw, -0.25 - 1e-9);
-    EXPECT_LE(yaw, 1e-9);
+    EXPECT_GE(yaw, rs::kDoor.yaw_lo - 1e-9);
+    EXPECT_LE(yaw, rs::kDoor.yaw_hi + 1e-9);
     yaw_min = std::min(yaw_min, yaw);
     yaw_max = std::max(yaw_max, yaw);
     const lwm::State s = task->state();
@@ -246,7 +257,7 @@ TEST(RobosuiteDoor, ReferenceProgramTurnsTheHandleThenOpensTheDoor) {
     int unlatched_at = -1, opening_at = -1;
     for (std::size_t t = 0; t < rec.steps.size(); ++t) {
       const lwm::StepResult& r = rec.steps[t];
-      ASSERT_EQ(r.success, r.info.at("hinge_qpos") > 0.3) << "step " << t;
+      ASSERT_EQ(r.success, r.info.at("hinge_qpos") > rs::kDoor.success) << "step " << t;
       if (unlatched_at < 0 && r.info.at("latched") == 0.0) unlatched_at = static_cast<int>(t);
       if (opening_at < 0 && r.info.at("hinge_qpos") > 0.05) opening_at = static_cast<int>(t);
     }
@@ -257,24 +268,10 @@ TEST(RobosuiteDoor, ReferenceProgramTurnsTheHandleThenOpensTheDoor) {
 
 namespace {
 
-struct PickCase {
-  const char* object;
-  Vec3 quadrant_lo, quadrant_hi;  // docs/robosuite.md, "Robosuite's definitions"
-  double max_yaw;
-  double radius;  // the object's whole footprint stays inside robosuite's sampling range
-};
+// Each object's quadrant, yaw range and footprint radius.
+const rs::PickObject kPickCases[] = {rs::kMilk, rs::kBread, rs::kCereal, rs::kCan};
 
-const PickCase kPickCases[] = {
-    {"milk", {-0.095, 0.035, 0}, {0.1, 0.28, 0}, M_PI / 36, 0.0325},
-    {"bread", {0.1, 0.035, 0}, {0.295, 0.28, 0}, M_PI / 36, 0.0447},
-    {"cereal", {-0.095, 0.28, 0}, {0.1, 0.525, 0}, M_PI / 36, 0.0447},
-    {"can", {0.1, 0.28, 0}, {0.295, 0.525, 0}, M_PI, 0.03},
-};
-
-// gtest prints the case by its object's name, not as raw bytes.
-void PrintTo(const PickCase& c, std::ostream* os) { *os << c.object; }
-
-class PickPlace : public ::testing::TestWithParam<PickCase> {};
+class PickPlace : public ::testing::TestWithParam<rs::PickObject> {};
 
 void teleport(lwm::Task& task, const std::string& body, const Vec3& pos) {
   lwm::PhysicsWorld& w = world_of(task);
@@ -286,55 +283,56 @@ void teleport(lwm::Task& task, const std::string& body, const Vec3& pos) {
 }  // namespace
 
 TEST_P(PickPlace, SuccessIsTheObjectInItsOwnQuadrant) {
-  const PickCase& c = GetParam();
-  auto task = make(std::string("pick-place-") + c.object);
+  const rs::PickObject& c = GetParam();
+  auto task = make(std::string("pick-place-") + c.name);
   const lwm::State s0 = [&] { task->reset(1); return task->state(); }();
   const Vec3 centre = 0.5 * (c.quadrant_lo + c.quadrant_hi);
   EXPECT_NEAR((s0.goal - centre).head<2>().norm(), 0.0, 1e-12) << "goal: the quadrant's centre";
   const double stand = s0.obj.z();
-  for (const PickCase& other : kPickCases) {
-    SCOPED_TRACE(std::string("placed in the quadrant of ") + other.object);
+  for (const rs::PickObject& other : kPickCases) {
+    SCOPED_TRACE(std::string("placed in the quadrant of ") + other.name);
     task->reset(1);
     const Vec3 q = 0.5 * (other.quadrant_lo + other.quadrant_hi);
-    teleport(*task, c.object, {q.x(), q.y(), stand});
+    teleport(*task, c.name, {q.x(), q.y(), stand});
     lwm::StepResult r;
     for (int t = 0; t < 3; ++t) r = task->step(zero());
-    EXPECT_EQ(r.success, std::string(other.object) == c.object);
-    EXPECT_EQ(r.info.at("in_quadrant"), std::string(other.object) == c.object ? 1.0 : 0.0);
+    EXPECT_EQ(r.success, std::string(other.name) == c.name);
+    EXPECT_EQ(r.info.at("in_quadrant"), std::string(other.name) == c.name ? 1.0 : 0.0);
   }
-  // Inside the quadrant in x-y but lifted above z 0.9 does not count.
+  // Inside the quadrant in x-y but lifted above its z range does not count.
   task->reset(1);
   for (int t = 0; t < 2; ++t) {
-    teleport(*task, c.object, {centre.x(), centre.y(), 1.0});
+    teleport(*task, c.name, {centre.x(), centre.y(), 1.0});
     EXPECT_FALSE(task->step(zero()).success);
   }
 }
 
 TEST_P(PickPlace, ResetDrawsTheObjectInBinOne) {
-  const PickCase& c = GetParam();
-  auto task = make(std::string("pick-place-") + c.object);
+  const rs::PickObject& c = GetParam();
+  auto task = make(std::string("pick-place-") + c.name);
   Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     task->reset(seed);
     const lwm::State s = task->state();
-    EXPECT_GE(s.obj.x(), 0.1 - 0.145 + c.radius - 2e-3);
-    EXPECT_LE(s.obj.x(), 0.1 + 0.145 - c.radius + 2e-3);
-    EXPECT_GE(s.obj.y(), -0.25 - 0.195 + c.radius - 2e-3);
-    EXPECT_LE(s.obj.y(), -0.25 + 0.195 - c.radius + 2e-3);
+    const rs::BinRange& bin = rs::kBin1;
+    EXPECT_GE(s.obj.x(), bin.x - bin.half_x + c.radius - 2e-3);
+    EXPECT_LE(s.obj.x(), bin.x + bin.half_x - c.radius + 2e-3);
+    EXPECT_GE(s.obj.y(), bin.y - bin.half_y + c.radius - 2e-3);
+    EXPECT_LE(s.obj.y(), bin.y + bin.half_y - c.radius + 2e-3);
     EXPECT_NEAR(s.obj.z(), s.goal.z(), 2e-3) << "standing on bin1's floor, as at the goal";
     const lwm::PhysicsWorld& w = *task->physics();
-    EXPECT_LE(std::abs(yaw_of(w.body_pose(w.body_id(c.object)).rot)), c.max_yaw + 1e-3);
+    EXPECT_LE(std::abs(yaw_of(w.body_pose(w.body_id(c.name)).rot)), c.yaw_range + 1e-3);
     lo = lo.cwiseMin(s.obj);
     hi = hi.cwiseMax(s.obj);
   }
-  EXPECT_GT(hi.x() - lo.x(), 0.6 * (0.29 - 2 * c.radius));
-  EXPECT_GT(hi.y() - lo.y(), 0.6 * (0.39 - 2 * c.radius));
+  EXPECT_GT(hi.x() - lo.x(), 0.6 * (2 * rs::kBin1.half_x - 2 * c.radius));
+  EXPECT_GT(hi.y() - lo.y(), 0.6 * (2 * rs::kBin1.half_y - 2 * c.radius));
 }
 
 TEST_P(PickPlace, ReferenceProgramCarriesTheObjectIntoItsQuadrantAndLetsGo) {
-  const PickCase& c = GetParam();
-  run_reference(std::string("pick-place-") + c.object, 3, 7,
+  const rs::PickObject& c = GetParam();
+  run_reference(std::string("pick-place-") + c.name, 3, 7,
                 [&](const Recorder& rec, const lwm::EpisodeRecord& e) {
     EXPECT_TRUE(e.success) << e.status << ": " << e.feedback;
     bool carried = false;
@@ -344,13 +342,13 @@ TEST_P(PickPlace, ReferenceProgramCarriesTheObjectIntoItsQuadrantAndLetsGo) {
       if (st.obj.z() > rec.start.obj.z() + 0.08 && (st.obj - st.ee).norm() < 0.05) carried = true;
       const Vec3 o = rec.states[t].obj;
       const bool inside = o.x() > c.quadrant_lo.x() && o.x() < c.quadrant_hi.x() &&
-                          o.y() > c.quadrant_lo.y() && o.y() < c.quadrant_hi.y() && o.z() > 0.8 &&
-                          o.z() < 0.9;
-      ASSERT_EQ(r.success, inside && (o - rec.states[t].ee).norm() > 0.0424) << "step " << t;
+                          o.y() > c.quadrant_lo.y() && o.y() < c.quadrant_hi.y() &&
+                          o.z() > c.quadrant_lo.z() && o.z() < c.quadrant_hi.z();
+      ASSERT_EQ(r.success, inside && (o - rec.states[t].ee).norm() > rs::kReleased) << "step " << t;
     }
     EXPECT_TRUE(carried) << "lifted 8 cm in the hand";
   });
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, PickPlace, ::testing::ValuesIn(kPickCases),
-                         [](const auto& info) { return std::string(info.param.object); });
+                         [](const auto& info) { return std::string(info.param.name); });

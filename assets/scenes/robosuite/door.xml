@@ -1,15 +1,14 @@
-<!-- Robosuite Door (docs/robosuite.md, "Robosuite's definitions"): a table (0.8 x 0.3 m,
-     top z = 0.8, centred at (-0.2, -0.35)), a door on it and the Panda on its mount at
-     (-0.56, 0, 0.912). The door's frame ("door_frame", re-placed per
-     episode: x -0.2 + [0.07, 0.09], y -0.35 + [-0.01, 0.01], turned by [-0.25, 0] rad about z, i.e.
-     robosuite's yaw [-pi/2 - 0.25, -pi/2] in this frame) is the hinge's vertical axis at the table
-     top. The panel (0.04 x 0.44 x 0.58 m) faces the robot (-x) 0.1 m behind the hinge axis and
-     spans y 0..0.44 from it; the hinge "door_hinge" (z, 0..0.4 rad, damping 1, friction 1 N m)
-     opens it towards the robot. The handle is a lever: a spindle 0.1 m out of the panel
-     at y 0.4, z 0.12 (below the gripper's start), and a bar (radius 0.012 m) from the spindle 0.1 m
-     back towards the hinge, in the hinge's plane; "door_latch" turns it about the panel's normal,
-     0..1 rad (positive pushes the bar's free end down), with a spring of 1 N m/rad. Site "handle"
-     is the bar's middle. -->
+<!-- Robosuite Door (docs/robosuite.md, "Robosuite's definitions"): a table (0.8 x 0.3 m, top z =
+     0.8, centred at (-0.2, -0.35)), a door on it and the Panda on its mount at (-0.56, 0, 0.912).
+     The door's frame ("door_frame", re-placed and turned about z per episode as
+     tasks/robosuite/task_ranges.hpp says; its yaw is robosuite's plus pi/2 in this frame) is the
+     hinge's vertical axis at the table top. The panel (0.04 x 0.44 x 0.58 m) faces the robot (-x)
+     0.1 m behind the hinge axis and spans y 0..0.44 from it; the hinge "door_hinge" (z, 0..0.4 rad,
+     damping 1, friction 1 N m) opens it towards the robot. The handle is a lever: a spindle 0.1 m
+     out of the panel at y 0.4, z 0.12 (below the gripper's start), and a bar (radius 0.012 m) from
+     the spindle 0.1 m back towards the hinge, in the hinge's plane; "door_latch" turns it about the
+     panel's normal, 0..1 rad (positive pushes the bar's free end down), with a spring of 1 N m/rad.
+     Site "handle" is the bar's middle. -->
 <scene name="robosuite/door">
   <robot name="panda" urdf="robots/panda.urdf" pos="-0.56 0 0.912"/>
   <body name="mount" pos="-0.56 0 0">

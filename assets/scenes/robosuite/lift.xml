@@ -1,6 +1,6 @@
-<!-- Robosuite Lift (docs/robosuite.md, "Robosuite's definitions"): a 0.8 x 0.8 m table whose top
-     is z = 0.8, a red cube on it (half size drawn per episode in [0.020, 0.022]; reset re-places it
-     within +-0.03 m of the table's centre with a random yaw), and the Panda on its mount at
+<!-- Robosuite Lift (docs/robosuite.md, "Robosuite's definitions"): a 0.8 x 0.8 m table whose top is
+     z = 0.8, a red cube on it (its half size drawn per episode; reset re-places it near the table's
+     centre with a random yaw: tasks/robosuite/task_ranges.hpp), and the Panda on its mount at
      (-0.56, 0, 0.912). -->
 <scene name="robosuite/lift">
   <robot name="panda" urdf="robots/panda.urdf" pos="-0.56 0 0.912"/>

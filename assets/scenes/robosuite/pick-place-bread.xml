@@ -1,7 +1,7 @@
 <!-- Robosuite PickPlaceBread (single-object mode; docs/robosuite.md, "Robosuite's definitions"):
-     the bread, a 0.08 x 0.04 x 0.07 m loaf (box) of density 50 kg/m^3. Reset re-places it in bin1
-     within x 0.1 +- 0.145, y -0.25 +- 0.195, its long side along x turned at most 5 degrees; its
-     target is the x [0.1, 0.295], y [0.035, 0.28] quadrant of bin2. -->
+     the bread, a 0.08 x 0.04 x 0.07 m loaf (box) of density 50 kg/m^3. Reset re-places it in bin1,
+     its long side along x, at a yaw drawn per episode; its target is a quadrant of bin2
+     (tasks/robosuite/task_ranges.hpp). -->
 <scene name="robosuite/pick-place-bread">
   <include file="bins.xml"/>
   <body name="bread" pos="0.1 -0.25 0.835" mass="0.0112">
