@@ -1,14 +1,40 @@
-// The Franka-Kitchen family plugin: seven tasks in one kitchen scene, one row each below
-// (joints and goals from OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS;
+// The Franka-Kitchen family plugin: seven tasks in one kitchen scene, one row each below (joints
+// and goals, OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS, from task_ranges.hpp;
 // docs/kitchen.md, "Franka Kitchen's definitions").
 #include "kitchen_task.hpp"
 
 #include <lwm/error.hpp>
 #include <lwm/plugin.hpp>
+#include <lwm/text.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace lwm::kitchen {
 
 namespace {
+
+// An element's row: its joints and goals from task_ranges.hpp, and the rest.
+Element element(const ElementGoals& g, std::string site, std::vector<std::string> bodies,
+                std::string description, std::string geometry) {
+  return {g.task, g.joints, g.goals, std::move(site), std::move(bodies), std::move(description),
+          std::move(geometry)};
+}
+
+// "|<name> - <goal>|" for one joint, "|(<name> - <goal>, ...)|" for several, then
+// " < <kSuccessError>": the success rule as the texts write it ("|door angle + 0.75| < 0.3").
+std::string rule(const ElementGoals& g, const std::vector<std::string>& names) {
+  std::string terms;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double goal = g.goals.at(i);
+    if (i > 0) terms += ", ";
+    terms += names[i];
+    if (goal < 0.0) terms += " + " + fmt(-goal);
+    if (goal > 0.0) terms += " - " + fmt(goal);
+  }
+  return (names.size() == 1 ? "|" + terms + "|" : "|(" + terms + ")|") + " < " + fmt(kSuccessError);
+}
 
 std::vector<Element> elements() {
   const std::string pull =
@@ -19,99 +45,86 @@ std::vector<Element> elements() {
       " Turn it by pushing the fin near its -x end with the closed fingertips: put ee 2.4 cm from "
       "the fin on its -y side, 3.5 cm from the axis, at z 1.68, and move ee along the circle "
       "about the knob's axis through about -1 rad.";
+  const std::string microwave = fmt(kMicrowave.goals[0]);
+  const std::string light = fmt(kLightSwitch.goals[0]);
+  const std::string slide = fmt(kSlideCabinet.goals[0]);
+  const std::string bottom = fmt(kBottomBurner.goals[0]);
+  const std::string top = fmt(kTopBurner.goals[0]);
+  const std::string hinge = fmt(kHingeCabinet.goals[1]);
   return {
-      {"microwave",
-       {"microwave"},
-       {-0.75},
-       "microwave_pin",
-       {"microwave_door"},
-       "Microwave: open the microwave's door (a hinge on its left edge) to -0.75 rad, swinging "
-       "its free edge towards the robot. obj is a pin on top of the door's free edge; goal is "
-       "where that pin is with the door at -0.75 rad.",
-       "The microwave stands on the counter at (-0.63, 0.55), yawed by 0.3 rad; its top is z = "
-       "1.9. The door's vertical hinge is at (-0.7738, 0.338); the pin (radius 0.01 m, z 1.89 to "
-       "1.95) is 0.34 m from the hinge, at obj = (-0.449, 0.4385, 1.92) when closed, on the line "
-       "from the hinge at angle 0.3 rad. Opening by a rad turns that line to 0.3 + a (a < 0). "
-       "Success: |door angle + 0.75| < 0.3. Grasp the pin: lower the open fingers around it (ee "
-       "at the pin, 0.5 cm above obj), close them (they stop on it at a closure of about 0.7), "
-       "and carry it along its circle about the hinge."},
-      {"kettle",
-       {},
-       {},
-       "",
-       {"kettle"},
-       "Kettle: move the kettle from the bottom-left burner to the top-left burner. obj is the "
-       "centre of the kettle's base; goal is the top-left burner.",
-       "The kettle (a pot of radius 0.07 m, 0.1 m tall, with a lid and a handle on top, 1 kg) "
-       "stands on the stove slab (top z 1.626) at about (-0.269, 0.35); goal = (-0.23, 0.75, "
-       "1.62). Success: the distance between obj and goal is below 0.3 m. It slides on the "
-       "slab (friction 0.3): push it from behind with the closed fingertips low on the pot "
-       "(ee 2.9 cm above the slab, 8.6 cm behind obj) along the direction of the goal. Near the "
-       "robot the hand above the fingertips leans forward over what is in front of them, so "
-       "come down well behind the pot (about 0.2 m behind obj) and move in low."},
-      {"light-switch",
-       {"light_switch", "light_joint"},
-       {-0.69, -0.05},
-       "light_lever_tip",
-       {"light_lever"},
-       "Light switch: flip the light switch lever on the control panel to -0.69 rad, which "
-       "turns the light on. obj is the lever's tip; goal is where the tip is when flipped.",
-       "The lever is 8 cm tall, hinged about the x axis at its foot (0.44, 0.40, 1.64); obj = "
-       "(0.44, 0.40, 1.71) at rest. Negative angles tip its top towards +y (range -0.7 to 0). "
-       "Success: |(switch + 0.69, light + 0.05)| < 0.3, the light following the switch. Push "
-       "the lever near its top from its -y side with the closed fingertips: ee 2.5 cm from the "
-       "lever at 6 cm above the foot, along the circle about the foot's axis through -0.75 rad. "
-       "Come down 5 cm further from the lever and move in: the hand above the fingertips leans "
-       "towards +y and would land on the lever."},
-      {"slide-cabinet",
-       {"slide_cabinet"},
-       {0.37},
-       "slide_handle",
-       {"slide_door"},
-       "Slide cabinet: slide the cabinet's door to the right (+x) by 0.37 m. obj is the door's "
-       "handle; goal is where the handle is with the door slid 0.37 m.",
-       "The handle is a block 2.4 cm wide (x), 6 cm deep (y), 6 cm tall, at obj = (0.075, "
-       "0.572, 1.83) with the door closed, on the door's front (y 0.602); the door slides along "
-       "+x from 0 to 0.44 m. Success: |slide - 0.37| < 0.3. Push the handle's -x face with the "
-       "closed fingertips (ee 3.6 cm left of obj, same y and z) along +x."},
-      {"bottom-burner",
-       {"knob_Joint_2", "bottom_left_burner"},
-       {-0.88, -0.01},
-       "knob_bottom_left_tip",
-       {"knob_bottom_left"},
-       "Bottom burner: turn the bottom-left burner's knob to -0.88 rad. obj is the -x end of "
-       "the knob's fin; goal is where that end is with the knob at -0.88 rad.",
-       "The knob is a dial on the control panel turning about the vertical axis through "
-       "(0.18, 0.32); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
-       "-x end at obj = (0.14, 0.32, 1.675). Negative angles turn that end towards +y (range "
-       "-1.57 to 0). Success: |(knob + 0.88, flame + 0.01)| < 0.3, the flame indicator "
-       "following the knob." + push_fin},
-      {"top-burner",
-       {"knob_Joint_4", "top_left_burner"},
-       {-0.92, -0.01},
-       "knob_top_left_tip",
-       {"knob_top_left"},
-       "Top burner: turn the top-left burner's knob to -0.92 rad. obj is the -x end of the "
-       "knob's fin; goal is where that end is with the knob at -0.92 rad.",
-       "The knob is a dial on the control panel turning about the vertical axis through "
-       "(0.18, 0.45); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) has its "
-       "-x end at obj = (0.14, 0.45, 1.675). Negative angles turn that end towards +y (range "
-       "-1.57 to 0). Success: |(knob + 0.92, flame + 0.01)| < 0.3, the flame indicator "
-       "following the knob." + push_fin},
-      {"hinge-cabinet",
-       {"left_hinge_cabinet", "right_hinge_cabinet"},
-       {0.0, 1.45},
-       "hinge_right_pin",
-       {"hinge_door_right"},
-       "Hinge cabinet: open the hinge cabinet's right door to 1.45 rad and leave the left door "
-       "closed. obj is a pin on top of the right door; goal is where that pin is with the door "
-       "at 1.45 rad.",
-       "The cabinet stands on the counter's wing facing the robot (-x); its top is z = 1.95. "
-       "The right door's vertical hinge is at (0.54, -0.25); its pin (radius 0.01 m, z 1.94 to "
-       "2.0) is 0.2 m from the hinge, at obj = (0.54, -0.05, 1.97) when closed, on the line from "
-       "the hinge at angle pi/2. Opening by a rad turns that line to pi/2 + a (a > 0, towards "
-       "the robot). The left door's pin is at (0.54, 0.15). Success: |(left, right - 1.45)| < "
-       "0.3." + pull},
+      element(kMicrowave, "microwave_pin", {"microwave_door"},
+              "Microwave: open the microwave's door (a hinge on its left edge) to " + microwave +
+                  " rad, swinging its free edge towards the robot. obj is a pin on top of the "
+                  "door's free edge; goal is where that pin is with the door at " + microwave +
+                  " rad.",
+              "The microwave stands on the counter at (-0.63, 0.55), yawed by 0.3 rad; its top is "
+              "z = 1.9. The door's vertical hinge is at (-0.7738, 0.338); the pin (radius 0.01 m, "
+              "z 1.89 to 1.95) is 0.34 m from the hinge, at obj = (-0.449, 0.4385, 1.92) when "
+              "closed, on the line from the hinge at angle 0.3 rad. Opening by a rad turns that "
+              "line to 0.3 + a (a < 0). Success: " + rule(kMicrowave, {"door angle"}) + ". Grasp "
+              "the pin: lower the open fingers around it (ee at the pin, 0.5 cm above obj), close "
+              "them (they stop on it at a closure of about 0.7), and carry it along its circle "
+              "about the hinge."),
+      element(kKettle, "", {"kettle"},
+              "Kettle: move the kettle from the bottom-left burner to the top-left burner. obj is "
+              "the centre of the kettle's base; goal is the top-left burner.",
+              "The kettle (a pot of radius 0.07 m, 0.1 m tall, with a lid and a handle on top, "
+              "1 kg) stands on the stove slab (top z 1.626) at about (" + fmt(kKettleStart.x()) +
+                  ", " + fmt(kKettleStart.y()) + "); goal = " + fmt(kKettleGoal) + ". Success: "
+                  "the distance between obj and goal is below " + fmt(kSuccessError) + " m. It "
+                  "slides on the slab (friction 0.3): push it from behind with the closed "
+                  "fingertips low on the pot (ee 2.9 cm above the slab, 8.6 cm behind obj) along "
+                  "the direction of the goal. Near the robot the hand above the fingertips leans "
+                  "forward over what is in front of them, so come down well behind the pot (about "
+                  "0.2 m behind obj) and move in low."),
+      element(kLightSwitch, "light_lever_tip", {"light_lever"},
+              "Light switch: flip the light switch lever on the control panel to " + light +
+                  " rad, which turns the light on. obj is the lever's tip; goal is where the tip "
+                  "is when flipped.",
+              "The lever is 8 cm tall, hinged about the x axis at its foot (0.44, 0.40, 1.64); obj "
+              "= (0.44, 0.40, 1.71) at rest. Negative angles tip its top towards +y (range -0.7 "
+              "to 0). Success: " + rule(kLightSwitch, {"switch", "light"}) + ", the light "
+              "following the switch. Push the lever near its top from its -y side with the closed "
+              "fingertips: ee 2.5 cm from the lever at 6 cm above the foot, along the circle "
+              "about the foot's axis through -0.75 rad. Come down 5 cm further from the lever "
+              "and move in: the hand above the fingertips leans towards +y and would land on the "
+              "lever."),
+      element(kSlideCabinet, "slide_handle", {"slide_door"},
+              "Slide cabinet: slide the cabinet's door to the right (+x) by " + slide + " m. obj "
+                  "is the door's handle; goal is where the handle is with the door slid " + slide +
+                  " m.",
+              "The handle is a block 2.4 cm wide (x), 6 cm deep (y), 6 cm tall, at obj = (0.075, "
+              "0.572, 1.83) with the door closed, on the door's front (y 0.602); the door slides "
+              "along +x from 0 to 0.44 m. Success: " + rule(kSlideCabinet, {"slide"}) + ". Push "
+              "the handle's -x face with the closed fingertips (ee 3.6 cm left of obj, same y and "
+              "z) along +x."),
+      element(kBottomBurner, "knob_bottom_left_tip", {"knob_bottom_left"},
+              "Bottom burner: turn the bottom-left burner's knob to " + bottom + " rad. obj is "
+                  "the -x end of the knob's fin; goal is where that end is with the knob at " +
+                  bottom + " rad.",
+              "The knob is a dial on the control panel turning about the vertical axis through "
+              "(0.18, 0.32); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) "
+              "has its -x end at obj = (0.14, 0.32, 1.675). Negative angles turn that end towards "
+              "+y (range -1.57 to 0). Success: " + rule(kBottomBurner, {"knob", "flame"}) +
+                  ", the flame indicator following the knob." + push_fin),
+      element(kTopBurner, "knob_top_left_tip", {"knob_top_left"},
+              "Top burner: turn the top-left burner's knob to " + top + " rad. obj is the -x end "
+                  "of the knob's fin; goal is where that end is with the knob at " + top + " rad.",
+              "The knob is a dial on the control panel turning about the vertical axis through "
+              "(0.18, 0.45); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) "
+              "has its -x end at obj = (0.14, 0.45, 1.675). Negative angles turn that end towards "
+              "+y (range -1.57 to 0). Success: " + rule(kTopBurner, {"knob", "flame"}) +
+                  ", the flame indicator following the knob." + push_fin),
+      element(kHingeCabinet, "hinge_right_pin", {"hinge_door_right"},
+              "Hinge cabinet: open the hinge cabinet's right door to " + hinge + " rad and leave "
+                  "the left door closed. obj is a pin on top of the right door; goal is where that "
+                  "pin is with the door at " + hinge + " rad.",
+              "The cabinet stands on the counter's wing facing the robot (-x); its top is z = "
+              "1.95. The right door's vertical hinge is at (0.54, -0.25); its pin (radius 0.01 m, "
+              "z 1.94 to 2.0) is 0.2 m from the hinge, at obj = (0.54, -0.05, 1.97) when closed, "
+              "on the line from the hinge at angle pi/2. Opening by a rad turns that line to pi/2 "
+              "+ a (a > 0, towards the robot). The left door's pin is at (0.54, 0.15). Success: " +
+                  rule(kHingeCabinet, {"left", "right"}) + "." + pull),
   };
 }
 

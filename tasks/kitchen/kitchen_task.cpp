@@ -24,7 +24,6 @@ const std::pair<const char*, const char*> kIndicators[] = {
     {"knob_Joint_3", "top_right_burner"},    {"knob_Joint_4", "top_left_burner"},
     {"light_switch", "light_joint"}};
 
-const Vec3 kKettleStart{-0.269, 0.35, 1.626};
 // Where the tool centre point starts, above the middle of the counter, gripper pointing down.
 const Vec3 kTcpStart{0.0, 0.35, 2.0};
 // Gripper down, fingers closing along world x: hand x = world y, hand y = world x, z = -world z.

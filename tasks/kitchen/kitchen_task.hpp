@@ -4,7 +4,10 @@
 // substeps, 280 steps), the 59-D observation (robot qpos/qvel, element qpos/qvel), and one element
 // to operate. The tasks differ only by an Element row (kitchen_family.cpp): which joints count,
 // their goals (OBS_ELEMENT_GOALS), the point a program works with, and the texts. The control
-// step and state() are ArmTask's (lwm/arm_task.hpp).
+// step and state() are ArmTask's (lwm/arm_task.hpp); the goals, reset noise and success bound
+// are task_ranges.hpp's.
+#include "task_ranges.hpp"
+
 #include <lwm/arm_task.hpp>
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
@@ -31,19 +34,12 @@ struct Element {
   std::string description, geometry;  ///< terse text, and what the detailed text adds
 };
 
-/// The kettle's goal position (OBS_ELEMENT_GOALS, position part).
-inline const Vec3 kKettleGoal{-0.23, 0.75, 1.62};
-
 class KitchenTask final : public ArmTask {
  public:
   static constexpr int kHorizon = 280;
   static constexpr int kFrameSkip = 40;
   static constexpr double kTimestep = 0.002;
   static constexpr double kActionScale = 2.0;   ///< rad/s (m/s for fingers) at |a| = 1
-  static constexpr double kSuccessError = 0.3;  ///< BONUS_THRESH
-  static constexpr double kArmNoise = 0.01;     ///< rad, uniform per arm joint on reset
-  static constexpr double kElementNoise = 0.005;  ///< rad or m towards opening, per element joint
-  static constexpr double kKettleNoise = 0.01;  ///< m, uniform in x and y on reset
 
   KitchenTask(const std::filesystem::path& assets, Element element);
   ~KitchenTask() override;

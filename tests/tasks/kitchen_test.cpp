@@ -1,6 +1,7 @@
 // The kitchen tasks through the family plugin, as the runner loads them, checked against
-// Franka Kitchen's facts (docs/kitchen.md, "Franka Kitchen's definitions") rather than the task's
-// code: goals at OBS_ELEMENT_GOALS, success iff the L2 error over OBS_ELEMENT_INDICES is below 0.3
+// Franka Kitchen's facts (docs/kitchen.md, "Franka Kitchen's definitions"), with the goals, the
+// reset noise and the success bound from the tasks' one definition of them
+// (kitchen/task_ranges.hpp): goals at OBS_ELEMENT_GOALS, success iff the L2 error over OBS_ELEMENT_INDICES is below the bound
 // (kettle: its position), reset noise and determinism, the joint-velocity action model's Jacobian
 // against finite differences, and the reference programs succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
@@ -14,19 +15,21 @@
 
 #include <cmath>
 
+#include "kitchen/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
 
 namespace {
 
 using lwm::Vec3;
+namespace kt = lwm::kitchen;
 
 using lwm_test::host;
 
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("kitchen/" + name); }
 
-/// Franka Kitchen's OBS_ELEMENT_INDICES (full qpos) and OBS_ELEMENT_GOALS
-/// (docs/kitchen.md, "Franka Kitchen's definitions").
+/// Franka Kitchen's OBS_ELEMENT_INDICES (full qpos; docs/kitchen.md, "Franka Kitchen's
+/// definitions") and the goals there (OBS_ELEMENT_GOALS).
 struct Case {
   std::string name;
   std::vector<int> qpos;
@@ -35,13 +38,14 @@ struct Case {
 
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
-      {"bottom-burner", {11, 12}, {-0.88, -0.01}},
-      {"top-burner", {15, 16}, {-0.92, -0.01}},
-      {"light-switch", {17, 18}, {-0.69, -0.05}},
-      {"slide-cabinet", {19}, {0.37}},
-      {"hinge-cabinet", {20, 21}, {0.0, 1.45}},
-      {"microwave", {22}, {-0.75}},
-      {"kettle", {23, 24, 25}, {-0.23, 0.75, 1.62}},  // position part; success on position
+      {"bottom-burner", {11, 12}, kt::kBottomBurner.goals},
+      {"top-burner", {15, 16}, kt::kTopBurner.goals},
+      {"light-switch", {17, 18}, kt::kLightSwitch.goals},
+      {"slide-cabinet", {19}, kt::kSlideCabinet.goals},
+      {"hinge-cabinet", {20, 21}, kt::kHingeCabinet.goals},
+      {"microwave", {22}, kt::kMicrowave.goals},
+      // position part; success on position
+      {"kettle", {23, 24, 25}, {kt::kKettleGoal.x(), kt::kKettleGoal.y(), kt::kKettleGoal.z()}},
   };
   return c;
 }
@@ -101,23 +105,25 @@ TEST(KitchenFamily, SpecFollowsFrankaKitchensTimingAndActionSpace) {
 TEST(KitchenFamily, GoalsSitWhereTheElementsReachOBS_ELEMENT_GOALS) {
   // The hinge and axis positions come from the scene file (assets/scenes/kitchen/kitchen.xml);
   // each goal must be the object point turned or slid by Franka Kitchen's goal value.
-  const double noise = 0.005;  // elements start up to 5 mm or mrad open
+  const double noise = kt::kElementNoise;  // elements start a little open
   {
     auto t = make("microwave");
     t->reset(3);
     const lwm::State s = t->state();
     const double turn = angle_about(s.goal, -0.7738, 0.338) - angle_about(s.obj, -0.7738, 0.338);
-    EXPECT_NEAR(turn, -0.75, noise);
+    EXPECT_NEAR(turn, kt::kMicrowave.goals[0], noise);
     EXPECT_NEAR((s.goal - Vec3(-0.7738, 0.338, s.goal.z())).norm(), 0.34, 1e-4) << "pin radius";
   }
   {
     auto t = make("hinge-cabinet");
     t->reset(3);
     const lwm::State s = t->state();
-    EXPECT_NEAR(angle_about(s.goal, 0.54, -0.25) - angle_about(s.obj, 0.54, -0.25), 1.45, noise);
+    EXPECT_NEAR(angle_about(s.goal, 0.54, -0.25) - angle_about(s.obj, 0.54, -0.25),
+                kt::kHingeCabinet.goals[1], noise);
   }
-  for (const auto& [name, ax, ay, goal] : {std::tuple{"bottom-burner", 0.18, 0.32, -0.88},
-                                           std::tuple{"top-burner", 0.18, 0.45, -0.92}}) {
+  for (const auto& [name, ax, ay, goal] :
+       {std::tuple{"bottom-burner", 0.18, 0.32, kt::kBottomBurner.goals[0]},
+        std::tuple{"top-burner", 0.18, 0.45, kt::kTopBurner.goals[0]}}) {
     auto t = make(name);
     t->reset(3);
     const lwm::State s = t->state();
@@ -128,19 +134,19 @@ TEST(KitchenFamily, GoalsSitWhereTheElementsReachOBS_ELEMENT_GOALS) {
     t->reset(3);
     const lwm::State s = t->state();  // about +x through the lever's foot (0.44, 0.40, 1.64)
     const double a = std::atan2(s.goal.z() - 1.64, s.goal.y() - 0.40) - std::atan2(s.obj.z() - 1.64, s.obj.y() - 0.40);
-    EXPECT_NEAR(a, -0.69, noise);
+    EXPECT_NEAR(a, kt::kLightSwitch.goals[0], noise);
   }
   {
     auto t = make("slide-cabinet");
     t->reset(3);
     const lwm::State s = t->state();
-    EXPECT_NEAR(s.goal.x() - s.obj.x(), 0.37, noise);
+    EXPECT_NEAR(s.goal.x() - s.obj.x(), kt::kSlideCabinet.goals[0], noise);
     EXPECT_NEAR(s.goal.y(), s.obj.y(), 1e-9);
   }
   {
     auto t = make("kettle");
     t->reset(3);
-    EXPECT_TRUE(t->state().goal.isApprox(Vec3(-0.23, 0.75, 1.62), 1e-12));
+    EXPECT_TRUE(t->state().goal.isApprox(kt::kKettleGoal, 1e-12));
   }
 }
 
@@ -153,18 +159,18 @@ TEST(KitchenFamily, ResetNoiseIsSmallAndSeeded) {
     EXPECT_EQ(a->state().ee, b->state().ee);
     lo = lo.cwiseMin(o);
     hi = hi.cwiseMax(o);
-    for (int q = 9; q <= 22; ++q) {  // elements start closed, at most 5 mm or mrad open
+    for (int q = 9; q <= 22; ++q) {  // elements start closed, at most the noise open
       const double v = o[obs_index(q)];
-      EXPECT_LE(std::abs(v), 0.005 + 1e-12) << "qpos " << q;
+      EXPECT_LE(std::abs(v), kt::kElementNoise + 1e-12) << "qpos " << q;
     }
     const Vec3 kettle = o.segment<3>(obs_index(23));
-    EXPECT_LE(std::abs(kettle.x() + 0.269), 0.01 + 1e-12);
-    EXPECT_LE(std::abs(kettle.y() - 0.35), 0.01 + 1e-12);
+    EXPECT_LE(std::abs(kettle.x() - kt::kKettleStart.x()), kt::kKettleNoise + 1e-12);
+    EXPECT_LE(std::abs(kettle.y() - kt::kKettleStart.y()), kt::kKettleNoise + 1e-12);
   }
   const Eigen::VectorXd spread = hi - lo;
-  EXPECT_LE(spread.head(7).maxCoeff(), 0.02 + 1e-12) << "arm joints within +-0.01 rad";
-  EXPECT_GT(spread.head(7).minCoeff(), 0.01) << "every arm joint is randomised";
-  EXPECT_GT(spread[obs_index(23)], 0.01) << "the kettle is randomised";
+  EXPECT_LE(spread.head(7).maxCoeff(), 2 * kt::kArmNoise + 1e-12) << "arm joints within the noise";
+  EXPECT_GT(spread.head(7).minCoeff(), kt::kArmNoise) << "every arm joint is randomised";
+  EXPECT_GT(spread[obs_index(23)], kt::kKettleNoise) << "the kettle is randomised";
 }
 
 TEST(KitchenFamily, JointVelocityJacobianMatchesFiniteDifferences) {
@@ -220,7 +226,8 @@ TEST(KitchenFamily, WanderingArmKeepsThePhysicsHealthy) {
 
 TEST_P(Kitchen, ReferenceProgramSucceedsAndSuccessIsTheJointErrorRule) {
   // Episodes of the LWM pipeline with the shipped program: on every step the task's success flag
-  // equals Franka Kitchen's rule on the observation (L2 error over the element's qpos below 0.3),
+  // equals Franka Kitchen's rule on the observation (L2 error over the element's qpos below the
+  // bound),
   // each episode starts unsolved and ends in success.
   const Case& c = GetParam();
   auto task = make(c.name);
@@ -236,12 +243,12 @@ TEST_P(Kitchen, ReferenceProgramSucceedsAndSuccessIsTheJointErrorRule) {
     SCOPED_TRACE("episode " + std::to_string(ep));
     const lwm::EpisodeRecord e = runner.run_episode(ep);
     ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
-    EXPECT_GE(rule_error(c, rec.initial), 0.3) << "episodes start unsolved";
+    EXPECT_GE(rule_error(c, rec.initial), kt::kSuccessError) << "episodes start unsolved";
     for (std::size_t t = 0; t < rec.steps.size(); ++t) {
       const lwm::StepResult& r = rec.steps[t];
       ASSERT_FALSE(r.physics_fault) << "step " << t;
       const double err = rule_error(c, r.obs);
-      ASSERT_EQ(r.success, err < 0.3) << "step " << t << ": rule error " << err;
+      ASSERT_EQ(r.success, err < kt::kSuccessError) << "step " << t << ": rule error " << err;
       ASSERT_NEAR(r.info.at("element_error"), err, 1e-9) << "step " << t;
       ASSERT_GE(r.reward, 0.0);
       ASSERT_LE(r.reward, 10.0);

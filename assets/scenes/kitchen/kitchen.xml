@@ -5,8 +5,8 @@
      indicators {bottom,top}_{right,left}_burner (slides -0.009..0), light_switch (hinge -0.7..0)
      and its lamp light_joint (slide -0.05..0), slide_cabinet (slide along x, 0..0.44),
      left_hinge_cabinet (-1.57..0), right_hinge_cabinet (0..1.57), microwave (-2.094..0), and the
-     kettle (free). The kettle starts where Franka Kitchen puts it, (-0.269, 0.35, 1.626), on the
-     bottom-left burner; its goal (-0.23, 0.75, 1.62) is the top-left burner. The microwave keeps
+     kettle (free). The kettle starts where Franka Kitchen puts it, on the bottom-left burner; its
+     goal is the top-left burner (both in tasks/kitchen/task_ranges.hpp). The microwave keeps
      Franka Kitchen's yaw of 0.3 rad. The other elements are placed (not at Franka Kitchen's
      positions) so that a gripper pointing down reaches every handle: the cabinets stand on the
      counter, not on the wall. Each door carries a pin on top of its free edge that the fingertips
