@@ -1,4 +1,5 @@
 #include <lwm/kinds.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/plugin_host.hpp>
 
 #include <boost/dll/import.hpp>
@@ -57,7 +58,11 @@ std::string value_problem(const ParamInfo& p, const std::string& v) {
   } else if (p.type != "string") {
     return "declared with unknown type '" + p.type + "'";
   }
-  return "";
+  try {
+    return ParamRange::parse(p.range, p.type).problem(v);
+  } catch (const Error& e) {
+    return std::string("declared with a malformed ") + e.what();
+  }
 }
 
 /// Whether `word` occurs in `text` as a whole identifier.
@@ -203,7 +208,8 @@ void PluginHost::load_kind(const std::string& kind) const {
     PluginInfo info{checked(m->kind), checked(m->name), checked(m->version), checked(m->doc), file, {}, {}};
     for (int i = 0; i < m->param_count; ++i) {
       const ParamSpec& s = m->params[i];
-      info.params.push_back({checked(s.name), checked(s.type), checked(s.default_value), checked(s.doc)});
+      info.params.push_back(
+          {checked(s.name), checked(s.type), checked(s.default_value), checked(s.doc), checked(s.range)});
     }
     if (info.kind != kind) {
       problems_.push_back(file.string() + ": declares kind '" + info.kind + "' but its file name says '" + kind +

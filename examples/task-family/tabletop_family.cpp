@@ -1,9 +1,9 @@
-// The family plugin: names its tasks and creates them. LWM_PLUGIN (lwm/plugin.hpp) exports the
-// ABI number, the manifest with the parameters and the factory the host loads.
+// The family plugin: names its tasks and creates them. LWM_PLUGIN_TABLE (lwm/param_table.hpp)
+// exports the ABI number, the manifest with the parameters and the factory the host loads.
 #include "tabletop.hpp"
 
 #include <lwm/error.hpp>
-#include <lwm/plugin.hpp>
+#include <lwm/param_table.hpp>
 
 #include <string>
 #include <vector>
@@ -12,16 +12,30 @@ namespace tabletop {
 
 namespace {
 
+/// The family's parameters as declared: the host checks each against its range before the
+/// factory runs.
+struct Params {
+  std::string scenes;
+  double finger_force;
+};
+
+const lwm::ParamTable<Params>& params_table() {
+  static const lwm::ParamTable<Params> t =
+      lwm::ParamTable<Params>()
+          .add("scenes", &Params::scenes, "", "", "folder of the family's scene files; empty: the example's scenes/")
+          .add("finger_force", &Params::finger_force, "60", "(0, inf)", "N: the most each claw's servo pushes with");
+  return t;
+}
+
 class TabletopFamily final : public lwm::TaskFamily {
  public:
   TabletopFamily(const lwm::Params& p, const lwm::HostContext& host) {
+    const Params params = params_table().parse(p);
     options_.assets = host.assets;
-    options_.scenes = std::filesystem::path(p.str("scenes").empty() ? TABLETOP_SCENES : p.str("scenes"));
+    options_.scenes = std::filesystem::path(params.scenes.empty() ? TABLETOP_SCENES : params.scenes);
     if (!std::filesystem::is_directory(options_.scenes))
       throw lwm::ParamError("scenes", "folder " + options_.scenes.string() + " does not exist");
-    options_.finger_force = p.num("finger_force");
-    if (!(options_.finger_force > 0))
-      throw lwm::ParamError("finger_force", "must be > 0 N, got " + p.str("finger_force"));
+    options_.finger_force = params.finger_force;
   }
 
   std::vector<std::string> task_names() const override { return {"cube-on-pedestal"}; }
@@ -39,7 +53,6 @@ class TabletopFamily final : public lwm::TaskFamily {
 
 }  // namespace tabletop
 
-LWM_PLUGIN(tabletop::TabletopFamily, "family", "tabletop", "0.1.0",
-           "Tabletop tasks on the Sawyer-like arm, built outside the lwm tree (examples/task-family)",
-           {"scenes", "string", "", "folder of the family's scene files; empty: the example's scenes/"},
-           {"finger_force", "double", "60", "N: the most each claw's servo pushes with"});
+LWM_PLUGIN_TABLE(tabletop::TabletopFamily, "family", "tabletop", "0.1.0",
+                 "Tabletop tasks on the Sawyer-like arm, built outside the lwm tree (examples/task-family)",
+                 tabletop::params_table());

@@ -12,6 +12,7 @@
 // between its two waypoints' values. A waypoint repeated in place (a stop, e.g. to close the
 // gripper) has no length, so the curve arrives at it and leaves it along the straight legs.
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include <algorithm>
@@ -26,13 +27,26 @@ constexpr double kMaxSubstates = 100000;
 /// Legs shorter than this (m) are a stop: one sub-state, the waypoint itself.
 constexpr double kStill = 1e-9;
 
+/// The plugin's parameters, one table: the manifest, parsing and the range checks, which the
+/// host applies before the factory runs (lwm/param_table.hpp).
+struct Options {
+  double max_step, tension;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  static const lwm::ParamTable<Options> t =
+      lwm::ParamTable<Options>()
+          .add("max_step", &Options::max_step, "0.01", "(0, inf)", "largest end-effector distance between sub-states (m)")
+          .add("tension", &Options::tension, "0", "[0, 1]", "0: Catmull-Rom tangents; 1: straight legs between waypoints");
+  return t;
+}
+
 class CubicUpsampler final : public lwm::Upsampler {
  public:
-  CubicUpsampler(const lwm::Params& p, const lwm::HostContext&)
-      : max_step_(p.num("max_step")), tension_(p.num("tension")) {
-    if (!(max_step_ > 0)) throw lwm::ParamError("max_step", "must be > 0 (metres), got " + p.str("max_step"));
-    if (!(tension_ >= 0 && tension_ <= 1))
-      throw lwm::ParamError("tension", "must be in [0, 1], got " + p.str("tension"));
+  CubicUpsampler(const lwm::Params& p, const lwm::HostContext&) {
+    const Options o = options_table().parse(p);
+    max_step_ = o.max_step;
+    tension_ = o.tension;
   }
 
   lwm::Upsampled upsample(const lwm::Trajectory& w) const override {
@@ -121,7 +135,6 @@ class CubicUpsampler final : public lwm::Upsampler {
 
 }  // namespace
 
-LWM_PLUGIN(CubicUpsampler, "upsample", "cubic", "1.0.0",
-           "Smooth cubic (Catmull-Rom) path through every waypoint with a maximum end-effector step",
-           {"max_step", "double", "0.01", "largest end-effector distance between sub-states (m)"},
-           {"tension", "double", "0", "0: Catmull-Rom tangents; 1: straight legs between waypoints"});
+LWM_PLUGIN_TABLE(CubicUpsampler, "upsample", "cubic", "1.0.0",
+                 "Smooth cubic (Catmull-Rom) path through every waypoint with a maximum end-effector step",
+                 options_table());

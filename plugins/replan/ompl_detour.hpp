@@ -3,6 +3,7 @@
 // the FCL mirror (lwm::detour_waypoints), its parameters, and the gripper scene kept per task.
 // Header-only, included by both plugins' sources.
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/text.hpp>
@@ -11,73 +12,81 @@
 #include <string>
 #include <vector>
 
-// The ParamSpec entries of the detour, for LWM_PLUGIN(...).
-#define LWM_OMPL_DETOUR_PARAMS                                                                         \
-  {"planner", "string", "RRTConnect",                                                                  \
-   "OMPL planner: RRTConnect, RRT, RRTstar, InformedRRTstar, LazyRRT, BiTRRT, TRRT, PRM, PRMstar, "    \
-   "LazyPRM, LazyPRMstar, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE, BITstar, ABITstar, "  \
-   "FMT, BFMT"},                                                                                       \
-      {"time_limit", "double", "1", "s per planned detour, planning and simplification together"},   \
-      {"simplify", "bool", "true", "shortcut the planned path within what is left of time_limit"},    \
-      {"max_iterations", "int", "0",                                                                   \
-       "planner iterations at most besides the time limit (0: none); makes anytime planners "          \
-       "deterministic"},                                                                                \
-      {"range", "double", "0", "m, the planner's step (range) when it has one; 0: OMPL's default"},    \
-      {"resolution", "double", "0.0025", "m between states checked along planned motions"},            \
-      {"clearance", "double", "0.01", "m the gripper is grown by while planning, away from the ends"}, \
-      {"allow_approximate", "bool", "false", "accept OMPL's approximate solutions (else a failure)"},  \
-      {"seed", "int", "1", "seed of OMPL's random generators, set before every plan (process-global)"}, \
-      {"check_step", "double", "0.005", "m between gripper poses checked on straight segments"},        \
-      {"escape_distance", "double", "0.05", "m searched for a free point when starting in collision"},  \
-      {"max_detours", "int", "8", "planned detours per replan at most"},                               \
-      {"tolerance", "double", "0.002", "m: contacts shallower than this are touching, not collisions"}, \
-      {"padding", "double", "0", "m added to the gripper's shapes in collision checks"},                \
-      {"gripper_bodies", "string", "", "comma-separated links moved with the tcp besides the task's"},  \
-      {"allowed_contacts", "string", "", "comma-separated bodies the gripper may touch besides the task's"}
-
 namespace lwm::replan {
+
+/// The detour's parameters as declared.
+struct DetourParams {
+  std::string planner;
+  double time_limit;
+  bool simplify;
+  long max_iterations;
+  double range, resolution, clearance;
+  bool allow_approximate;
+  long seed;
+  double check_step, escape_distance;
+  int max_detours;
+  double tolerance, padding;
+  std::string gripper_bodies, allowed_contacts;
+};
+
+/// The detour's parameters: replan/ompl's whole table, and part of replan/llm's (its fallback).
+inline const ParamTable<DetourParams>& detour_table() {
+  using O = DetourParams;
+  static const ParamTable<DetourParams> t =
+      ParamTable<DetourParams>()
+          .add("planner", &O::planner, "RRTConnect", "",
+               "OMPL planner: RRTConnect, RRT, RRTstar, InformedRRTstar, LazyRRT, BiTRRT, TRRT, PRM, PRMstar, "
+               "LazyPRM, LazyPRMstar, KPIECE1, BKPIECE1, LBKPIECE1, EST, BiEST, SBL, STRIDE, BITstar, ABITstar, "
+               "FMT, BFMT")
+          .add("time_limit", &O::time_limit, "1", "(0, 3600]", "s per planned detour, planning and simplification together")
+          .add("simplify", &O::simplify, "true", "", "shortcut the planned path within what is left of time_limit")
+          .add("max_iterations", &O::max_iterations, "0", "[0, inf)",
+               "planner iterations at most besides the time limit (0: none); makes anytime planners deterministic")
+          .add("range", &O::range, "0", "[0, inf)", "m, the planner's step (range) when it has one; 0: OMPL's default")
+          .add("resolution", &O::resolution, "0.0025", "(0, inf)", "m between states checked along planned motions")
+          .add("clearance", &O::clearance, "0.01", "[0, inf)", "m the gripper is grown by while planning, away from the ends")
+          .add("allow_approximate", &O::allow_approximate, "false", "",
+               "accept OMPL's approximate solutions (else a failure)")
+          .add("seed", &O::seed, "1", "[1, 4294967295]",
+               "seed of OMPL's random generators, set before every plan (process-global)")
+          .add("check_step", &O::check_step, "0.005", "(0, inf)", "m between gripper poses checked on straight segments")
+          .add("escape_distance", &O::escape_distance, "0.05", "[0, inf)",
+               "m searched for a free point when starting in collision")
+          .add("max_detours", &O::max_detours, "8", "[1, 1000]", "planned detours per replan at most")
+          .add("tolerance", &O::tolerance, "0.002", "[0, inf)", "m: contacts shallower than this are touching, not collisions")
+          .add("padding", &O::padding, "0", "", "m added to the gripper's shapes in collision checks")
+          .add("gripper_bodies", &O::gripper_bodies, "", "", "comma-separated links moved with the tcp besides the task's")
+          .add("allowed_contacts", &O::allowed_contacts, "", "",
+               "comma-separated bodies the gripper may touch besides the task's");
+  return t;
+}
 
 class OmplDetour {
  public:
-  /// Reads LWM_OMPL_DETOUR_PARAMS; throws lwm::Error (naming `who`) for bad values, e.g. an
-  /// unknown planner.
-  OmplDetour(const Params& p, const std::string& who) {
+  /// Throws lwm::ParamError for a planner OMPL does not have.
+  explicit OmplDetour(const DetourParams& d) {
     PathPlannerOptions& o = options_.planner;
-    o.planner = p.str("planner");
+    o.planner = d.planner;
     try {
       check_path_planner(o.planner);
     } catch (const Error& e) {
-      throw Error(who + ": planner: " + e.what());
+      throw ParamError("planner", e.what());
     }
-    o.time_limit = p.num("time_limit");
-    o.simplify = p.flag("simplify");
-    o.max_iterations = p.integer("max_iterations");
-    o.range = p.num("range");
-    o.resolution = p.num("resolution");
-    o.clearance = p.num("clearance");
-    o.allow_approximate = p.flag("allow_approximate");
-    const long seed = p.integer("seed");
-    options_.check_step = p.num("check_step");
-    options_.escape_distance = p.num("escape_distance");
-    options_.max_detours = static_cast<int>(p.integer("max_detours"));
-    scene_.tolerance = p.num("tolerance");
-    scene_.padding = p.num("padding");
-    scene_.extra_gripper_bodies = split_names(p.str("gripper_bodies"));
-    scene_.extra_allowed = split_names(p.str("allowed_contacts"));
-    auto need = [&](bool ok, const std::string& what) {
-      if (!ok) throw Error(who + ": " + what);
-    };
-    need(o.time_limit > 0, "time_limit must be > 0");
-    need(o.max_iterations >= 0, "max_iterations must be >= 0");
-    need(o.range >= 0, "range must be >= 0");
-    need(o.resolution > 0, "resolution must be > 0");
-    need(o.clearance >= 0, "clearance must be >= 0");
-    need(seed >= 1 && seed <= 0xFFFFFFFFL, "seed must be in [1, 4294967295]");
-    need(options_.check_step > 0, "check_step must be > 0");
-    need(options_.escape_distance >= 0, "escape_distance must be >= 0");
-    need(options_.max_detours >= 1, "max_detours must be >= 1");
-    need(scene_.tolerance >= 0, "tolerance must be >= 0");
-    o.seed = static_cast<std::uint32_t>(seed);
+    o.time_limit = d.time_limit;
+    o.simplify = d.simplify;
+    o.max_iterations = d.max_iterations;
+    o.range = d.range;
+    o.resolution = d.resolution;
+    o.clearance = d.clearance;
+    o.allow_approximate = d.allow_approximate;
+    o.seed = static_cast<std::uint32_t>(d.seed);
+    options_.check_step = d.check_step;
+    options_.escape_distance = d.escape_distance;
+    options_.max_detours = d.max_detours;
+    scene_.tolerance = d.tolerance;
+    scene_.padding = d.padding;
+    scene_.extra_gripper_bodies = split_names(d.gripper_bodies);
+    scene_.extra_allowed = split_names(d.allowed_contacts);
   }
 
   /// A detour for the rest of the plan, or ok == false with the reason in `note`.

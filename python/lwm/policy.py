@@ -23,15 +23,18 @@ def _mlp(torch, state, prefix, width_in, out, hidden, layers, layer_norm=False):
 
 
 class Policy:
-    """The deterministic policy: tanh(mu) of the actor, IBRL's choice against the expert when
-    the file carries one, held channels at their values, mapped into the task's action box.
+    """The policy: tanh(mu) of the actor, or a draw tanh(mu + sigma * eps) when the file says
+    "sample" (the learner's act_mode), IBRL's choice against the expert's tanh(mu_E) when the file
+    carries one, held channels at their values, mapped into the task's action box. Draws come from
+    the policy's own torch generator (``seed``, and ``reset(seed)``); they are not the C++
+    learner's draws.
 
     ``policy(obs)`` acts in an episode and keeps what the inputs need (the previous normalised
     action, the steps taken); call ``reset()`` at every episode start. ``act(inputs)`` maps full
     network inputs (rows: observation [, previous normalised action] [, steps / horizon]) to
     normalised actions, statelessly."""
 
-    def __init__(self, d):
+    def __init__(self, d, seed=0):
         import torch
         if d.get("format") != FORMAT:
             raise ValueError(f"not an lwm policy: format {d.get('format')!r}, expected {FORMAT!r}")
@@ -53,6 +56,10 @@ class Policy:
         self.held_channels = [int(c) for c in d.get("held_channels", torch.zeros(0, dtype=torch.int64)).tolist()]
         self.held_values = [float(v) for v in d.get("held_values", torch.zeros(0)).tolist()]
         self.actor = _mlp(torch, d["state_dict"], "net.", self.input_dim, 2 * self.act_dim, h, n)
+        self.sample = bool(d.get("sample", False))
+        self.log_std_min = float(d["log_std_min"])
+        self.log_std_max = float(d["log_std_max"])
+        self._gen = torch.Generator().manual_seed(seed)
         self.ibrl = d.get("select") == "ibrl"
         if self.ibrl:
             ln = bool(d.get("critic_layer_norm", False))
@@ -62,8 +69,10 @@ class Policy:
             self.q2 = _mlp(torch, cs, "q2.", self.input_dim + self.act_dim, 1, h, n, ln)
         self.reset()
 
-    def reset(self):
-        """At an episode's start: no previous action, no steps taken."""
+    def reset(self, seed=None):
+        """At an episode's start: no previous action, no steps taken; a seed restarts the draws."""
+        if seed is not None:
+            self._gen.manual_seed(seed)
         self._prev = np.zeros(self.act_dim)
         self._elapsed = 0
 
@@ -84,7 +93,13 @@ class Policy:
         torch = self._torch
         with torch.no_grad():
             z = (torch.as_tensor(np.asarray(x), dtype=torch.float32) - self.obs_mean) * self.obs_scale
-            a = torch.tanh(self.actor(z)[..., : self.act_dim])
+            out = self.actor(z)
+            mu = out[..., : self.act_dim]
+            if self.sample:
+                raw = out[..., self.act_dim :]
+                log_std = self.log_std_min + 0.5 * (self.log_std_max - self.log_std_min) * (torch.tanh(raw) + 1.0)
+                mu = mu + torch.exp(log_std) * torch.randn(mu.shape, generator=self._gen)
+            a = torch.tanh(mu)
             if self.ibrl:
                 e = torch.tanh(self.expert(z)[..., : self.act_dim])
 

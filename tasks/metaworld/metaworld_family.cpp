@@ -3,7 +3,7 @@
 #include "tasks.hpp"
 
 #include <lwm/error.hpp>
-#include <lwm/plugin.hpp>
+#include <lwm/param_table.hpp>
 
 #include <algorithm>
 #include <utility>
@@ -97,18 +97,41 @@ const DynamicVariant kDynamic[] = {
     {"button-press-dynamic", &make_button_press, &button_press_leg},
 };
 
+/// The family's parameters as declared.
+struct Options {
+  bool partially_observable;
+  double torsional_friction, rolling_friction, contact_erp, finger_force;
+};
+
+const ParamTable<Options>& options_table() {
+  using O = Options;
+  static const ParamTable<Options> t =
+      ParamTable<Options>()
+          .add("partially_observable", &O::partially_observable, "false", "",
+               "zero the goal in observations (Meta-World's ML benchmark mode)")
+          .add("torsional_friction", &O::torsional_friction, "0", "[0, inf)",
+               "m: contacts resist spinning about their normal with up to this times the normal force "
+               "(soft-finger pads; MuJoCo's torsional friction)")
+          .add("rolling_friction", &O::rolling_friction, "0", "[0, inf)",
+               "m: contacts resist rolling with up to this times the normal force (MuJoCo's rolling friction; "
+               "Bullet needs it above 0 for the torsional friction of two free bodies)")
+          .add("contact_erp", &O::contact_erp, "0.2", "(0, 1]",
+               "fraction of a contact's penetration removed per physics step (Bullet's erp2), with velocity")
+          .add("finger_force", &O::finger_force, "60", "(0, inf)",
+               "N: the most each claw's servo pushes with, closing or held open by an object");
+  return t;
+}
+
 class MetaWorldFamily final : public TaskFamily {
  public:
   MetaWorldFamily(const Params& params, const HostContext& host) {
+    const Options o = options_table().parse(params);
     options_.assets = host.assets;
-    options_.partially_observable = params.flag("partially_observable");
-    // Checked by the physics world, which names the option it rejects.
-    options_.physics.torsional_friction = params.num("torsional_friction");
-    options_.physics.rolling_friction = params.num("rolling_friction");
-    options_.physics.contact_erp = params.num("contact_erp");
-    options_.finger_force = params.num("finger_force");
-    if (!(options_.finger_force > 0))
-      throw Error("metaworld: finger_force must be > 0 N (got " + params.str("finger_force") + ")");
+    options_.partially_observable = o.partially_observable;
+    options_.physics.torsional_friction = o.torsional_friction;
+    options_.physics.rolling_friction = o.rolling_friction;
+    options_.physics.contact_erp = o.contact_erp;
+    options_.finger_force = o.finger_force;
   }
 
   std::vector<std::string> task_names() const override {
@@ -138,17 +161,6 @@ class MetaWorldFamily final : public TaskFamily {
 
 }  // namespace lwm::metaworld
 
-LWM_PLUGIN(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
-           "Meta-World manipulation tasks on a Sawyer-like arm with end-effector delta actions",
-           {"partially_observable", "bool", "false",
-            "zero the goal in observations (Meta-World's ML benchmark mode)"},
-           {"torsional_friction", "double", "0",
-            "m: contacts resist spinning about their normal with up to this times the normal force "
-            "(soft-finger pads; MuJoCo's torsional friction)"},
-           {"rolling_friction", "double", "0",
-            "m: contacts resist rolling with up to this times the normal force (MuJoCo's rolling friction; "
-            "Bullet needs it above 0 for the torsional friction of two free bodies)"},
-           {"contact_erp", "double", "0.2",
-            "fraction of a contact's penetration removed per physics step (Bullet's erp2), with velocity"},
-           {"finger_force", "double", "60",
-            "N: the most each claw's servo pushes with, closing or held open by an object"})
+LWM_PLUGIN_TABLE(lwm::metaworld::MetaWorldFamily, "family", "metaworld", "0.1.0",
+                 "Meta-World manipulation tasks on a Sawyer-like arm with end-effector delta actions",
+                 lwm::metaworld::options_table())

@@ -71,6 +71,27 @@ TEST(PluginHost, MalformedValuesAreRejectedByType) {
                 .find("not a boolean"), std::string::npos);
 }
 
+TEST(PluginHost, ValuesOutsideTheDeclaredRangeAreRejectedBeforeTheFactoryRuns) {
+  PluginHost host = test_host();
+  EXPECT_EQ(host.find("world_model", "good").params[2].range, "[0, 1]");
+  EXPECT_EQ(error_of([&] { host.create<lwm::WorldModel>("world_model", "good", {{"ratio", "1.5"}}); }),
+            "plugin world_model/good parameter 'ratio' (double): 1.5 is outside [0, 1]");
+  EXPECT_EQ(host.create<lwm::WorldModel>("world_model", "good", {{"ratio", "1"}})->label(), "test:good:hello:3");
+}
+
+TEST(PluginHost, ALibraryWhoseRangesAreWrongIsRefusedNamingEachParameter) {
+  PluginHost host = test_host();
+  const std::string msg = error_of([&] { host.find("world_model", "bad_range"); });
+  EXPECT_NE(msg.find("its library exists but cannot be used"), std::string::npos) << msg;
+  std::string problems;
+  for (const auto& p : host.problems()) problems += p + "\n";
+  EXPECT_NE(problems.find("lwm_world_model_bad_range.so: parameter 'ratio' default 5 is outside [0, 1]"),
+            std::string::npos) << problems;
+  EXPECT_NE(problems.find("lwm_world_model_bad_range.so: parameter 'count' default declared with a malformed range "
+                          "'one|two': choices a|b|c need a string parameter, not int"),
+            std::string::npos) << problems;
+}
+
 TEST(PluginHost, MissingPluginListsSearchPathAvailableAndClosest) {
   PluginHost host = test_host();
   std::string msg = error_of([&] { host.find("world_model", "godo"); });

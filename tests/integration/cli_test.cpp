@@ -45,7 +45,7 @@ TEST(Cli, PluginsListsKindNameVersionPathAndParameters) {
   Cmd c = run_lwm("plugins");
   ASSERT_EQ(c.rc, 0) << c.out;
   for (const char* s : {"world_model:", "reference 1.0.0", "codespace:", "lua", "upsample:",
-                        "max_step (double, default \"0.01\")", "action:", "newton", "family:",
+                        "max_step (double (0, inf), default \"0.01\")", "action:", "newton", "family:",
                         "metaworld", "lib/lwm/plugins/lwm_action_newton.so"})
     EXPECT_NE(c.out.find(s), std::string::npos) << s << "\n" << c.out;
   Cmd v = run_lwm("plugins --verbose");
@@ -138,14 +138,16 @@ TEST(Cli, NumericOptionsOutOfRangeAreClearErrorsAndWriteNothing) {
 }
 
 TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
-  // Range errors raised by plugin factories carry the same location as the host's own checks.
+  // Range errors (the host checks the declared ranges) and values a factory refuses carry the
+  // same location as the other configuration errors.
   const fs::path dir = scratch_dir("cli", "refused");
   const std::string step = pipeline_with("max_step=\"0.01\"", "max_step=\"-0.01\"");
   std::ofstream(dir / "step.xml") << step;
   Cmd a = run_lwm("run --task metaworld/reach --pipeline " + (dir / "step.xml").string() + " --out " + (dir / "o").string());
   EXPECT_EQ(a.rc, 1);
   EXPECT_NE(a.out.find((dir / "step.xml").string() + ":" + std::to_string(line_of(step, "max_step")) +
-                       ": upsample.max_step: plugin upsample/linear refused the value: must be > 0"),
+                       ": upsample.max_step: plugin upsample/linear parameter 'max_step' (double): -0.01 is "
+                       "outside (0, inf)"),
             std::string::npos)
       << a.out;
   const std::string memory = pipeline_with("plugin=\"lua\"", "plugin=\"lua\" memory_mb=\"-5\"");
@@ -153,14 +155,23 @@ TEST(Cli, AValueAPluginRefusesNamesTheFileLineAndKey) {
   Cmd b = run_lwm("run --task metaworld/reach --pipeline " + (dir / "memory.xml").string() + " --out " + (dir / "o").string());
   EXPECT_EQ(b.rc, 1);
   EXPECT_NE(b.out.find((dir / "memory.xml").string() + ":" + std::to_string(line_of(memory, "memory_mb")) +
-                       ": codespace.memory_mb: plugin codespace/lua refused the value"),
+                       ": codespace.memory_mb: plugin codespace/lua parameter 'memory_mb' (int): -5 is outside "
+                       "[1, 4096]"),
             std::string::npos)
       << b.out;
   Cmd c = run_lwm("run --task metaworld/reach --set action.iterations=0 --out " + (dir / "o").string());
   EXPECT_EQ(c.rc, 1);
-  EXPECT_NE(c.out.find("--set: action.iterations: plugin action/newton refused the value: must be >= 1"),
+  EXPECT_NE(c.out.find("--set: action.iterations: plugin action/newton parameter 'iterations' (int): 0 is outside "
+                       "[1, 1000]"),
             std::string::npos)
       << c.out;
+  // A rule no range can state, checked by the factory: the OMPL planner's name.
+  Cmd d = run_lwm("run --task metaworld/reach-wall --pipeline lwm-feedback --set replan.planner=PRN --out " +
+                  (dir / "o").string());
+  EXPECT_EQ(d.rc, 1);
+  EXPECT_NE(d.out.find("--set: replan.planner: plugin replan/ompl refused the value: unknown OMPL planner 'PRN'"),
+            std::string::npos)
+      << d.out;
   EXPECT_FALSE(fs::exists(dir / "o" / "result.json"));
 }
 

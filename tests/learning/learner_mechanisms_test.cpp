@@ -221,3 +221,91 @@ TEST(Learner, ObservationFloorsFollowEachInputsDeclaredRange) {
   EXPECT_NEAR(agent.actor->obs_scale[0].item<double>(), 1.0 / std::sqrt(1.25), 1e-6) << "its std, above the floor (float32)";
   EXPECT_NEAR(agent.actor->obs_scale[1].item<double>(), 200.0, 1e-4);
 }
+
+/// A task whose observation never changes, with a 1-D action and a horizon of 40: success once
+/// the actions add up to at least 2 in either direction. Half of its expert's episodes push at
+/// +0.8, half at -0.8, so the BC expert's mean action is about 0 and stalls, while its samples
+/// drift away and often succeed.
+class Fork final : public lwm::Task, public lwm::ActionModel {
+ public:
+  Fork() {
+    spec_.family = "test";
+    spec_.name = "fork";
+    spec_.horizon = 40;
+    spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
+    spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
+  }
+  const lwm::TaskSpec& spec() const override { return spec_; }
+  Eigen::VectorXd reset(std::uint64_t) override {
+    t_ = 0, sum_ = 0;
+    return Eigen::VectorXd::Ones(1);
+  }
+  lwm::StepResult step(const lwm::Action& a) override {
+    sum_ += a[0];
+    ++t_;
+    lwm::StepResult r;
+    r.obs = Eigen::VectorXd::Ones(1);
+    r.success = std::abs(sum_) >= 2;
+    r.reward = r.success ? 1.0 : 0.0;
+    r.truncated = t_ >= spec_.horizon;
+    return r;
+  }
+  lwm::State state() const override { return {}; }
+  const lwm::ActionModel& action_model() const override { return *this; }
+  int dim() const override { return 1; }
+  lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
+  Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 1); }
+  void set_gripper(lwm::Action&, double) const override {}
+  std::vector<lwm::EpisodeTransitions> demonstrations(int episodes) {
+    std::vector<lwm::EpisodeTransitions> out(episodes);
+    for (std::size_t e = 0; e < out.size(); ++e) {
+      Eigen::VectorXd o = reset(0);
+      const lwm::Action a = Eigen::VectorXd::Constant(1, e % 2 == 0 ? 0.8 : -0.8);
+      for (;;) {
+        const lwm::StepResult r = step(a);
+        out[e].push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
+        o = r.obs;
+        if (r.success || r.truncated) break;
+      }
+    }
+    return out;
+  }
+
+ private:
+  lwm::TaskSpec spec_;
+  int t_ = 0;
+  double sum_ = 0;
+};
+
+/// The expert (actor_from_expert, no updates) on Fork, acting as `act_mode` says.
+lwm::LearnResult fork_run(const std::string& act_mode) {
+  LearnerOptions o = small("dpo");
+  o.actor_from_expert = true;
+  o.utd = 0;  // no updates: the policy stays the BC expert
+  o.critic_warmup_steps = 0;
+  o.bc_epochs = 2000;  // one step per epoch here: the fit of sigma takes that long
+  o.act_mode = act_mode;
+  o.select_episodes = act_mode == "choose" ? 10 : 0;
+  o.final_eval_episodes = 20;
+  Fork task;
+  lwm::LearnRequest r = request(task, task.demonstrations(8), fresh_dir("fork-" + act_mode));
+  r.budget = r.used + 40;
+  const lwm::LearnResult res = learn(o, r);
+  EXPECT_TRUE(res.ok) << res.error;
+  fs::remove_all(r.checkpoint_dir);
+  return res;
+}
+
+TEST(Learner, ASampledPolicyLeavesWhereItsMeanActionStallsAndChooseTakesTheBetter) {
+  const lwm::LearnResult mean = fork_run("mean"), sample = fork_run("sample"), again = fork_run("sample");
+  EXPECT_EQ(mean.curve.back().success_rate, 0.0) << "the mean action of a symmetric expert stalls";
+  EXPECT_GT(sample.curve.back().success_rate, 0.1);
+
+  EXPECT_EQ(again.curve.back().success_rate, sample.curve.back().success_rate) << "draws are seeded by the starts";
+  EXPECT_EQ(again.curve.back().mean_return, sample.curve.back().mean_return);
+  const lwm::LearnResult chosen = fork_run("choose");
+  EXPECT_EQ(chosen.stats.at("selected_sample"), 1.0);
+  EXPECT_EQ(chosen.stats.at("select_policy_success"), 0.0);
+  EXPECT_GT(chosen.stats.at("select_policy_sample_success"), 0.0);
+  EXPECT_GT(chosen.curve.back().success_rate, 0.1) << "the final evaluation acts as chosen";
+}

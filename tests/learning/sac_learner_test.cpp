@@ -288,24 +288,20 @@ TEST(Learner, RefusesToResumeUnderAnotherConfiguration) {
 }
 
 TEST(Learner, OptionsAreChecked) {
-  std::map<std::string, std::string> v = {
-      {"method", "ddpg"},          {"hidden", "256"},           {"layers", "2"},
-      {"lr", "3e-4"},              {"batch", "256"},            {"gamma", "0.99"},
-      {"tau", "0.005"},            {"learning_starts", "1000"}, {"utd", "1"},
-      {"kl_weight", "1"},          {"kl_schedule", "constant"}, {"kl_decay_steps", "0"},
-      {"bc_epochs", "200"},        {"bc_weight_decay", "0"},    {"critic_warmup_steps", "1000"}, {"eval_every", "1000"},
-      {"eval_episodes", "10"},     {"final_eval_episodes", "0"}, {"checkpoint_every", "1000"}, {"threads", "1"},
-      {"seed", "-1"},              {"alpha_init", "1"},         {"alpha_max", "0"}, {"target_entropy", "auto"},
-      {"entropy", "squashed"}, {"backup_entropy", "true"},
-      {"log_std_min", "-5"},       {"log_std_max", "2"},        {"expert_log_std_min", "-2"},
-      {"actor_from_expert", "true"}, {"dagger", "false"}, {"noisy_demos", "0"}, {"noisy_demo_budget", "0"}, {"demo_noise", "0.3"}, {"demo_lag", "0"}, {"demo_spread", "1"}, {"noisy_demo_share", "0"}, {"noisy_demo_cut", "0"}, {"demo_noise_adapt", "false"}, {"demo_noise_target", "0.5"}, {"clean_demo_share", "0"}, {"demo_ratio", "0"}, {"critic_norm", "false"}, {"ibrl", "false"}, {"prev_action_input", "false"}, {"time_input", "false"}, {"hold_unused_channels", "false"}, {"select_episodes", "0"}, {"trace_episodes", "1"}, {"normalise_obs", "false"}, {"obs_std_floor", "0.01"}, {"obs_floor_share", "0"},
-      {"terminate_on_success", "true"}, {"success_is_terminal", "false"}, {"bc_action_clip", "0.995"},
-      {"buffer_size", "1000000"}};
+  std::map<std::string, std::string> v;
+  for (const lwm::ParamSpec& p : options_table().specs()) v[p.name] = p.default_value;
+  v["method"] = "ddpg";
+  v["kl_weight"] = "1";
+  v["bc_epochs"] = "200";
+  v["critic_warmup_steps"] = "1000";
+  v["actor_from_expert"] = "true";
+  v["demo_noise"] = "0.3";
+  v["obs_std_floor"] = "0.01";
   try {
     parse_options(lwm::Params(v));
     FAIL();
   } catch (const lwm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("method 'ddpg' is not one of sac, dpo, bc"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("method: 'ddpg' is not one of sac, dpo, bc"), std::string::npos) << e.what();
   }
   v["method"] = "dpo";
   v["kl_schedule"] = "cosine";
@@ -337,7 +333,7 @@ TEST(Learner, OptionsAreChecked) {
     parse_options(lwm::Params(v));
     FAIL();
   } catch (const lwm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("noisy_demo_share = 1.5 is outside [0, 1]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("noisy_demo_share: 1.5 is outside [0, 1]"), std::string::npos) << e.what();
   }
   v["noisy_demo_share"] = "0.3";
   v["ibrl"] = "true";
@@ -352,4 +348,8 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "ibrl needs the expert of dpo or bc";
   v["ibrl"] = "false";
   EXPECT_EQ(parse_options(lwm::Params(v)).method, "sac");
+  v["act_mode"] = "choose";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::ParamError) << "choose needs the final choice's episodes";
+  v["select_episodes"] = "5";
+  EXPECT_EQ(parse_options(lwm::Params(v)).act_mode, "choose");
 }

@@ -162,7 +162,7 @@ TEST(ReplanLlm, WithoutFallbackFailedAttemptsFail) {
 
 TEST(ReplanLlm, BadParametersAreConfigureTimeErrors) {
   std::string msg = error_of([] { llm({{"fallback", "maybe"}}); });
-  EXPECT_NE(msg.find("fallback: 'maybe' is not one of: ompl none"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("parameter 'fallback' (string): 'maybe' is not one of ompl, none"), std::string::npos) << msg;
   msg = error_of([] { llm({{"planner", "RRTconect"}}); });
   EXPECT_NE(msg.find("replan/llm: planner: unknown OMPL planner 'RRTconect'; did you mean 'RRTConnect'?"),
             std::string::npos)

@@ -97,14 +97,15 @@ TEST(UpsampleLinear, SaysWhichWaypointEachSubstateHeadsFor) {
 }
 
 TEST(UpsampleLinear, RejectsNonPositiveStep) {
-  EXPECT_THROW(host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0"}}), lwm::PluginLoadError);
+  // The declared range (0, inf): the host refuses the value before the factory runs.
+  EXPECT_EQ(host().find("upsample", "linear").params.at(0).range, "(0, inf)");
   try {
     host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "-0.01"}});
     ADD_FAILURE() << "no error";
-  } catch (const lwm::PluginParamError& e) {  // the key, so that `lwm run` can say where it was set
-    EXPECT_EQ(e.key, "max_step");
-    EXPECT_NE(e.problem.find("must be > 0"), std::string::npos) << e.problem;
+  } catch (const lwm::Error& e) {
+    EXPECT_STREQ(e.what(), "plugin upsample/linear parameter 'max_step' (double): -0.01 is outside (0, inf)");
   }
+  EXPECT_THROW(host().create<lwm::Upsampler>("upsample", "linear", {{"max_step", "0"}}), lwm::Error);
 }
 
 TEST(UpsampleLinear, ATinyStepIsAnErrorNamingMaxStepAndTheCountNotAnOverflow) {

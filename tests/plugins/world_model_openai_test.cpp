@@ -357,13 +357,13 @@ TEST(WorldModelOpenai, BadParametersFailAtCreationWithTheValidValues) {
     model(server, {{"prompt", "fancy"}});
     ADD_FAILURE() << "no error";
   } catch (const lwm::Error& e) {
-    EXPECT_HAS(e.what(), "prompt 'fancy' is not one of: terse, detailed, direct");
+    EXPECT_HAS(e.what(), "parameter 'prompt' (string): 'fancy' is not one of terse, detailed, direct");
   }
   try {
     model(server, {{"cache", "sometimes"}});
     ADD_FAILURE() << "no error";
   } catch (const lwm::Error& e) {
-    EXPECT_HAS(e.what(), "not one of: off, read-write, replay-only");
+    EXPECT_HAS(e.what(), "'sometimes' is not one of off, read-write, replay-only");
   }
   try {
     model(server, {{"base_url", "ftp://example.org/v1"}});

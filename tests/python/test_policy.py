@@ -86,3 +86,35 @@ def test_load_policy_refuses_other_files(tmp_path):
     (tmp_path / "y.pt").write_bytes(b"not a torch file")
     with pytest.raises(ValueError, match="not a torch file"):
         lwm.load_policy(tmp_path / "y.pt")
+
+
+def test_a_policy_exported_to_sample_draws_around_its_mean_action(tmp_path):
+    """act_mode sample: the file says "sample"; the Policy then draws tanh(mu + sigma * eps), whose
+    pre-tanh draws centre on the deterministic policy's, repeatably from a seed."""
+    over = {k: v for k, v in COMMON.items() if k != "learner"}
+    over["learner"] = {**COMMON["learner"], "learning_starts": 100, "act_mode": "sample"}
+    try:
+        r = lwm.run("metaworld/reach", pipeline="lwm-dpo", seed=0, out=tmp_path / "run", overrides=over)
+    except ValueError as e:
+        if "learner" in str(e) and "sac_dpo" in str(e):
+            pytest.skip("the learner plugin is not built (no libtorch)")
+        raise
+    assert r["learning"]["ok"], r["learning"]["error"]
+    d = torch.load(r["learning"]["policy_file"], map_location="cpu")
+    assert d["sample"] is True
+    sampled = lwm.Policy(d, seed=3)
+    mean = lwm.Policy({k: v for k, v in d.items() if k != "sample"})
+    assert sampled.sample and not mean.sample
+    env = lwm.make("metaworld/reach")
+    obs, _ = env.reset(options={"task_seed": 5})
+    x = np.tile(mean.inputs(obs), (4000, 1))
+    draws = sampled.act(x)
+    assert draws.std(axis=0).min() > 0.01  # they vary
+    u, mu = np.arctanh(np.clip(draws, -0.999999, 0.999999)), np.arctanh(mean.act(x[:1])[0])
+    assert np.abs(np.median(u, axis=0) - mu).max() < 0.1
+    spread = u.std(axis=0)
+    assert (spread > np.exp(sampled.log_std_min) * 0.8).all() and (spread < np.exp(sampled.log_std_max) * 1.2).all()
+    sampled.reset(seed=3)
+    first = sampled.act(x[:5])
+    sampled.reset(seed=3)
+    assert np.array_equal(first, sampled.act(x[:5]))

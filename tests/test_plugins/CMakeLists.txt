@@ -3,13 +3,15 @@
 set(test_plugins
   lwm_test_good lwm_test_wrong_abi lwm_test_unresolved lwm_test_duplicate_a lwm_test_duplicate_b
   lwm_test_throwing lwm_test_outlive lwm_test_crashing lwm_test_other_abi lwm_test_bare_family
-  lwm_test_off_waypoints)
+  lwm_test_off_waypoints lwm_test_bad_range)
 lwm_add_plugin(lwm_test_good KIND world_model NAME good SOURCES good.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_wrong_abi KIND world_model NAME wrong_abi SOURCES wrong_abi.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_unresolved KIND world_model NAME unresolved SOURCES unresolved.cpp TEST_ONLY)
 # Two libraries in one folder that declare the same plugin id.
 lwm_add_plugin(lwm_test_duplicate_a KIND world_model NAME duplicate SOURCES duplicate.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_duplicate_b KIND world_model NAME duplicate_copy SOURCES duplicate.cpp TEST_ONLY)
+# Parameters whose declared ranges are wrong, which the host refuses at load.
+lwm_add_plugin(lwm_test_bad_range KIND world_model NAME bad_range SOURCES bad_range.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_crashing KIND world_model NAME crashing SOURCES crashing.cpp TEST_ONLY)
 lwm_add_plugin(lwm_test_throwing KIND world_model NAME throwing SOURCES throwing.cpp TEST_ONLY)
 # A task without a physics world, which feedback/fcl's sweep refuses at configure time.

@@ -10,5 +10,5 @@ class GoodWorldModel : public TestWorldModel {
 LWM_PLUGIN(GoodWorldModel, "world_model", "good", "2.3.4", "a well-formed test plugin",
            {"greeting", "string", "hello", "text put into the label"},
            {"count", "int", "3", "a number"},
-           {"ratio", "double", "0.5", "a fraction"},
+           {"ratio", "double", "0.5", "a fraction", "[0, 1]"},
            {"enabled", "bool", "true", "a switch"});

@@ -74,8 +74,8 @@ int list_plugins(lwm::PluginHost& host, bool verbose) {
     std::cout << "  " << p.name << " " << p.version << "  " << p.path.string() << "\n";
     if (!p.doc.empty()) std::cout << "      " << p.doc << "\n";
     for (const auto& q : p.params)
-      std::cout << "      " << q.name << " (" << q.type << ", default \"" << q.default_value
-                << "\"): " << q.doc << "\n";
+      std::cout << "      " << q.name << " (" << q.type << (q.range.empty() ? "" : " " + q.range)
+                << ", default \"" << q.default_value << "\"): " << q.doc << "\n";
     if (verbose)
       for (const auto& s : p.shadows) std::cout << "      shadows " << s.string() << "\n";
   }

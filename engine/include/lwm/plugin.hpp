@@ -19,8 +19,8 @@ namespace lwm {
 
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
 // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: Upsampled (sub-states
-// with their waypoints), FeedbackMonitor::prepare, HostContext::library.
-constexpr int kPluginAbi = 4;
+// with their waypoints), FeedbackMonitor::prepare, HostContext::library; 5: ParamSpec::range.
+constexpr int kPluginAbi = 5;
 
 /// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.
 extern "C" {
@@ -29,6 +29,9 @@ struct ParamSpec {
   const char* type;           ///< "int", "double", "bool" or "string"
   const char* default_value;  ///< as text, parsed by the host according to `type`
   const char* doc;            ///< one line
+  /// Allowed values, ParamRange's syntax (lwm/param_table.hpp): "[lo, hi]" / "(lo, hi)" for
+  /// numbers, "a|b|c" for strings; null or "" for any value of the type.
+  const char* range = nullptr;
 };
 struct Manifest {
   int abi;
@@ -111,12 +114,13 @@ std::shared_ptr<T> tie_to_library(std::unique_ptr<T> product, const LibraryHandl
 
 // Defines the ABI integer, the manifest and the factory of a plugin whose product is CLASS, which
 // must have a constructor CLASS(const lwm::Params&, const lwm::HostContext&). The trailing
-// arguments are ParamSpec initialisers: {"name", "type", "default", "doc"}.
+// arguments are ParamSpec initialisers: {"name", "type", "default", "doc", "range"}. A plugin
+// with an option struct declares a ParamTable instead (LWM_PLUGIN_TABLE, lwm/param_table.hpp).
 #define LWM_PLUGIN(CLASS, KIND, NAME, VERSION, DOC, ...)                                      \
   extern "C" BOOST_SYMBOL_EXPORT const int lwm_plugin_abi = ::lwm::kPluginAbi;               \
   namespace {                                                                                \
   const ::lwm::ParamSpec lwm_param_specs_[] = {__VA_ARGS__ __VA_OPT__(, ){nullptr, nullptr,  \
-                                                                          nullptr, nullptr}}; \
+                                                                          nullptr, nullptr, nullptr}}; \
   const ::lwm::Manifest lwm_manifest_ = {                                                    \
       ::lwm::kPluginAbi, sizeof(::lwm::Manifest), KIND, NAME, VERSION, DOC, lwm_param_specs_, \
       static_cast<int>(sizeof(lwm_param_specs_) / sizeof(lwm_param_specs_[0])) - 1};         \

@@ -17,6 +17,7 @@ namespace lwm {
 
 struct ParamInfo {
   std::string name, type, default_value, doc;
+  std::string range;  ///< ParamRange's syntax (lwm/param_table.hpp); "" for any value of the type
 };
 
 /// What a manifest declared, copied out of the library.

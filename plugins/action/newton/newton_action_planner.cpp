@@ -3,29 +3,42 @@
 // that singular or redundant Jacobians (joint velocities, zero gripper columns) stay well-posed.
 // The position part is then scaled (not clipped per channel) into [-1, 1], which keeps its
 // direction, and the gripper channels are written from the sub-state's closure.
-#include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include <Eigen/Dense>
 
 namespace {
 
+struct Options {
+  double damping;
+  long iterations;
+  double tolerance;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  using O = Options;
+  static const lwm::ParamTable<Options> t =
+      lwm::ParamTable<Options>()
+          .add("damping", &O::damping, "1e-6", "[0, inf)", "Levenberg damping added to J*J^T")
+          .add("iterations", &O::iterations, "4", "[1, 1000]", "Newton iterations per action")
+          .add("tolerance", &O::tolerance, "1e-6", "[0, inf)",
+               "stop when the predicted tool centre point is this close (m)");
+  return t;
+}
+
 class NewtonActionPlanner final : public lwm::ActionPlanner {
  public:
-  NewtonActionPlanner(const lwm::Params& p, const lwm::HostContext&)
-      : damping_(p.num("damping")), iterations_(p.integer("iterations")), tolerance_(p.num("tolerance")) {
-    if (damping_ < 0) throw lwm::ParamError("damping", "must be >= 0, got " + p.str("damping"));
-    if (iterations_ < 1) throw lwm::ParamError("iterations", "must be >= 1, got " + p.str("iterations"));
-  }
+  NewtonActionPlanner(const lwm::Params& p, const lwm::HostContext&) : o_(options_table().parse(p)) {}
 
   lwm::Action plan(const lwm::ActionModel& model, const lwm::State&,
                    const lwm::Waypoint& target) const override {
     lwm::Action a = lwm::Action::Zero(model.dim());
-    for (long k = 0; k < iterations_; ++k) {
+    for (long k = 0; k < o_.iterations; ++k) {
       const lwm::Vec3 r = model.predict_tcp(a) - target.ee;
-      if (r.norm() <= tolerance_) break;
+      if (r.norm() <= o_.tolerance) break;
       const Eigen::MatrixXd J = model.jacobian(a);
-      const Eigen::Matrix3d JJt = J * J.transpose() + damping_ * Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d JJt = J * J.transpose() + o_.damping * Eigen::Matrix3d::Identity();
       a -= J.transpose() * JJt.ldlt().solve(r);
     }
     const double peak = a.cwiseAbs().maxCoeff();
@@ -35,15 +48,11 @@ class NewtonActionPlanner final : public lwm::ActionPlanner {
   }
 
  private:
-  double damping_;
-  long iterations_;
-  double tolerance_;
+  Options o_;
 };
 
 }  // namespace
 
-LWM_PLUGIN(NewtonActionPlanner, "action", "newton", "1.0.0",
-           "Damped Newton-Raphson on the controller variables through the action model's Jacobian",
-           {"damping", "double", "1e-6", "Levenberg damping added to J*J^T"},
-           {"iterations", "int", "4", "Newton iterations per action"},
-           {"tolerance", "double", "1e-6", "stop when the predicted tool centre point is this close (m)"});
+LWM_PLUGIN_TABLE(NewtonActionPlanner, "action", "newton", "1.0.0",
+                 "Damped Newton-Raphson on the controller variables through the action model's Jacobian",
+                 options_table());

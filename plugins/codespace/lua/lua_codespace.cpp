@@ -8,6 +8,7 @@
 #include "lua_server.hpp"
 
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include <algorithm>
@@ -49,35 +50,44 @@ class LuaTrajectoryFn final : public TrajectoryFn {
   SandboxConfig config_;
 };
 
+/// The plugin's parameters as declared.
+struct Options {
+  long memory_mb, instruction_budget;
+  double timeout_s;
+  long max_waypoints;
+  double bounds_tolerance;
+  long seed, max_source_kb;
+};
+
+const ParamTable<Options>& options_table() {
+  using O = Options;
+  static const ParamTable<Options> t =
+      ParamTable<Options>()
+          .add("memory_mb", &O::memory_mb, "64", "[1, 4096]",
+               "memory cap of one compiled program's Lua state, in MiB (allocator-enforced)")
+          .add("instruction_budget", &O::instruction_budget, "30000000", "[1000, inf)",
+               "Lua VM instructions allowed per compile or call (counted by a hook)")
+          .add("timeout_s", &O::timeout_s, "1.0", "(0, 3600]",
+               "wall-clock limit per compile or call, in seconds (its process is killed 0.5 s later)")
+          .add("max_waypoints", &O::max_waypoints, "1000", "[1, 1000000]", "most waypoints a program may return")
+          .add("bounds_tolerance", &O::bounds_tolerance, "0.01", "[0, inf)",
+               "how far (m) an end-effector waypoint may lie outside the task workspace")
+          .add("seed", &O::seed, "0", "", "math.random seed, applied when the state is created and before every call")
+          .add("max_source_kb", &O::max_source_kb, "256", "[1, 65536]", "largest program text accepted, in KiB");
+  return t;
+}
+
 class LuaCodeSpace final : public CodeSpace {
  public:
   LuaCodeSpace(const Params& params, const HostContext& context) : library_(context.library) {
-    const long memory_mb = params.integer("memory_mb");
-    const long budget = params.integer("instruction_budget");
-    const double timeout = params.num("timeout_s");
-    const long max_waypoints = params.integer("max_waypoints");
-    const double tolerance = params.num("bounds_tolerance");
-    const long source_kb = params.integer("max_source_kb");
-    if (memory_mb < 1 || memory_mb > 4096)
-      throw Error("codespace/lua: memory_mb = " + std::to_string(memory_mb) +
-                  " is outside [1, 4096]");
-    if (budget < 1000)
-      throw Error("codespace/lua: instruction_budget = " + std::to_string(budget) +
-                  " is below the minimum of 1000");
-    if (!(timeout > 0.0) || !std::isfinite(timeout))
-      throw Error("codespace/lua: timeout_s must be a positive number of seconds");
-    if (max_waypoints < 1)
-      throw Error("codespace/lua: max_waypoints must be at least 1");
-    if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
-      throw Error("codespace/lua: bounds_tolerance must be a non-negative distance in metres");
-    if (source_kb < 1) throw Error("codespace/lua: max_source_kb must be at least 1");
-    s_.sandbox.memory_bytes = static_cast<std::size_t>(memory_mb) << 20;
-    s_.sandbox.instruction_budget = budget;
-    s_.sandbox.timeout_s = timeout;
-    s_.sandbox.seed = params.integer("seed");
-    s_.max_waypoints = static_cast<std::size_t>(max_waypoints);
-    s_.bounds_tolerance = tolerance;
-    s_.max_source_bytes = static_cast<std::size_t>(source_kb) << 10;
+    const Options o = options_table().parse(params);
+    s_.sandbox.memory_bytes = static_cast<std::size_t>(o.memory_mb) << 20;
+    s_.sandbox.instruction_budget = o.instruction_budget;
+    s_.sandbox.timeout_s = o.timeout_s;
+    s_.sandbox.seed = o.seed;
+    s_.max_waypoints = static_cast<std::size_t>(o.max_waypoints);
+    s_.bounds_tolerance = o.bounds_tolerance;
+    s_.max_source_bytes = static_cast<std::size_t>(o.max_source_kb) << 10;
     // Now, while this process is as small as it will ever be: every later fork is the server's.
     server_ = LuaServer::start();
   }
@@ -132,19 +142,7 @@ class LuaCodeSpace final : public CodeSpace {
 }  // namespace
 }  // namespace lwm::lua
 
-LWM_PLUGIN(lwm::lua::LuaCodeSpace, "codespace", "lua", "1.0",
-           "Embedded Lua 5.4 sandbox: text chunks only, allow-listed environment, memory cap, "
-           "instruction budget and wall-clock limit; validates the returned waypoints",
-           {"memory_mb", "int", "64",
-            "memory cap of one compiled program's Lua state, in MiB (allocator-enforced)"},
-           {"instruction_budget", "int", "30000000",
-            "Lua VM instructions allowed per compile or call (counted by a hook)"},
-           {"timeout_s", "double", "1.0",
-            "wall-clock limit per compile or call, in seconds (its process is killed 0.5 s "
-            "later)"},
-           {"max_waypoints", "int", "1000", "most waypoints a program may return"},
-           {"bounds_tolerance", "double", "0.01",
-            "how far (m) an end-effector waypoint may lie outside the task workspace"},
-           {"seed", "int", "0",
-            "math.random seed, applied when the state is created and before every call"},
-           {"max_source_kb", "int", "256", "largest program text accepted, in KiB"})
+LWM_PLUGIN_TABLE(lwm::lua::LuaCodeSpace, "codespace", "lua", "1.0",
+                 "Embedded Lua 5.4 sandbox: text chunks only, allow-listed environment, memory cap, "
+                 "instruction budget and wall-clock limit; validates the returned waypoints",
+                 lwm::lua::options_table())

@@ -4,6 +4,7 @@
 // contact force on the robot, as when a gripper pushes a door lock the wrong way) and a lost
 // object (a held object leaves the gripper while the plan keeps it closed).
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/stage.hpp>
@@ -31,36 +32,66 @@ std::string extent(const lwm::Box& b) {
          "], z [" + fmt(b.lo.z(), 3) + ", " + fmt(b.hi.z(), 3) + "]";
 }
 
+/// The plugin's parameters as declared.
+struct Options {
+  bool sweep, resweep;
+  double sweep_step, padding, tolerance;
+  std::string gripper_bodies, allowed_contacts;
+  bool carry_held_object;
+  double hold_radius, hold_closure, stall_distance;
+  int stall_steps;
+  double jam_force;
+  int jam_steps;
+  double lost_distance;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  using O = Options;
+  static const lwm::ParamTable<Options> t =
+      lwm::ParamTable<Options>()
+          .add("sweep", &O::sweep, "true", "", "check every plan before execution by sweeping the gripper along it")
+          .add("resweep", &O::resweep, "true", "",
+               "sweep the rest of the plan again when a body that is not the robot's, the gripper's or an allowed "
+               "contact moves (an obstacle appears)")
+          .add("sweep_step", &O::sweep_step, "0.005", "(0, inf)", "m between checked gripper poses along the planned path")
+          .add("padding", &O::padding, "0", "", "m added to the gripper's shapes in the sweep (negative shrinks them)")
+          .add("tolerance", &O::tolerance, "0.002", "[0, inf)", "m: contacts shallower than this are touching, not collisions")
+          .add("gripper_bodies", &O::gripper_bodies, "", "", "comma-separated links swept besides the task's gripper bodies")
+          .add("allowed_contacts", &O::allowed_contacts, "", "",
+               "comma-separated bodies the gripper may touch besides the task's")
+          .add("carry_held_object", &O::carry_held_object, "true", "", "sweep a held object along with the gripper")
+          .add("hold_radius", &O::hold_radius, "0.03", "(0, inf)",
+               "m: an object this close to the tcp with the gripper closed is held")
+          .add("hold_closure", &O::hold_closure, "0.3", "(0, 1]", "gripper closure (0 open .. 1 closed) from which it holds")
+          .add("stall_distance", &O::stall_distance, "0.03", "(0, inf)",
+               "m: the tcp this far from the commanded sub-state is not following")
+          .add("stall_steps", &O::stall_steps, "15", "[0, inf)", "consecutive steps not following that make a stall (0: off)")
+          .add("jam_force", &O::jam_force, "150", "[0, inf)",
+               "N: net contact force of the scene on the robot that makes a jam (0: off)")
+          .add("jam_steps", &O::jam_steps, "3", "[1, inf)", "consecutive steps above jam_force that make a jam")
+          .add("lost_distance", &O::lost_distance, "0.05", "[0, inf)", "m: a held object this far from the tcp is lost (0: off)");
+  return t;
+}
+
 class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
  public:
-  FclFeedbackMonitor(const lwm::Params& p, const lwm::HostContext&)
-      : sweep_(p.flag("sweep")),
-        resweep_(p.flag("resweep")),
-        sweep_step_(p.num("sweep_step")),
-        stall_distance_(p.num("stall_distance")),
-        stall_steps_(static_cast<int>(p.integer("stall_steps"))),
-        jam_force_(p.num("jam_force")),
-        jam_steps_(static_cast<int>(p.integer("jam_steps"))),
-        lost_distance_(p.num("lost_distance")) {
-    scene_options_.extra_gripper_bodies = split_names(p.str("gripper_bodies"));
-    scene_options_.extra_allowed = split_names(p.str("allowed_contacts"));
-    scene_options_.padding = p.num("padding");
-    scene_options_.tolerance = p.num("tolerance");
-    scene_options_.carry_held_object = p.flag("carry_held_object");
-    scene_options_.hold_radius = p.num("hold_radius");
-    scene_options_.hold_closure = p.num("hold_closure");
-    auto need = [](bool ok, const std::string& what) {
-      if (!ok) throw lwm::Error("feedback/fcl: " + what);
-    };
-    need(sweep_step_ > 0, "sweep_step must be > 0");
-    need(scene_options_.tolerance >= 0, "tolerance must be >= 0");
-    need(scene_options_.hold_radius > 0, "hold_radius must be > 0");
-    need(scene_options_.hold_closure > 0 && scene_options_.hold_closure <= 1, "hold_closure must be in (0, 1]");
-    need(stall_distance_ > 0, "stall_distance must be > 0");
-    need(stall_steps_ >= 0, "stall_steps must be >= 0 (0: no stall detection)");
-    need(jam_force_ >= 0, "jam_force must be >= 0 (0: no jam detection)");
-    need(jam_steps_ >= 1, "jam_steps must be >= 1");
-    need(lost_distance_ >= 0, "lost_distance must be >= 0 (0: no lost-object detection)");
+  FclFeedbackMonitor(const lwm::Params& p, const lwm::HostContext&) : FclFeedbackMonitor(options_table().parse(p)) {}
+  explicit FclFeedbackMonitor(const Options& o)
+      : sweep_(o.sweep),
+        resweep_(o.resweep),
+        sweep_step_(o.sweep_step),
+        stall_distance_(o.stall_distance),
+        stall_steps_(o.stall_steps),
+        jam_force_(o.jam_force),
+        jam_steps_(o.jam_steps),
+        lost_distance_(o.lost_distance) {
+    scene_options_.extra_gripper_bodies = split_names(o.gripper_bodies);
+    scene_options_.extra_allowed = split_names(o.allowed_contacts);
+    scene_options_.padding = o.padding;
+    scene_options_.tolerance = o.tolerance;
+    scene_options_.carry_held_object = o.carry_held_object;
+    scene_options_.hold_radius = o.hold_radius;
+    scene_options_.hold_closure = o.hold_closure;
   }
 
   // Configure time: what begin_episode would find wrong with the task, found before any episode.
@@ -339,23 +370,7 @@ class FclFeedbackMonitor final : public lwm::FeedbackMonitor {
 
 }  // namespace
 
-LWM_PLUGIN(FclFeedbackMonitor, "feedback", "fcl", "1.0.0",
-           "Sweeps the gripper along planned paths through the FCL mirror; watches execution for stalls, "
-           "jams and lost objects",
-           {"sweep", "bool", "true", "check every plan before execution by sweeping the gripper along it"},
-           {"resweep", "bool", "true",
-            "sweep the rest of the plan again when a body that is not the robot's, the gripper's or an allowed "
-            "contact moves (an obstacle appears)"},
-           {"sweep_step", "double", "0.005", "m between checked gripper poses along the planned path"},
-           {"padding", "double", "0", "m added to the gripper's shapes in the sweep (negative shrinks them)"},
-           {"tolerance", "double", "0.002", "m: contacts shallower than this are touching, not collisions"},
-           {"gripper_bodies", "string", "", "comma-separated links swept besides the task's gripper bodies"},
-           {"allowed_contacts", "string", "", "comma-separated bodies the gripper may touch besides the task's"},
-           {"carry_held_object", "bool", "true", "sweep a held object along with the gripper"},
-           {"hold_radius", "double", "0.03", "m: an object this close to the tcp with the gripper closed is held"},
-           {"hold_closure", "double", "0.3", "gripper closure (0 open .. 1 closed) from which it holds"},
-           {"stall_distance", "double", "0.03", "m: the tcp this far from the commanded sub-state is not following"},
-           {"stall_steps", "int", "15", "consecutive steps not following that make a stall (0: off)"},
-           {"jam_force", "double", "150", "N: net contact force of the scene on the robot that makes a jam (0: off)"},
-           {"jam_steps", "int", "3", "consecutive steps above jam_force that make a jam"},
-           {"lost_distance", "double", "0.05", "m: a held object this far from the tcp is lost (0: off)"});
+LWM_PLUGIN_TABLE(FclFeedbackMonitor, "feedback", "fcl", "1.0.0",
+                 "Sweeps the gripper along planned paths through the FCL mirror; watches execution for stalls, "
+                 "jams and lost objects",
+                 options_table());

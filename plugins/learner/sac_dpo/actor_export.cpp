@@ -12,7 +12,7 @@ namespace lwm::sac {
 
 void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
                   const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent,
-                  const std::vector<int>& held, const Eigen::VectorXd& held_value) {
+                  const std::vector<int>& held, const Eigen::VectorXd& held_value, bool sample) {
   const auto parameters = [](torch::nn::Module& m) {
     c10::Dict<std::string, torch::Tensor> out;
     for (const auto& p : m.named_parameters()) out.insert(p.key(), p.value().detach().clone());
@@ -39,6 +39,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   for (int k : held) values.push_back(held_value[k]);
   d.insert("held_channels", torch::tensor(channels, torch::kInt64));
   d.insert("held_values", torch::tensor(values, torch::kFloat64));
+  if (sample) d.insert("sample", true);
   if (ibrl_agent != nullptr) {
     d.insert("select", std::string("ibrl"));
     d.insert("expert_state_dict", parameters(*ibrl_agent->expert));

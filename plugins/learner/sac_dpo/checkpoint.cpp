@@ -73,8 +73,10 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("clean_demos", st.clean_demos);
   real("noisy_final_std", st.noisy_final_std);
   integer("selected", st.selected);
-  real("select_policy", st.select_policy);
-  real("select_expert", st.select_expert);
+  real("select_policy", st.select[policy_mean]);
+  real("select_expert", st.select[expert_mean]);
+  real("select_policy_sample", st.select[policy_sample]);
+  real("select_expert_sample", st.select[expert_sample]);
   ar.write("actions", rows(st.actions, act_dim), true);
   ar.write("obs", rows({st.obs}, st.obs.size()), true);
   const UpdateStats& u = st.last;
@@ -146,8 +148,10 @@ void read_checkpoint(const fs::path& file, std::istream& bytes, const std::strin
   st.clean_demos = integer("clean_demos");
   st.noisy_final_std = real("noisy_final_std");
   st.selected = static_cast<int>(integer("selected"));
-  st.select_policy = real("select_policy");
-  st.select_expert = real("select_expert");
+  st.select[policy_mean] = real("select_policy");
+  st.select[expert_mean] = real("select_expert");
+  st.select[policy_sample] = real("select_policy_sample");
+  st.select[expert_sample] = real("select_expert_sample");
   torch::Tensor t;
   ar.read("actions", t, true);
   st.actions.clear();

@@ -18,12 +18,13 @@ void record_point(const Task& task, std::vector<Vec3>& path, std::vector<double>
 
 }  // namespace
 
-PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace) {
+PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace, bool sample) {
   PolicyEpisode ep;
+  at::Generator draws = at::make_generator<at::CPUGeneratorImpl>(reset_seed ^ 0x73616d706c650000ull);
   Eigen::VectorXd obs = env.task.reset(reset_seed), prev;
   if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
-    prev = env.hold(agent.act(env.input(obs, prev, ep.length), true));
+    prev = env.hold(agent.act(env.input(obs, prev, ep.length), !sample, &draws));
     const Action a = env.to_box(prev);
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {
@@ -39,12 +40,12 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
 }
 
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
-                            int seed_base) {
+                            bool sample, int seed_base) {
   LearningCurvePoint p;
   p.env_steps = env_steps;
   p.episodes = episodes;
   for (int i = 0; i < episodes; ++i) {
-    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, seed_base + i), nullptr);
+    const PolicyEpisode ep = run_policy(agent, env, episode_seed(seed, seed_base + i), nullptr, sample);
     p.success_rate += ep.success ? 1.0 : 0.0;
     p.mean_return += ep.ret;
     p.mean_length += static_cast<double>(ep.length);
@@ -58,12 +59,12 @@ LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, in
 }
 
 std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracle* oracle, std::uint64_t seed,
-                                      int episodes) {
+                                      int episodes, bool sample) {
   std::vector<PolicyTrace> out;
   for (int i = 0; i < episodes; ++i) {
     PolicyTrace tr;
     tr.seed = episode_seed(seed, kEvalSeedBase + i);
-    tr.success = run_policy(agent, env, tr.seed, &tr).success;
+    tr.success = run_policy(agent, env, tr.seed, &tr, sample).success;
     if (oracle != nullptr) {
       env.task.reset(tr.seed);
       if (oracle->begin_episode()) {

@@ -11,6 +11,12 @@
 
 namespace lwm::sac {
 
+/// What the final choice (select_episodes) chooses among: the trained policy or the BC expert,
+/// acting with its mean action or with samples (act_mode).
+enum Candidate : int { policy_mean = 0, expert_mean = 1, policy_sample = 2, expert_sample = 3 };
+inline bool is_expert(int c) { return c == expert_mean || c == expert_sample; }
+inline bool is_sample(int c) { return c == policy_sample || c == expert_sample; }
+
 /// Everything of the loop that a checkpoint must carry besides the agent and the buffers.
 struct LoopState {
   long step = 0;      ///< learner environment steps done
@@ -31,30 +37,34 @@ struct LoopState {
   long noisy_episodes = 0, noisy_failed = 0;     ///< noisy_demos: episodes run, of them failed
   long clean_demos = 0;                          ///< noisy_demos: episodes run without noise
   double noisy_final_std = 0;                    ///< noisy_demos: the std after the last episode
-  int selected = -1;                             ///< select_episodes: 1 the expert, 0 the policy, -1 not yet
-  double select_policy = 0, select_expert = 0;   ///< select_episodes: their validation success
+  /// select_episodes: the final policy, a Candidate, or -1 before the choice.
+  int selected = -1;
+  /// select_episodes: each Candidate's validation success, -1 where it was not run.
+  double select[4] = {-1, -1, -1, -1};
   double target_entropy = 0;
   long warmup_updates = 0;
   UpdateStats last;
   std::vector<LearningCurvePoint> curve;
 };
 
-/// One episode of the deterministic policy from the reset with `reset_seed`; with `trace`, its
-/// path, gripper, object and actions are recorded.
+/// One episode of the policy from the reset with `reset_seed`: its mean action, or with `sample`
+/// (act_mode) actions drawn from it by a generator seeded from `reset_seed` alone, so that an
+/// episode's draws depend on its start only and never touch the training's generator. With
+/// `trace`, its path, gripper, object and actions are recorded.
 struct PolicyEpisode {
   bool success = false;
   double ret = 0;
   long length = 0;
 };
-PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace);
-/// `episodes` episodes of the deterministic policy from the starts episode_seed(seed, seed_base + i).
+PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed, PolicyTrace* trace, bool sample);
+/// `episodes` episodes of the policy (run_policy) from the starts episode_seed(seed, seed_base + i).
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
-                            int seed_base = kEvalSeedBase);
+                            bool sample, int seed_base = kEvalSeedBase);
 /// The trained policy's episodes from the first `episodes` evaluation starts, each next to the
-/// planner's from the same start when there is an oracle. Deterministic, and run after training,
-/// so it changes nothing else.
+/// planner's from the same start when there is an oracle. Run after training, so it changes
+/// nothing else.
 std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracle* oracle, std::uint64_t seed,
-                                      int episodes);
+                                      int episodes, bool sample);
 /// Puts the task back into the state of the unfinished training episode by replaying its actions
 /// from its seed (tasks are deterministic), after an evaluation or when resuming.
 void restore_episode(const Env& env, std::uint64_t seed, LoopState& st);

@@ -239,12 +239,12 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   return st;
 }
 
-Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic) {
+Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = to_tensor(obs).unsqueeze(0);
   auto [mu, log_std] = (expert_acts_ ? expert : actor)->forward(x);
   torch::Tensor a = deterministic ? torch::tanh(mu)
-                                  : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), gen, mu.options()));
+                                  : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), draws != nullptr ? *draws : gen, mu.options()));
   if (config_.ibrl && !expert_acts_) {
     const torch::Tensor a_expert = torch::tanh(expert->forward(x).first);
     a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));

@@ -240,9 +240,10 @@ class Agent {
   /// `demos` is a batch from D_p (used by method bc).
   UpdateStats update(const Batch& batch, const Batch* demos, double reg_weight, bool gated);
 
-  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample; with
-  /// `ibrl`, that action or the expert's tanh(μ_E), whichever the critic values higher.
-  Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic);
+  /// Normalised action for one observation: tanh(μ) when deterministic, else a sample drawn
+  /// from `draws` (null: the agent's own generator); with `ibrl`, that action or the expert's
+  /// tanh(μ_E), whichever the critic values higher.
+  Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws = nullptr);
   /// From now on act() is the expert's: tanh(μ_E) when deterministic, else a sample of π^E.
   void act_as_expert(bool on) { expert_acts_ = on; }
   bool acts_as_expert() const { return expert_acts_; }
@@ -291,11 +292,13 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 /// "expert_log_std_min", "critic_state_dict" and "critic_layer_norm": the policy is then the
 /// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md). "held_channels" and
 /// "held_values" (int64 and float64 tensors, maybe empty) list the normalised action channels the
-/// policy does not choose and their values (hold_unused_channels).
+/// policy does not choose and their values (hold_unused_channels). With `sample` (act_mode) the
+/// dict holds "sample": true: the policy draws tanh(μ + σ·ε), σ = exp(log σ) from the net's second
+/// half squashed into [log_std_min, log_std_max], instead of taking tanh(μ).
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
                   const Eigen::VectorXd& action_high, const std::filesystem::path& file,
                   Agent* ibrl_agent = nullptr, const std::vector<int>& held = {},
-                  const Eigen::VectorXd& held_value = {});
+                  const Eigen::VectorXd& held_value = {}, bool sample = false);
 /// Reads an exported actor back (torch::pickle_load) into a new module.
 GaussianActor import_actor(const std::filesystem::path& file);
 

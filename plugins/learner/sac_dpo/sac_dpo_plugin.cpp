@@ -28,8 +28,6 @@ class SacDpoLearner final : public lwm::Learner {
 
 }  // namespace
 
-#define LWM_SAC_SPEC(name, type, kind, def, lo, hi, fp, doc) {#name, kind, def, doc}
-#define LWM_SAC_COMMA() ,
-LWM_PLUGIN(SacDpoLearner, "learner", "sac_dpo", "2.0.0",
-           "SAC with a BC expert and the distillation term -gamma*KL(pi||pi_E) (LWM-DPO), on libtorch",
-           LWM_SAC_OPTIONS(LWM_SAC_SPEC, LWM_SAC_COMMA));
+LWM_PLUGIN_TABLE(SacDpoLearner, "learner", "sac_dpo", "2.0.0",
+                 "SAC with a BC expert and the distillation term -gamma*KL(pi||pi_E) (LWM-DPO), on libtorch",
+                 lwm::sac::options_table());

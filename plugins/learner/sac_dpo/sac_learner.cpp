@@ -122,6 +122,7 @@ class LearnerRun {
   bool checkpoints_ = false;
   fs::path ckpt_;
   bool select_ = false, resumed_ = false;
+  bool sample_ = false;  ///< the policy acts with samples (act_mode sample, or chosen)
   LoopState st_;
 
   static Env make_env(const LearnerOptions& o, Task& task);
@@ -182,6 +183,7 @@ LearnerRun::LearnerRun(const LearnerOptions& o, const LearnRequest& req)
   checkpoints_ = !req.checkpoint_dir.empty();
   ckpt_ = req.checkpoint_dir / kCheckpointFile;
   select_ = o.select_episodes > 0 && method_ != Method::Sac && demo_steps_ > 0;
+  sample_ = o.act_mode == "sample";
   st_.target_entropy = ac_.target_entropy;
 }
 
@@ -280,7 +282,7 @@ void LearnerRun::fit_expert() {
     }
   }
   st_.curve.push_back(evaluate(agent_, env_, seed_, learner_budget_ == 0 ? final_episodes_ : o_.eval_episodes,
-                               req_.used + st_.step));
+                               req_.used + st_.step, sample_));
 }
 
 void LearnerRun::begin_training_episode() {
@@ -342,17 +344,28 @@ void LearnerRun::updates() {
 }
 
 void LearnerRun::choose_final_policy(long total) {
-  // The final policy is the trained one or the expert, whichever succeeds more often from
-  // validation starts that no evaluation uses (a tie keeps the trained policy).
-  st_.select_policy = evaluate(agent_, env_, seed_, o_.select_episodes, total, kSelectSeedBase).success_rate;
-  agent_.act_as_expert(true);
-  st_.select_expert = evaluate(agent_, env_, seed_, o_.select_episodes, total, kSelectSeedBase).success_rate;
-  st_.selected = st_.select_expert > st_.select_policy ? 1 : 0;
-  agent_.act_as_expert(st_.selected == 1);
+  // The final policy is the trained one or the expert, acting as act_mode says (choose: with
+  // its mean or with samples), whichever succeeds more often from validation starts that no
+  // evaluation uses; a tie keeps the earlier in this order.
+  std::vector<Candidate> order;
+  if (o_.act_mode != "sample") order.push_back(policy_mean);
+  if (o_.act_mode != "mean") order.push_back(policy_sample);
+  if (o_.act_mode != "sample") order.push_back(expert_mean);
+  if (o_.act_mode != "mean") order.push_back(expert_sample);
+  for (Candidate c : order) {
+    agent_.act_as_expert(is_expert(c));
+    st_.select[c] = evaluate(agent_, env_, seed_, o_.select_episodes, total, is_sample(c), kSelectSeedBase).success_rate;
+    if (st_.selected < 0 || st_.select[c] > st_.select[st_.selected]) st_.selected = c;
+  }
+  agent_.act_as_expert(is_expert(st_.selected));
+  sample_ = is_sample(st_.selected);
 }
 
 void LearnerRun::interact() {
-  if (st_.selected == 1) agent_.act_as_expert(true);  // resumed after the choice
+  if (st_.selected >= 0) {  // resumed after the choice
+    agent_.act_as_expert(is_expert(st_.selected));
+    sample_ = is_sample(st_.selected);
+  }
   const long every = o_.progress_every > 0 ? o_.progress_every : std::max(1L, learner_budget_ / 200);
   if (req_.progress) req_.progress(req_.used + st_.step, req_.budget, status());
   while (st_.step < learner_budget_) {
@@ -363,7 +376,7 @@ void LearnerRun::interact() {
     const bool last = st_.step == learner_budget_;
     if (last && select_) choose_final_policy(total);
     if (last || (o_.eval_every > 0 && total % o_.eval_every == 0)) {
-      st_.curve.push_back(evaluate(agent_, env_, seed_, last ? final_episodes_ : o_.eval_episodes, total));
+      st_.curve.push_back(evaluate(agent_, env_, seed_, last ? final_episodes_ : o_.eval_episodes, total, sample_));
       restore_episode(env_, seed_, st_);
     }
     if (checkpoints_ && (last || (o_.checkpoint_every > 0 && st_.step % o_.checkpoint_every == 0))) save();
@@ -377,12 +390,13 @@ LearnResult LearnerRun::results() {
     if (learner_budget_ == 0) save();
     res.policy_file = req_.checkpoint_dir / kPolicyFile;
     if (agent_.acts_as_expert())  // the expert alone is the policy
-      export_actor(*agent_.expert, ac_, env_.low, env_.high, res.policy_file, nullptr, env_.held, env_.held_value);
+      export_actor(*agent_.expert, ac_, env_.low, env_.high, res.policy_file, nullptr, env_.held, env_.held_value,
+                   sample_);
     else
       export_actor(*agent_.actor, ac_, env_.low, env_.high, res.policy_file, ac_.ibrl ? &agent_ : nullptr, env_.held,
-                   env_.held_value);
+                   env_.held_value, sample_);
   }
-  res.traces = trace_policy(agent_, env_, req_.oracle.get(), seed_, o_.trace_episodes);
+  res.traces = trace_policy(agent_, env_, req_.oracle.get(), seed_, o_.trace_episodes, sample_);
   res.ok = true;
   res.curve = st_.curve;
   res.env_steps = req_.used + st_.step;
@@ -420,9 +434,12 @@ LearnResult LearnerRun::results() {
     res.stats["noisy_final_std"] = st.noisy_final_std;
   }
   if (select_) {
-    res.stats["selected_expert"] = st.selected == 1 ? 1.0 : 0.0;
-    res.stats["select_policy_success"] = st.select_policy;
-    res.stats["select_expert_success"] = st.select_expert;
+    res.stats["selected_expert"] = is_expert(st.selected) ? 1.0 : 0.0;
+    res.stats["selected_sample"] = is_sample(st.selected) ? 1.0 : 0.0;
+    const char* keys[] = {"select_policy_success", "select_expert_success", "select_policy_sample_success",
+                          "select_expert_sample_success"};
+    for (int c = 0; c < 4; ++c)
+      if (st.select[c] >= 0) res.stats[keys[c]] = st.select[c];
   }
   if (method_ == Method::Sac) {
     res.stats.erase("kl");

@@ -3,7 +3,7 @@
 // plugin's parameters, and learn(), which builds the buffers from the planner's demonstrations,
 // trains the BC expert, warms the critic up, then interacts with the task until the budget of
 // environment steps is spent, evaluating, checkpointing and exporting the actor on the way.
-#include <lwm/plugin.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include "sac_options.hpp"
@@ -25,7 +25,7 @@ T option_default(const char* text) {
 /// Every option of the learner, one field per row of LWM_SAC_OPTIONS (sac_options.hpp), with
 /// the manifest's defaults.
 struct LearnerOptions {
-#define LWM_SAC_FIELD(name, type, kind, def, lo, hi, fp, doc) type name = option_default<type>(def);
+#define LWM_SAC_FIELD(name, type, def, range, fp, doc) type name = option_default<type>(def);
 #define LWM_SAC_NOSEP()
   LWM_SAC_OPTIONS(LWM_SAC_FIELD, LWM_SAC_NOSEP)
 #undef LWM_SAC_FIELD
@@ -33,7 +33,10 @@ struct LearnerOptions {
   int progress_every = 0;  ///< learner steps between progress calls (0: about 1/200 of the budget); not an option
 };
 
-/// Reads and checks the plugin's parameters; throws lwm::Error naming a bad one.
+/// The plugin's parameters, one per row of LWM_SAC_OPTIONS: its manifest, parsing and ranges.
+const ParamTable<LearnerOptions>& options_table();
+/// Reads and checks the plugin's parameters, the rules between them included; throws
+/// lwm::ParamError naming a bad one.
 LearnerOptions parse_options(const Params& params);
 /// The options that change results, as text (checkpoints refuse to resume under other ones).
 std::string fingerprint(const LearnerOptions& options);

@@ -47,17 +47,29 @@ struct Failure {
   bool retry_helps() const { return reason != AttemptFailure::unchanged && reason != AttemptFailure::world_model; }
 };
 
+/// The plugin's parameters as declared.
+struct Options {
+  int attempts;
+  std::string fallback;
+  bool check;
+  lwm::replan::DetourParams detour;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  static const lwm::ParamTable<Options> t =
+      lwm::ParamTable<Options>()
+          .add("attempts", &Options::attempts, "2", "[0, 100]", "new programs asked of the world model per replan at most (K)")
+          .add("fallback", &Options::fallback, "ompl", "ompl|none", "when every attempt fails: ompl (an OMPL detour) or none")
+          .add("check", &Options::check, "true", "", "sweep each new program's path in the FCL mirror before accepting it")
+          .include(lwm::replan::detour_table(), &Options::detour);
+  return t;
+}
+
 class LlmReplanner final : public lwm::Replanner {
  public:
-  LlmReplanner(const lwm::Params& p, const lwm::HostContext&)
-      : attempts_(static_cast<int>(p.integer("attempts"))),
-        fallback_(p.str("fallback")),
-        check_(p.flag("check")),
-        detour_(p, "replan/llm") {
-    if (attempts_ < 0) throw lwm::Error("replan/llm: attempts must be >= 0");
-    if (fallback_ != "ompl" && fallback_ != "none")
-      throw lwm::Error("replan/llm: fallback: '" + fallback_ + "' is not one of: ompl none");
-  }
+  LlmReplanner(const lwm::Params& p, const lwm::HostContext&) : LlmReplanner(options_table().parse(p)) {}
+  explicit LlmReplanner(const Options& o)
+      : attempts_(o.attempts), fallback_(o.fallback), check_(o.check), detour_(o.detour) {}
 
   lwm::ReplanResult replan(const lwm::ReplanRequest& r) override {
     lwm::ReplanResult out;
@@ -157,9 +169,6 @@ class LlmReplanner final : public lwm::Replanner {
 
 }  // namespace
 
-LWM_PLUGIN(LlmReplanner, "replan", "llm", "1.0.0",
-           "Feedback and the previous program back to the world model for a new program; OMPL detour as fallback",
-           {"attempts", "int", "2", "new programs asked of the world model per replan at most (K)"},
-           {"fallback", "string", "ompl", "when every attempt fails: ompl (an OMPL detour) or none"},
-           {"check", "bool", "true", "sweep each new program's path in the FCL mirror before accepting it"},
-           LWM_OMPL_DETOUR_PARAMS);
+LWM_PLUGIN_TABLE(LlmReplanner, "replan", "llm", "1.0.0",
+                 "Feedback and the previous program back to the world model for a new program; OMPL detour as fallback",
+                 options_table());

@@ -6,7 +6,7 @@ namespace {
 
 class OmplReplanner final : public lwm::Replanner {
  public:
-  OmplReplanner(const lwm::Params& p, const lwm::HostContext&) : detour_(p, "replan/ompl") {}
+  OmplReplanner(const lwm::Params& p, const lwm::HostContext&) : detour_(lwm::replan::detour_table().parse(p)) {}
 
   lwm::ReplanResult replan(const lwm::ReplanRequest& request) override { return detour_.replan(request); }
 
@@ -16,6 +16,6 @@ class OmplReplanner final : public lwm::Replanner {
 
 }  // namespace
 
-LWM_PLUGIN(OmplReplanner, "replan", "ompl", "1.0.0",
-           "Collision-free end-effector detours (OMPL in the FCL mirror) spliced into the remaining waypoints",
-           LWM_OMPL_DETOUR_PARAMS);
+LWM_PLUGIN_TABLE(OmplReplanner, "replan", "ompl", "1.0.0",
+                 "Collision-free end-effector detours (OMPL in the FCL mirror) spliced into the remaining waypoints",
+                 lwm::replan::detour_table());

@@ -3,6 +3,7 @@
 // waypoint is itself a sub-state; the sub-states of the leg into waypoint k, it included, head
 // for k (Upsampled, engine/include/lwm/stage.hpp).
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include <cmath>
@@ -16,11 +17,19 @@ namespace {
 /// max_step or far-apart waypoints from allocating without limit.
 constexpr double kMaxSubstates = 100000;
 
+struct Options {
+  double max_step;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  static const lwm::ParamTable<Options> t = lwm::ParamTable<Options>().add(
+      "max_step", &Options::max_step, "0.01", "(0, inf)", "largest end-effector distance between sub-states (m)");
+  return t;
+}
+
 class LinearUpsampler final : public lwm::Upsampler {
  public:
-  LinearUpsampler(const lwm::Params& p, const lwm::HostContext&) : max_step_(p.num("max_step")) {
-    if (!(max_step_ > 0)) throw lwm::ParamError("max_step", "must be > 0 (metres), got " + p.str("max_step"));
-  }
+  LinearUpsampler(const lwm::Params& p, const lwm::HostContext&) : max_step_(options_table().parse(p).max_step) {}
 
   lwm::Upsampled upsample(const lwm::Trajectory& w) const override {
     lwm::Upsampled out;
@@ -77,6 +86,5 @@ class LinearUpsampler final : public lwm::Upsampler {
 
 }  // namespace
 
-LWM_PLUGIN(LinearUpsampler, "upsample", "linear", "1.0.0",
-           "Linear interpolation between waypoints with a maximum end-effector step",
-           {"max_step", "double", "0.01", "largest end-effector distance between sub-states (m)"});
+LWM_PLUGIN_TABLE(LinearUpsampler, "upsample", "linear", "1.0.0",
+                 "Linear interpolation between waypoints with a maximum end-effector step", options_table());

@@ -12,6 +12,7 @@
 
 #include <lwm/error.hpp>
 #include <lwm/llm_cache.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 
 #include <nlohmann/json.hpp>
@@ -83,46 +84,80 @@ struct Settings {
   fs::path prompts_dir, programs_dir;
 };
 
+/// The plugin's parameters as declared; read_settings() derives the Settings from them.
+struct Options {
+  std::string base_url, model, api_key_env;
+  double temperature;
+  long max_tokens, seed;
+  double timeout_s;
+  long max_retries;
+  double retry_base_s, retry_max_s;
+  std::string prompt;
+  long few_shot;
+  std::string cache, cache_dir, prompts, programs;
+};
+
+const ParamTable<Options>& options_table() {
+  using O = Options;
+  static const ParamTable<Options> t =
+      ParamTable<Options>()
+          .add("base_url", &O::base_url, "http://127.0.0.1:8080/v1", "",
+               "endpoint root; /chat/completions is appended (OpenAI: https://api.openai.com/v1)")
+          .add("model", &O::model, "default", "",
+               "model name sent in each request (llama.cpp ignores it; e.g. gpt-4o, deepseek-chat)")
+          .add("api_key_env", &O::api_key_env, "OPENAI_API_KEY", "",
+               "NAME of the environment variable holding the API key (unset: no key is sent)")
+          .add("temperature", &O::temperature, "0", "[0, 2]", "sampling temperature")
+          .add("max_tokens", &O::max_tokens, "2048", "[1, 1000000]", "most tokens the model may write in one reply")
+          .add("seed", &O::seed, "0", "[-1, inf)",
+               "sampling seed sent to the endpoint (-1: none); also seeds the retry jitter")
+          .add("timeout_s", &O::timeout_s, "120", "(0, 86400]", "limit of one HTTP request, in seconds")
+          .add("max_retries", &O::max_retries, "4", "[0, 20]",
+               "retries after timeouts, transport errors, 408, 409, 429 and 5xx (never other 4xx)")
+          .add("retry_base_s", &O::retry_base_s, "0.5", "[0, 3600]",
+               "first back-off delay in seconds; doubles per retry, jittered (Retry-After wins)")
+          .add("retry_max_s", &O::retry_max_s, "8", "[0, 3600]", "cap of the exponential back-off delay, in seconds")
+          .add("prompt", &O::prompt, "terse", "terse|detailed|direct",
+               "prompt variant: terse, detailed (adds geometry) or direct (waypoints, no program)")
+          .add("few_shot", &O::few_shot, "2", "[0, 16]",
+               "how many reference programs of OTHER tasks the prompt shows as examples")
+          .add("cache", &O::cache, "read-write", "off|read-write|replay-only",
+               "LLM exchange cache: off, read-write, or replay-only (a miss is an error)")
+          .add("cache_dir", &O::cache_dir, "results/llm-cache", "",
+               "folder of the cache, one <sha256>.json per exchange (relative: to the working dir)")
+          .add("prompts", &O::prompts, "", "", "folder of prompt templates; empty: <assets>/prompts")
+          .add("programs", &O::programs, "", "",
+               "folder of reference programs for few-shot examples; empty: <assets>/programs");
+  return t;
+}
+
 Settings read_settings(const Params& p, const HostContext& host) {
+  const Options o = options_table().parse(p);
   Settings s;
-  s.base_url = strip_base_url(p.str("base_url"));
+  s.base_url = strip_base_url(o.base_url);
   if (s.base_url.rfind("http://", 0) != 0 && s.base_url.rfind("https://", 0) != 0)
-    throw Error("world_model/openai: base_url '" + displayable(s.base_url) +
-                "' must start with http:// or https:// (e.g. http://127.0.0.1:8080/v1)");
-  s.model = p.str("model");
-  s.api_key_env = p.str("api_key_env");
-  s.temperature = p.num("temperature");
-  if (!(s.temperature >= 0.0 && s.temperature <= 2.0))
-    throw Error("world_model/openai: temperature must be in [0, 2]");
-  s.max_tokens = p.integer("max_tokens");
-  if (s.max_tokens < 1) throw Error("world_model/openai: max_tokens must be at least 1");
-  s.seed = p.integer("seed");
-  s.timeout_s = p.num("timeout_s");
-  if (!(s.timeout_s > 0.0) || !std::isfinite(s.timeout_s))
-    throw Error("world_model/openai: timeout_s must be a positive number of seconds");
+    throw ParamError("base_url", "'" + displayable(s.base_url) +
+                                     "' must start with http:// or https:// (e.g. http://127.0.0.1:8080/v1)");
+  s.model = o.model;
+  s.api_key_env = o.api_key_env;
+  s.temperature = o.temperature;
+  s.max_tokens = o.max_tokens;
+  s.seed = o.seed;
+  s.timeout_s = o.timeout_s;
   s.connect_timeout_s = std::min(s.timeout_s, 10.0);
-  const long retries = p.integer("max_retries");
-  if (retries < 0 || retries > 20) throw Error("world_model/openai: max_retries must be in [0, 20]");
-  s.retry.max_retries = static_cast<int>(retries);
-  s.retry.base_s = p.num("retry_base_s");
-  s.retry.max_s = p.num("retry_max_s");
-  if (!(s.retry.base_s >= 0.0) || !(s.retry.max_s >= s.retry.base_s) || !std::isfinite(s.retry.max_s))
-    throw Error("world_model/openai: need 0 <= retry_base_s <= retry_max_s (seconds)");
-  s.prompt = parse_prompt_variant(p.str("prompt"));
-  const long shots = p.integer("few_shot");
-  if (shots < 0 || shots > 16) throw Error("world_model/openai: few_shot must be in [0, 16]");
-  s.few_shot = static_cast<int>(shots);
-  try {
-    s.cache = parse_llm_cache_mode(p.str("cache"));
-  } catch (const Error& e) {
-    throw Error(std::string("world_model/openai: ") + e.what());
-  }
-  s.cache_dir = p.str("cache_dir");
+  s.retry.max_retries = static_cast<int>(o.max_retries);
+  s.retry.base_s = o.retry_base_s;
+  s.retry.max_s = o.retry_max_s;
+  if (!(s.retry.max_s >= s.retry.base_s))
+    throw ParamError("retry_max_s", "must be at least retry_base_s (seconds)");
+  s.prompt = parse_prompt_variant(o.prompt);
+  s.few_shot = static_cast<int>(o.few_shot);
+  s.cache = parse_llm_cache_mode(o.cache);
+  s.cache_dir = o.cache_dir;
   if (s.cache != LlmCacheMode::off && s.cache_dir.empty())
-    throw Error("world_model/openai: cache_dir is empty; name a folder or set cache=off");
-  const std::string prompts = p.str("prompts"), programs = p.str("programs");
-  s.prompts_dir = prompts.empty() ? host.assets / "prompts" : fs::path(prompts);
-  s.programs_dir = programs.empty() ? host.assets / "programs" : fs::path(programs);
+    throw ParamError("cache_dir", "is empty; name a folder or set cache=off");
+  s.prompts_dir = o.prompts.empty() ? host.assets / "prompts" : fs::path(o.prompts);
+  s.programs_dir = o.programs.empty() ? host.assets / "programs" : fs::path(o.programs);
   return s;
 }
 
@@ -322,33 +357,7 @@ class OpenAiWorldModel final : public WorldModel {
 }  // namespace
 }  // namespace lwm::openai
 
-LWM_PLUGIN(lwm::openai::OpenAiWorldModel, "world_model", "openai", "1.0.0",
-           "An LLM behind any OpenAI-compatible chat-completions endpoint (OpenAI, DeepSeek, vLLM, "
-           "llama.cpp server, Ollama) writes the program; every exchange is cached",
-           {"base_url", "string", "http://127.0.0.1:8080/v1",
-            "endpoint root; /chat/completions is appended (OpenAI: https://api.openai.com/v1)"},
-           {"model", "string", "default",
-            "model name sent in each request (llama.cpp ignores it; e.g. gpt-4o, deepseek-chat)"},
-           {"api_key_env", "string", "OPENAI_API_KEY",
-            "NAME of the environment variable holding the API key (unset: no key is sent)"},
-           {"temperature", "double", "0", "sampling temperature in [0, 2]"},
-           {"max_tokens", "int", "2048", "most tokens the model may write in one reply"},
-           {"seed", "int", "0",
-            "sampling seed sent to the endpoint (-1: none); also seeds the retry jitter"},
-           {"timeout_s", "double", "120", "limit of one HTTP request, in seconds"},
-           {"max_retries", "int", "4",
-            "retries after timeouts, transport errors, 408, 409, 429 and 5xx (never other 4xx)"},
-           {"retry_base_s", "double", "0.5",
-            "first back-off delay in seconds; doubles per retry, jittered (Retry-After wins)"},
-           {"retry_max_s", "double", "8", "cap of the exponential back-off delay, in seconds"},
-           {"prompt", "string", "terse",
-            "prompt variant: terse, detailed (adds geometry) or direct (waypoints, no program)"},
-           {"few_shot", "int", "2",
-            "how many reference programs of OTHER tasks the prompt shows as examples"},
-           {"cache", "string", "read-write",
-            "LLM exchange cache: off, read-write, or replay-only (a miss is an error)"},
-           {"cache_dir", "string", "results/llm-cache",
-            "folder of the cache, one <sha256>.json per exchange (relative: to the working dir)"},
-           {"prompts", "string", "", "folder of prompt templates; empty: <assets>/prompts"},
-           {"programs", "string", "",
-            "folder of reference programs for few-shot examples; empty: <assets>/programs"})
+LWM_PLUGIN_TABLE(lwm::openai::OpenAiWorldModel, "world_model", "openai", "1.0.0",
+                 "An LLM behind any OpenAI-compatible chat-completions endpoint (OpenAI, DeepSeek, vLLM, "
+                 "llama.cpp server, Ollama) writes the program; every exchange is cached",
+                 lwm::openai::options_table());

@@ -1,6 +1,7 @@
 // The offline stand-in for the LLM: serves the task's own reference program from
 // assets/programs/<family>/<task>.lua, so the whole loop runs with no network.
 #include <lwm/error.hpp>
+#include <lwm/param_table.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
 
@@ -13,13 +14,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
+struct Options {
+  std::string programs;
+};
+
+const lwm::ParamTable<Options>& options_table() {
+  static const lwm::ParamTable<Options> t = lwm::ParamTable<Options>().add(
+      "programs", &Options::programs, "", "", "folder of reference programs; empty: <assets>/programs");
+  return t;
+}
+
 class ReferenceWorldModel final : public lwm::WorldModel {
  public:
   ReferenceWorldModel(const lwm::Params& p, const lwm::HostContext& host) {
-    const std::string dir = p.str("programs");
+    const std::string dir = options_table().parse(p).programs;
     programs_ = dir.empty() ? host.assets / "programs" : fs::path(dir);
     if (!fs::is_directory(programs_))
-      throw lwm::Error("world_model/reference: programs folder " + programs_.string() + " does not exist");
+      throw lwm::ParamError("programs", "folder " + programs_.string() + " does not exist");
   }
 
   std::string label() const override {
@@ -66,7 +77,7 @@ class ReferenceWorldModel final : public lwm::WorldModel {
 
 }  // namespace
 
-LWM_PLUGIN(ReferenceWorldModel, "world_model", "reference", "1.0.0",
-           "Offline stand-in for the LLM: serves assets/programs/<family>/<task>.lua (a <base>-dynamic task without "
-           "its own: <base>.lua)",
-           {"programs", "string", "", "folder of reference programs; empty: <assets>/programs"});
+LWM_PLUGIN_TABLE(ReferenceWorldModel, "world_model", "reference", "1.0.0",
+                 "Offline stand-in for the LLM: serves assets/programs/<family>/<task>.lua (a <base>-dynamic task "
+                 "without its own: <base>.lua)",
+                 options_table());
