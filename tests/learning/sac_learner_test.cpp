@@ -348,8 +348,8 @@ TEST(Learner, OptionsAreChecked) {
   EXPECT_THROW(parse_options(lwm::Params(v)), lwm::Error) << "ibrl needs the expert of dpo or bc";
   v["ibrl"] = "false";
   EXPECT_EQ(parse_options(lwm::Params(v)).method, "sac");
+  v["act_mode"] = "always";
+  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::ParamError);
   v["act_mode"] = "choose";
-  EXPECT_THROW(parse_options(lwm::Params(v)), lwm::ParamError) << "choose needs the final choice's episodes";
-  v["select_episodes"] = "5";
   EXPECT_EQ(parse_options(lwm::Params(v)).act_mode, "choose");
 }

@@ -44,7 +44,6 @@ LearnerOptions parse_options(const Params& p) {
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max, "log_std_min",
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(!o.ibrl || o.method != "sac", "ibrl", "ibrl needs an expert: method dpo or bc");
-  need(o.act_mode != "choose" || o.select_episodes > 0, "act_mode", "'choose' needs select_episodes > 0");
   return o;
 }
 

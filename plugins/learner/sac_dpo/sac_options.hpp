@@ -27,7 +27,7 @@
   X(critic_warmup_steps, long, "0", "[0, inf)", true, "critic-only updates on D_p before the first environment step (with demonstrations)") SEP() \
   X(eval_every, long, "1000", "[0, inf)", true, "environment steps between evaluations of the deterministic policy (0: first and last only)") SEP() \
   X(eval_episodes, int, "10", "[0, 1e6]", true, "episodes per evaluation, on fixed seeds derived from the run seed") SEP() \
-  X(act_mode, std::string, "mean", "mean|sample|choose", true, "how the learned policy acts in evaluations, traces and the export: mean (tanh of its mean action, as SAC is evaluated), sample (actions drawn from it, each episode's draws seeded by its start) or choose (the final choice, select_episodes, also decides between the two on its validation starts; a tie keeps mean)") SEP() \
+  X(act_mode, std::string, "mean", "mean|sample|choose", true, "how the learned policy acts in evaluations, traces and the export: mean (tanh of its mean action, as SAC is evaluated), sample (actions drawn from it, each episode's draws seeded by its start) or choose (the final choice, select_episodes, also decides between the two on its validation starts; a tie keeps mean; without that choice: mean)") SEP() \
   X(final_eval_episodes, int, "0", "[0, 1e6]", true, "episodes of the last evaluation, the one results tables report (0: eval_episodes); its first eval_episodes starts are the other evaluations'") SEP() \
   X(checkpoint_every, long, "1000", "[0, inf)", false, "learner steps between checkpoints (0: only at the end)") SEP() \
   X(threads, int, "1", "[1, 256]", false, "torch and BLAS threads (1 is fastest at these sizes and deterministic)") SEP() \
