@@ -18,39 +18,28 @@ namespace fs = std::filesystem;
 using namespace lwm::sac;
 using namespace lwm::sac::testing;
 
-/// A task whose observation never changes, with a 1-D action and a horizon of 20, in one of two
-/// rules that no policy of the observation alone can meet:
-/// - Alternate: success once 8 steps in a row have reversed the action before them
-///   (a·a_prev < −0.25); its expert alternates ±0.8;
-/// - Wait: success once 5 steps below −0.25 are followed by 5 above 0.25 (any other action
-///   starts over); its expert waits at −0.8 for 5 steps, then moves at +0.8.
-class Blind final : public lwm::Task, public lwm::ActionModel {
+/// The frame of the tasks below: the observation is always 1, the action 1-D in [-1, 1], no tool
+/// centre point moves. A subclass says when an action completes the task and how its expert acts.
+class ConstantObservationTask : public lwm::Task, public lwm::ActionModel {
  public:
-  enum class Rule { Alternate, Wait };
-  explicit Blind(Rule rule) : rule_(rule) {
+  ConstantObservationTask(const std::string& name, int horizon) {
     spec_.family = "test";
-    spec_.name = "blind";
-    spec_.horizon = 20;
+    spec_.name = name;
+    spec_.horizon = horizon;
     spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
     spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
   }
   const lwm::TaskSpec& spec() const override { return spec_; }
   Eigen::VectorXd reset(std::uint64_t) override {
-    t_ = 0, run_ = 0, prev_ = 0;
+    t_ = 0;
+    restart();
     return Eigen::VectorXd::Ones(1);
   }
   lwm::StepResult step(const lwm::Action& a) override {
-    if (rule_ == Rule::Alternate) {
-      run_ = a[0] * prev_ < -0.25 ? run_ + 1 : 0;
-    } else {
-      const bool wait = run_ < 5;  // the first five of the run wait, the next five move
-      run_ = (wait ? a[0] < -0.25 : a[0] > 0.25) ? run_ + 1 : (a[0] < -0.25 ? 1 : 0);
-    }
-    prev_ = a[0];
-    ++t_;
     lwm::StepResult r;
+    r.success = succeeds(a[0]);
+    ++t_;
     r.obs = Eigen::VectorXd::Ones(1);
-    r.success = rule_ == Rule::Alternate ? run_ >= 8 : run_ >= 10;
     r.reward = r.success ? 1.0 : 0.0;
     r.truncated = t_ >= spec_.horizon;
     return r;
@@ -61,15 +50,15 @@ class Blind final : public lwm::Task, public lwm::ActionModel {
   lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
   Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 1); }
   void set_gripper(lwm::Action&, double) const override {}
+  /// `episodes` episodes of the expert, each until success or the horizon.
   std::vector<lwm::EpisodeTransitions> demonstrations(int episodes) {
     std::vector<lwm::EpisodeTransitions> out(episodes);
-    for (auto& ep : out) {
+    for (int e = 0; e < episodes; ++e) {
       Eigen::VectorXd o = reset(0);
       for (int t = 0;; ++t) {
-        const bool up = rule_ == Rule::Alternate ? t % 2 == 0 : t >= 5;
-        const lwm::Action a = Eigen::VectorXd::Constant(1, up ? 0.8 : -0.8);
+        const lwm::Action a = Eigen::VectorXd::Constant(1, expert(e, t));
         const lwm::StepResult r = step(a);
-        ep.push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
+        out[e].push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
         o = r.obs;
         if (r.success || r.truncated) break;
       }
@@ -77,10 +66,48 @@ class Blind final : public lwm::Task, public lwm::ActionModel {
     return out;
   }
 
+ protected:
+  /// At a reset: the rule's own state starts over.
+  virtual void restart() = 0;
+  /// Takes action `a`; whether the task is now complete.
+  virtual bool succeeds(double a) = 0;
+  /// The expert's action at step `t` of its episode `episode`.
+  virtual double expert(int episode, int t) const = 0;
+
  private:
-  Rule rule_;
   lwm::TaskSpec spec_;
-  int t_ = 0, run_ = 0;
+  int t_ = 0;
+};
+
+/// Horizon 20, in one of two rules that no policy of the (constant) observation alone can meet:
+/// - Alternate: success once 8 steps in a row have reversed the action before them
+///   (a·a_prev < −0.25); its expert alternates ±0.8;
+/// - Wait: success once 5 steps below −0.25 are followed by 5 above 0.25 (any other action
+///   starts over); its expert waits at −0.8 for 5 steps, then moves at +0.8.
+class Blind final : public ConstantObservationTask {
+ public:
+  enum class Rule { Alternate, Wait };
+  explicit Blind(Rule rule) : ConstantObservationTask("blind", 20), rule_(rule) {}
+
+ private:
+  void restart() override { run_ = 0, prev_ = 0; }
+  bool succeeds(double a) override {
+    if (rule_ == Rule::Alternate) {
+      run_ = a * prev_ < -0.25 ? run_ + 1 : 0;
+    } else {
+      const bool wait = run_ < 5;  // the first five of the run wait, the next five move
+      run_ = (wait ? a < -0.25 : a > 0.25) ? run_ + 1 : (a < -0.25 ? 1 : 0);
+    }
+    prev_ = a;
+    return rule_ == Rule::Alternate ? run_ >= 8 : run_ >= 10;
+  }
+  double expert(int, int t) const override {
+    const bool up = rule_ == Rule::Alternate ? t % 2 == 0 : t >= 5;
+    return up ? 0.8 : -0.8;
+  }
+
+  Rule rule_;
+  int run_ = 0;
   double prev_ = 0;
 };
 
@@ -222,58 +249,21 @@ TEST(Learner, ObservationFloorsFollowEachInputsDeclaredRange) {
   EXPECT_NEAR(agent.actor->obs_scale[1].item<double>(), 200.0, 1e-4);
 }
 
-/// A task whose observation never changes, with a 1-D action and a horizon of 40: success once
-/// the actions add up to at least 2 in either direction. Half of its expert's episodes push at
-/// +0.8, half at -0.8, so the BC expert's mean action is about 0 and stalls, while its samples
-/// drift away and often succeed.
-class Fork final : public lwm::Task, public lwm::ActionModel {
+/// Horizon 40: success once the actions add up to at least 2 in either direction. Half of its
+/// expert's episodes push at +0.8, half at -0.8, so the BC expert's mean action is about 0 and
+/// stalls, while its samples drift away and often succeed.
+class Fork final : public ConstantObservationTask {
  public:
-  Fork() {
-    spec_.family = "test";
-    spec_.name = "fork";
-    spec_.horizon = 40;
-    spec_.action_low = Eigen::VectorXd::Constant(1, -1.0);
-    spec_.action_high = Eigen::VectorXd::Constant(1, 1.0);
-  }
-  const lwm::TaskSpec& spec() const override { return spec_; }
-  Eigen::VectorXd reset(std::uint64_t) override {
-    t_ = 0, sum_ = 0;
-    return Eigen::VectorXd::Ones(1);
-  }
-  lwm::StepResult step(const lwm::Action& a) override {
-    sum_ += a[0];
-    ++t_;
-    lwm::StepResult r;
-    r.obs = Eigen::VectorXd::Ones(1);
-    r.success = std::abs(sum_) >= 2;
-    r.reward = r.success ? 1.0 : 0.0;
-    r.truncated = t_ >= spec_.horizon;
-    return r;
-  }
-  lwm::State state() const override { return {}; }
-  const lwm::ActionModel& action_model() const override { return *this; }
-  int dim() const override { return 1; }
-  lwm::Vec3 predict_tcp(const lwm::Action&) const override { return lwm::Vec3::Zero(); }
-  Eigen::MatrixXd jacobian(const lwm::Action&) const override { return Eigen::MatrixXd::Zero(3, 1); }
-  void set_gripper(lwm::Action&, double) const override {}
-  std::vector<lwm::EpisodeTransitions> demonstrations(int episodes) {
-    std::vector<lwm::EpisodeTransitions> out(episodes);
-    for (std::size_t e = 0; e < out.size(); ++e) {
-      Eigen::VectorXd o = reset(0);
-      const lwm::Action a = Eigen::VectorXd::Constant(1, e % 2 == 0 ? 0.8 : -0.8);
-      for (;;) {
-        const lwm::StepResult r = step(a);
-        out[e].push_back({o, a, r.obs, r.reward, r.success, r.truncated, r.success});
-        o = r.obs;
-        if (r.success || r.truncated) break;
-      }
-    }
-    return out;
-  }
+  Fork() : ConstantObservationTask("fork", 40) {}
 
  private:
-  lwm::TaskSpec spec_;
-  int t_ = 0;
+  void restart() override { sum_ = 0; }
+  bool succeeds(double a) override {
+    sum_ += a;
+    return std::abs(sum_) >= 2;
+  }
+  double expert(int episode, int) const override { return episode % 2 == 0 ? 0.8 : -0.8; }
+
   double sum_ = 0;
 };
 
