@@ -6,9 +6,12 @@
 //
 // The arm's setup follows lwm's metaworld family (tasks/metaworld/sawyer_xyz_task.cpp in the lwm
 // tree), using only the installed headers: the scene, the physics options that make grasps hold,
-// the arm and its rest posture, the controller, and the hand's settling on reset.
+// the arm and its rest posture, the controller, and the hand's settling on reset. The control
+// step, the physics-fault rule and state() are lwm::ArmTask's (lwm/arm_task.hpp), as for every
+// arm task of lwm; this task supplies its observation, reward and success.
 #include "tabletop.hpp"
 
+#include <lwm/arm_task.hpp>
 #include <lwm/controllers.hpp>
 #include <lwm/error.hpp>
 #include <lwm/kinematics.hpp>
@@ -70,7 +73,7 @@ lwm::SceneDesc make_scene(const Options& o) {
   return scene;
 }
 
-class CubeOnPedestalTask final : public lwm::Task {
+class CubeOnPedestalTask final : public lwm::ArmTask {
  public:
   explicit CubeOnPedestalTask(const Options& o) : scene_(make_scene(o)) {
     if (scene_.robots.empty()) throw lwm::Error("tabletop/cube-on-pedestal: the scene has no robot");
@@ -114,11 +117,10 @@ class CubeOnPedestalTask final : public lwm::Task {
     pedestal_ = world_->body_id("pedestal");
     if (cube_ < 0 || pedestal_ < 0) throw lwm::Error("tabletop/cube-on-pedestal: the scene lacks the cube or the pedestal");
     describe();
+    bind(*world_, *arm_, *controller_, spec_.full_name());
   }
 
   const lwm::TaskSpec& spec() const override { return spec_; }
-  const lwm::ActionModel& action_model() const override { return *controller_; }
-  const lwm::PhysicsWorld* physics() const override { return world_.get(); }
 
   Eigen::VectorXd reset(std::uint64_t seed) override {
     world_->reset();
@@ -140,45 +142,25 @@ class CubeOnPedestalTask final : public lwm::Task {
         world_->step();
       }
     }
-    steps_ = 0;
-    last_obs_ = observation();
-    return last_obs_;
+    return begin_episode();
   }
 
-  lwm::StepResult step(const lwm::Action& action) override {
-    controller_->run_step(*world_, action, spec_.full_name());
-    ++steps_;
-    lwm::StepResult r;
-    r.truncated = steps_ >= kHorizon;
-    if (!world_->healthy()) {
-      r.physics_fault = true;
-      r.obs = last_obs_;  // the world holds NaNs or runaway values; keep the last good frame
-      return r;
-    }
-    r.obs = last_obs_ = observation();
+ private:
+  Vec3 object_position() const override { return world_->body_pose(cube_).pos; }
+
+  /// Reward and success after a healthy step.
+  void evaluate(const lwm::Action&, lwm::StepResult& r) override {
     const Vec3 cube = world_->body_pose(cube_).pos;
     const double to_goal = (cube - goal_).norm(), tcp_to_cube = (cube - arm_->tcp_position()).norm();
     const bool released = arm_->closure() < kReleased;
     r.success = to_goal <= kSuccessRadius && released;
     // Dense shaping: reach the cube, bring it to the goal; 10 once it rests there, let go.
     r.reward = r.success ? 10.0 : 2.0 * (1.0 - std::tanh(10.0 * tcp_to_cube)) + 6.0 * (1.0 - std::tanh(10.0 * to_goal));
-    r.info["success"] = r.success ? 1.0 : 0.0;
     r.info["cube_to_goal"] = to_goal;
     r.info["tcp_to_cube"] = tcp_to_cube;
     r.info["released"] = released ? 1.0 : 0.0;
-    return r;
   }
 
-  lwm::State state() const override {
-    lwm::State s;
-    s.ee = arm_->tcp_position();
-    s.obj = world_->body_pose(cube_).pos;
-    s.goal = goal_;
-    s.gripper = arm_->closure();
-    return s;
-  }
-
- private:
   void place(int body, const Vec3& pos) {
     lwm::Pose p;
     p.pos = pos;
@@ -186,7 +168,7 @@ class CubeOnPedestalTask final : public lwm::Task {
   }
 
   /// tcp (3), gripper closure (1), cube position (3) and orientation (x, y, z, w), goal (3).
-  Eigen::VectorXd observation() const {
+  Eigen::VectorXd observe() override {
     const lwm::Pose cube = world_->body_pose(cube_);
     Eigen::VectorXd obs(14);
     obs << arm_->tcp_position(), arm_->closure(), cube.pos, cube.rot.x(), cube.rot.y(), cube.rot.z(), cube.rot.w(),
@@ -235,9 +217,8 @@ class CubeOnPedestalTask final : public lwm::Task {
   std::unique_ptr<lwm::Arm> arm_;
   std::unique_ptr<lwm::EndEffectorDeltaController> controller_;
   lwm::TaskSpec spec_;
-  Eigen::VectorXd q_init_, last_obs_;
-  Vec3 goal_ = Vec3::Zero();
-  int cube_ = -1, pedestal_ = -1, steps_ = 0;
+  Eigen::VectorXd q_init_;
+  int cube_ = -1, pedestal_ = -1;
 };
 
 }  // namespace

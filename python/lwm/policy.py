@@ -22,6 +22,32 @@ def _mlp(torch, state, prefix, width_in, out, hidden, layers, layer_norm=False):
     return net
 
 
+class _Gaussian:
+    """obs -> (mu, log_std) of the pre-tanh Gaussian of one network, or of an ensemble's: the
+    moment-matched Gaussian of its members (mean of the means; variance the mean of sigma^2 + mu^2
+    less the mean squared, log sigma at most log_std_max), as the C++ learner's
+    ensemble_gaussian."""
+
+    def __init__(self, torch, states, width_in, act_dim, hidden, layers, log_std_min, log_std_max):
+        self._torch = torch
+        self.nets = [_mlp(torch, sd, "net.", width_in, 2 * act_dim, hidden, layers) for sd in states]
+        self.act_dim, self.log_std_min, self.log_std_max = act_dim, log_std_min, log_std_max
+
+    def __call__(self, z):
+        torch, outs = self._torch, []
+        for net in self.nets:
+            out = net(z)
+            raw = out[..., self.act_dim :]
+            log_std = self.log_std_min + 0.5 * (self.log_std_max - self.log_std_min) * (torch.tanh(raw) + 1.0)
+            outs.append((out[..., : self.act_dim], log_std))
+        if len(outs) == 1:
+            return outs[0]
+        mu = sum(m for m, _ in outs) / len(outs)
+        second = sum(torch.exp(2.0 * ls) + m * m for m, ls in outs) / len(outs)
+        var = torch.clamp(second - mu * mu, min=1e-30)
+        return mu, torch.clamp(0.5 * torch.log(var), max=self.log_std_max)
+
+
 class Policy:
     """The policy: tanh(mu) of the actor, or a draw tanh(mu + sigma * eps) when the file says
     "sample" (the learner's act_mode), IBRL's choice against the expert's tanh(mu_E) when the file
@@ -55,15 +81,18 @@ class Policy:
         self.high = d["action_high"].double().numpy()
         self.held_channels = [int(c) for c in d.get("held_channels", torch.zeros(0, dtype=torch.int64)).tolist()]
         self.held_values = [float(v) for v in d.get("held_values", torch.zeros(0)).tolist()]
-        self.actor = _mlp(torch, d["state_dict"], "net.", self.input_dim, 2 * self.act_dim, h, n)
         self.sample = bool(d.get("sample", False))
         self.log_std_min = float(d["log_std_min"])
         self.log_std_max = float(d["log_std_max"])
+        self.actor = _Gaussian(torch, [d["state_dict"]] + list(d.get("ensemble", [])), self.input_dim,
+                               self.act_dim, h, n, self.log_std_min, self.log_std_max)
         self._gen = torch.Generator().manual_seed(seed)
         self.ibrl = d.get("select") == "ibrl"
         if self.ibrl:
             ln = bool(d.get("critic_layer_norm", False))
-            self.expert = _mlp(torch, d["expert_state_dict"], "net.", self.input_dim, 2 * self.act_dim, h, n)
+            self.expert = _Gaussian(torch, [d["expert_state_dict"]] + list(d.get("expert_ensemble", [])),
+                                    self.input_dim, self.act_dim, h, n, float(d.get("expert_log_std_min", -2.0)),
+                                    self.log_std_max)
             cs = d["critic_state_dict"]
             self.q1 = _mlp(torch, cs, "q1.", self.input_dim + self.act_dim, 1, h, n, ln)
             self.q2 = _mlp(torch, cs, "q2.", self.input_dim + self.act_dim, 1, h, n, ln)
@@ -93,15 +122,12 @@ class Policy:
         torch = self._torch
         with torch.no_grad():
             z = (torch.as_tensor(np.asarray(x), dtype=torch.float32) - self.obs_mean) * self.obs_scale
-            out = self.actor(z)
-            mu = out[..., : self.act_dim]
+            mu, log_std = self.actor(z)
             if self.sample:
-                raw = out[..., self.act_dim :]
-                log_std = self.log_std_min + 0.5 * (self.log_std_max - self.log_std_min) * (torch.tanh(raw) + 1.0)
                 mu = mu + torch.exp(log_std) * torch.randn(mu.shape, generator=self._gen)
             a = torch.tanh(mu)
             if self.ibrl:
-                e = torch.tanh(self.expert(z)[..., : self.act_dim])
+                e = torch.tanh(self.expert(z)[0])
 
                 def q(u):
                     zu = torch.cat([z, u], -1)

@@ -357,7 +357,7 @@ TEST(BehaviourCloning, FitsALinearExpert) {
   EXPECT_LT(se / (m * ad), 1e-3);
   EXPECT_LT(sigma / m, 0.1);
   // The actor can start as the expert, exactly.
-  agent.actor_from_expert();
+  EXPECT_EQ(agent.actor_from_expert(demos.all(), 10, 128), 0.0);  // one network: copied, not fitted
   const torch::Tensor s = to_tensor(state()).unsqueeze(0);
   EXPECT_TRUE(torch::equal(agent.actor->forward(s).first, agent.expert->forward(s).first));
 }

@@ -2,7 +2,8 @@
 // Loads an exported policy (plugins/learner/sac_dpo/actor_export.cpp) into the learner's own
 // Agent and prints, for every row of INPUTS (the network's inputs: observation [, previous
 // normalised action] [, steps / horizon], whitespace-separated), the action Agent::act gives
-// deterministically, its held channels set and mapped into the action box as the learner's
+// deterministically (an exported ensemble, "ensemble", acts as the agent's ensemble expert does;
+// "expert_ensemble" completes IBRL's expert), its held channels set and mapped into the action box as the learner's
 // sac::Env does (plugins/learner/sac_dpo/sac_env.hpp), one row per line at full precision.
 #include "sac_core.hpp"
 
@@ -46,6 +47,12 @@ int main(int argc, char** argv) {
     c.log_std_min = d.at("log_std_min").toDouble();
     c.log_std_max = d.at("log_std_max").toDouble();
     const bool ibrl = d.contains("select") && d.at("select").toStringRef() == "ibrl";
+    const bool ensemble = d.contains("ensemble");  // the policy is an ensemble expert
+    const char* more_key = ensemble ? "ensemble" : "expert_ensemble";
+    const c10::List<c10::IValue> more =
+        d.contains(more_key) ? d.at(more_key).toList() : c10::List<c10::IValue>(c10::AnyType::get());
+    c.expert_members = 1 + static_cast<int>(more.size());
+    if (ensemble) c.expert_log_std_min = c.log_std_min;
     c.ibrl = ibrl;
     if (ibrl) {
       c.critic_norm = d.at("critic_layer_norm").toBool();
@@ -53,15 +60,22 @@ int main(int argc, char** argv) {
     }
     Agent agent(c);
     copy_parameters(*agent.actor, d.at("state_dict").toGenericDict());
+    if (ensemble) {
+      copy_parameters(*agent.expert, d.at("state_dict").toGenericDict());
+      agent.act_as_expert(true);
+    }
     if (ibrl) {
       copy_parameters(*agent.expert, d.at("expert_state_dict").toGenericDict());
       copy_parameters(*agent.critic, d.at("critic_state_dict").toGenericDict());
     }
+    for (std::size_t k = 0; k < more.size(); ++k) copy_parameters(*agent.expert_more[k], more.get(k).toGenericDict());
     {
       // One normaliser for every network, as Agent::set_obs_normaliser gives them.
       torch::NoGradGuard no_grad;
       const torch::Tensor mean = d.at("obs_mean").toTensor(), scale = d.at("obs_scale").toTensor();
-      for (GaussianActor* a : {&agent.actor, &agent.expert}) {
+      std::vector<GaussianActor*> nets{&agent.actor, &agent.expert};
+      for (auto& m : agent.expert_more) nets.push_back(&m);
+      for (GaussianActor* a : nets) {
         (*a)->obs_mean.copy_(mean);
         (*a)->obs_scale.copy_(scale);
       }

@@ -24,6 +24,9 @@ CONFIGS = {
     # IBRL's choice with the expert and critics, held channels, the previous action and the time
     "lwm-dpo-plus-inputs": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
                                              "prev_action_input": True, "time_input": True}),
+    # an ensemble expert of three networks (expert_ensemble), the actor fitted to it
+    "lwm-dpo-plus-ensemble": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
+                                               "expert_ensemble": 3}),
 }
 
 
@@ -77,6 +80,19 @@ def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
     assert np.abs(np.array(actions) - cxx).max() <= 1e-5
     # batched inputs give the same actions
     assert np.abs(policy.to_box(policy.act(np.array(inputs))) - cxx).max() <= 1e-5
+    if config == "lwm-dpo-plus-ensemble":
+        # The ensemble expert alone as the policy (the file the final choice writes when it keeps
+        # the expert): Python and C++ agree on the moment-matched Gaussian's mean action.
+        d = torch.load(r["learning"]["policy_file"], map_location="cpu")
+        assert len(d["expert_ensemble"]) == 2
+        alone = {k: v for k, v in d.items() if not k.startswith(("expert", "critic", "select"))}
+        alone.update(state_dict=d["expert_state_dict"], ensemble=d["expert_ensemble"],
+                     log_std_min=d["expert_log_std_min"])
+        expert = lwm.Policy(alone)
+        f = tmp_path / "expert.pt"
+        torch.save(alone, f)
+        x = np.array(inputs)
+        assert np.abs(expert.to_box(expert.act(x)) - cxx_actions(f, x, tmp_path)).max() <= 1e-5
 
 
 def test_load_policy_refuses_other_files(tmp_path):

@@ -12,10 +12,16 @@ namespace lwm::sac {
 
 void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::VectorXd& low,
                   const Eigen::VectorXd& high, const std::filesystem::path& file, Agent* ibrl_agent,
-                  const std::vector<int>& held, const Eigen::VectorXd& held_value, bool sample) {
+                  const std::vector<int>& held, const Eigen::VectorXd& held_value, bool sample,
+                  const std::vector<GaussianActor>& ensemble) {
   const auto parameters = [](torch::nn::Module& m) {
     c10::Dict<std::string, torch::Tensor> out;
     for (const auto& p : m.named_parameters()) out.insert(p.key(), p.value().detach().clone());
+    return out;
+  };
+  const auto members = [&](const std::vector<GaussianActor>& nets) {
+    c10::impl::GenericList out(c10::AnyType::get());
+    for (const auto& m : nets) out.push_back(parameters(*m.ptr()));
     return out;
   };
   c10::impl::GenericDict d(c10::StringType::get(), c10::AnyType::get());
@@ -29,6 +35,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("action_low", torch::from_blob(const_cast<double*>(low.data()), {low.size()}, torch::kFloat64).clone());
   d.insert("action_high", torch::from_blob(const_cast<double*>(high.data()), {high.size()}, torch::kFloat64).clone());
   d.insert("state_dict", parameters(actor));
+  if (!ensemble.empty()) d.insert("ensemble", members(ensemble));
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
   d.insert("prev_action_input", c.prev_action_input);
@@ -43,6 +50,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   if (ibrl_agent != nullptr) {
     d.insert("select", std::string("ibrl"));
     d.insert("expert_state_dict", parameters(*ibrl_agent->expert));
+    if (!ibrl_agent->expert_more.empty()) d.insert("expert_ensemble", members(ibrl_agent->expert_more));
     d.insert("expert_log_std_min", ibrl_agent->expert->log_std_min);
     d.insert("critic_state_dict", parameters(*ibrl_agent->critic));
     d.insert("critic_layer_norm", ibrl_agent->config().critic_norm);

@@ -61,6 +61,7 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("train_successes", st.train_successes);
   integer("replay_mismatches", st.replay_mismatches);
   real("bc_nll", st.bc_nll);
+  real("distil_kl", st.distil_kl);
   real("target_entropy", st.target_entropy);
   real("warmup_loss", st.warmup_loss);
   integer("warmup_updates", st.warmup_updates);
@@ -136,6 +137,7 @@ void read_checkpoint(const fs::path& file, std::istream& bytes, const std::strin
   st.train_successes = integer("train_successes");
   st.replay_mismatches = integer("replay_mismatches");
   st.bc_nll = real("bc_nll");
+  st.distil_kl = real("distil_kl");
   st.target_entropy = real("target_entropy");
   st.warmup_loss = real("warmup_loss");
   st.warmup_updates = integer("warmup_updates");

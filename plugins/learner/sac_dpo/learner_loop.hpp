@@ -31,6 +31,7 @@ struct LoopState {
   Eigen::VectorXd obs;
   long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
   double bc_nll = 0, warmup_loss = 0;
+  double distil_kl = 0;    ///< expert_ensemble > 1 with actor_from_expert: the actor's last KL to π^E
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC

@@ -49,15 +49,35 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   critic_opt_ = std::make_unique<FlatAdam>(critic->parameters(), c.lr);
   alpha_opt_ = std::make_unique<FlatAdam>(std::vector<torch::Tensor>{log_alpha}, c.lr);
   expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), c.lr);
+  // After every other draw, so that one member starts exactly as a lone expert did.
+  for (int k = 1; k < c.expert_members; ++k) {
+    expert_more.emplace_back(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
+    init_mlp(expert_more.back()->net, gen);
+    expert_more_opts_.push_back(std::make_unique<FlatAdam>(expert_more.back()->parameters(), c.lr));
+  }
+}
+
+std::pair<torch::Tensor, torch::Tensor> Agent::expert_pi(const torch::Tensor& obs) {
+  if (expert_more.empty()) return expert->forward(obs);
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> members{expert->forward(obs)};
+  for (auto& m : expert_more) members.push_back(m->forward(obs));
+  return ensemble_gaussian(members, config_.log_std_max);
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
 
 double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay) {
-  const long n = demos.size();
-  if (n == 0 || epochs <= 0) return 0.0;
+  if (demos.size() == 0 || epochs <= 0) return 0.0;
   const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
-  FlatAdam& opt = *expert_opt_;
+  double sum = fit_member(*expert, *expert_opt_, demos.obs, target_u, epochs, batch, weight_decay);
+  for (std::size_t k = 0; k < expert_more.size(); ++k)
+    sum += fit_member(*expert_more[k], *expert_more_opts_[k], demos.obs, target_u, epochs, batch, weight_decay);
+  return sum / static_cast<double>(1 + expert_more.size());
+}
+
+double Agent::fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Tensor& obs, const torch::Tensor& target_u,
+                         int epochs, int batch, double weight_decay) {
+  const long n = obs.size(0);
   double last = 0.0;
   for (int e = 0; e < epochs; ++e) {
     const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
@@ -66,7 +86,7 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
     for (long start = 0; start < n; start += batch) {
       const long len = std::min<long>(batch, n - start);
       const torch::Tensor idx = perm.narrow(0, start, len);
-      auto [mu, log_std] = expert->forward(demos.obs.index_select(0, idx));
+      auto [mu, log_std] = net.forward(obs.index_select(0, idx));
       const torch::Tensor nll = -gaussian_log_prob(target_u.index_select(0, idx), mu, log_std).mean();
       opt.zero_grad();
       nll.backward();
@@ -85,18 +105,26 @@ double Agent::train_expert(const Batch& demos, int epochs, int batch, double act
 }
 
 double Agent::expert_step(const Batch& labelled, double action_clip) {
-  auto [mu, log_std] = expert->forward(labelled.obs);
-  const torch::Tensor nll = -gaussian_log_prob(atanh_clipped(labelled.act, action_clip), mu, log_std).mean();
-  expert_opt_->zero_grad();
-  nll.backward();
-  expert_opt_->step();
-  return nll.item<double>();
+  const torch::Tensor target_u = atanh_clipped(labelled.act, action_clip);
+  double sum = 0.0;
+  for (std::size_t k = 0; k <= expert_more.size(); ++k) {
+    GaussianActorImpl& net = k == 0 ? *expert : *expert_more[k - 1];
+    FlatAdam& opt = k == 0 ? *expert_opt_ : *expert_more_opts_[k - 1];
+    auto [mu, log_std] = net.forward(labelled.obs);
+    const torch::Tensor nll = -gaussian_log_prob(target_u, mu, log_std).mean();
+    opt.zero_grad();
+    nll.backward();
+    opt.step();
+    sum += nll.item<double>();
+  }
+  return sum / static_cast<double>(1 + expert_more.size());
 }
 
 double Agent::expert_entropy(const torch::Tensor& obs, int samples) {
   torch::NoGradGuard no_grad;
   double sum = 0;
-  for (int i = 0; i < samples; ++i) sum -= entropy_log_prob(sample_policy(expert, obs, gen)).mean().item<double>();
+  const auto [mu, log_std] = expert_pi(obs);
+  for (int i = 0; i < samples; ++i) sum -= entropy_log_prob(sample_gaussian(mu, log_std, gen)).mean().item<double>();
   return sum / samples;
 }
 
@@ -106,13 +134,43 @@ void Agent::set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& st
   const torch::Tensor scale = 1.0 / torch::max(obs.std(0, /*unbiased=*/false), std_floor.to(obs.dtype()));
   for (auto* m : {&actor->obs_mean, &expert->obs_mean, &critic->obs_mean, &critic_target->obs_mean}) m->copy_(mean);
   for (auto* s : {&actor->obs_scale, &expert->obs_scale, &critic->obs_scale, &critic_target->obs_scale}) s->copy_(scale);
+  for (auto& m : expert_more) {
+    m->obs_mean.copy_(mean);
+    m->obs_scale.copy_(scale);
+  }
 }
 
-void Agent::actor_from_expert() {
-  torch::NoGradGuard no_grad;
-  const auto src = expert->parameters();
-  const auto dst = actor->parameters();
-  for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
+double Agent::actor_from_expert(const Batch& demos, int epochs, int batch) {
+  if (expert_more.empty()) {
+    torch::NoGradGuard no_grad;
+    const auto src = expert->parameters();
+    const auto dst = actor->parameters();
+    for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
+    return 0.0;
+  }
+  const long n = demos.size();
+  torch::Tensor mu_e, log_std_e;
+  {
+    torch::NoGradGuard no_grad;
+    std::tie(mu_e, log_std_e) = expert_pi(demos.obs);
+  }
+  double last = 0.0;
+  for (int e = 0; e < epochs && n > 0; ++e) {
+    const torch::Tensor perm = torch::randperm(n, gen, torch::kLong);
+    double sum = 0.0;
+    for (long start = 0; start < n; start += batch) {
+      const torch::Tensor idx = perm.narrow(0, start, std::min<long>(batch, n - start));
+      auto [mu, log_std] = actor->forward(demos.obs.index_select(0, idx));
+      const torch::Tensor kl = gaussian_kl(mu_e.index_select(0, idx), log_std_e.index_select(0, idx), mu, log_std).mean();
+      actor_opt_->zero_grad();
+      kl.backward();
+      actor_opt_->step();
+      sum += kl.item<double>() * static_cast<double>(idx.size(0));
+    }
+    last = sum / static_cast<double>(n);
+  }
+  actor_opt_ = std::make_unique<FlatAdam>(actor->parameters(), config_.lr);  // SAC starts with fresh moments
+  return last;
 }
 
 torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
@@ -126,7 +184,7 @@ torch::Tensor Agent::td_targets(const Batch& b) {
   if (config_.backup_entropy) v = v - log_alpha.exp() * entropy_log_prob(next);
   if (config_.ibrl) {
     // IBRL: bootstrap from whichever proposal the target critic values higher.
-    const torch::Tensor v_expert = critic_target->min_q(b.next_obs, torch::tanh(expert->forward(b.next_obs).first));
+    const torch::Tensor v_expert = critic_target->min_q(b.next_obs, torch::tanh(expert_pi(b.next_obs).first));
     v = torch::max(v, v_expert);
   }
   return td_target(b.reward, b.no_bootstrap, v, config_.gamma);
@@ -142,16 +200,11 @@ double Agent::critic_step(const Batch& b) {
   return loss.item<double>();
 }
 
-std::pair<torch::Tensor, torch::Tensor> Agent::expert_at(const Batch& b) {
-  torch::NoGradGuard no_grad;
-  return expert->forward(b.obs);
-}
-
 torch::Tensor Agent::regulariser(const Batch& b, const Batch* demos, const PolicySample& pi,
-                                 const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active) {
+                                 const std::pair<torch::Tensor, torch::Tensor>& pi_e, bool gated, double& active) {
   active = 1.0;
   if (config_.method == Method::Dpo) {
-    const auto& [mu_e, log_std_e] = expert_pi;
+    const auto& [mu_e, log_std_e] = pi_e;
     torch::Tensor mask;
     {
       torch::NoGradGuard no_grad;
@@ -191,11 +244,14 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   const torch::Tensor alpha = log_alpha.exp().detach();
   const torch::Tensor log_prob = entropy_log_prob(pi);
   torch::Tensor loss = (alpha * log_prob - q).mean();
-  std::pair<torch::Tensor, torch::Tensor> expert_pi;
-  if (config_.method == Method::Dpo) expert_pi = expert_at(b);
+  std::pair<torch::Tensor, torch::Tensor> pi_e;
+  if (config_.method == Method::Dpo) {
+    torch::NoGradGuard no_grad;
+    pi_e = expert_pi(b.obs);
+  }
   if (config_.method != Method::Sac) {
     double active = 1.0;
-    const torch::Tensor reg = regulariser(b, demos, pi, expert_pi, gated, active);
+    const torch::Tensor reg = regulariser(b, demos, pi, pi_e, gated, active);
     st.reg = reg.item<double>();
     st.reg_active = active;
     if (gated && active > 0) st.reg /= active;  // the mean over the samples that were let through
@@ -211,7 +267,7 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
     torch::Tensor expert_log_prob;
     {
       torch::NoGradGuard no_grad;
-      const auto& [mu_e, log_std_e] = expert_pi;
+      const auto& [mu_e, log_std_e] = pi_e;
       // Gaussian: the expert's entropy in closed form; squashed: one sample of it.
       expert_log_prob = config_.gaussian_entropy
                             ? -(log_std_e + (0.5 + kHalfLog2Pi)).sum(-1)
@@ -242,11 +298,11 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
 Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = to_tensor(obs).unsqueeze(0);
-  auto [mu, log_std] = (expert_acts_ ? expert : actor)->forward(x);
+  auto [mu, log_std] = expert_acts_ ? expert_pi(x) : actor->forward(x);
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), draws != nullptr ? *draws : gen, mu.options()));
   if (config_.ibrl && !expert_acts_) {
-    const torch::Tensor a_expert = torch::tanh(expert->forward(x).first);
+    const torch::Tensor a_expert = torch::tanh(expert_pi(x).first);
     a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));
   }
   a = a.squeeze(0).contiguous();
@@ -275,6 +331,10 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
   optimizer("expert_opt", *expert_opt_);
+  for (std::size_t k = 0; k < expert_more.size(); ++k) {
+    module(("expert" + std::to_string(k + 1)).c_str(), *expert_more[k]);
+    optimizer(("expert_opt" + std::to_string(k + 1)).c_str(), *expert_more_opts_[k]);
+  }
   ar.write("log_alpha", log_alpha.detach().clone(), true);
   ar.write("rng", gen.get_state(), true);
 }
@@ -302,6 +362,11 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
   optimizer("expert_opt", *expert_opt_);
+  for (std::size_t k = 0; k < expert_more.size(); ++k) {
+    module(("expert" + std::to_string(k + 1)).c_str(), *expert_more[k]);
+    expert_more_opts_[k]->flatten();
+    optimizer(("expert_opt" + std::to_string(k + 1)).c_str(), *expert_more_opts_[k]);
+  }
   torch::Tensor la, rng;
   ar.read("log_alpha", la, true);
   {

@@ -124,6 +124,13 @@ struct PolicySample {
 };
 /// Reparameterised sample u = μ + σ·ε, ε from `gen`.
 PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::Generator& gen);
+/// The same from a given pre-tanh Gaussian.
+PolicySample sample_gaussian(const torch::Tensor& mu, const torch::Tensor& log_std, at::Generator& gen);
+/// One diagonal Gaussian for an ensemble's members (μ_k, log σ_k), by moment matching: μ = mean
+/// of the μ_k, σ² = mean of (σ_k² + μ_k²) − μ², so σ grows where the members disagree; log σ is
+/// clamped to at most `log_std_max`. One member is returned as it is.
+std::pair<torch::Tensor, torch::Tensor> ensemble_gaussian(const std::vector<std::pair<torch::Tensor, torch::Tensor>>& members,
+                                                          double log_std_max);
 
 // ---- replay buffers ----
 
@@ -191,6 +198,8 @@ struct AgentConfig {
   bool backup_entropy = true;
   /// LayerNorm in the critics' hidden layers (RLPD, IBRL).
   bool critic_norm = false;
+  /// Networks of the BC expert (an ensemble when > 1): π^E is their ensemble_gaussian.
+  int expert_members = 1;
   /// IBRL's rule (dpo, bc): the agent acts with, and bootstraps from, whichever of the expert's
   /// mean action tanh(μ_E) and the actor's action the critic values higher (docs/learning.md).
   bool ibrl = false;
@@ -218,15 +227,18 @@ class Agent {
   /// Behaviour cloning of the expert by maximum likelihood of the pre-tanh targets atanh(clip(a))
   /// (the tanh Jacobian term is constant in the parameters), Adam at the agent's lr, minibatches
   /// of `batch` drawn as shuffled epochs, each step followed by a decoupled weight decay
-  /// θ ← θ (1 − lr · weight_decay) (AdamW's). Returns the mean negative log-likelihood of the last
-  /// epoch.
+  /// θ ← θ (1 − lr · weight_decay) (AdamW's). Each member of an ensemble is fitted so, one after
+  /// the other, with its own initialisation, optimiser and epochs' order. Returns the mean
+  /// negative log-likelihood of the last epoch (over the members).
   double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0);
   /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
   /// an expert that keeps learning from the planner's labels (dagger). Returns the batch's NLL.
   double expert_step(const Batch& labelled, double action_clip);
-  /// The actor starts as a copy of the expert: the same μ; its log σ maps the same raw output
-  /// through the actor's own bounds.
-  void actor_from_expert();
+  /// The actor starts as the expert. One network: a copy, the same μ, its log σ mapping the same
+  /// raw output through the actor's own bounds. An ensemble: the actor is fitted to π^E by
+  /// minimising KL(π^E ‖ π) at the states of `demos`, `epochs` shuffled epochs of `batch`, and its
+  /// optimiser then starts afresh. Returns the last epoch's mean KL (0 for a copy).
+  double actor_from_expert(const Batch& demos, int epochs, int batch);
   /// Every network (actor, expert, critics) standardises its observations by the mean and
   /// standard deviation (at least `std_floor`, one per column) of the rows of `obs`, from then on.
   void set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& std_floor);
@@ -248,6 +260,8 @@ class Agent {
   void act_as_expert(bool on) { expert_acts_ = on; }
   bool acts_as_expert() const { return expert_acts_; }
   double alpha() const;
+  /// π^E's pre-tanh Gaussian at `obs`: the expert network's, or the ensemble's (ensemble_gaussian).
+  std::pair<torch::Tensor, torch::Tensor> expert_pi(const torch::Tensor& obs);
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
   double expert_entropy(const torch::Tensor& obs, int samples);
   void set_target_entropy(double h) { config_.target_entropy = h; }
@@ -256,6 +270,8 @@ class Agent {
   void load(torch::serialize::InputArchive& archive);
 
   GaussianActor actor{nullptr}, expert{nullptr};
+  /// The ensemble's members after `expert` (AgentConfig::expert_members − 1 of them).
+  std::vector<GaussianActor> expert_more;
   TwinCritic critic{nullptr}, critic_target{nullptr};
   torch::Tensor log_alpha;
   at::Generator gen;
@@ -263,13 +279,15 @@ class Agent {
  private:
   /// log π of a sample as the entropy terms measure it (AgentConfig::gaussian_entropy).
   torch::Tensor entropy_log_prob(const PolicySample& pi) const;
-  /// The expert's pre-tanh Gaussian at the batch's states (no gradient).
-  std::pair<torch::Tensor, torch::Tensor> expert_at(const Batch& batch);
+  /// fit_member: one network's maximum-likelihood BC (train_expert's loop) on pre-tanh targets.
+  double fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Tensor& obs, const torch::Tensor& target_u,
+                    int epochs, int batch, double weight_decay);
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi,
-                            const std::pair<torch::Tensor, torch::Tensor>& expert_pi, bool gated, double& active);
+                            const std::pair<torch::Tensor, torch::Tensor>& pi_e, bool gated, double& active);
   AgentConfig config_;
   bool expert_acts_ = false;
   std::unique_ptr<FlatAdam> actor_opt_, critic_opt_, alpha_opt_, expert_opt_;
+  std::vector<std::unique_ptr<FlatAdam>> expert_more_opts_;
   torch::Tensor critic_target_flat_;
 };
 
@@ -290,7 +308,10 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 /// written with torch::pickle_save (Python: torch.load(path)). With `ibrl_agent` (an agent with
 /// AgentConfig::ibrl) the dict also holds "select": "ibrl", "expert_state_dict",
 /// "expert_log_std_min", "critic_state_dict" and "critic_layer_norm": the policy is then the
-/// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md). "held_channels" and
+/// higher-Q of tanh(μ) and tanh(μ_E) under min(Q1, Q2) (docs/learning.md); an ensemble expert adds
+/// "expert_ensemble", the state dicts of its further members. `ensemble` (when the exported policy
+/// is itself an ensemble expert) adds "ensemble", likewise: the policy's Gaussian is then the
+/// ensemble_gaussian of "state_dict" and those. "held_channels" and
 /// "held_values" (int64 and float64 tensors, maybe empty) list the normalised action channels the
 /// policy does not choose and their values (hold_unused_channels). With `sample` (act_mode) the
 /// dict holds "sample": true: the policy draws tanh(μ + σ·ε), σ = exp(log σ) from the net's second
@@ -298,7 +319,8 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
                   const Eigen::VectorXd& action_high, const std::filesystem::path& file,
                   Agent* ibrl_agent = nullptr, const std::vector<int>& held = {},
-                  const Eigen::VectorXd& held_value = {}, bool sample = false);
+                  const Eigen::VectorXd& held_value = {}, bool sample = false,
+                  const std::vector<GaussianActor>& ensemble = {});
 /// Reads an exported actor back (torch::pickle_load) into a new module.
 GaussianActor import_actor(const std::filesystem::path& file);
 

@@ -44,6 +44,7 @@ AgentConfig agent_config(const LearnerOptions& o, Method method, int obs_dim, in
   ac.gaussian_entropy = o.entropy == "gaussian";
   ac.backup_entropy = o.backup_entropy;
   ac.critic_norm = o.critic_norm;
+  ac.expert_members = o.expert_ensemble;
   ac.ibrl = o.ibrl && method != Method::Sac && demos;  // an expert fitted to something
   ac.prev_action_input = o.prev_action_input;
   ac.time_input = o.time_input;
@@ -266,7 +267,7 @@ void LearnerRun::fit_expert() {
       agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
       st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
-      if (o_.actor_from_expert) agent_.actor_from_expert();
+      if (o_.actor_from_expert) st_.distil_kl = agent_.actor_from_expert(demos, o_.bc_epochs, o_.batch);
       if (o_.target_entropy == "expert" || o_.target_entropy == "expert-batch") {
         // π is held near π^E by the KL; an entropy target the expert cannot meet would make
         // α grow without bound and drown the reward in the soft values (docs/notes/learning-log-1.md).
@@ -391,7 +392,7 @@ LearnResult LearnerRun::results() {
     res.policy_file = req_.checkpoint_dir / kPolicyFile;
     if (agent_.acts_as_expert())  // the expert alone is the policy
       export_actor(*agent_.expert, ac_, env_.low, env_.high, res.policy_file, nullptr, env_.held, env_.held_value,
-                   sample_);
+                   sample_, agent_.expert_more);
     else
       export_actor(*agent_.actor, ac_, env_.low, env_.high, res.policy_file, ac_.ibrl ? &agent_ : nullptr, env_.held,
                    env_.held_value, sample_);
@@ -420,6 +421,7 @@ LearnResult LearnerRun::results() {
                 st.episodes_done > 0 ? static_cast<double>(st.train_successes) / st.episodes_done : 0.0},
                {"replay_mismatches", static_cast<double>(st.replay_mismatches)},
                {"held_channels", static_cast<double>(env_.held.size())}};
+  if (o_.expert_ensemble > 1) res.stats["distil_kl"] = st.distil_kl;
   if (dagger_) {
     res.stats["labelled_states"] = static_cast<double>(labelled_.size() - demo_steps_);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);

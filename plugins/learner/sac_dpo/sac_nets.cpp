@@ -1,6 +1,7 @@
 // The networks and the replay buffers of learner/sac_dpo (sac_core.hpp).
 #include "sac_core.hpp"
 
+#include <lwm/demand.hpp>
 #include <lwm/error.hpp>
 
 #include <cmath>
@@ -65,13 +66,35 @@ torch::Tensor TwinCriticImpl::min_q(const torch::Tensor& obs, const torch::Tenso
 }
 
 PolicySample sample_policy(GaussianActor& actor, const torch::Tensor& obs, at::Generator& gen) {
+  auto [mu, log_std] = actor->forward(obs);
+  return sample_gaussian(mu, log_std, gen);
+}
+
+PolicySample sample_gaussian(const torch::Tensor& mu, const torch::Tensor& log_std, at::Generator& gen) {
   PolicySample s;
-  std::tie(s.mu, s.log_std) = actor->forward(obs);
+  s.mu = mu;
+  s.log_std = log_std;
   const torch::Tensor eps = torch::randn(s.mu.sizes(), gen, s.mu.options());
   s.u = s.mu + torch::exp(s.log_std) * eps;
   s.action = torch::tanh(s.u);
   s.log_prob = squashed_log_prob(s.u, s.mu, s.log_std);
   return s;
+}
+
+std::pair<torch::Tensor, torch::Tensor> ensemble_gaussian(const std::vector<std::pair<torch::Tensor, torch::Tensor>>& members,
+                                                          double log_std_max) {
+  LWM_DEMAND(!members.empty());
+  if (members.size() == 1) return members.front();
+  torch::Tensor sum_mu = torch::zeros_like(members.front().first), sum_second = torch::zeros_like(sum_mu);
+  for (const auto& [mu, log_std] : members) {
+    sum_mu = sum_mu + mu;
+    sum_second = sum_second + torch::exp(2.0 * log_std) + mu * mu;
+  }
+  const double k = static_cast<double>(members.size());
+  const torch::Tensor mu = sum_mu / k;
+  // Clamped at 1e-30 only against rounding: the variance is at least the smallest σ_k².
+  const torch::Tensor var = torch::clamp_min(sum_second / k - mu * mu, 1e-30);
+  return {mu, torch::clamp_max(0.5 * torch::log(var), log_std_max)};
 }
 
 torch::Tensor select_higher(const torch::Tensor& a, const torch::Tensor& q_a, const torch::Tensor& b,
