@@ -1,6 +1,7 @@
 // learner/sac_dpo's ensemble expert (`expert_ensemble`, docs/learning.md): the moment-matched
 // Gaussian of its members, members that differ, a π^E that is that Gaussian wherever the agent
-// uses it, the actor fitted to it, and a checkpoint that restores every member.
+// uses it, the actor fitted to it, a checkpoint that restores every member, and the ensemble
+// distilled into one network (`expert_distil`).
 #include "sac_core.hpp"
 
 #include <gtest/gtest.h>
@@ -116,4 +117,40 @@ TEST(ExpertEnsemble, TheActorIsFittedToTheEnsembleAndACheckpointRestoresEveryMem
   const torch::Tensor s = torch::tensor({-0.3f, 0.1f, 0.4f}).unsqueeze(0);
   EXPECT_TRUE(torch::equal(restored.expert_pi(s).first, agent.expert_pi(s).first));
   EXPECT_TRUE(torch::equal(restored.expert_pi(s).second, agent.expert_pi(s).second));
+}
+
+TEST(ExpertEnsemble, DistillingLeavesOneNetworkCloseToTheEnsembleAndACheckpointKeepsIt) {
+  ReplayBuffer demos = linear_demos();
+  Agent agent(small(3));
+  agent.train_expert(demos.all(), 40, 64, 0.995);
+  const Batch all = demos.all();
+  torch::Tensor mu_e, ls_e;
+  {
+    torch::NoGradGuard no_grad;
+    std::tie(mu_e, ls_e) = agent.expert_pi(all.obs);
+  }
+  const double last = agent.distil_expert(all, 60, 64);
+  EXPECT_GT(last, 0.0);
+  EXPECT_TRUE(agent.expert_more.empty());
+  torch::NoGradGuard no_grad;
+  const auto [mu, ls] = agent.expert_pi(all.obs);
+  EXPECT_TRUE(torch::equal(mu, agent.expert->forward(all.obs).first));  // one network now
+  EXPECT_LT(gaussian_kl(mu_e, ls_e, mu, ls).mean().item<double>(), 0.05);
+  EXPECT_EQ(agent.distil_expert(all, 60, 64), 0.0);  // nothing left to distil
+
+  // Saved after the distillation, restored into an agent configured for three members.
+  std::stringstream bytes;
+  {
+    torch::serialize::OutputArchive ar;
+    agent.save(ar);
+    ar.save_to(bytes);
+  }
+  Agent restored(small(3));
+  {
+    torch::serialize::InputArchive ar;
+    ar.load_from(bytes);
+    restored.load(ar);
+  }
+  EXPECT_TRUE(restored.expert_more.empty());
+  EXPECT_TRUE(torch::equal(restored.expert_pi(all.obs).first, mu));
 }

@@ -28,13 +28,20 @@ inline fs::path fresh_dir(const std::string& name) {
 }
 
 /// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
-/// "dpo-noisy" (dpo with noise-injected oracle demonstrations).
+/// "dpo-noisy" (dpo with noise-injected oracle demonstrations), "dpo-ensemble" (an expert of three
+/// networks, IBRL and the actor fitted to it) or "dpo-distil" (the same ensemble distilled into one).
 inline LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
   if (variant == "dpo-noisy") o.noisy_demos = 3;
+  if (variant == "dpo-ensemble" || variant == "dpo-distil") {
+    o.expert_ensemble = 3;
+    o.expert_distil = variant == "dpo-distil";
+    o.ibrl = true;
+    o.actor_from_expert = true;
+  }
   o.hidden = 32;
   o.batch = 32;
   o.learning_starts = method == "sac" ? 60 : 0;

@@ -111,7 +111,8 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
   fs::remove_all(broken_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy"),
+INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-ensemble",
+                                                                   "dpo-distil"),
                          lwm_test::ParamName());
 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {

@@ -140,14 +140,7 @@ void Agent::set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& st
   }
 }
 
-double Agent::actor_from_expert(const Batch& demos, int epochs, int batch) {
-  if (expert_more.empty()) {
-    torch::NoGradGuard no_grad;
-    const auto src = expert->parameters();
-    const auto dst = actor->parameters();
-    for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
-    return 0.0;
-  }
+double Agent::fit_to_expert(GaussianActorImpl& net, FlatAdam& opt, const Batch& demos, int epochs, int batch) {
   const long n = demos.size();
   torch::Tensor mu_e, log_std_e;
   {
@@ -160,17 +153,38 @@ double Agent::actor_from_expert(const Batch& demos, int epochs, int batch) {
     double sum = 0.0;
     for (long start = 0; start < n; start += batch) {
       const torch::Tensor idx = perm.narrow(0, start, std::min<long>(batch, n - start));
-      auto [mu, log_std] = actor->forward(demos.obs.index_select(0, idx));
+      auto [mu, log_std] = net.forward(demos.obs.index_select(0, idx));
       const torch::Tensor kl = gaussian_kl(mu_e.index_select(0, idx), log_std_e.index_select(0, idx), mu, log_std).mean();
-      actor_opt_->zero_grad();
+      opt.zero_grad();
       kl.backward();
-      actor_opt_->step();
+      opt.step();
       sum += kl.item<double>() * static_cast<double>(idx.size(0));
     }
     last = sum / static_cast<double>(n);
   }
-  actor_opt_ = std::make_unique<FlatAdam>(actor->parameters(), config_.lr);  // SAC starts with fresh moments
   return last;
+}
+
+double Agent::actor_from_expert(const Batch& demos, int epochs, int batch) {
+  if (expert_more.empty()) {
+    torch::NoGradGuard no_grad;
+    const auto src = expert->parameters();
+    const auto dst = actor->parameters();
+    for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
+    return 0.0;
+  }
+  const double kl = fit_to_expert(*actor, *actor_opt_, demos, epochs, batch);
+  actor_opt_ = std::make_unique<FlatAdam>(actor->parameters(), config_.lr);  // SAC starts with fresh moments
+  return kl;
+}
+
+double Agent::distil_expert(const Batch& demos, int epochs, int batch) {
+  if (expert_more.empty()) return 0.0;
+  const double kl = fit_to_expert(*expert, *expert_opt_, demos, epochs, batch);
+  expert_more.clear();
+  expert_more_opts_.clear();
+  expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), config_.lr);
+  return kl;
 }
 
 torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
@@ -331,6 +345,7 @@ void Agent::save(torch::serialize::OutputArchive& ar) {
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
   optimizer("expert_opt", *expert_opt_);
+  if (config_.expert_members > 1) ar.write("expert_members", torch::tensor(static_cast<int64_t>(1 + expert_more.size())), true);
   for (std::size_t k = 0; k < expert_more.size(); ++k) {
     module(("expert" + std::to_string(k + 1)).c_str(), *expert_more[k]);
     optimizer(("expert_opt" + std::to_string(k + 1)).c_str(), *expert_more_opts_[k]);
@@ -362,6 +377,14 @@ void Agent::load(torch::serialize::InputArchive& ar) {
   optimizer("critic_opt", *critic_opt_);
   optimizer("alpha_opt", *alpha_opt_);
   optimizer("expert_opt", *expert_opt_);
+  if (config_.expert_members > 1) {  // distil_expert may have left one network of the ensemble
+    torch::Tensor members;
+    ar.read("expert_members", members, true);
+    const long kept = members.item<int64_t>() - 1;
+    if (kept < 0 || kept > static_cast<long>(expert_more.size())) throw Error("the checkpoint's expert ensemble does not fit this configuration");
+    expert_more.erase(expert_more.begin() + kept, expert_more.end());
+    expert_more_opts_.erase(expert_more_opts_.begin() + kept, expert_more_opts_.end());
+  }
   for (std::size_t k = 0; k < expert_more.size(); ++k) {
     module(("expert" + std::to_string(k + 1)).c_str(), *expert_more[k]);
     expert_more_opts_[k]->flatten();

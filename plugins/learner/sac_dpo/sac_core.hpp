@@ -239,6 +239,11 @@ class Agent {
   /// minimising KL(π^E ‖ π) at the states of `demos`, `epochs` shuffled epochs of `batch`, and its
   /// optimiser then starts afresh. Returns the last epoch's mean KL (0 for a copy).
   double actor_from_expert(const Batch& demos, int epochs, int batch);
+  /// An ensemble becomes one network: the first member is fitted to π^E (the ensemble's
+  /// Gaussian) by minimising KL(π^E ‖ π_1) at the states of `demos`, as actor_from_expert fits
+  /// the actor, and the other members are dropped, so that π^E costs one network from then on.
+  /// Returns the last epoch's mean KL (0, and nothing changes, for one network).
+  double distil_expert(const Batch& demos, int epochs, int batch);
   /// Every network (actor, expert, critics) standardises its observations by the mean and
   /// standard deviation (at least `std_floor`, one per column) of the rows of `obs`, from then on.
   void set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& std_floor);
@@ -279,6 +284,8 @@ class Agent {
  private:
   /// log π of a sample as the entropy terms measure it (AgentConfig::gaussian_entropy).
   torch::Tensor entropy_log_prob(const PolicySample& pi) const;
+  /// `net` fitted to π^E by KL(π^E ‖ net) on `demos`' states (targets taken before the first step).
+  double fit_to_expert(GaussianActorImpl& net, FlatAdam& opt, const Batch& demos, int epochs, int batch);
   /// fit_member: one network's maximum-likelihood BC (train_expert's loop) on pre-tanh targets.
   double fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Tensor& obs, const torch::Tensor& target_u,
                     int epochs, int batch, double weight_decay);

@@ -267,7 +267,9 @@ void LearnerRun::fit_expert() {
       agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
       st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
-      if (o_.actor_from_expert) st_.distil_kl = agent_.actor_from_expert(demos, o_.bc_epochs, o_.batch);
+      // At most one of the two fits a network to an ensemble (the other then has one network).
+      if (o_.expert_distil) st_.distil_kl = agent_.distil_expert(demos, o_.bc_epochs, o_.batch);
+      if (o_.actor_from_expert) st_.distil_kl += agent_.actor_from_expert(demos, o_.bc_epochs, o_.batch);
       if (o_.target_entropy == "expert" || o_.target_entropy == "expert-batch") {
         // π is held near π^E by the KL; an entropy target the expert cannot meet would make
         // α grow without bound and drown the reward in the soft values (docs/notes/learning-log-1.md).
