@@ -48,8 +48,21 @@ std::vector<Element> elements() {
   const std::string microwave = fmt(kMicrowave.goals[0]);
   const std::string light = fmt(kLightSwitch.goals[0]);
   const std::string slide = fmt(kSlideCabinet.goals[0]);
-  const std::string bottom = fmt(kBottomBurner.goals[0]);
-  const std::string top = fmt(kTopBurner.goals[0]);
+  // The two burners differ in which knob (site knob_<which>_tip, body knob_<which>) and its y.
+  const auto burner = [&](const ElementGoals& g, const std::string& title, const std::string& which,
+                          const std::string& y) {
+    const std::string angle = fmt(g.goals[0]);
+    const std::string knob = "knob_" + which.substr(0, which.find('-')) + "_left";
+    return element(g, knob + "_tip", {knob},
+                   title + " burner: turn the " + which + " burner's knob to " + angle + " rad. obj is "
+                       "the -x end of the knob's fin; goal is where that end is with the knob at " + angle +
+                       " rad.",
+                   "The knob is a dial on the control panel turning about the vertical axis through "
+                   "(0.18, " + y + "); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) "
+                   "has its -x end at obj = (0.14, " + y + ", 1.675). Negative angles turn that end towards "
+                   "+y (range -1.57 to 0). Success: " + rule(g, {"knob", "flame"}) +
+                       ", the flame indicator following the knob." + push_fin);
+  };
   const std::string hinge = fmt(kHingeCabinet.goals[1]);
   return {
       element(kMicrowave, "microwave_pin", {"microwave_door"},
@@ -98,23 +111,8 @@ std::vector<Element> elements() {
               "along +x from 0 to 0.44 m. Success: " + rule(kSlideCabinet, {"slide"}) + ". Push "
               "the handle's -x face with the closed fingertips (ee 3.6 cm left of obj, same y and "
               "z) along +x."),
-      element(kBottomBurner, "knob_bottom_left_tip", {"knob_bottom_left"},
-              "Bottom burner: turn the bottom-left burner's knob to " + bottom + " rad. obj is "
-                  "the -x end of the knob's fin; goal is where that end is with the knob at " +
-                  bottom + " rad.",
-              "The knob is a dial on the control panel turning about the vertical axis through "
-              "(0.18, 0.32); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) "
-              "has its -x end at obj = (0.14, 0.32, 1.675). Negative angles turn that end towards "
-              "+y (range -1.57 to 0). Success: " + rule(kBottomBurner, {"knob", "flame"}) +
-                  ", the flame indicator following the knob." + push_fin),
-      element(kTopBurner, "knob_top_left_tip", {"knob_top_left"},
-              "Top burner: turn the top-left burner's knob to " + top + " rad. obj is the -x end "
-                  "of the knob's fin; goal is where that end is with the knob at " + top + " rad.",
-              "The knob is a dial on the control panel turning about the vertical axis through "
-              "(0.18, 0.45); its fin (0.1 m long along x at rest, 1.6 cm thick, z 1.66 to 1.69) "
-              "has its -x end at obj = (0.14, 0.45, 1.675). Negative angles turn that end towards "
-              "+y (range -1.57 to 0). Success: " + rule(kTopBurner, {"knob", "flame"}) +
-                  ", the flame indicator following the knob." + push_fin),
+      burner(kBottomBurner, "Bottom", "bottom-left", "0.32"),
+      burner(kTopBurner, "Top", "top-left", "0.45"),
       element(kHingeCabinet, "hinge_right_pin", {"hinge_door_right"},
               "Hinge cabinet: open the hinge cabinet's right door to " + hinge + " rad and leave "
                   "the left door closed. obj is a pin on top of the right door; goal is where that "

@@ -42,6 +42,21 @@ AgentConfig small(int members) {
   return c;
 }
 
+/// A new agent of `members` expert networks loaded from `agent`'s checkpoint.
+Agent saved_and_restored(Agent& agent, int members) {
+  std::stringstream bytes;
+  {
+    torch::serialize::OutputArchive ar;
+    agent.save(ar);
+    ar.save_to(bytes);
+  }
+  Agent restored(small(members));
+  torch::serialize::InputArchive ar;
+  ar.load_from(bytes);
+  restored.load(ar);
+  return restored;
+}
+
 }  // namespace
 
 TEST(ExpertEnsemble, MomentMatchingKeepsOneMemberAndWidensWhereMembersDisagree) {
@@ -101,18 +116,7 @@ TEST(ExpertEnsemble, TheActorIsFittedToTheEnsembleAndACheckpointRestoresEveryMem
   EXPECT_LT(after, 0.1 * before) << "KL before " << before << ", after " << after;
   EXPECT_LT(after, 0.05);
 
-  std::stringstream bytes;
-  {
-    torch::serialize::OutputArchive ar;
-    agent.save(ar);
-    ar.save_to(bytes);
-  }
-  Agent restored(small(3));
-  {
-    torch::serialize::InputArchive ar;
-    ar.load_from(bytes);
-    restored.load(ar);
-  }
+  Agent restored = saved_and_restored(agent, 3);
   torch::NoGradGuard no_grad;
   const torch::Tensor s = torch::tensor({-0.3f, 0.1f, 0.4f}).unsqueeze(0);
   EXPECT_TRUE(torch::equal(restored.expert_pi(s).first, agent.expert_pi(s).first));
@@ -139,18 +143,7 @@ TEST(ExpertEnsemble, DistillingLeavesOneNetworkCloseToTheEnsembleAndACheckpointK
   EXPECT_EQ(agent.distil_expert(all, 60, 64), 0.0);  // nothing left to distil
 
   // Saved after the distillation, restored into an agent configured for three members.
-  std::stringstream bytes;
-  {
-    torch::serialize::OutputArchive ar;
-    agent.save(ar);
-    ar.save_to(bytes);
-  }
-  Agent restored(small(3));
-  {
-    torch::serialize::InputArchive ar;
-    ar.load_from(bytes);
-    restored.load(ar);
-  }
+  Agent restored = saved_and_restored(agent, 3);
   EXPECT_TRUE(restored.expert_more.empty());
   EXPECT_TRUE(torch::equal(restored.expert_pi(all.obs).first, mu));
 }
