@@ -161,13 +161,18 @@ class VectorEnv:
     Copy i is make(name, seed + i). Batched arrays in and out; autoreset in the same step: a copy
     whose episode ended returns its reset observation, and info["final_observation"][i] holds
     its last one (info["_final_observation"] marks which). info holds the step's own values
-    (success, the task's keys) as arrays, and each copy's episode_seed after the step."""
+    (success, the task's keys) as arrays, and each copy's episode_seed after the step.
+
+    threads: 0 for min(n, cores); copy i always runs on thread i % threads. spin_us: how long an
+    idle thread spins for the next step before it sleeps (0: at once); spinning saves the
+    wake-up, tens of microseconds per step on a virtual machine."""
 
     metadata = {"autoreset_mode": "same-step"}
 
-    def __init__(self, name, n, seed=None, terminate_on_success=False, threads=0, **family_options):
+    def __init__(self, name, n, seed=None, terminate_on_success=False, threads=0, spin_us=500,
+                 **family_options):
         self._core = _lwm.VectorEnvCore(str(name), int(n), seed, bool(terminate_on_success), family_options,
-                                        int(threads))
+                                        int(threads), int(spin_us))
         one = Env(name, seed=seed, terminate_on_success=terminate_on_success, **family_options)
         self.name = one.name
         self.num_envs = self._core.num_envs

@@ -297,11 +297,12 @@ PYBIND11_MODULE(_lwm, m) {
 
   pyb::class_<VectorEnvCore>(m, "VectorEnvCore")
       .def(pyb::init([](const std::string& name, int n, const pyb::handle& seed, bool terminate_on_success,
-                        const pyb::dict& family_options, int threads) {
+                        const pyb::dict& family_options, int threads, long spin_us) {
              return std::make_unique<VectorEnvCore>(name, n, seed_from(seed, "seed"), terminate_on_success,
-                                                    options_from(family_options), threads);
+                                                    options_from(family_options), threads, spin_us);
            }),
-           arg("name"), arg("n"), arg("seed"), arg("terminate_on_success"), arg("family_options"), arg("threads"))
+           arg("name"), arg("n"), arg("seed"), arg("terminate_on_success"), arg("family_options"), arg("threads"),
+           arg("spin_us"))
       .def_property_readonly("num_envs", &VectorEnvCore::size)
       .def_property_readonly("threads", &VectorEnvCore::threads)
       .def("reset", [](VectorEnvCore& v, const pyb::handle& seed) {

@@ -4,47 +4,73 @@
 
 namespace lwm::py {
 
-WorkerPool::WorkerPool(int threads) {
-  for (int i = 1; i < std::max(1, threads); ++i) workers_.emplace_back([this] { work(); });
+namespace {
+
+// Spins until ready() or `limit` has passed; true if ready.
+template <class Ready>
+bool spin_until(Ready ready, std::chrono::microseconds limit) {
+  if (limit.count() <= 0) return ready();
+  const auto end = std::chrono::steady_clock::now() + limit;
+  for (int i = 0;; ++i) {
+    if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() >= end) return ready();
+  }
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(int threads, std::chrono::microseconds spin) : spin_(spin) {
+  if (spin.count() < 0) throw Error("WorkerPool: spin must be 0 or more microseconds");
+  for (int t = 1; t < std::max(1, threads); ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(m_);
     stop_ = true;
+    posted_.store(-1, std::memory_order_release);
   }
   start_.notify_all();
   for (auto& t : workers_) t.join();
 }
 
-void WorkerPool::drain(std::unique_lock<std::mutex>& lock) {
-  while (next_ < n_) {
-    const int i = next_++;
-    ++busy_;
-    lock.unlock();
-    std::string error;
+void WorkerPool::run_share(int thread, int n, const std::function<void(int)>& job) {
+  for (int i = thread; i < n; i += threads()) {
     try {
-      (*job_)(i);
+      job(i);
     } catch (const std::exception& e) {
-      error = e.what();
-      if (error.empty()) error = "an error without a message";
+      std::string error = e.what();
+      errors_[static_cast<std::size_t>(i)] = error.empty() ? "an error without a message" : error;
     }
-    lock.lock();
-    --busy_;
-    ++done_;
-    if (!error.empty()) errors_[static_cast<std::size_t>(i)] = error;
   }
-  if (done_ == n_ && busy_ == 0) finished_.notify_all();
 }
 
-void WorkerPool::work() {
+void WorkerPool::finish_share() {
+  if (++shares_done_ == static_cast<int>(workers_.size())) {
+    all_done_.store(true, std::memory_order_release);
+    finished_.notify_all();
+  }
+}
+
+void WorkerPool::work(int thread) {
   long seen = 0;
   std::unique_lock<std::mutex> lock(m_);
   for (;;) {
+    lock.unlock();
+    spin_until([&] { return posted_.load(std::memory_order_acquire) != seen; }, spin_);
+    lock.lock();
     start_.wait(lock, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
     seen = generation_;
-    drain(lock);
+    const auto* job = job_;
+    const int n = n_;
+    lock.unlock();
+    run_share(thread, n, *job);
+    lock.lock();
+    finish_share();
   }
 }
 
@@ -52,12 +78,16 @@ void WorkerPool::run(int n, const std::function<void(int)>& job) {
   std::unique_lock<std::mutex> lock(m_);
   job_ = &job;
   n_ = n;
-  next_ = done_ = 0;
+  shares_done_ = 0;
   errors_.assign(static_cast<std::size_t>(n), std::string());
-  ++generation_;
+  all_done_.store(workers_.empty(), std::memory_order_relaxed);
+  posted_.store(++generation_, std::memory_order_release);
+  lock.unlock();
   start_.notify_all();
-  drain(lock);
-  finished_.wait(lock, [&] { return done_ == n_ && busy_ == 0; });
+  run_share(0, n, job);
+  spin_until([&] { return all_done_.load(std::memory_order_acquire); }, spin_);
+  lock.lock();
+  finished_.wait(lock, [&] { return shares_done_ == static_cast<int>(workers_.size()); });
   job_ = nullptr;
   for (std::size_t i = 0; i < errors_.size(); ++i)
     if (!errors_[i].empty()) throw Error("copy " + std::to_string(i) + ": " + errors_[i]);
@@ -65,16 +95,18 @@ void WorkerPool::run(int n, const std::function<void(int)>& job) {
 
 VectorEnvCore::VectorEnvCore(const std::string& name, int n, std::optional<std::uint64_t> seed,
                              bool terminate_on_success, const std::map<std::string, std::string>& family_options,
-                             int threads) {
+                             int threads, long spin_us) {
   if (n < 1) throw Error("VectorEnv needs at least one copy (n = " + std::to_string(n) + ")");
   if (threads < 0) throw Error("threads must be 0 (one per copy, up to the cores) or more");
+  if (spin_us < 0 || spin_us > 1000000) throw Error("spin_us must be in [0, 1000000] (got " + std::to_string(spin_us) + ")");
   for (int i = 0; i < n; ++i) {
     std::optional<std::uint64_t> s;
     if (seed) s = *seed + static_cast<std::uint64_t>(i);
     envs_.push_back(std::make_unique<EnvCore>(name, s, terminate_on_success, family_options));
   }
   const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  pool_ = std::make_unique<WorkerPool>(threads > 0 ? std::min(threads, n) : std::min(n, hw));
+  pool_ = std::make_unique<WorkerPool>(threads > 0 ? std::min(threads, n) : std::min(n, hw),
+                                       std::chrono::microseconds(spin_us));
 }
 
 Eigen::MatrixXd VectorEnvCore::reset(std::optional<std::uint64_t> seed) {

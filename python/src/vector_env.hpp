@@ -3,6 +3,8 @@
 // Gymnasium's vector conventions: same-step autoreset, the final observation kept aside.
 #include "env_core.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -12,12 +14,21 @@
 
 namespace lwm::py {
 
-/// A fixed set of worker threads that run one job over indices 0..n-1, the caller's thread
-/// taking its share. Errors in a job are collected and rethrown (the first, by index) once every
-/// index is done.
+/// A fixed set of worker threads that run one job over indices 0..n-1. Thread t (the caller is
+/// thread 0) always runs the indices i with i % threads() == t, so a copy stays on one thread
+/// and its physics world stays in that core's cache. Errors in a job are collected and rethrown
+/// (the first, by index) once every index is done.
+///
+/// Waking a sleeping thread costs tens of microseconds on a virtual machine, a good part of one
+/// env step. So a worker that finishes spins for up to `spin` for the next job before it sleeps
+/// on the condition variable, and the caller spins as long for the workers to finish: a loop
+/// that calls run() again within `spin` never pays a wake-up. All shared state is under the
+/// mutex; the spins only read two atomic mirrors of it.
 class WorkerPool {
  public:
-  explicit WorkerPool(int threads);  ///< threads in all, the caller's included (>= 1)
+  static constexpr std::chrono::microseconds kDefaultSpin{500};
+  /// threads in all, the caller's included (>= 1); spin >= 0 (0: sleep at once)
+  explicit WorkerPool(int threads, std::chrono::microseconds spin = kDefaultSpin);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -25,16 +36,20 @@ class WorkerPool {
   void run(int n, const std::function<void(int)>& job);
 
  private:
-  void work();
-  void drain(std::unique_lock<std::mutex>& lock);  ///< runs indices until none is left
+  void work(int thread);
+  void run_share(int thread, int n, const std::function<void(int)>& job);  ///< without the lock
+  void finish_share();  ///< a worker's, under the lock
   std::vector<std::thread> workers_;
   std::mutex m_;
   std::condition_variable start_, finished_;
   const std::function<void(int)>* job_ = nullptr;
-  int n_ = 0, next_ = 0, done_ = 0, busy_ = 0;
+  int n_ = 0, shares_done_ = 0;  ///< shares_done_: the workers' shares finished
   long generation_ = 0;
   bool stop_ = false;
-  std::vector<std::string> errors_;
+  std::chrono::microseconds spin_;
+  std::atomic<long> posted_{0};       ///< generation_, or -1 once stopping
+  std::atomic<bool> all_done_{true};  ///< shares_done_ == workers_.size()
+  std::vector<std::string> errors_;   ///< slot i written only by the thread of index i
 };
 
 /// What one vector step gives back, row i from copy i.
@@ -49,9 +64,11 @@ struct VectorStep {
 
 class VectorEnvCore {
  public:
-  /// Copy i is EnvCore(name, seed + i); `threads` 0: min(n, hardware threads).
+  /// Copy i is EnvCore(name, seed + i); `threads` 0: min(n, hardware threads); `spin_us`: how
+  /// long idle threads spin before they sleep (WorkerPool).
   VectorEnvCore(const std::string& name, int n, std::optional<std::uint64_t> seed, bool terminate_on_success,
-                const std::map<std::string, std::string>& family_options, int threads);
+                const std::map<std::string, std::string>& family_options, int threads,
+                long spin_us = WorkerPool::kDefaultSpin.count());
   int size() const { return static_cast<int>(envs_.size()); }
   int threads() const { return pool_->threads(); }
   EnvCore& env(int i) { return *envs_[static_cast<std::size_t>(i)]; }

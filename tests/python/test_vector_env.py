@@ -7,9 +7,10 @@ import lwm
 from conftest import random_actions
 
 
-@pytest.mark.parametrize("task,n", [("metaworld/reach", 3), ("maze/paper", 2)])
-def test_vector_env_agrees_with_single_envs(task, n):
-    vec = lwm.VectorEnv(task, n, seed=20, terminate_on_success=True)
+# spin_us 0: idle threads sleep at once, so every step wakes them (the other path of WorkerPool).
+@pytest.mark.parametrize("task,n,spin_us", [("metaworld/reach", 3, 500), ("metaworld/reach", 3, 0), ("maze/paper", 2, 500)])
+def test_vector_env_agrees_with_single_envs(task, n, spin_us):
+    vec = lwm.VectorEnv(task, n, seed=20, terminate_on_success=True, spin_us=spin_us)
     singles = [lwm.make(task, seed=20 + i, terminate_on_success=True) for i in range(n)]
     assert vec.num_envs == n and vec.single_action_space.shape == singles[0].action_space.shape
     obs, info = vec.reset()
@@ -64,5 +65,7 @@ def test_vector_env_bad_input():
         vec.step(a)
     with pytest.raises(ValueError, match="at least one"):
         lwm.VectorEnv("metaworld/reach", 0)
+    with pytest.raises(ValueError, match="spin_us"):
+        lwm.VectorEnv("metaworld/reach", 2, spin_us=-1)
     with pytest.raises(ValueError, match="family/task"):
         lwm.VectorEnv("reach", 2)
