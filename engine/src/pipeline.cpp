@@ -49,6 +49,21 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
   return out + ")";
 }
 
+/// "no <what> '<name>'; did you mean ...? (valid: a b; searched: /dir ...)", with "none is
+/// installed" for an empty list, and why the host refused a library of that name if it did.
+std::string missing_plugin(const PluginHost& host, const std::string& kind, const std::string& what,
+                           const std::string& name) {
+  const std::vector<std::string> names = host.names(kind);
+  const std::string c = closest_name(name, names);
+  std::string out = "no " + what + " '" + name + "'" + (c.empty() ? "" : "; did you mean '" + c + "'?");
+  out += names.empty() ? " (none is installed;" : " (valid:";
+  for (const auto& n : names) out += " " + n;
+  if (!names.empty()) out += ";";
+  out += " searched:";
+  for (const auto& dir : host.search_path()) out += " " + dir.string();
+  return out + ")" + refused_library(host, kind, name);
+}
+
 /// The elements a pipeline file may hold: one per kind (kinds.hpp), <run> and <doc>.
 std::vector<std::string> element_names() {
   std::vector<std::string> names;
@@ -229,13 +244,10 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
                                          "world_model, codespace, upsample and action (or use a learner alone)");
   for (auto& [slot, st] : c.stages) {
     const std::string origin = st.where.origin.empty() ? file : st.where.origin;
-    std::vector<std::string> names = host.names(slot);
-    auto it = std::find(names.begin(), names.end(), st.plugin);
-    if (it == names.end()) {
-      std::string msg = "no " + slot + " plugin named '" + st.plugin + "'" + suggestion(st.plugin, names) +
-                        refused_library(host, slot, st.plugin);
-      throw ConfigError(origin, st.where.line, slot + ".plugin", msg);
-    }
+    const std::vector<std::string> names = host.names(slot);
+    if (std::find(names.begin(), names.end(), st.plugin) == names.end())
+      throw ConfigError(origin, st.where.line, slot + ".plugin",
+                        missing_plugin(host, slot, slot + " plugin named", st.plugin));
     const PluginInfo& info = host.find(slot, st.plugin);
     for (const auto& [key, s] : st.params) {
       try {
@@ -252,11 +264,9 @@ void validate_pipeline(PipelineConfig& c, const PluginHost& host) {
     if (slash == std::string::npos || slash == 0 || slash + 1 == t.size())
       throw ConfigError(origin, c.task.line, "task.name", "'" + t + "' is not of the form family/task");
     const std::string family = t.substr(0, slash);
-    std::vector<std::string> families = host.names("family");
+    const std::vector<std::string> families = host.names("family");
     if (std::find(families.begin(), families.end(), family) == families.end())
-      throw ConfigError(origin, c.task.line, "task.name",
-                        "no task family '" + family + "'" + suggestion(family, families) +
-                            refused_library(host, "family", family));
+      throw ConfigError(origin, c.task.line, "task.name", missing_plugin(host, "family", "task family", family));
     const PluginInfo& info = host.find("family", family);
     for (const auto& [key, s] : c.task_options) {
       try {

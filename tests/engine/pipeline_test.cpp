@@ -90,6 +90,25 @@ TEST(Pipeline, AStageRefusedForItsPluginAbiSaysWhy) {
   }
 }
 
+TEST(Pipeline, AMissingPluginListsWhatExistsAndWhereItLooked) {
+  auto e = config_error(replace(kGood, "\"newton\"", "\"newtno\""));
+  const std::string msg = e.what();
+  EXPECT_NE(msg.find("(valid: newton; searched: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find(LWM_PLUGIN_DIR), std::string::npos) << msg;
+  // A folder with no plugin of the kind says so rather than listing nothing.
+  lwm::PluginHost only_tests({LWM_TEST_PLUGIN_DIR});
+  auto c = lwm::load_pipeline(write_temp("p.xml", kGood));
+  try {
+    lwm::validate_pipeline(c, only_tests);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const lwm::ConfigError& err) {
+    const std::string m = err.what();
+    EXPECT_EQ(err.key, "action.plugin") << m;
+    EXPECT_NE(m.find("no action plugin named 'newton' (none is installed; searched: " LWM_TEST_PLUGIN_DIR ")"),
+              std::string::npos) << m;
+  }
+}
+
 TEST(Pipeline, UnknownParameterKeyNamesFileLineAndClosest) {
   auto e = config_error(replace(kGood, "max_step=", "max_stpe="));
   EXPECT_EQ(e.line, 6);
