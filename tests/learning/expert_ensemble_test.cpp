@@ -2,11 +2,13 @@
 // Gaussian of its members, members that differ, a π^E that is that Gaussian wherever the agent
 // uses it, the actor fitted to it, a checkpoint that restores every member, and the ensemble
 // distilled into one network (`expert_distil`).
+#include "learner_loop.hpp"
 #include "sac_core.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -146,4 +148,55 @@ TEST(ExpertEnsemble, DistillingLeavesOneNetworkCloseToTheEnsembleAndACheckpointK
   Agent restored = saved_and_restored(agent, 3);
   EXPECT_TRUE(restored.expert_more.empty());
   EXPECT_TRUE(torch::equal(restored.expert_pi(all.obs).first, mu));
+}
+
+TEST(ExpertEnsemble, OneMemberActsAloneAndThenIsKeptAsTheWholeExpert) {
+  // expert_select's two steps: each member acts alone for its validation episodes, then the
+  // chosen one becomes π^E and the others go.
+  ReplayBuffer demos = linear_demos();
+  Agent agent(small(3));
+  agent.train_expert(demos.all(), 40, 64, 0.995);
+  const torch::Tensor s = torch::tensor({0.4f, 0.3f, -0.6f}).unsqueeze(0);
+  auto guarded = std::make_unique<torch::NoGradGuard>();
+  const auto ensemble = agent.expert_pi(s);
+  const auto member2 = agent.expert_more[1]->forward(s);
+  ASSERT_FALSE(torch::equal(ensemble.first, member2.first));
+  agent.act_as_expert(true);
+  Eigen::VectorXd alone;
+  agent.with_expert_member(2, [&] {
+    EXPECT_EQ(agent.expert_count(), 1);
+    EXPECT_TRUE(torch::equal(agent.expert_pi(s).first, member2.first));
+    alone = agent.act(Eigen::Vector3d(0.4, 0.3, -0.6), true);
+  });
+  EXPECT_FLOAT_EQ(static_cast<float>(alone[0]), torch::tanh(member2.first)[0][0].item<float>());
+  // Afterwards the ensemble is as it was, member order included.
+  EXPECT_EQ(agent.expert_count(), 3);
+  EXPECT_TRUE(torch::equal(agent.expert_pi(s).first, ensemble.first));
+  EXPECT_TRUE(torch::equal(agent.expert_more[1]->forward(s).first, member2.first));
+  EXPECT_THROW(agent.with_expert_member(3, [] {}), lwm::Error);
+
+  agent.keep_expert_member(2);
+  EXPECT_EQ(agent.expert_count(), 1);
+  EXPECT_TRUE(torch::equal(agent.expert_pi(s).first, member2.first));
+  // It still learns (its own optimiser came with it), and a checkpoint keeps the one network.
+  guarded.reset();
+  EXPECT_LT(agent.expert_step(demos.all(), 0.995), 0.0);
+  torch::NoGradGuard no_grad;
+  Agent restored = saved_and_restored(agent, 3);
+  EXPECT_EQ(restored.expert_count(), 1);
+  EXPECT_TRUE(torch::equal(restored.expert_pi(s).first, agent.expert_pi(s).first));
+}
+
+TEST(ExpertEnsemble, TheMostSuccessfulMemberWinsThenTheShorterThenTheEarlier) {
+  auto point = [](double success, double length) {
+    lwm::LearningCurvePoint p;
+    p.success_rate = success;
+    p.mean_length = length;
+    return p;
+  };
+  EXPECT_EQ(most_successful({}), -1);
+  EXPECT_EQ(most_successful({point(0.2, 50)}), 0);
+  EXPECT_EQ(most_successful({point(0.2, 50), point(0.7, 300), point(0.4, 40)}), 1);
+  EXPECT_EQ(most_successful({point(0.7, 120), point(0.7, 90), point(0.7, 90)}), 1);
+  EXPECT_EQ(most_successful({point(0.0, 500), point(0.0, 500)}), 0);
 }

@@ -112,7 +112,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-ensemble",
-                                                                   "dpo-distil"),
+                                                                   "dpo-distil", "dpo-select"),
                          lwm_test::ParamName());
 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {

@@ -62,6 +62,8 @@ void save_checkpoint(const fs::path& file, const std::string& fp, Agent& agent, 
   integer("replay_mismatches", st.replay_mismatches);
   real("bc_nll", st.bc_nll);
   real("distil_kl", st.distil_kl);
+  integer("expert_selected", st.expert_selected);
+  real("expert_select_success", st.expert_select_success);
   real("target_entropy", st.target_entropy);
   real("warmup_loss", st.warmup_loss);
   integer("warmup_updates", st.warmup_updates);
@@ -138,6 +140,8 @@ void read_checkpoint(const fs::path& file, std::istream& bytes, const std::strin
   st.replay_mismatches = integer("replay_mismatches");
   st.bc_nll = real("bc_nll");
   st.distil_kl = real("distil_kl");
+  st.expert_selected = static_cast<int>(integer("expert_selected"));
+  st.expert_select_success = real("expert_select_success");
   st.target_entropy = real("target_entropy");
   st.warmup_loss = real("warmup_loss");
   st.warmup_updates = integer("warmup_updates");

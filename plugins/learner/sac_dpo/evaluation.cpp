@@ -39,6 +39,21 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   }
 }
 
+int most_successful(const std::vector<LearningCurvePoint>& candidates) {
+  int best = -1;
+  for (int k = 0; k < static_cast<int>(candidates.size()); ++k) {
+    const LearningCurvePoint& p = candidates[static_cast<std::size_t>(k)];
+    if (best < 0) {
+      best = k;
+      continue;
+    }
+    const LearningCurvePoint& b = candidates[static_cast<std::size_t>(best)];
+    if (p.success_rate > b.success_rate || (p.success_rate == b.success_rate && p.mean_length < b.mean_length))
+      best = k;
+  }
+  return best;
+}
+
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
                             bool sample, int seed_base) {
   LearningCurvePoint p;

@@ -32,6 +32,8 @@ struct LoopState {
   long episodes_done = 0, train_successes = 0, replay_mismatches = 0;
   double bc_nll = 0, warmup_loss = 0;
   double distil_kl = 0;    ///< expert_ensemble > 1 with actor_from_expert: the actor's last KL to π^E
+  int expert_selected = 0;           ///< expert_select: the member kept as π^E
+  double expert_select_success = 0;  ///< expert_select: its validation success
   double expert_nll = 0;   ///< the expert's last BC step on D_p plus the labels (dagger)
   long oracle_plans = 0;   ///< training episodes the oracle had a plan for (dagger)
   long noisy_demo_steps = 0, noisy_labels = 0;  ///< noisy_demos: steps used, labels kept for BC
@@ -61,6 +63,9 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
 /// `episodes` episodes of the policy (run_policy) from the starts episode_seed(seed, seed_base + i).
 LearningCurvePoint evaluate(Agent& agent, const Env& env, std::uint64_t seed, int episodes, long env_steps,
                             bool sample, int seed_base = kEvalSeedBase);
+/// expert_select's rule: the index of the highest success rate; a tie, the shorter mean length,
+/// then the earlier. -1 for none.
+int most_successful(const std::vector<LearningCurvePoint>& candidates);
 /// The trained policy's episodes from the first `episodes` evaluation starts, each next to the
 /// planner's from the same start when there is an oracle. Run after training, so it changes
 /// nothing else.

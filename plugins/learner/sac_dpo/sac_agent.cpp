@@ -187,6 +187,34 @@ double Agent::distil_expert(const Batch& demos, int epochs, int batch) {
   return kl;
 }
 
+void Agent::with_expert_member(int k, const std::function<void()>& f) {
+  if (k < 0 || k >= expert_count()) throw Error("no expert member " + std::to_string(k));
+  if (k > 0) std::swap(expert, expert_more[static_cast<std::size_t>(k - 1)]);
+  std::vector<GaussianActor> others = std::move(expert_more);
+  expert_more.clear();
+  auto restore = [&] {
+    expert_more = std::move(others);
+    if (k > 0) std::swap(expert, expert_more[static_cast<std::size_t>(k - 1)]);
+  };
+  try {
+    f();
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+}
+
+void Agent::keep_expert_member(int k) {
+  if (k < 0 || k >= expert_count()) throw Error("no expert member " + std::to_string(k));
+  if (k > 0) {
+    std::swap(expert, expert_more[static_cast<std::size_t>(k - 1)]);
+    std::swap(expert_opt_, expert_more_opts_[static_cast<std::size_t>(k - 1)]);
+  }
+  expert_more.clear();
+  expert_more_opts_.clear();
+}
+
 torch::Tensor Agent::entropy_log_prob(const PolicySample& pi) const {
   return config_.gaussian_entropy ? gaussian_log_prob(pi.u, pi.mu, pi.log_std) : pi.log_prob;
 }

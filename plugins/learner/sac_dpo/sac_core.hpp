@@ -13,6 +13,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -244,6 +245,13 @@ class Agent {
   /// the actor, and the other members are dropped, so that π^E costs one network from then on.
   /// Returns the last epoch's mean KL (0, and nothing changes, for one network).
   double distil_expert(const Batch& demos, int epochs, int batch);
+  /// The expert's networks: 1 + expert_more.size().
+  int expert_count() const { return 1 + static_cast<int>(expert_more.size()); }
+  /// Runs `f` with member k (0: `expert`) acting alone as π^E; the ensemble is as before after.
+  void with_expert_member(int k, const std::function<void()>& f);
+  /// Member k becomes the whole expert (in the `expert` slot, with its optimiser); the others
+  /// are dropped, so that π^E costs one network from then on.
+  void keep_expert_member(int k);
   /// Every network (actor, expert, critics) standardises its observations by the mean and
   /// standard deviation (at least `std_floor`, one per column) of the rows of `obs`, from then on.
   void set_obs_normaliser(const torch::Tensor& obs, const torch::Tensor& std_floor);

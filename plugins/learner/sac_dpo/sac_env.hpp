@@ -15,6 +15,7 @@ inline constexpr int kTrainSeedBase = 1000000;
 inline constexpr int kEvalSeedBase = 2000000;
 inline constexpr int kNoisyDemoSeedBase = 3000000;
 inline constexpr int kSelectSeedBase = 4000000;  ///< select_episodes: validation starts, apart from the evaluation's
+inline constexpr int kExpertSelectSeedBase = 5000000;  ///< expert_select: its own validation starts
 
 /// The task with its action box: the actor's [-1, 1] maps affinely onto [low, high].
 struct Env {

@@ -98,6 +98,7 @@ class LearnerRun {
   void training_step();
   void updates();
   void choose_final_policy(long total);
+  void select_expert_member();
   double reg_weight(long step) const;
   std::string status() const;
   void save() { save_checkpoint(ckpt_, fp_, agent_, replay_, planned_, labelled_, st_, act_dim_); }
@@ -267,6 +268,7 @@ void LearnerRun::fit_expert() {
       agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
       st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
+      if (o_.expert_select > 0) select_expert_member();
       // At most one of the two fits a network to an ensemble (the other then has one network).
       if (o_.expert_distil) st_.distil_kl = agent_.distil_expert(demos, o_.bc_epochs, o_.batch);
       if (o_.actor_from_expert) st_.distil_kl += agent_.actor_from_expert(demos, o_.bc_epochs, o_.batch);
@@ -344,6 +346,25 @@ void LearnerRun::updates() {
     ++st_.updates;
     st_.credit -= 1.0;
   }
+}
+
+void LearnerRun::select_expert_member() {
+  // One network's BC is a lottery over its initialisation (docs/notes/learning-log-10.md): each
+  // member acts alone with its mean action from validation starts that no other evaluation uses,
+  // and the most successful becomes π^E (a tie: the shorter episodes, then the earlier member).
+  if (agent_.expert_count() < 2) return;
+  const bool as_expert = agent_.acts_as_expert();
+  agent_.act_as_expert(true);
+  std::vector<LearningCurvePoint> members(static_cast<std::size_t>(agent_.expert_count()));
+  for (int k = 0; k < agent_.expert_count(); ++k)
+    agent_.with_expert_member(k, [&] {
+      members[static_cast<std::size_t>(k)] =
+          evaluate(agent_, env_, seed_, o_.expert_select, req_.used + st_.step, false, kExpertSelectSeedBase);
+    });
+  agent_.act_as_expert(as_expert);
+  st_.expert_selected = most_successful(members);
+  st_.expert_select_success = members[static_cast<std::size_t>(st_.expert_selected)].success_rate;
+  agent_.keep_expert_member(st_.expert_selected);
 }
 
 void LearnerRun::choose_final_policy(long total) {
@@ -424,6 +445,10 @@ LearnResult LearnerRun::results() {
                {"replay_mismatches", static_cast<double>(st.replay_mismatches)},
                {"held_channels", static_cast<double>(env_.held.size())}};
   if (o_.expert_ensemble > 1) res.stats["distil_kl"] = st.distil_kl;
+  if (o_.expert_ensemble > 1 && o_.expert_select > 0) {
+    res.stats["expert_selected"] = st.expert_selected;
+    res.stats["expert_select_success"] = st.expert_select_success;
+  }
   if (dagger_) {
     res.stats["labelled_states"] = static_cast<double>(labelled_.size() - demo_steps_);
     res.stats["oracle_plans"] = static_cast<double>(st.oracle_plans);

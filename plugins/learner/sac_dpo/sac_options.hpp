@@ -25,6 +25,7 @@
   X(bc_epochs, int, "1000", "[0, 1e7]", true, "epochs of behaviour cloning of the expert on D_p (maximum likelihood)") SEP() \
   X(bc_weight_decay, double, "0", "[0, inf)", true, "decoupled weight decay of the expert's behaviour cloning (AdamW's): theta *= 1 - lr * this after each step") SEP() \
   X(expert_ensemble, int, "1", "[1, 64]", true, "networks of the BC expert, each fitted by maximum likelihood from its own initialisation and epochs' order; with more than one, pi_E is the Gaussian of their mean and total variance (moment matching), and actor_from_expert fits the actor to it by KL on D_p's states") SEP() \
+  X(expert_select, int, "0", "[0, 1000]", true, "expert_ensemble > 1: each network acts alone (mean action) for this many episodes from validation starts no other evaluation uses, and the most successful (a tie: shorter episodes, then the earlier) becomes pi_E, the others dropped; 0: off") SEP() \
   X(expert_distil, bool, "false", "", true, "expert_ensemble > 1: after fitting, the ensemble's Gaussian is distilled into its first network by KL on D_p's states and the others are dropped, so that pi_E costs one network in SAC's updates and in acting") SEP() \
   X(critic_warmup_steps, long, "0", "[0, inf)", true, "critic-only updates on D_p before the first environment step (with demonstrations)") SEP() \
   X(eval_every, long, "1000", "[0, inf)", true, "environment steps between evaluations of the deterministic policy (0: first and last only)") SEP() \
