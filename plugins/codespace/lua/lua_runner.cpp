@@ -32,8 +32,16 @@ std::string vec_text(const Vec3& v) {
 std::string arguments_text(const State& s) {
   char g[32];
   std::snprintf(g, sizeof g, "%.4g", s.gripper);
+  std::string elements;
+  if (!s.elements.empty()) {
+    elements = ", {";
+    for (std::size_t i = 0; i < s.elements.size(); ++i)
+      elements += (i ? ", {name = '" : "{name = '") + s.elements[i].name + "', obj = " +
+                  vec_text(s.elements[i].obj) + ", goal = " + vec_text(s.elements[i].goal) + "}";
+    elements += "}";
+  }
   return "\n(called as generate_trajectory(" + vec_text(s.obj) + ", " + vec_text(s.goal) + ", " +
-         vec_text(s.ee) + ", " + g + "))";
+         vec_text(s.ee) + ", " + g + elements + "))";
 }
 
 ChildLimits child_limits(const SandboxConfig& c, std::size_t max_waypoints, int phases) {

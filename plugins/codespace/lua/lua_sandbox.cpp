@@ -155,7 +155,8 @@ void push_vec3(lua_State* L, const Vec3& v) {
   }
 }
 
-// Protected: reseeds math.random, then calls generate_trajectory(obj, goal, ee, gripper).
+// Protected: reseeds math.random, then calls generate_trajectory(obj, goal, ee, gripper[,
+// elements]).
 int call_trampoline(lua_State* L) {
   Context* c = static_cast<Context*>(lua_touserdata(L, 1));
   lua_rawgeti(L, LUA_REGISTRYINDEX, c->randomseed_ref);
@@ -167,7 +168,23 @@ int call_trampoline(lua_State* L) {
   push_vec3(L, s.goal);
   push_vec3(L, s.ee);
   lua_pushnumber(L, s.gripper);
-  lua_call(L, 4, 1);
+  if (s.elements.empty()) {
+    lua_call(L, 4, 1);
+    return 1;
+  }
+  // A task with several elements: a fifth argument, { {name=, obj={x,y,z}, goal={x,y,z}}, ... }.
+  lua_createtable(L, static_cast<int>(s.elements.size()), 0);
+  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+    lua_createtable(L, 0, 3);
+    lua_pushlstring(L, s.elements[i].name.data(), s.elements[i].name.size());
+    lua_setfield(L, -2, "name");
+    push_vec3(L, s.elements[i].obj);
+    lua_setfield(L, -2, "obj");
+    push_vec3(L, s.elements[i].goal);
+    lua_setfield(L, -2, "goal");
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+  }
+  lua_call(L, 5, 1);
   return 1;
 }
 

@@ -70,10 +70,19 @@ void get_setup(WireReader& r, SandboxConfig& c, TrajectoryRules& rules) {
   rules.max_listed = get_u64(r);
 }
 
+// The task's elements follow the four values: their count, then per element the name's length,
+// the name and the two points.
 void put_state(std::string& out, const State& s) {
   for (const Vec3* v : {&s.ee, &s.obj, &s.goal})
     for (int i = 0; i < 3; ++i) put_f64(out, (*v)[i]);
   put_f64(out, s.gripper);
+  put_u32(out, static_cast<std::uint32_t>(s.elements.size()));
+  for (const StateElement& e : s.elements) {
+    put_u32(out, static_cast<std::uint32_t>(e.name.size()));
+    out += e.name;
+    for (const Vec3* v : {&e.obj, &e.goal})
+      for (int i = 0; i < 3; ++i) put_f64(out, (*v)[i]);
+  }
 }
 
 State get_state(WireReader& r) {
@@ -81,6 +90,18 @@ State get_state(WireReader& r) {
   for (Vec3* v : {&s.ee, &s.obj, &s.goal})
     for (int i = 0; i < 3; ++i) (*v)[i] = r.f64();
   s.gripper = r.f64();
+  const std::uint32_t n = r.u32();
+  // Each element takes at least 52 bytes: a count beyond what is left is a damaged message.
+  if (!r.ok || n > (r.s.size() - r.at) / 52) {
+    r.ok = false;
+    return s;
+  }
+  s.elements.resize(n);
+  for (StateElement& e : s.elements) {
+    e.name = r.bytes(r.u32());
+    for (Vec3* v : {&e.obj, &e.goal})
+      for (int i = 0; i < 3; ++i) (*v)[i] = r.f64();
+  }
   return s;
 }
 
