@@ -56,6 +56,7 @@ State ArmTask::state() const {
   s.obj = object_position();
   s.goal = goal_;
   s.gripper = arm_->closure();
+  s.elements = elements();
   return s;
 }
 

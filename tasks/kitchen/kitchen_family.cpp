@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <algorithm>
+
 namespace lwm::kitchen {
 
 namespace {
@@ -126,25 +128,78 @@ std::vector<Element> elements() {
   };
 }
 
+// The multi-element task and its standard list: D4RL kitchen-mixed-v0's four elements
+// (docs/kitchen.md, "Multi-stage task").
+const char* const kMulti = "multi";
+const char* const kStandardList = "microwave,kettle,bottom-burner,light-switch";
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
 class KitchenFamily final : public TaskFamily {
  public:
-  KitchenFamily(const Params&, const HostContext& host) : assets_(host.assets), elements_(elements()) {}
+  KitchenFamily(const Params& params, const HostContext& host)
+      : assets_(host.assets), elements_(elements()), list_(params.str("elements")) {}
 
   std::vector<std::string> task_names() const override {
     std::vector<std::string> names;
     for (const Element& e : elements_) names.push_back(e.name);
+    names.push_back(kMulti);
     return names;
   }
 
   std::unique_ptr<Task> make_task(const std::string& name) const override {
+    if (name == kMulti) return std::make_unique<KitchenTask>(assets_, name, multi_elements());
+    if (!list_.empty() && std::find(single_names().begin(), single_names().end(), name) != single_names().end())
+      throw Error("kitchen: the option elements (\"" + list_ + "\") is for kitchen/" + kMulti +
+                  "; kitchen/" + name + " is one element");
     for (const Element& e : elements_)
       if (e.name == name) return std::make_unique<KitchenTask>(assets_, e);
     throw unknown_task_error("kitchen", name, task_names());
   }
 
  private:
+  const std::vector<std::string>& single_names() const {
+    static const std::vector<std::string> names = [] {
+      std::vector<std::string> n;
+      for (const Element& e : elements()) n.push_back(e.name);
+      return n;
+    }();
+    return names;
+  }
+
+  /// The rows named by the option `elements` (comma-separated; empty: the standard four).
+  std::vector<Element> multi_elements() const {
+    const std::string text = list_.empty() ? kStandardList : list_;
+    std::string known;
+    for (const auto& n : single_names()) known += (known.empty() ? "" : ", ") + n;
+    std::vector<Element> out;
+    std::size_t at = 0;
+    while (true) {
+      const std::size_t comma = text.find(',', at);
+      const std::string item = trim(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+      if (item.empty())
+        throw Error("kitchen/" + std::string(kMulti) + ": the option elements (\"" + text +
+                    "\") has an empty entry; give element names separated by commas, from: " + known);
+      const auto it = std::find_if(elements_.begin(), elements_.end(), [&](const Element& e) { return e.name == item; });
+      if (it == elements_.end()) {
+        const std::string hint = closest_name(item, single_names());
+        throw Error("kitchen/" + std::string(kMulti) + ": unknown element '" + item + "' in elements (\"" +
+                    text + "\")" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known: " + known);
+      }
+      out.push_back(*it);
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+    return out;  // KitchenTask refuses repeats
+  }
+
   std::filesystem::path assets_;
   std::vector<Element> elements_;
+  std::string list_;
 };
 
 }  // namespace
@@ -153,4 +208,8 @@ class KitchenFamily final : public TaskFamily {
 
 LWM_PLUGIN(lwm::kitchen::KitchenFamily, "family", "kitchen", "0.1.0",
            "Franka-Kitchen tasks (microwave, kettle, light switch, slide and hinge cabinets, "
-           "burners) on a Panda with 9-D joint-velocity actions");
+           "burners) on a Panda with 9-D joint-velocity actions; kitchen/multi does several in one "
+           "episode",
+           {"elements", "string", "",
+            "kitchen/multi's elements, in order, comma-separated (e.g. microwave,kettle); empty: "
+            "microwave,kettle,bottom-burner,light-switch"});

@@ -52,11 +52,29 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
 }  // namespace
 
 KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
-    : element_(std::move(element)) {
-  const std::string who = "kitchen/" + element_.name;
-  if (element_.joints.size() != element_.goals.size())
-    throw Error(who + ": " + std::to_string(element_.joints.size()) + " joints but " +
-                std::to_string(element_.goals.size()) + " goals");
+    : who_("kitchen/" + element.name) {
+  parts_.push_back(Part{std::move(element), {}, -1, Vec3::Zero()});
+  build(assets);
+}
+
+KitchenTask::KitchenTask(const std::filesystem::path& assets, const std::string& name,
+                         std::vector<Element> elements)
+    : who_("kitchen/" + name), multi_(true) {
+  if (elements.empty()) throw Error(who_ + ": no elements to complete");
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (elements[i].name == elements[j].name)
+        throw Error(who_ + ": element '" + elements[i].name + "' is listed twice");
+  for (Element& e : elements) parts_.push_back(Part{std::move(e), {}, -1, Vec3::Zero()});
+  build(assets);
+}
+
+void KitchenTask::build(const std::filesystem::path& assets) {
+  const std::string& who = who_;
+  for (const Part& p : parts_)
+    if (p.element.joints.size() != p.element.goals.size())
+      throw Error(who + ": " + p.element.name + " has " + std::to_string(p.element.joints.size()) +
+                  " joints but " + std::to_string(p.element.goals.size()) + " goals");
   scene_ = load_scene(assets / "scenes/kitchen/kitchen.xml", assets);
   if (scene_.robots.empty()) throw Error(who + ": the kitchen scene has no robot");
   const RobotRef& robot = scene_.robots.front();
@@ -92,38 +110,57 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
   for (const std::string& name : arm_->spec().fingers) robot_joints_.push_back(joint(name));
   for (const char* name : kObjectJoints) object_joints_.push_back(joint(name));
   for (const auto& [driver, follower] : kIndicators) indicators_.emplace_back(joint(driver), joint(follower));
-  for (const std::string& name : element_.joints) joints_.push_back(joint(name));
   kettle_ = world_->body_id("kettle");
   if (kettle_ < 0) throw Error(who + ": the kitchen scene lacks body 'kettle'");
-  if (!element_.site.empty()) {
-    site_ = world_->site_id(element_.site);
-    if (site_ < 0) throw Error(who + ": the kitchen scene lacks site '" + element_.site + "'");
-  }
-  for (const std::string& b : element_.bodies)
-    if (world_->body_id(b) < 0) throw Error(who + ": the kitchen scene lacks body '" + b + "'");
-
-  // The goal point: the object point with the element's joints at their goals (the fixtures
-  // never move, so it is the same in every episode).
-  if (joints_.empty()) {
-    goal_ = kKettleGoal;
-  } else {
-    for (std::size_t i = 0; i < joints_.size(); ++i) world_->set_joint_state(joints_[i], element_.goals[i]);
-    couple_indicators();
-    goal_ = world_->site_position(site_);
-    world_->reset();
+  for (Part& p : parts_) {
+    for (const std::string& name : p.element.joints) p.joints.push_back(joint(name));
+    if (!p.element.site.empty()) {
+      p.site = world_->site_id(p.element.site);
+      if (p.site < 0) throw Error(who + ": the kitchen scene lacks site '" + p.element.site + "'");
+    }
+    for (const std::string& b : p.element.bodies)
+      if (world_->body_id(b) < 0) throw Error(who + ": the kitchen scene lacks body '" + b + "'");
   }
 
+  // The goal points: each element's point with its joints at their goals (the fixtures never
+  // move, so they are the same in every episode).
+  for (Part& p : parts_) {
+    if (p.joints.empty()) {
+      p.goal = kKettleGoal;
+    } else {
+      for (std::size_t i = 0; i < p.joints.size(); ++i) world_->set_joint_state(p.joints[i], p.element.goals[i]);
+      couple_indicators();
+      p.goal = world_->site_position(p.site);
+      world_->reset();
+    }
+  }
+  goal_ = parts_.front().goal;
+  done_.assign(parts_.size(), false);
+
+  const int horizon = kHorizon * static_cast<int>(parts_.size());
+  const Element& first = parts_.front().element;
+  std::string list, descriptions, geometry;
+  for (const Part& p : parts_) {
+    list += (list.empty() ? "" : ", ") + p.element.name;
+    descriptions += (descriptions.empty() ? "" : "\n") + p.element.description;
+    geometry += (geometry.empty() ? "" : "\n") + p.element.geometry;
+  }
   spec_.family = "kitchen";
-  spec_.name = element_.name;
-  spec_.description = element_.description;
+  spec_.name = who_.substr(who_.find('/') + 1);
+  spec_.description =
+      multi_ ? "Complete " + std::to_string(parts_.size()) + " kitchen elements in one episode (" + list +
+                   "); each counts once, the first time it is done, and the task succeeds when all are "
+                   "done. The elements:\n" + descriptions
+             : first.description;
   spec_.workspace = kWorkspace;
   spec_.object_floor_z = 0.0;  // the kitchen floor: a kettle knocked off the counter lands there
-  spec_.horizon = kHorizon;
+  spec_.horizon = horizon;
   spec_.control_dt = kFrameSkip * kTimestep;
   spec_.action_low = -Eigen::VectorXd::Ones(controller_->dim());
   spec_.action_high = Eigen::VectorXd::Ones(controller_->dim());
   spec_.gripper_bodies = {"panda_hand", "panda_leftfinger", "panda_rightfinger"};
-  spec_.allowed_contacts = element_.bodies;
+  for (const Part& p : parts_)
+    spec_.allowed_contacts.insert(spec_.allowed_contacts.end(), p.element.bodies.begin(), p.element.bodies.end());
   const Box& w = spec_.workspace;
   spec_.state_space =
       "All positions are (x, y, z) in metres in the world frame: z up; the robot stands at the "
@@ -133,13 +170,19 @@ KitchenTask::KitchenTask(const std::filesystem::path& assets, Element element)
       ", " + fmt(w.hi.y()) + "], z [" + fmt(w.lo.z()) + ", " + fmt(w.hi.z()) + "]. It starts near " +
       fmt(kTcpStart) + " with the gripper pointing down; the controller moves the arm's joints "
       "(the gripper's orientation is not held and may tilt as the arm moves). " +
-      std::to_string(kHorizon) + " control steps per episode, " + fmt(1.0 / spec_.control_dt) +
-      " per second; plan about 1 cm of ee motion per step.\n"
-      "- obj: the point of the element the task works on (see the task text).\n"
-      "- goal: where obj is once the task is done.\n"
-      "- gripper: closure in [0, 1]; 0 fully open (fingertips 8 cm apart), 1 closed.";
+      std::to_string(horizon) + " control steps per episode, " + fmt(1.0 / spec_.control_dt) +
+      " per second; plan about 1 cm of ee motion per step.\n" +
+      std::string(multi_ ? "- obj: the point of the first element in the list not yet done (see the task text).\n"
+                           "- goal: where obj is once that element is done.\n"
+                         : "- obj: the point of the element the task works on (see the task text).\n"
+                           "- goal: where obj is once the task is done.\n") +
+      "- gripper: closure in [0, 1]; 0 fully open (fingertips 8 cm apart), 1 closed." +
+      (multi_ ? "\n- elements (the program's fifth argument): every element in the list's order, "
+                "{ {name = \"microwave\", obj = {x, y, z}, goal = {x, y, z}}, ... }, obj its point "
+                "and goal where that point is once the element is done."
+              : "");
   spec_.description_detailed =
-      element_.description + "\n" + element_.geometry +
+      spec_.description + "\n" + geometry +
       "\nScene: a Franka Panda on a 1.8 m pedestal at the origin faces +y over a counter (top z = "
       "1.6, x [-1, 0.9], y [0.25, 1.1], and a wing x [0.5, 0.9], y [-0.35, 0.25] to the robot's "
       "right). On it: a stove slab (top z 1.626, x [-0.35, 0.06], y [0.25, 0.85]) with the kettle; "
@@ -214,17 +257,21 @@ Eigen::VectorXd KitchenTask::reset(std::uint64_t seed) {
                                    uniform(rng, -kKettleNoise, kKettleNoise), 0.0);
   world_->set_body_pose(kettle_, kettle);
   controller_->reset();
-  initial_error_ = std::max(error(), 1e-6);
+  done_.assign(parts_.size(), false);  // every episode starts with nothing done
+  goal_ = parts_.front().goal;
+  initial_error_ = std::max(error(0), 1e-6);
   return begin_episode();
 }
 
 void KitchenTask::after_control_step(StepResult&) { couple_indicators(); }
 
 void KitchenTask::evaluate(const Action&, StepResult& r) {
+  if (multi_) return evaluate_multi(r);
   // Shaped reward on Meta-World's 0-10 scale: 2 for the fingertips at the element's point,
   // 8 for the fraction of the initial error removed; 10 on success (Franka Kitchen's own reward
   // is the sparse count of completed tasks).
-  const double err = error();
+  const Part& part = parts_.front();
+  const double err = error(0);
   const double d = (arm_->tcp_position() - object_position()).norm();
   const double near = 1.0 / (1.0 + (d / 0.05) * (d / 0.05));
   const double progress = std::clamp(1.0 - err / initial_error_, 0.0, 1.0);
@@ -232,22 +279,65 @@ void KitchenTask::evaluate(const Action&, StepResult& r) {
   r.reward = r.success ? 10.0 : 2.0 * near + 8.0 * progress;
   r.info["element_error"] = err;
   r.info["tcp_to_obj"] = d;
-  for (std::size_t i = 0; i < joints_.size(); ++i)
-    r.info[element_.joints[i]] = world_->joint_position(joints_[i]);
+  for (std::size_t i = 0; i < part.joints.size(); ++i)
+    r.info[part.element.joints[i]] = world_->joint_position(part.joints[i]);
 }
 
-double KitchenTask::error() const {
-  if (joints_.empty()) return (world_->body_pose(kettle_).pos - kKettleGoal).norm();
+void KitchenTask::evaluate_multi(StepResult& r) {
+  // Franka Kitchen's sparse reward: 1 per element done for the first time in this step; an
+  // element once done stays done, whatever happens to it later in the episode.
+  int newly = 0, done = 0;
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const double err = error(i);
+    if (!done_[i] && err < kSuccessError) {
+      done_[i] = true;
+      ++newly;
+    }
+    done += done_[i] ? 1 : 0;
+    const std::string& name = parts_[i].element.name;
+    r.info[name + ".done"] = done_[i] ? 1.0 : 0.0;
+    r.info[name + ".error"] = err;
+  }
+  const std::size_t c = current();
+  goal_ = parts_[c].goal;
+  r.success = done == static_cast<int>(parts_.size());
+  r.terminated = r.success;  // Franka Kitchen ends the episode once its list is empty
+  r.reward = newly;
+  r.info["completed"] = done;
+  r.info["element_error"] = error(c);
+  r.info["tcp_to_obj"] = (arm_->tcp_position() - part_position(c)).norm();
+}
+
+std::size_t KitchenTask::current() const {
+  for (std::size_t i = 0; i < parts_.size(); ++i)
+    if (!done_[i]) return i;
+  return parts_.size() - 1;
+}
+
+double KitchenTask::error(std::size_t p) const {
+  const Part& part = parts_[p];
+  if (part.joints.empty()) return (world_->body_pose(kettle_).pos - kKettleGoal).norm();
   double sum = 0.0;
-  for (std::size_t i = 0; i < joints_.size(); ++i) {
-    const double e = world_->joint_position(joints_[i]) - element_.goals[i];
+  for (std::size_t i = 0; i < part.joints.size(); ++i) {
+    const double e = world_->joint_position(part.joints[i]) - part.element.goals[i];
     sum += e * e;
   }
   return std::sqrt(sum);
 }
 
-Vec3 KitchenTask::object_position() const {
-  return site_ >= 0 ? world_->site_position(site_) : world_->body_pose(kettle_).pos;
+Vec3 KitchenTask::part_position(std::size_t p) const {
+  const int site = parts_[p].site;
+  return site >= 0 ? world_->site_position(site) : world_->body_pose(kettle_).pos;
+}
+
+Vec3 KitchenTask::object_position() const { return part_position(current()); }
+
+std::vector<StateElement> KitchenTask::elements() const {
+  std::vector<StateElement> out;
+  if (multi_)
+    for (std::size_t i = 0; i < parts_.size(); ++i)
+      out.push_back(StateElement{parts_[i].element.name, part_position(i), parts_[i].goal});
+  return out;
 }
 
 Eigen::VectorXd KitchenTask::observe() {

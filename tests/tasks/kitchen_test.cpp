@@ -75,9 +75,10 @@ double angle_about(const Vec3& p, double cx, double cy) { return std::atan2(p.y(
 
 TEST(KitchenFamily, ListsTheSevenTasksAndNamesTheClosestForATypo) {
   auto fam = host().create<lwm::TaskFamily>("family", "kitchen");
+  // The seven single-element tasks, then the multi-element one (tests/tasks/kitchen_multi_test.cpp).
   EXPECT_EQ(fam->task_names(), (std::vector<std::string>{"microwave", "kettle", "light-switch",
                                                          "slide-cabinet", "bottom-burner",
-                                                         "top-burner", "hinge-cabinet"}));
+                                                         "top-burner", "hinge-cabinet", "multi"}));
   try {
     fam->make_task("micowave");
     FAIL() << "no error for an unknown task";

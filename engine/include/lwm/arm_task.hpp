@@ -18,12 +18,13 @@
 //      observation), evaluate(clipped action, r), info["success"] (1 or 0, from r.success), and
 //      the controller's own diagnostics (Controller::add_diagnostics).
 // state(): ee = the arm's tool centre point, obj = object_position(), goal = goal_, gripper = the
-// arm's measured closure.
+// arm's measured closure, elements = elements().
 #include <lwm/controllers.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
 
 #include <string>
+#include <vector>
 
 namespace lwm {
 
@@ -58,6 +59,8 @@ class ArmTask : public Task {
   virtual void evaluate(const Action& a, StepResult& r) = 0;
   /// State::obj: the point the task's program works with.
   virtual Vec3 object_position() const = 0;
+  /// State::elements: a task with several parts lists them all (lwm/state.hpp); others none.
+  virtual std::vector<StateElement> elements() const { return {}; }
 
   /// State::goal; the task sets it on every reset.
   Vec3 goal_ = Vec3::Zero();
