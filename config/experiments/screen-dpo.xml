@@ -26,7 +26,14 @@
   <task name="metaworld/push-wall"/>
   <task name="metaworld/pick-place-wall"/>
   <task name="robosuite/*"/>
-  <task name="kitchen/*"/>
+  <!-- the seven single-element kitchen tasks; kitchen/multi is not one of the paper's 32 -->
+  <task name="kitchen/microwave"/>
+  <task name="kitchen/kettle"/>
+  <task name="kitchen/light-switch"/>
+  <task name="kitchen/slide-cabinet"/>
+  <task name="kitchen/bottom-burner"/>
+  <task name="kitchen/top-burner"/>
+  <task name="kitchen/hinge-cabinet"/>
   <pipeline name="lwm-dpo"/>
   <seeds first="0" count="1"/>
   <set key="run.budget" value="10000"/>

@@ -6,6 +6,7 @@
 // survive into the next episode, and a completion record that changes after it was returned.
 #include <lwm/episode_runner.hpp>
 #include <lwm/error.hpp>
+#include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
@@ -258,4 +259,29 @@ end
   EXPECT_EQ(check_episode(rec, {"slide-cabinet", "hinge-cabinet"}), 1);
   EXPECT_DOUBLE_EQ(e.ret, 1.0);
   EXPECT_FALSE(e.success);
+}
+
+TEST(KitchenMulti, TheWanderingArmKeepsThePhysicsHealthyForTheWholeEpisode) {
+  // The benchmark's smooth wander over the standard list's 1120 steps knocks the kettle onto the
+  // floor, where it rolls; without the room's walls (assets/scenes/kitchen/kitchen.xml) it left
+  // the floor in episodes 0 and 2 and fell until its speed faulted the physics.
+  auto task = make_multi();
+  ASSERT_EQ(task->spec().horizon, 1120);
+  const lwm::PhysicsWorld* world = task->physics();
+  const int kettle = world->body_id("kettle");
+  bool fell = false;
+  for (std::uint64_t ep = 0; ep < 3; ++ep) {
+    task->reset(ep);
+    for (int t = 0; t < task->spec().horizon; ++t) {
+      lwm::Action a(9);
+      for (int i = 0; i < 9; ++i) a[i] = 0.3 * std::sin(0.05 * t + 1.3 * i);
+      const lwm::StepResult r = task->step(a);
+      ASSERT_FALSE(r.physics_fault) << "episode " << ep << ", step " << t << ": " << world->fault();
+    }
+    const Vec3 p = world->body_pose(kettle).pos;
+    EXPECT_LT(std::max(std::abs(p.x()), std::abs(p.y())), 3.0) << "episode " << ep << ": the kettle left the room";
+    EXPECT_GE(p.z(), -0.005) << "episode " << ep;
+    fell = fell || p.z() < 1.0;
+  }
+  EXPECT_TRUE(fell) << "the case this test is about: the kettle on the floor";
 }

@@ -148,4 +148,15 @@
       <site name="microwave_pin" pos="0.34 0 0.32"/>
     </body>
   </body>
+  <!-- Walls 1 m high round the 6 x 6 m floor, so that a kettle knocked off the counter stays in
+       the room: on a floor without them it could roll off the edge and fall until its speed
+       faulted the physics, in long kitchen/multi episodes. The last body of the scene, and 3 m
+       from the robot, so nothing that stays on the floor meets them (the seven single-element
+       tasks' planner episodes are bit-identical with and without them). -->
+  <body name="walls" pos="0 0 0">
+    <geom name="north" type="box" size="3.1 0.05 0.5" pos="0 3.05 0.5"/>
+    <geom name="south" type="box" size="3.1 0.05 0.5" pos="0 -3.05 0.5"/>
+    <geom name="east" type="box" size="0.05 3 0.5" pos="3.05 0 0.5"/>
+    <geom name="west" type="box" size="0.05 3 0.5" pos="-3.05 0 0.5"/>
+  </body>
 </scene>
