@@ -5,6 +5,8 @@
 #include "learner_loop.hpp"
 #include "sac_core.hpp"
 
+#include <lwm/error.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
