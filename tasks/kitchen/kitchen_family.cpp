@@ -1,17 +1,17 @@
 // The Franka-Kitchen family plugin: seven tasks in one kitchen scene, one row each below (joints
 // and goals, OBS_ELEMENT_INDICES / OBS_ELEMENT_GOALS, from task_ranges.hpp;
-// docs/kitchen.md, "Franka Kitchen's definitions").
+// docs/kitchen.md, "Franka Kitchen's definitions"), and kitchen/multi, several of them in one
+// episode ("Multi-stage task").
 #include "kitchen_task.hpp"
 
 #include <lwm/error.hpp>
 #include <lwm/plugin.hpp>
 #include <lwm/text.hpp>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <algorithm>
 
 namespace lwm::kitchen {
 
@@ -153,7 +153,8 @@ class KitchenFamily final : public TaskFamily {
 
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     if (name == kMulti) return std::make_unique<KitchenTask>(assets_, name, multi_elements());
-    if (!list_.empty() && std::find(single_names().begin(), single_names().end(), name) != single_names().end())
+    const std::vector<std::string> singles = single_names();
+    if (!list_.empty() && std::find(singles.begin(), singles.end(), name) != singles.end())
       throw Error("kitchen: the option elements (\"" + list_ + "\") is for kitchen/" + kMulti +
                   "; kitchen/" + name + " is one element");
     for (const Element& e : elements_)
@@ -162,12 +163,9 @@ class KitchenFamily final : public TaskFamily {
   }
 
  private:
-  const std::vector<std::string>& single_names() const {
-    static const std::vector<std::string> names = [] {
-      std::vector<std::string> n;
-      for (const Element& e : elements()) n.push_back(e.name);
-      return n;
-    }();
+  std::vector<std::string> single_names() const {
+    std::vector<std::string> names;
+    for (const Element& e : elements_) names.push_back(e.name);
     return names;
   }
 
