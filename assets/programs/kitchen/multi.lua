@@ -25,6 +25,20 @@ local function approach(x, y, z, above, grip)
   add(x, y, z + above, grip)
 end
 
+-- Comes down at at(0), then drives the closed fingertips along at(a) for a in (0, turn] in
+-- `steps` waypoints at height z, the object point following (at's last two values, height oz);
+-- then rises.
+local function sweep(at, z, above, turn, steps, oz)
+  local x0, y0 = at(0)
+  approach(x0, y0, z, above, 1.0)
+  add(x0, y0, z, 1.0)
+  for i = 1, steps do
+    local x, y, px, py = at(turn * i / steps)
+    add(x, y, z, 1.0, { px, py, oz })
+  end
+  rise()
+end
+
 local phases = {}
 
 function phases.microwave(e)
@@ -74,14 +88,7 @@ local function knob(e)
     local c, s = math.cos(a), math.sin(a)
     return ax + rx * c - ry * s, ay + rx * s + ry * c, ax - 0.04 * c, ay - 0.04 * s
   end
-  local x0, y0 = at(0)
-  approach(x0, y0, z, 0.1, 1.0)
-  add(x0, y0, z, 1.0)
-  for i = 1, steps do
-    local x, y, ox, oy = at(turn * i / steps)
-    add(x, y, z, 1.0, { ox, oy, o[3] })
-  end
-  rise()
+  sweep(at, z, 0.1, turn, steps, o[3])
 end
 phases["bottom-burner"] = knob
 phases["top-burner"] = knob
@@ -132,14 +139,7 @@ phases["hinge-cabinet"] = function(e)
     local px, py = cx + r * math.cos(phi), cy + r * math.sin(phi)
     return px + behind * math.sin(phi), py - behind * math.cos(phi), px, py
   end
-  local x0, y0 = at(0)
-  approach(x0, y0, z, 0.08, 1.0)
-  add(x0, y0, z, 1.0)
-  for i = 1, steps do
-    local x, y, px, py = at(turn * i / steps)
-    add(x, y, z, 1.0, { px, py, o[3] })
-  end
-  rise()
+  sweep(at, z, 0.08, turn, steps, o[3])
 end
 
 function generate_trajectory(init_obj, goal, init_ee, init_gripper, elements)
