@@ -48,17 +48,35 @@ class _Gaussian:
         return mu, torch.clamp(0.5 * torch.log(var), max=self.log_std_max)
 
 
+class _ChunkMemory:
+    """ACT's temporal ensemble of a chunked expert within one episode, as the C++ learner's
+    ChunkMemory (plugins/learner/sac_dpo/action_chunks.cpp): the action at step t is the mean of
+    what the predictions made at steps t-chunk+1 .. t say for step t, oldest first."""
+
+    def __init__(self, torch, chunk):
+        self._torch, self.chunk, self.made = torch, chunk, []
+
+    def next(self, t, prediction):
+        self.made = [(s, p) for s, p in self.made if s > t - self.chunk] + [(t, prediction)]
+        total = self._torch.zeros(prediction.shape[1], dtype=prediction.dtype)
+        for s, p in self.made:
+            total = total + p[t - s]
+        return total / float(len(self.made))
+
+
 class Policy:
     """The policy: tanh(mu) of the actor, or a draw tanh(mu + sigma * eps) when the file says
     "sample" (the learner's act_mode), IBRL's choice against the expert's tanh(mu_E) when the file
     carries one, held channels at their values, mapped into the task's action box. Draws come from
     the policy's own torch generator (``seed``, and ``reset(seed)``); they are not the C++
-    learner's draws.
+    learner's draws. A chunked expert (the file's "chunk" or "expert_chunk") acts in an episode
+    with the temporal ensemble of its predictions.
 
     ``policy(obs)`` acts in an episode and keeps what the inputs need (the previous normalised
-    action, the steps taken); call ``reset()`` at every episode start. ``act(inputs)`` maps full
-    network inputs (rows: observation [, previous normalised action] [, steps / horizon]) to
-    normalised actions, statelessly."""
+    action, the steps taken, a chunked expert's predictions); call ``reset()`` at every episode
+    start. ``act(inputs)`` maps full network inputs (rows: observation [, previous normalised
+    action] [, steps / horizon]) to normalised actions, statelessly (a chunked expert's first
+    action)."""
 
     def __init__(self, d, seed=0):
         import torch
@@ -84,15 +102,17 @@ class Policy:
         self.sample = bool(d.get("sample", False))
         self.log_std_min = float(d["log_std_min"])
         self.log_std_max = float(d["log_std_max"])
+        self.chunk = int(d.get("chunk", 1))  # the policy is a chunked expert
+        self.expert_chunk = int(d.get("expert_chunk", 1))  # IBRL's expert is
         self.actor = _Gaussian(torch, [d["state_dict"]] + list(d.get("ensemble", [])), self.input_dim,
-                               self.act_dim, h, n, self.log_std_min, self.log_std_max)
+                               self.act_dim * self.chunk, h, n, self.log_std_min, self.log_std_max)
         self._gen = torch.Generator().manual_seed(seed)
         self.ibrl = d.get("select") == "ibrl"
         if self.ibrl:
             ln = bool(d.get("critic_layer_norm", False))
             self.expert = _Gaussian(torch, [d["expert_state_dict"]] + list(d.get("expert_ensemble", [])),
-                                    self.input_dim, self.act_dim, h, n, float(d.get("expert_log_std_min", -2.0)),
-                                    self.log_std_max)
+                                    self.input_dim, self.act_dim * self.expert_chunk, h, n,
+                                    float(d.get("expert_log_std_min", -2.0)), self.log_std_max)
             cs = d["critic_state_dict"]
             self.q1 = _mlp(torch, cs, "q1.", self.input_dim + self.act_dim, 1, h, n, ln)
             self.q2 = _mlp(torch, cs, "q2.", self.input_dim + self.act_dim, 1, h, n, ln)
@@ -104,6 +124,7 @@ class Policy:
             self._gen.manual_seed(seed)
         self._prev = np.zeros(self.act_dim)
         self._elapsed = 0
+        self._memory = _ChunkMemory(self._torch, max(self.chunk, self.expert_chunk))
 
     def inputs(self, obs, prev=None, elapsed=0):
         """The network input for one observation: [obs, previous normalised action, elapsed / horizon]."""
@@ -117,17 +138,27 @@ class Policy:
             parts.append(np.array([elapsed / self.horizon]))
         return np.concatenate(parts)
 
-    def act(self, x):
-        """Normalised actions in [-1, 1] for network inputs x (one row or a batch)."""
+    def _chunked(self, a, chunk, t):
+        """A chunked expert's action from its output a: the episode's memory at step t (t None:
+        its first action)."""
+        if chunk == 1:
+            return a
+        if t is None:
+            return a[..., : self.act_dim]
+        return self._memory.next(t, a.reshape(chunk, self.act_dim))
+
+    def act(self, x, t=None):
+        """Normalised actions in [-1, 1] for network inputs x (one row or a batch); with t, x is
+        the episode's step t and a chunked expert acts with the episode's memory."""
         torch = self._torch
         with torch.no_grad():
             z = (torch.as_tensor(np.asarray(x), dtype=torch.float32) - self.obs_mean) * self.obs_scale
             mu, log_std = self.actor(z)
             if self.sample:
                 mu = mu + torch.exp(log_std) * torch.randn(mu.shape, generator=self._gen)
-            a = torch.tanh(mu)
+            a = self._chunked(torch.tanh(mu), self.chunk, t)
             if self.ibrl:
-                e = torch.tanh(self.expert(z)[0])
+                e = self._chunked(torch.tanh(self.expert(z)[0]), self.expert_chunk, t)
 
                 def q(u):
                     zu = torch.cat([z, u], -1)
@@ -146,7 +177,7 @@ class Policy:
     def __call__(self, obs):
         """The action (in the task's action box) for the episode's next observation."""
         self.last_input = self.inputs(obs, self._prev, self._elapsed)
-        a = self.act(self.last_input)
+        a = self.act(self.last_input, self._elapsed)
         self._prev = a
         self._elapsed += 1
         return self.to_box(a)

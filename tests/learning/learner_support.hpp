@@ -30,13 +30,19 @@ inline fs::path fresh_dir(const std::string& name) {
 /// "sac", "dpo", "bc", "dpo-dagger" (dpo with the point task's oracle relabelling) or
 /// "dpo-noisy" (dpo with noise-injected oracle demonstrations), "dpo-ensemble" (an expert of three
 /// networks, IBRL and the actor fitted to it), "dpo-distil" (the same ensemble distilled into one)
-/// or "dpo-select" (the same ensemble, its most successful member kept).
+/// or "dpo-select" (the same ensemble, its most successful member kept), "dpo-chunk" (an expert of
+/// 8-action chunks fitted to the planner's and noisy episodes, with IBRL and the actor from it).
 inline LearnerOptions small(const std::string& variant) {
   const std::string method = variant.substr(0, variant.find('-'));
   LearnerOptions o;
   o.method = method;
   o.dagger = variant == "dpo-dagger";
-  if (variant == "dpo-noisy") o.noisy_demos = 3;
+  if (variant == "dpo-noisy" || variant == "dpo-chunk") o.noisy_demos = 3;
+  if (variant == "dpo-chunk") {
+    o.expert_chunk = 8;
+    o.ibrl = true;
+    o.actor_from_expert = true;
+  }
   if (variant == "dpo-ensemble" || variant == "dpo-distil" || variant == "dpo-select") {
     o.expert_ensemble = 3;
     o.expert_distil = variant == "dpo-distil";

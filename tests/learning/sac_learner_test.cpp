@@ -112,7 +112,7 @@ TEST_P(Resume, StoppedRunResumedEqualsUnbrokenRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Resume, ::testing::Values("sac", "dpo", "bc", "dpo-dagger", "dpo-noisy", "dpo-ensemble",
-                                                                   "dpo-distil", "dpo-select"),
+                                                                   "dpo-distil", "dpo-select", "dpo-chunk"),
                          lwm_test::ParamName());
 
 TEST(Learner, EvaluatesOnScheduleAndExportsAnActorThatRoundTrips) {

@@ -317,7 +317,10 @@ TEST(ReplayBuffer, RingOverwritesOldestAndSamplesOnlyStoredRows) {
 
 TEST(BehaviourCloning, FitsALinearExpert) {
   // Demonstrations from a = 0.5·W s (inside the action box); the expert must reproduce them on
-  // states it has not seen, with a small σ.
+  // states it has not seen, with a small σ: by likelihood (the paper's BC), and with bc_loss
+  // squared-error (the mean by squared error, σ by likelihood with the mean held).
+  for (const bool squared : {false, true}) {
+  SCOPED_TRACE(squared ? "squared error" : "likelihood");
   const int od = 3, ad = 2;
   Eigen::MatrixXd W(ad, od);
   W << 0.8, -0.4, 0.3, -0.2, 0.9, -0.7;
@@ -340,6 +343,7 @@ TEST(BehaviourCloning, FitsALinearExpert) {
   c.lr = 1e-3;
   c.expert_log_std_min = -5.0;  // let σ go as low as the data allows
   c.seed = 5;
+  c.bc_squared_error = squared;
   Agent agent(c);
   const double nll = agent.train_expert(demos.all(), 60, 128, 0.995);
   EXPECT_LT(nll, -2.0) << "the expert's likelihood of the demonstrations stayed low";
@@ -360,6 +364,7 @@ TEST(BehaviourCloning, FitsALinearExpert) {
   EXPECT_EQ(agent.actor_from_expert(demos.all(), 10, 128), 0.0);  // one network: copied, not fitted
   const torch::Tensor s = to_tensor(state()).unsqueeze(0);
   EXPECT_TRUE(torch::equal(agent.actor->forward(s).first, agent.expert->forward(s).first));
+  }
 }
 
 TEST(BehaviourCloning, WeightDecayShrinksTheExpert) {

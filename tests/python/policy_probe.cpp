@@ -3,7 +3,8 @@
 // Agent and prints, for every row of INPUTS (the network's inputs: observation [, previous
 // normalised action] [, steps / horizon], whitespace-separated), the action Agent::act gives
 // deterministically (an exported ensemble, "ensemble", acts as the agent's ensemble expert does;
-// "expert_ensemble" completes IBRL's expert), its held channels set and mapped into the action box as the learner's
+// "expert_ensemble" completes IBRL's expert; a chunked expert, "chunk" or "expert_chunk", gives its
+// first action, as Agent::act does without an episode's memory), its held channels set and mapped into the action box as the learner's
 // sac::Env does (plugins/learner/sac_dpo/sac_env.hpp), one row per line at full precision.
 #include "sac_core.hpp"
 
@@ -48,19 +49,22 @@ int main(int argc, char** argv) {
     c.log_std_max = d.at("log_std_max").toDouble();
     const bool ibrl = d.contains("select") && d.at("select").toStringRef() == "ibrl";
     const bool ensemble = d.contains("ensemble");  // the policy is an ensemble expert
+    const bool chunked = d.contains("chunk");       // the policy is a chunked expert
+    c.expert_chunk = static_cast<int>(chunked ? d.at("chunk").toInt()
+                                              : d.contains("expert_chunk") ? d.at("expert_chunk").toInt() : 1);
     const char* more_key = ensemble ? "ensemble" : "expert_ensemble";
     const c10::List<c10::IValue> more =
         d.contains(more_key) ? d.at(more_key).toList() : c10::List<c10::IValue>(c10::AnyType::get());
     c.expert_members = 1 + static_cast<int>(more.size());
-    if (ensemble) c.expert_log_std_min = c.log_std_min;
+    if (ensemble || chunked) c.expert_log_std_min = c.log_std_min;
     c.ibrl = ibrl;
     if (ibrl) {
       c.critic_norm = d.at("critic_layer_norm").toBool();
       c.expert_log_std_min = d.at("expert_log_std_min").toDouble();
     }
     Agent agent(c);
-    copy_parameters(*agent.actor, d.at("state_dict").toGenericDict());
-    if (ensemble) {
+    if (!chunked) copy_parameters(*agent.actor, d.at("state_dict").toGenericDict());
+    if (ensemble || chunked) {
       copy_parameters(*agent.expert, d.at("state_dict").toGenericDict());
       agent.act_as_expert(true);
     }

@@ -27,6 +27,9 @@ CONFIGS = {
     # an ensemble expert of three networks (expert_ensemble), the actor fitted to it
     "lwm-dpo-plus-ensemble": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
                                                "expert_ensemble": 3}),
+    # an expert of 4-action chunks (expert_chunk): IBRL's proposals come from its temporal ensemble
+    "lwm-dpo-plus-chunk": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
+                                            "expert_chunk": 4}),
 }
 
 
@@ -77,7 +80,8 @@ def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
     # ... and on every one of those inputs the C++ actor's action to <= 1e-5.
     cxx = cxx_actions(r["learning"]["policy_file"], np.array(inputs), tmp_path)
     assert cxx.shape == (len(inputs), env.action_space.shape[0])
-    assert np.abs(np.array(actions) - cxx).max() <= 1e-5
+    if policy.expert_chunk == 1:  # a chunked expert acts with its episode's memory: the traces above check it
+        assert np.abs(np.array(actions) - cxx).max() <= 1e-5
     # batched inputs give the same actions
     assert np.abs(policy.to_box(policy.act(np.array(inputs))) - cxx).max() <= 1e-5
     if config == "lwm-dpo-plus-ensemble":
@@ -93,6 +97,27 @@ def test_exported_policy_matches_the_cxx_actor(config, tmp_path):
         torch.save(alone, f)
         x = np.array(inputs)
         assert np.abs(expert.to_box(expert.act(x)) - cxx_actions(f, x, tmp_path)).max() <= 1e-5
+    if config == "lwm-dpo-plus-chunk":
+        # The chunked expert alone as the policy: its first action agrees with C++'s, and in an
+        # episode it acts with the mean of its last 4 predictions.
+        d = torch.load(r["learning"]["policy_file"], map_location="cpu")
+        assert d["expert_chunk"] == 4 and policy.expert_chunk == 4
+        alone = {k: v for k, v in d.items() if not k.startswith(("expert", "critic", "select"))}
+        alone.update(state_dict=d["expert_state_dict"], chunk=4, log_std_min=d["expert_log_std_min"])
+        expert = lwm.Policy(alone)
+        f = tmp_path / "expert.pt"
+        torch.save(alone, f)
+        x = np.array(inputs)
+        assert np.abs(expert.to_box(expert.act(x)) - cxx_actions(f, x, tmp_path)).max() <= 1e-5
+        expert.reset()
+        first = [expert.act(x[t], t) for t in range(3)]
+        with torch.no_grad():
+            z = [(torch.as_tensor(x[t], dtype=torch.float32) - expert.obs_mean) * expert.obs_scale for t in range(3)]
+            raw = [torch.tanh(expert.actor(z[t])[0]).reshape(4, -1).double().numpy() for t in range(3)]
+        want = (raw[0][2] + raw[1][1] + raw[2][0]) / 3
+        held = expert.held_channels
+        free = [k for k in range(len(want)) if k not in held]
+        assert np.abs(first[2][free] - want[free]).max() <= 1e-5
 
 
 def test_load_policy_refuses_other_files(tmp_path):

@@ -15,7 +15,7 @@ foreach(t ${torch_imported})
   set_target_properties(${t} PROPERTIES IMPORTED_GLOBAL TRUE)
 endforeach()
 
-add_library(lwm_sac_core STATIC sac_math.cpp sac_nets.cpp sac_agent.cpp actor_export.cpp sac_options.cpp
+add_library(lwm_sac_core STATIC sac_math.cpp sac_nets.cpp sac_agent.cpp action_chunks.cpp actor_export.cpp sac_options.cpp
   noisy_demos.cpp evaluation.cpp checkpoint.cpp sac_learner.cpp)
 target_include_directories(lwm_sac_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwm_sac_core PUBLIC lwm_engine ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -35,6 +35,7 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   d.insert("action_low", torch::from_blob(const_cast<double*>(low.data()), {low.size()}, torch::kFloat64).clone());
   d.insert("action_high", torch::from_blob(const_cast<double*>(high.data()), {high.size()}, torch::kFloat64).clone());
   d.insert("state_dict", parameters(actor));
+  if (actor.act_dim != c.act_dim) d.insert("chunk", static_cast<int64_t>(actor.act_dim / c.act_dim));  // a chunked expert
   if (!ensemble.empty()) d.insert("ensemble", members(ensemble));
   d.insert("obs_mean", actor.obs_mean.detach().clone());
   d.insert("obs_scale", actor.obs_scale.detach().clone());
@@ -50,6 +51,8 @@ void export_actor(GaussianActorImpl& actor, const AgentConfig& c, const Eigen::V
   if (ibrl_agent != nullptr) {
     d.insert("select", std::string("ibrl"));
     d.insert("expert_state_dict", parameters(*ibrl_agent->expert));
+    if (ibrl_agent->config().expert_chunk > 1)
+      d.insert("expert_chunk", static_cast<int64_t>(ibrl_agent->config().expert_chunk));
     if (!ibrl_agent->expert_more.empty()) d.insert("expert_ensemble", members(ibrl_agent->expert_more));
     d.insert("expert_log_std_min", ibrl_agent->expert->log_std_min);
     d.insert("critic_state_dict", parameters(*ibrl_agent->critic));
@@ -66,7 +69,8 @@ GaussianActor import_actor(const std::filesystem::path& file) {
   const c10::IValue v = torch::pickle_load(bytes);
   const auto d = v.toGenericDict();
   if (d.at("format").toStringRef() != "lwm-actor-2") throw Error(file.string() + " is not an lwm actor (lwm-actor-2)");
-  GaussianActor actor(static_cast<int>(d.at("obs_dim").toInt()), static_cast<int>(d.at("act_dim").toInt()),
+  const int64_t chunk = d.contains("chunk") ? d.at("chunk").toInt() : 1;  // a chunked expert's net
+  GaussianActor actor(static_cast<int>(d.at("obs_dim").toInt()), static_cast<int>(d.at("act_dim").toInt() * chunk),
                       static_cast<int>(d.at("hidden").toInt()), static_cast<int>(d.at("layers").toInt()),
                       d.at("log_std_min").toDouble(), d.at("log_std_max").toDouble());
   const auto state = d.at("state_dict").toGenericDict();

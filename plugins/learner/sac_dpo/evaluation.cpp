@@ -22,9 +22,10 @@ PolicyEpisode run_policy(Agent& agent, const Env& env, std::uint64_t reset_seed,
   PolicyEpisode ep;
   at::Generator draws = at::make_generator<at::CPUGeneratorImpl>(reset_seed ^ 0x73616d706c650000ull);
   Eigen::VectorXd obs = env.task.reset(reset_seed), prev;
+  ChunkMemory memory(agent.config().expert_chunk);
   if (trace != nullptr) record_point(env.task, trace->path, trace->gripper, trace->object);
   for (;;) {
-    prev = env.hold(agent.act(env.input(obs, prev, ep.length), !sample, &draws));
+    prev = env.hold(agent.act(env.input(obs, prev, ep.length), !sample, &draws, &memory, ep.length));
     const Action a = env.to_box(prev);
     const StepResult r = env.task.step(a);
     if (trace != nullptr) {
@@ -102,12 +103,15 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
   return out;
 }
 
-void restore_episode(const Env& env, std::uint64_t seed, LoopState& st) {
+void restore_episode(const Env& env, std::uint64_t seed, LoopState& st,
+                     const std::function<void(const Eigen::VectorXd&, long)>& seen) {
   if (!st.in_episode) return;
   Eigen::VectorXd obs = env.task.reset(episode_seed(seed, kTrainSeedBase + static_cast<int>(st.episode)));
   if (env.oracle != nullptr) env.oracle->begin_episode();
-  for (const auto& a : st.actions) {
-    obs = env.task.step(env.to_box(a)).obs;
+  for (std::size_t k = 0; k < st.actions.size(); ++k) {
+    const long t = static_cast<long>(k);
+    if (seen) seen(env.input(obs, k > 0 ? st.actions[k - 1] : Eigen::VectorXd(), t), t);
+    obs = env.task.step(env.to_box(st.actions[k])).obs;
     if (env.oracle != nullptr) env.oracle->stepped();
   }
   if (obs.size() != st.obs.size() || obs != st.obs) {

@@ -6,6 +6,7 @@
 #include "sac_env.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -72,8 +73,10 @@ int most_successful(const std::vector<LearningCurvePoint>& candidates);
 std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracle* oracle, std::uint64_t seed,
                                       int episodes, bool sample);
 /// Puts the task back into the state of the unfinished training episode by replaying its actions
-/// from its seed (tasks are deterministic), after an evaluation or when resuming.
-void restore_episode(const Env& env, std::uint64_t seed, LoopState& st);
+/// from its seed (tasks are deterministic), after an evaluation or when resuming. `seen`, when
+/// set, is called with each replayed step's network input and episode step before its action.
+void restore_episode(const Env& env, std::uint64_t seed, LoopState& st,
+                     const std::function<void(const Eigen::VectorXd&, long)>& seen = {});
 
 /// Writes the agent, the buffers and the loop state (to a temporary file, then renamed).
 void save_checkpoint(const std::filesystem::path& file, const std::string& fingerprint, Agent& agent,

@@ -34,7 +34,9 @@ std::string method_name(Method m) {
 
 Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl>(c.seed)), config_(c) {
   actor = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.log_std_min, c.log_std_max);
-  expert = GaussianActor(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
+  if (c.expert_chunk < 1) throw Error("an expert predicts at least one action");
+  const int expert_out = c.act_dim * c.expert_chunk;  // a chunked expert predicts expert_chunk actions
+  expert = GaussianActor(c.obs_dim, expert_out, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
   critic = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_norm);
   critic_target = TwinCritic(c.obs_dim, c.act_dim, c.hidden, c.layers, c.critic_norm);
   init_mlp(actor->net, gen);
@@ -51,32 +53,55 @@ Agent::Agent(const AgentConfig& c) : gen(at::make_generator<at::CPUGeneratorImpl
   expert_opt_ = std::make_unique<FlatAdam>(expert->parameters(), c.lr);
   // After every other draw, so that one member starts exactly as a lone expert did.
   for (int k = 1; k < c.expert_members; ++k) {
-    expert_more.emplace_back(c.obs_dim, c.act_dim, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
+    expert_more.emplace_back(c.obs_dim, expert_out, c.hidden, c.layers, c.expert_log_std_min, c.log_std_max);
     init_mlp(expert_more.back()->net, gen);
     expert_more_opts_.push_back(std::make_unique<FlatAdam>(expert_more.back()->parameters(), c.lr));
   }
 }
 
-std::pair<torch::Tensor, torch::Tensor> Agent::expert_pi(const torch::Tensor& obs) {
+std::pair<torch::Tensor, torch::Tensor> Agent::expert_chunk_pi(const torch::Tensor& obs) {
   if (expert_more.empty()) return expert->forward(obs);
   std::vector<std::pair<torch::Tensor, torch::Tensor>> members{expert->forward(obs)};
   for (auto& m : expert_more) members.push_back(m->forward(obs));
-  return ensemble_gaussian(members, config_.log_std_max);
+  return ensemble_gaussian(members, config_.log_std_max);  // per dimension: its first action is the members' first
+}
+
+std::pair<torch::Tensor, torch::Tensor> Agent::expert_pi(const torch::Tensor& obs) {
+  auto pi = expert_chunk_pi(obs);
+  if (config_.expert_chunk == 1) return pi;
+  return {pi.first.narrow(-1, 0, config_.act_dim), pi.second.narrow(-1, 0, config_.act_dim)};
+}
+
+torch::Tensor Agent::chunk_action(const torch::Tensor& a, ChunkMemory* memory, long t) const {
+  if (config_.expert_chunk == 1) return a;
+  if (memory == nullptr) return a.narrow(-1, 0, config_.act_dim);
+  if (memory->chunk() != config_.expert_chunk) throw Error("the episode's chunk memory does not fit the expert");
+  return memory->next(t, a.reshape({config_.expert_chunk, config_.act_dim})).unsqueeze(0);
+}
+
+void Agent::remember_expert(const Eigen::VectorXd& obs, long t, ChunkMemory& memory) {
+  torch::NoGradGuard no_grad;
+  chunk_action(torch::tanh(expert_chunk_pi(to_tensor(obs).unsqueeze(0)).first), &memory, t);
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
 
-double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay) {
+double Agent::train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay,
+                           const ChunkTargets* chunks) {
   if (demos.size() == 0 || epochs <= 0) return 0.0;
-  const torch::Tensor target_u = atanh_clipped(demos.act, action_clip);
-  double sum = fit_member(*expert, *expert_opt_, demos.obs, target_u, epochs, batch, weight_decay);
+  if ((config_.expert_chunk > 1) != (chunks != nullptr) ||
+      (chunks != nullptr && chunks->act.size(1) != static_cast<long>(config_.expert_chunk) * config_.act_dim))
+    throw Error("a chunked expert needs chunk targets of its chunk, and only it");
+  const torch::Tensor target_u = atanh_clipped(chunks != nullptr ? chunks->act : demos.act, action_clip);
+  const torch::Tensor mask = chunks != nullptr ? chunks->mask : torch::Tensor();
+  double sum = fit_member(*expert, *expert_opt_, demos.obs, target_u, epochs, batch, weight_decay, mask);
   for (std::size_t k = 0; k < expert_more.size(); ++k)
-    sum += fit_member(*expert_more[k], *expert_more_opts_[k], demos.obs, target_u, epochs, batch, weight_decay);
+    sum += fit_member(*expert_more[k], *expert_more_opts_[k], demos.obs, target_u, epochs, batch, weight_decay, mask);
   return sum / static_cast<double>(1 + expert_more.size());
 }
 
 double Agent::fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Tensor& obs, const torch::Tensor& target_u,
-                         int epochs, int batch, double weight_decay) {
+                         int epochs, int batch, double weight_decay, const torch::Tensor& mask) {
   const long n = obs.size(0);
   double last = 0.0;
   for (int e = 0; e < epochs; ++e) {
@@ -87,9 +112,23 @@ double Agent::fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Ten
       const long len = std::min<long>(batch, n - start);
       const torch::Tensor idx = perm.narrow(0, start, len);
       auto [mu, log_std] = net.forward(obs.index_select(0, idx));
-      const torch::Tensor nll = -gaussian_log_prob(target_u.index_select(0, idx), mu, log_std).mean();
+      const torch::Tensor u = target_u.index_select(0, idx);
+      torch::Tensor nll, loss;
+      if (!mask.defined() && !config_.bc_squared_error) {
+        loss = nll = -gaussian_log_prob(u, mu, log_std).mean();
+      } else {  // per chunk step, over the steps that exist
+        const long h = mask.defined() ? mask.size(1) : 1;
+        const torch::Tensor m = mask.defined() ? mask.index_select(0, idx) : torch::ones({len, 1});
+        const auto steps = [&](const torch::Tensor& x) { return x.reshape({len, h, -1}); };
+        const auto masked_mean = [&](const torch::Tensor& x) { return (x * m).sum() / m.sum(); };
+        // With the squared error the mean is fitted in the action box and σ alone by likelihood.
+        const torch::Tensor mean = config_.bc_squared_error ? mu.detach() : mu;
+        loss = nll = -masked_mean(gaussian_log_prob(steps(u), steps(mean), steps(log_std)));
+        if (config_.bc_squared_error)
+          loss = nll + masked_mean((torch::tanh(steps(mu)) - torch::tanh(steps(u))).pow(2).sum(-1));
+      }
       opt.zero_grad();
-      nll.backward();
+      loss.backward();
       opt.step();
       if (weight_decay > 0) {
         torch::NoGradGuard no_grad;
@@ -170,7 +209,16 @@ double Agent::actor_from_expert(const Batch& demos, int epochs, int batch) {
     torch::NoGradGuard no_grad;
     const auto src = expert->parameters();
     const auto dst = actor->parameters();
-    for (std::size_t i = 0; i < dst.size(); ++i) dst[i].copy_(src[i]);
+    const long a = config_.act_dim, out = static_cast<long>(config_.act_dim) * config_.expert_chunk;
+    for (std::size_t i = 0; i < dst.size(); ++i) {
+      if (dst[i].sizes() == src[i].sizes()) {
+        dst[i].copy_(src[i]);
+        continue;
+      }
+      // A chunked expert's output layer: its first action's μ rows and raw log σ rows.
+      dst[i].narrow(0, 0, a).copy_(src[i].narrow(0, 0, a));
+      dst[i].narrow(0, a, a).copy_(src[i].narrow(0, out, a));
+    }
     return 0.0;
   }
   const double kl = fit_to_expert(*actor, *actor_opt_, demos, epochs, batch);
@@ -337,14 +385,16 @@ UpdateStats Agent::update(const Batch& b, const Batch* demos, double reg_weight,
   return st;
 }
 
-Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws) {
+Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws, ChunkMemory* memory,
+                           long t) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = to_tensor(obs).unsqueeze(0);
-  auto [mu, log_std] = expert_acts_ ? expert_pi(x) : actor->forward(x);
+  auto [mu, log_std] = expert_acts_ ? expert_chunk_pi(x) : actor->forward(x);
   torch::Tensor a = deterministic ? torch::tanh(mu)
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), draws != nullptr ? *draws : gen, mu.options()));
+  if (expert_acts_) a = chunk_action(a, memory, t);
   if (config_.ibrl && !expert_acts_) {
-    const torch::Tensor a_expert = torch::tanh(expert_pi(x).first);
+    const torch::Tensor a_expert = chunk_action(torch::tanh(expert_chunk_pi(x).first), memory, t);
     a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));
   }
   a = a.squeeze(0).contiguous();

@@ -13,6 +13,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -170,6 +171,34 @@ class ReplayBuffer {
 /// `replay` (all n from `replay` when `demos` is empty or the share rounds to 0).
 Batch mixed_sample(const ReplayBuffer& replay, const ReplayBuffer& demos, long n, double demo_ratio, at::Generator& gen);
 
+// ---- action chunks (expert_chunk) ----
+
+/// The BC targets of an expert that predicts `chunk` actions: row n's are the actions of rows n,
+/// n+1, ..., n+chunk−1 of the same episode, laid out step after step ([N, chunk·A]); a step past
+/// the episode's end is 0 and masked out ([N, chunk], 1 where the step exists). `act` holds the
+/// episodes' rows one episode after the other, `episode_lengths` their lengths (summing to N).
+struct ChunkTargets {
+  torch::Tensor act, mask;
+};
+ChunkTargets chunk_targets(const torch::Tensor& act, const std::vector<long>& episode_lengths, int chunk);
+
+/// ACT's temporal ensemble within one episode: every step adds the chunk the expert predicts
+/// there, and the step's action is the mean of what the predictions of the last `chunk` steps say
+/// for it, oldest first. A step that made no prediction (random actions) leaves a gap.
+class ChunkMemory {
+ public:
+  explicit ChunkMemory(int chunk = 1) : chunk_(chunk) {}
+  /// Adds `prediction` ([chunk, A] normalised actions, made at episode step `t`) and returns the
+  /// action for step t ([A]): the mean over the predictions made at t−chunk+1, ..., t.
+  torch::Tensor next(long t, const torch::Tensor& prediction);
+  void clear() { made_.clear(); }
+  int chunk() const { return chunk_; }
+
+ private:
+  int chunk_;
+  std::deque<std::pair<long, torch::Tensor>> made_;
+};
+
 // ---- the agent ----
 
 enum class Method { Sac, Dpo, Bc };
@@ -201,6 +230,12 @@ struct AgentConfig {
   bool critic_norm = false;
   /// Networks of the BC expert (an ensemble when > 1): π^E is their ensemble_gaussian.
   int expert_members = 1;
+  /// Actions each expert network predicts (expert_chunk): its output is chunk·A means and log σ;
+  /// the first A are π^E, and acting it is the ChunkMemory of its predictions.
+  int expert_chunk = 1;
+  /// BC of the expert fits its mean action tanh(μ) by squared error to the demonstrations'
+  /// actions and its σ alone by likelihood (μ held), instead of both by likelihood (bc_loss).
+  bool bc_squared_error = false;
   /// IBRL's rule (dpo, bc): the agent acts with, and bootstraps from, whichever of the expert's
   /// mean action tanh(μ_E) and the actor's action the critic values higher (docs/learning.md).
   bool ibrl = false;
@@ -230,13 +265,18 @@ class Agent {
   /// of `batch` drawn as shuffled epochs, each step followed by a decoupled weight decay
   /// θ ← θ (1 − lr · weight_decay) (AdamW's). Each member of an ensemble is fitted so, one after
   /// the other, with its own initialisation, optimiser and epochs' order. Returns the mean
-  /// negative log-likelihood of the last epoch (over the members).
-  double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0);
+  /// negative log-likelihood of the last epoch (over the members). A chunked expert
+  /// (expert_chunk > 1) is fitted to `chunks` (chunk_targets of demos' rows), the mean NLL over
+  /// the steps that exist. With bc_squared_error the mean's loss is the squared error of tanh(μ),
+  /// and the NLL (still returned) trains σ alone.
+  double train_expert(const Batch& demos, int epochs, int batch, double action_clip, double weight_decay = 0.0,
+                      const ChunkTargets* chunks = nullptr);
   /// One BC step of the expert on `labelled` (the same loss and optimiser as train_expert), for
   /// an expert that keeps learning from the planner's labels (dagger). Returns the batch's NLL.
   double expert_step(const Batch& labelled, double action_clip);
   /// The actor starts as the expert. One network: a copy, the same μ, its log σ mapping the same
-  /// raw output through the actor's own bounds. An ensemble: the actor is fitted to π^E by
+  /// raw output through the actor's own bounds (of a chunked expert: its first action). An
+  /// ensemble: the actor is fitted to π^E by
   /// minimising KL(π^E ‖ π) at the states of `demos`, `epochs` shuffled epochs of `batch`, and its
   /// optimiser then starts afresh. Returns the last epoch's mean KL (0 for a copy).
   double actor_from_expert(const Batch& demos, int epochs, int batch);
@@ -267,14 +307,23 @@ class Agent {
 
   /// Normalised action for one observation: tanh(μ) when deterministic, else a sample drawn
   /// from `draws` (null: the agent's own generator); with `ibrl`, that action or the expert's
-  /// tanh(μ_E), whichever the critic values higher.
-  Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws = nullptr);
+  /// tanh(μ_E), whichever the critic values higher. A chunked expert's action is its episode's
+  /// `memory` after adding what it predicts at episode step `t` (ChunkMemory::next); without a
+  /// memory, its first action.
+  Eigen::VectorXd act(const Eigen::VectorXd& obs, bool deterministic, at::Generator* draws = nullptr,
+                      ChunkMemory* memory = nullptr, long t = 0);
+  /// What act() adds to `memory` at step t in a training episode (IBRL's expert proposal, the
+  /// mean chunk): to rebuild the memory of an episode replayed on resuming.
+  void remember_expert(const Eigen::VectorXd& obs, long t, ChunkMemory& memory);
   /// From now on act() is the expert's: tanh(μ_E) when deterministic, else a sample of π^E.
   void act_as_expert(bool on) { expert_acts_ = on; }
   bool acts_as_expert() const { return expert_acts_; }
   double alpha() const;
-  /// π^E's pre-tanh Gaussian at `obs`: the expert network's, or the ensemble's (ensemble_gaussian).
+  /// π^E's pre-tanh Gaussian at `obs`: the expert network's, or the ensemble's (ensemble_gaussian);
+  /// a chunked expert's first action.
   std::pair<torch::Tensor, torch::Tensor> expert_pi(const torch::Tensor& obs);
+  /// The same over the whole chunk ([B, chunk·A]); expert_pi for one action.
+  std::pair<torch::Tensor, torch::Tensor> expert_chunk_pi(const torch::Tensor& obs);
   /// Mean entropy −E[log π_E(a|s)] of the expert over `obs`, from `samples` draws per state.
   double expert_entropy(const torch::Tensor& obs, int samples);
   void set_target_entropy(double h) { config_.target_entropy = h; }
@@ -296,7 +345,10 @@ class Agent {
   double fit_to_expert(GaussianActorImpl& net, FlatAdam& opt, const Batch& demos, int epochs, int batch);
   /// fit_member: one network's maximum-likelihood BC (train_expert's loop) on pre-tanh targets.
   double fit_member(GaussianActorImpl& net, FlatAdam& opt, const torch::Tensor& obs, const torch::Tensor& target_u,
-                    int epochs, int batch, double weight_decay);
+                    int epochs, int batch, double weight_decay, const torch::Tensor& mask);
+  /// A normalised action of the expert's chunk output ([1, chunk·A]): itself for one action, else
+  /// memory's next(t) or, without a memory, its first action.
+  torch::Tensor chunk_action(const torch::Tensor& a, ChunkMemory* memory, long t) const;
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi,
                             const std::pair<torch::Tensor, torch::Tensor>& pi_e, bool gated, double& active);
   AgentConfig config_;
@@ -330,13 +382,17 @@ torch::Tensor to_tensor(const Eigen::VectorXd& v);
 /// "held_values" (int64 and float64 tensors, maybe empty) list the normalised action channels the
 /// policy does not choose and their values (hold_unused_channels). With `sample` (act_mode) the
 /// dict holds "sample": true: the policy draws tanh(μ + σ·ε), σ = exp(log σ) from the net's second
-/// half squashed into [log_std_min, log_std_max], instead of taking tanh(μ).
+/// half squashed into [log_std_min, log_std_max], instead of taking tanh(μ). A chunked expert
+/// (expert_chunk) says so with "chunk" (the policy is that expert) or "expert_chunk" (IBRL's
+/// expert): its net gives chunk·A means and then chunk·A raw log σ, and the action is its
+/// ChunkMemory's over the episode (the first A alone for one stateless input).
 void export_actor(GaussianActorImpl& actor, const AgentConfig& config, const Eigen::VectorXd& action_low,
                   const Eigen::VectorXd& action_high, const std::filesystem::path& file,
                   Agent* ibrl_agent = nullptr, const std::vector<int>& held = {},
                   const Eigen::VectorXd& held_value = {}, bool sample = false,
                   const std::vector<GaussianActor>& ensemble = {});
-/// Reads an exported actor back (torch::pickle_load) into a new module.
+/// Reads an exported actor back (torch::pickle_load) into a new module (a chunked expert's
+/// whole net, with chunk·A outputs).
 GaussianActor import_actor(const std::filesystem::path& file);
 
 }  // namespace lwm::sac

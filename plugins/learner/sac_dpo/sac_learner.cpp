@@ -45,6 +45,8 @@ AgentConfig agent_config(const LearnerOptions& o, Method method, int obs_dim, in
   ac.backup_entropy = o.backup_entropy;
   ac.critic_norm = o.critic_norm;
   ac.expert_members = o.expert_ensemble;
+  ac.expert_chunk = o.expert_chunk;
+  ac.bc_squared_error = o.bc_loss == "squared-error";
   ac.ibrl = o.ibrl && method != Method::Sac && demos;  // an expert fitted to something
   ac.prev_action_input = o.prev_action_input;
   ac.time_input = o.time_input;
@@ -120,6 +122,8 @@ class LearnerRun {
   ReplayBuffer labelled_;
   bool noisy_ = false;
   ReplayBuffer noisy_labels_;
+  std::vector<long> noisy_lengths_;  ///< the episodes of noisy_labels_, in order (for chunk targets)
+  ChunkMemory train_memory_;         ///< the training episode's expert predictions (expert_chunk)
   std::string fp_;
   bool checkpoints_ = false;
   fs::path ckpt_;
@@ -176,7 +180,8 @@ LearnerRun::LearnerRun(const LearnerOptions& o, const LearnRequest& req)
       labelled_(obs_dim_, act_dim_, dagger_ ? demo_steps_ + learner_budget_ : 1),
       noisy_((o.noisy_demos > 0 || o.noisy_demo_budget > 0 || o.noisy_demo_share > 0) && method_ != Method::Sac &&
              req.oracle != nullptr && demo_steps_ > 0),
-      noisy_labels_(obs_dim_, act_dim_, noisy_ ? std::max(1L, learner_budget_) : 1) {
+      noisy_labels_(obs_dim_, act_dim_, noisy_ ? std::max(1L, learner_budget_) : 1),
+      train_memory_(o.expert_chunk) {
   if (dagger_) env_.oracle = req.oracle.get();
   std::ostringstream fps;
   fps << fingerprint(o) << "task=" << task_.spec().full_name() << " run_seed=" << req.seed << " budget=" << req.budget
@@ -210,7 +215,15 @@ bool LearnerRun::resume() {
   load_checkpoint(ckpt_, fp_, agent_, replay_, planned_, labelled_, st_);
   agent_.set_target_entropy(st_.target_entropy);
   resumed_ = true;
-  restore_episode(env_, seed_, st_);
+  // The training episode's expert predictions, as training_step's act() made them: IBRL's
+  // proposals at every step after the random ones.
+  const long first = st_.step - static_cast<long>(st_.actions.size());
+  std::function<void(const Eigen::VectorXd&, long)> seen;
+  if (ac_.ibrl && ac_.expert_chunk > 1)
+    seen = [&](const Eigen::VectorXd& in, long t) {
+      if (first + t >= o_.learning_starts) agent_.remember_expert(in, t, train_memory_);
+    };
+  restore_episode(env_, seed_, st_, seen);
   return true;
 }
 
@@ -259,6 +272,7 @@ void LearnerRun::noisy_demonstrations() {
   st_.noisy_failed = nr.failed;
   st_.clean_demos = nr.clean;
   st_.noisy_final_std = nr.final_noise;
+  noisy_lengths_ = nr.label_lengths;
 }
 
 void LearnerRun::fit_expert() {
@@ -267,7 +281,20 @@ void LearnerRun::fit_expert() {
     if (o_.normalise_obs)
       agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
-      st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay);
+      ChunkTargets chunks;
+      if (o_.expert_chunk > 1) {  // rows: the planner's episodes, then the kept noisy ones
+        std::vector<long> lengths;
+        for (const auto& ep : req_.demonstrations) lengths.push_back(static_cast<long>(ep.size()));
+        lengths.insert(lengths.end(), noisy_lengths_.begin(), noisy_lengths_.end());
+        chunks = chunk_targets(demos.act, lengths, o_.expert_chunk);
+        // A noisy episode's later labels answer its noise and its late gripper, not the plan:
+        // its rows teach their own action only (docs/notes/learning-log-11.md).
+        const long clean = planned_.size();
+        if (demos.size() > clean)
+          chunks.mask.narrow(0, clean, demos.size() - clean).narrow(1, 1, o_.expert_chunk - 1).zero_();
+      }
+      st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay,
+                                       o_.expert_chunk > 1 ? &chunks : nullptr);
       if (o_.expert_select > 0) select_expert_member();
       // At most one of the two fits a network to an ensemble (the other then has one network).
       if (o_.expert_distil) st_.distil_kl = agent_.distil_expert(demos, o_.bc_epochs, o_.batch);
@@ -297,6 +324,7 @@ void LearnerRun::begin_training_episode() {
   st_.ep_return = 0;
   st_.ep_length = 0;
   st_.actions.clear();
+  train_memory_.clear();
   if (dagger_ && env_.oracle->begin_episode()) ++st_.oracle_plans;
 }
 
@@ -308,7 +336,7 @@ void LearnerRun::training_step() {
     const torch::Tensor u = torch::rand({act_dim_}, agent_.gen, torch::kFloat64) * 2.0 - 1.0;
     a = Eigen::Map<const Eigen::VectorXd>(u.data_ptr<double>(), act_dim_);
   } else {
-    a = env_.hold(agent_.act(in, false));
+    a = env_.hold(agent_.act(in, false, nullptr, &train_memory_, st_.ep_length));
   }
   if (dagger_) {
     // The planner's action here is the label; only the state and the label are used.

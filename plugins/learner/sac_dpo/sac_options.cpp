@@ -44,6 +44,9 @@ LearnerOptions parse_options(const Params& p) {
   need(o.log_std_min < o.log_std_max && o.expert_log_std_min < o.log_std_max, "log_std_min",
        "log_std_min and expert_log_std_min must be below log_std_max");
   need(!o.ibrl || o.method != "sac", "ibrl", "ibrl needs an expert: method dpo or bc");
+  need(o.expert_chunk == 1 || (!o.dagger && !o.expert_distil), "expert_chunk",
+       "an expert of action chunks works with neither dagger nor expert_distil (both fit one action per state)");
+  need(o.bc_loss == "likelihood" || !o.dagger, "bc_loss", "dagger's BC steps fit by likelihood: use bc_loss likelihood");
   return o;
 }
 
