@@ -108,7 +108,6 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       continue;
     }
     for (std::size_t t = 0; t < states.size(); ++t) labels.add(states[t], clean_labels[t], 0.0, states[t], true);
-    res.label_lengths.push_back(static_cast<long>(states.size()));
   }
   return res;
 }

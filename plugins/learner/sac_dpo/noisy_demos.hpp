@@ -28,7 +28,6 @@ struct NoisyDemoResult {
   int episodes = 0, failed = 0;
   int clean = 0;           ///< episodes run without noise or lag
   double final_noise = 0;  ///< the std the next episode would have used
-  std::vector<long> label_lengths;  ///< the episodes whose labels were kept, in order: their lengths
 };
 
 /// The noise std after an episode with std `current`: halved after a failure, down to base/8;

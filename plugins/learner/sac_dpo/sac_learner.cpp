@@ -122,7 +122,6 @@ class LearnerRun {
   ReplayBuffer labelled_;
   bool noisy_ = false;
   ReplayBuffer noisy_labels_;
-  std::vector<long> noisy_lengths_;  ///< the episodes of noisy_labels_, in order (for chunk targets)
   ChunkMemory train_memory_;         ///< the training episode's expert predictions (expert_chunk)
   std::string fp_;
   bool checkpoints_ = false;
@@ -272,7 +271,6 @@ void LearnerRun::noisy_demonstrations() {
   st_.noisy_failed = nr.failed;
   st_.clean_demos = nr.clean;
   st_.noisy_final_std = nr.final_noise;
-  noisy_lengths_ = nr.label_lengths;
 }
 
 void LearnerRun::fit_expert() {
@@ -282,16 +280,14 @@ void LearnerRun::fit_expert() {
       agent_.set_obs_normaliser(demos.obs, to_tensor(env_.std_floors(task_obs_dim_, o_.obs_floor_share, o_.obs_std_floor)));
     if (method_ != Method::Sac) {
       ChunkTargets chunks;
-      if (o_.expert_chunk > 1) {  // rows: the planner's episodes, then the kept noisy ones
+      if (o_.expert_chunk > 1) {
+        // Rows: the planner's episodes, then the noisy labels. A noisy episode's later labels
+        // answer its noise and its late gripper, not the plan, so each of its rows teaches its
+        // own action only: one step long (docs/notes/learning-log-11.md).
         std::vector<long> lengths;
         for (const auto& ep : req_.demonstrations) lengths.push_back(static_cast<long>(ep.size()));
-        lengths.insert(lengths.end(), noisy_lengths_.begin(), noisy_lengths_.end());
+        lengths.insert(lengths.end(), static_cast<std::size_t>(noisy_labels_.size()), 1L);
         chunks = chunk_targets(demos.act, lengths, o_.expert_chunk);
-        // A noisy episode's later labels answer its noise and its late gripper, not the plan:
-        // its rows teach their own action only (docs/notes/learning-log-11.md).
-        const long clean = planned_.size();
-        if (demos.size() > clean)
-          chunks.mask.narrow(0, clean, demos.size() - clean).narrow(1, 1, o_.expert_chunk - 1).zero_();
       }
       st_.bc_nll = agent_.train_expert(demos, o_.bc_epochs, o_.batch, o_.bc_action_clip, o_.bc_weight_decay,
                                        o_.expert_chunk > 1 ? &chunks : nullptr);
