@@ -79,9 +79,13 @@ torch::Tensor Agent::chunk_action(const torch::Tensor& a, ChunkMemory* memory, l
   return memory->next(t, a.reshape({config_.expert_chunk, config_.act_dim})).unsqueeze(0);
 }
 
+torch::Tensor Agent::expert_proposal(const torch::Tensor& x, ChunkMemory* memory, long t) {
+  return chunk_action(torch::tanh(expert_chunk_pi(x).first), memory, t);
+}
+
 void Agent::remember_expert(const Eigen::VectorXd& obs, long t, ChunkMemory& memory) {
   torch::NoGradGuard no_grad;
-  chunk_action(torch::tanh(expert_chunk_pi(to_tensor(obs).unsqueeze(0)).first), &memory, t);
+  expert_proposal(to_tensor(obs).unsqueeze(0), &memory, t);
 }
 
 double Agent::alpha() const { return std::exp(log_alpha.item<float>()); }
@@ -394,7 +398,7 @@ Eigen::VectorXd Agent::act(const Eigen::VectorXd& obs, bool deterministic, at::G
                                   : torch::tanh(mu + torch::exp(log_std) * torch::randn(mu.sizes(), draws != nullptr ? *draws : gen, mu.options()));
   if (expert_acts_) a = chunk_action(a, memory, t);
   if (config_.ibrl && !expert_acts_) {
-    const torch::Tensor a_expert = chunk_action(torch::tanh(expert_chunk_pi(x).first), memory, t);
+    const torch::Tensor a_expert = expert_proposal(x, memory, t);
     a = select_higher(a, critic->min_q(x, a), a_expert, critic->min_q(x, a_expert));
   }
   a = a.squeeze(0).contiguous();

@@ -349,6 +349,8 @@ class Agent {
   /// A normalised action of the expert's chunk output ([1, chunk·A]): itself for one action, else
   /// memory's next(t) or, without a memory, its first action.
   torch::Tensor chunk_action(const torch::Tensor& a, ChunkMemory* memory, long t) const;
+  /// IBRL's expert proposal at `x` ([1, obs]): the expert's mean action through chunk_action.
+  torch::Tensor expert_proposal(const torch::Tensor& x, ChunkMemory* memory, long t);
   torch::Tensor regulariser(const Batch& batch, const Batch* demos, const PolicySample& pi,
                             const std::pair<torch::Tensor, torch::Tensor>& pi_e, bool gated, double& active);
   AgentConfig config_;
