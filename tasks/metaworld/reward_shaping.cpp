@@ -4,10 +4,15 @@
 
 namespace lwm::metaworld {
 
-double tolerance(double x, double lower, double upper, double margin, double value_at_margin) {
+double tolerance(double x, double lower, double upper, double margin, double value_at_margin,
+                 Sigmoid sigmoid) {
   if (x >= lower && x <= upper) return 1.0;
   if (margin <= 0) return 0.0;
   const double d = (x < lower ? lower - x : x - upper) / margin;
+  if (sigmoid == Sigmoid::gaussian) {
+    const double scale = std::sqrt(-2.0 * std::log(value_at_margin));
+    return std::exp(-0.5 * (d * scale) * (d * scale));
+  }
   const double scale = std::sqrt(1.0 / value_at_margin - 1.0);
   return 1.0 / ((d * scale) * (d * scale) + 1.0);
 }

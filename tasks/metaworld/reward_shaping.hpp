@@ -4,10 +4,15 @@
 
 namespace lwm::metaworld {
 
-/// dm_control-style tolerance with the "long_tail" sigmoid: 1 inside [lower, upper], falling
-/// to `value_at_margin` at a distance `margin` outside, as 1 / (1 + (d * s)^2).
+/// How tolerance() falls outside its bounds, d being the distance outside over the margin:
+/// long_tail as 1 / (1 + (d s)^2), gaussian as exp(-(d s)^2 / 2), s chosen so that both give
+/// `value_at_margin` at d = 1.
+enum class Sigmoid { long_tail, gaussian };
+
+/// dm_control-style tolerance: 1 inside [lower, upper], falling to `value_at_margin` at a
+/// distance `margin` outside.
 double tolerance(double x, double lower, double upper, double margin,
-                 double value_at_margin = 0.1);
+                 double value_at_margin = 0.1, Sigmoid sigmoid = Sigmoid::long_tail);
 
 /// a*b / (a + b - a*b), 0 when both are 0.
 double hamacher_product(double a, double b);

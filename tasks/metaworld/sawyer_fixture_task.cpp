@@ -35,11 +35,11 @@ int SawyerFixtureTask::site(const std::string& name) const {
   return id;
 }
 
-void SawyerFixtureTask::place_fixture(const Vec3& pos) {
+void SawyerFixtureTask::place_fixture(const Vec3& pos, double joint) {
   Pose p;
   p.pos = pos;
   world().set_body_pose(root_, p);
-  world().set_joint_state(joint_, 0.0, 0.0);
+  world().set_joint_state(joint_, joint, 0.0);
   object_init_ = object_position();
 }
 

@@ -27,9 +27,9 @@ class SawyerFixtureTask : public SawyerXyzTask {
                     const std::string& joint, const std::string& site);
 
  protected:
-  /// Puts the fixture's root at `pos` (upright) for this episode; the joint is at 0, at rest.
-  /// Records where the object (the site) then is: object_init().
-  void place_fixture(const Vec3& pos);
+  /// Puts the fixture's root at `pos` (upright) for this episode with its joint at `joint` (0: the
+  /// scene's rest position), at rest. Records where the object (the site) then is: object_init().
+  void place_fixture(const Vec3& pos, double joint = 0.0);
   /// The object's position at the start of the episode (a reward margin's reference).
   const Vec3& object_init() const { return object_init_; }
   double joint_position() const;

@@ -112,4 +112,21 @@ inline const Vec3 kDoorLockGoal{0.0, -0.04, -0.1};
 inline const FixtureRanges kDrawerOpen{{{-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0}}, 0.03};
 inline const Vec3 kDrawerOpenGoal{0.0, -0.16 - 0.2, 0.09};
 
+// drawer-close (drawer_close_task.cpp): the cabinet is drawn as for drawer-open and the drawer
+// starts pulled out by kDrawerCloseOpened; the object is the drawer's "front" site and goal =
+// cabinet + kDrawerCloseGoal (where that site is with the drawer shut); success is the site within
+// `success` of the goal (Meta-World's target radius 0.04 plus its 0.015 slack).
+inline const FixtureRanges kDrawerClose{{{-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0}}, 0.04 + 0.015};
+inline const Vec3 kDrawerCloseGoal{0.0, -0.16, 0.09};
+inline constexpr double kDrawerCloseOpened = 0.15;
+
+// window-open, window-close (window_task.cpp): the window frame's centre is drawn; success is
+// the object (a site beside the sliding pane's handle) within `success` of the goal in x.
+// window-open: goal = frame + kWindowOpenGoal, the pane starts shut. window-close: goal = the
+// frame's centre, the pane starts open by kWindowCloseOpened (its whole travel).
+inline const FixtureRanges kWindowOpen{{{-0.1, 0.7, 0.16}, {0.1, 0.9, 0.16}}, 0.05};
+inline const Vec3 kWindowOpenGoal{0.2, 0.0, 0.0};
+inline const FixtureRanges kWindowClose{{{0.0, 0.75, 0.2}, {0.0, 0.9, 0.2}}, 0.05};
+inline constexpr double kWindowCloseOpened = 0.2;
+
 }  // namespace lwm::metaworld

@@ -1,5 +1,6 @@
 // The non-grasping Meta-World tasks (push, push-wall, reach-wall, the four button tasks,
-// door-open, door-lock, drawer-open) through the family plugin, as the runner loads them: reset
+// door-open, door-lock, drawer-open, drawer-close, window-open, window-close) through the family
+// plugin, as the runner loads them: reset
 // ranges over many seeds, the success rule against the observation on every step of real
 // episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
 // the reference programs succeeding through the whole LWM pipeline.
@@ -41,8 +42,9 @@ struct Case {
   /// Meta-World's success rule, from the observation (and the tcp where it needs it).
   std::function<bool(const Eigen::VectorXd& obs, const lwm::State& s)> success;
   std::string joint;      ///< info key of the fixture's joint ("" for puck tasks)
-  double pushed = 0.0;    ///< the joint is at least this far from 0 after a success
+  double pushed = 0.0;    ///< the joint is at least this far from its start after a success
   bool wall = false;      ///< the task reports wall_contact
+  double joint_start = 0.0;  ///< the fixture's joint on reset
 };
 
 Vec3 obj(const Eigen::VectorXd& o) { return o.segment<3>(4); }
@@ -115,6 +117,29 @@ std::vector<Case> cases() {
                [](const Vec3& d) { return Vec3(d + mw::kDrawerOpenGoal); }, {}, {}, 0,
                [drawer](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= drawer; },
                "drawer_q", 0.12, false});
+  // drawer-close: the front site 0.16 m in front of the cabinet centre, 0.09 m up, once shut; it
+  // starts pulled out by kDrawerCloseOpened.
+  const double shut = mw::kDrawerClose.success;
+  c.push_back({"drawer-close",
+               [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, -0.16 - mw::kDrawerCloseOpened, 0.09)); },
+               mw::kDrawerClose.fixture.lo, mw::kDrawerClose.fixture.hi,
+               [](const Vec3& d) { return Vec3(d + mw::kDrawerCloseGoal); }, {}, {}, 0,
+               [shut](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= shut; },
+               "drawer_q", mw::kDrawerCloseOpened - shut, false, -mw::kDrawerCloseOpened});
+  // window-open / -close: the site 0.026 m on the -x side (open) or 0.024 m on the +x side (close)
+  // of the handle bar, which is at pane x -0.014, 0.095 m in front of the frame's centre; the
+  // pane starts shut (open) or at its full 0.2 m travel (close). Success along x.
+  c.push_back({"window-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(-0.04, -0.095, 0)); },
+               mw::kWindowOpen.fixture.lo, mw::kWindowOpen.fixture.hi,
+               [](const Vec3& f) { return Vec3(f + mw::kWindowOpenGoal); }, {}, {}, 0,
+               along(0, mw::kWindowOpen.success), "window_q", 0.19, false});
+  c.push_back({"window-close",
+               [](const lwm::State& s) {
+                 return Vec3(s.obj - Vec3(0.01 + mw::kWindowCloseOpened, -0.095, 0));
+               },
+               mw::kWindowClose.fixture.lo, mw::kWindowClose.fixture.hi,
+               [](const Vec3& f) { return f; }, {}, {}, 0, along(0, mw::kWindowClose.success),
+               "window_q", mw::kWindowCloseOpened - 0.04, false, mw::kWindowCloseOpened});
   return c;
 }
 
@@ -151,19 +176,23 @@ TEST_P(Articulated, ResetDrawsMetaWorldsRanges) {
     } else {
       EXPECT_LT((s.goal - g).norm(), 1e-9) << "goal " << s.goal.transpose() << " vs " << g.transpose();
     }
-    if (c.reject > 0) EXPECT_GE((p - s.goal).head<2>().norm(), c.reject - 1e-3) << "rejection";
+    if (c.reject > 0) {
+      EXPECT_GE((p - s.goal).head<2>().norm(), c.reject - 1e-3) << "rejection";
+    }
     EXPECT_LT((obj(o) - s.obj).norm(), 1e-12) << "observation 4:7 is the task's object";
     EXPECT_LT((goal(o) - s.goal).norm(), 1e-12) << "observation 36:39 is the goal";
     EXPECT_FALSE(c.success(o, s)) << "nothing is done at the start";
   }
   // The draws cover their ranges (a fixture that never moves would fail here).
   for (int i = 0; i < 3; ++i)
-    if (c.hi[i] > c.lo[i]) EXPECT_GT(seen_hi[i] - seen_lo[i], 0.6 * (c.hi[i] - c.lo[i])) << "axis " << i;
+    if (c.hi[i] > c.lo[i]) {
+      EXPECT_GT(seen_hi[i] - seen_lo[i], 0.6 * (c.hi[i] - c.lo[i])) << "axis " << i;
+    }
 }
 
 TEST_P(Articulated, IdleArmLeavesTheSceneAlone) {
-  // With zero actions the hand holds still: the fixture keeps its joint at 0 against gravity and
-  // springs, the puck stays, and the success rule stays false.
+  // With zero actions the hand holds still: the fixture keeps its joint where the reset put it
+  // against gravity and springs, the puck stays, and the success rule stays false.
   const Case& c = GetParam();
   auto task = make(c.name);
   const Eigen::VectorXd o0 = task->reset(3);
@@ -172,7 +201,9 @@ TEST_P(Articulated, IdleArmLeavesTheSceneAlone) {
     const lwm::StepResult r = task->step(lwm::Action::Zero(4));
     ASSERT_FALSE(r.physics_fault);
     ASSERT_FALSE(r.success) << "step " << t;
-    if (!c.joint.empty()) ASSERT_LT(std::abs(r.info.at(c.joint)), 2e-3) << c.joint << " at step " << t;
+    if (!c.joint.empty()) {
+      ASSERT_LT(std::abs(r.info.at(c.joint) - c.joint_start), 2e-3) << c.joint << " at step " << t;
+    }
     if (c.wall) ASSERT_EQ(r.info.at("wall_contact"), 0.0);
   }
   EXPECT_LT((task->state().obj - s0.obj).norm(), 2e-3);
@@ -210,7 +241,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
     ++successes;
     const lwm::StepResult& last = rec.steps.back();
     if (!c.joint.empty()) {
-      EXPECT_GE(std::abs(last.info.at(c.joint)), c.pushed) << c.joint;
+      EXPECT_GE(std::abs(last.info.at(c.joint) - c.joint_start), c.pushed) << c.joint;
       EXPECT_LT((rec.states.back().ee - rec.states.back().obj).norm(), 0.1) << "the hand did it";
     } else if (c.name != "reach-wall") {
       EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.1) << "the puck travelled";
@@ -238,7 +269,10 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"button-press-topdown-wall", "y [0.69, 0.71]"},
       {"door-open", "goal + (0.115, 0.35, 0)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
-      {"drawer-open", "0.16 m"}};
+      {"drawer-open", "0.16 m"},
+      {"drawer-close", "pulled out along -y by 0.15 m"},
+      {"window-open", "goal = frame centre + (0.2, 0, 0)"},
+      {"window-close", "starts open by 0.2 m"}};
   for (const auto& [name, text] : expect) {
     auto task = make(name);
     EXPECT_NE(task->spec().description_detailed.find(text), std::string::npos) << name;
