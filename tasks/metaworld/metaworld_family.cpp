@@ -27,6 +27,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"drawer-open", &make_drawer_open},
     {"drawer-close", &make_drawer_close},
     {"window-open", &make_window_open},
+    {"peg-insert-side", &make_peg_insert_side},
     {"window-close", &make_window_close},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},

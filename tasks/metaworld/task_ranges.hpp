@@ -120,6 +120,16 @@ inline const FixtureRanges kDrawerClose{{{-0.1, 0.9, 0.0}, {0.1, 0.9, 0.0}}, 0.0
 inline const Vec3 kDrawerCloseGoal{0.0, -0.16, 0.09};
 inline constexpr double kDrawerCloseOpened = 0.15;
 
+// peg-insert-side (peg_insert_side_task.cpp): `object` is the peg's centre (lying on the table;
+// the task's object is its site "pegGrasp", 0.03 m along +x and 0.01 m up), `goal` the block's
+// origin, drawn again while closer than `apart` in x-y; the goal is block + kPegInsertSideGoal,
+// inside the tunnel. Success is Meta-World's: the peg's head within `success` of the goal, with
+// y and z counted twice (kPegInsertSideScale).
+inline const DrawnRanges kPegInsertSide{{{0.0, 0.5, 0.015}, {0.2, 0.7, 0.015}},
+                                        {{-0.35, 0.4, 0.0}, {-0.25, 0.7, 0.0}}, 0.1, 0.07};
+inline const Vec3 kPegInsertSideGoal{0.03, 0.0, 0.13};
+inline const Vec3 kPegInsertSideScale{1.0, 2.0, 2.0};
+
 // window-open, window-close (window_task.cpp): the window frame's centre is drawn; success is
 // the object (a site beside the sliding pane's handle) within `success` of the goal in x.
 // window-open: goal = frame + kWindowOpenGoal, the pane starts shut. window-close: goal = the

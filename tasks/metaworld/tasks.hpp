@@ -20,6 +20,7 @@ std::unique_ptr<Task> make_door_lock(const FamilyOptions& family);
 std::unique_ptr<Task> make_drawer_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_drawer_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_window_open(const FamilyOptions& family);
+std::unique_ptr<Task> make_peg_insert_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_window_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);

@@ -2,6 +2,7 @@
 // friction alone and carries it without slipping; success rules on constructed states (objects
 // teleported next to the goal); reset ranges and rejection radii over many seeds. The ranges and
 // radii are the tasks' own (metaworld/task_ranges.hpp).
+#include <lwm/episode_runner.hpp>
 #include <lwm/error.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -225,6 +226,11 @@ lwm::Box shifted(const lwm::Box& b, const lwm::Vec3& by) { return {b.lo + by, b.
 // assembly's obj is the nut's handle, 0.13 m along +x from its centre (the scene's RoundNut-8).
 const lwm::Vec3 kNutHandle(0.13, 0.0, 0.0);
 
+// peg-insert-side's obj is the site pegGrasp, 0.03 m along +x and 0.01 m up from the peg's
+// centre; its head is 0.1 m along -x from the centre.
+const lwm::Vec3 kPegGrip(0.03, 0.0, 0.01);
+const lwm::Vec3 kPegHead(-0.1, 0.0, 0.0);
+
 class GraspResetRanges : public ::testing::TestWithParam<Ranges> {};
 
 TEST_P(GraspResetRanges, ObjectAndGoalStayInTheirRanges) {
@@ -269,7 +275,11 @@ INSTANTIATE_TEST_SUITE_P(
         ranges("box-close", mw::kBoxClose), ranges("hammer", mw::kHammer),
         // the nut lies at a fixed place; obj is its handle
         Ranges{"assembly", shifted(mw::kAssembly.object, kNutHandle), mw::kAssembly.goal,
-               mw::kAssembly.apart, kNutHandle}),
+               mw::kAssembly.apart, kNutHandle},
+        // obj is the peg's grip site, the goal inside the block's tunnel; the rejection is
+        // between the peg's centre and the block, which differ from those by offsets in z only
+        Ranges{"peg-insert-side", shifted(mw::kPegInsertSide.object, kPegGrip),
+               shifted(mw::kPegInsertSide.goal, mw::kPegInsertSideGoal), mw::kPegInsertSide.apart}),
     lwm_test::ParamName());
 
 TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
@@ -280,7 +290,7 @@ TEST(MetaWorldGrasp, HandBoxesAndFloorsFollowMetaWorld) {
   EXPECT_NEAR(insert->spec().object_floor_z, -0.04, 1e-9) << "the hole's floor";
   EXPECT_NEAR(make("pick-place")->spec().object_floor_z, 0.0, 1e-9);
   for (const char* name : {"pick-place", "pick-place-wall", "bin-picking", "hand-insert",
-                           "basketball", "box-close", "hammer", "assembly"}) {
+                           "basketball", "box-close", "hammer", "assembly", "peg-insert-side"}) {
     auto t = make(name);
     EXPECT_EQ(t->spec().horizon, 500) << name;
     EXPECT_NE(t->spec().description_detailed.find("Success: "), std::string::npos) << name;
@@ -359,6 +369,64 @@ TEST(MetaWorldGrasp, TheNutCountsOnlyAroundThePegBelowItsTop) {
       EXPECT_NEAR(r.info.at("nut_to_peg_xy"), c.offset.head<2>().norm(), 1e-3);
       // obj is the handle, 0.13 m along +x from the nut's centre
       EXPECT_NEAR((task->state().obj - (peg_top + c.offset)).norm(), 0.13, 2e-3);
+    }
+  }
+}
+
+TEST(MetaWorldGrasp, PegInsertSideMeasuresTheHeadWithYAndZCountedTwice) {
+  // The peg held level in the air with its head at offsets from the goal, inside the tunnel or
+  // just outside its mouth: obj_to_target is |(dx, 2 dy, 2 dz)| and success is that within 0.07.
+  auto task = make("peg-insert-side");
+  struct Case {
+    lwm::Vec3 offset;  ///< head from the goal
+    bool success;
+  };
+  const Case cases[] = {{{0.05, 0, 0}, true},        {{0.04, 0.01, 0.01}, true},
+                        {{0.06, -0.01, 0.008}, true}, {{0.09, 0, 0}, false},
+                        {{0.075, 0.01, 0}, false}};
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    for (const Case& c : cases) {
+      task->reset(seed);
+      const lwm::Vec3 goal = task->state().goal;
+      go(*task, lwm::Vec3(0.2, 0.45, 0.35), 0.0, 20);  // the hand out of the way
+      teleport(*task, "peg", goal + c.offset - kPegHead);
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      SCOPED_TRACE("seed " + std::to_string(seed) + " offset " + std::to_string(c.offset.x()) +
+                   " " + std::to_string(c.offset.y()) + " " + std::to_string(c.offset.z()));
+      EXPECT_EQ(r.success, c.success);
+      // one step of free fall (under 1 mm) after the teleport
+      const lwm::Vec3 scaled(c.offset.x(), 2 * c.offset.y(), 2 * c.offset.z());
+      EXPECT_NEAR(r.info.at("obj_to_target"), scaled.norm(), 2e-3);
+      EXPECT_NEAR((task->state().obj - (goal + c.offset - kPegHead + kPegGrip)).norm(), 0.0, 2e-3);
+    }
+  }
+}
+
+TEST(MetaWorldGrasp, PegInsertSideReferenceProgramCarriesThePegIntoTheTunnel) {
+  // The LWM pipeline with the shipped program: every episode succeeds (Meta-World's rule holds
+  // from the head 4 mm outside the mouth on) with the head at the tunnel's mouth and lined up
+  // with it, within 0.015 m of its axis (the 0.03 m peg then fits the 0.06 m opening), the peg
+  // lifted and held by the pads.
+  auto task = make("peg-insert-side");
+  lwm_test::Recorder rec(*task);
+  lwm::RunConfig run;
+  run.seed = 5;
+  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
+  ASSERT_TRUE(runner.prepare().ok);
+  for (int ep = 0; ep < 4; ++ep) {
+    SCOPED_TRACE("episode " + std::to_string(ep));
+    const lwm::EpisodeRecord e = runner.run_episode(ep);
+    ASSERT_TRUE(e.success) << e.status << ": " << e.feedback;
+    const lwm::State& end = rec.states.back();
+    const lwm::Vec3 head = end.obj - kPegGrip + kPegHead;
+    const lwm::Vec3 mouth = end.goal - mw::kPegInsertSideGoal + lwm::Vec3(0.096, 0, 0.13);
+    EXPECT_LT(head.x(), mouth.x() + 0.004) << "the head at the mouth";
+    EXPECT_LT(std::abs(head.y() - mouth.y()), 0.015);
+    EXPECT_LT(std::abs(head.z() - mouth.z()), 0.015);
+    EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0);
+    for (const lwm::StepResult& r : rec.steps) {
+      ASSERT_GE(r.reward, 0.0);
+      ASSERT_LE(r.reward, 10.0);
     }
   }
 }
