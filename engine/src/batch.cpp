@@ -63,8 +63,11 @@ Experiment load_experiment(const fs::path& file) {
     const int line = el->GetLineNum();
     if (tag == "doc") continue;
     if (tag == "task") {
-      if (!*attr(el, "name")) throw ConfigError(path, line, "task.name", "<task> needs name=\"family/task\"");
-      e.tasks.push_back(attr(el, "name"));
+      const bool named = *attr(el, "name"), set = *attr(el, "set");
+      if (named == set)
+        throw ConfigError(path, line, named ? "task.set" : "task.name",
+                          "<task> needs one of name=\"family/task\" and set=\"family/set\"");
+      e.tasks.push_back({attr(el, set ? "set" : "name"), set, line});
     } else if (tag == "pipeline") {
       if (!*attr(el, "name")) throw ConfigError(path, line, "pipeline.name", "<pipeline> needs name=\"...\"");
       e.pipelines.push_back(attr(el, "name"));
@@ -137,11 +140,16 @@ std::vector<std::string> Experiment::sets_for(const std::string& task, const std
 
 std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
   std::vector<std::string> all;  // every "family/task" the build has
+  std::vector<std::pair<std::string, TaskSet>> sets;  // every family's task sets, by family
   for (const auto& family : host.names("family")) {
     auto f = const_cast<PluginHost&>(host).create<TaskFamily>("family", family);
     for (const auto& t : f->task_names()) all.push_back(family + "/" + t);
+    for (auto& s : f->task_sets()) sets.emplace_back(family, std::move(s));
   }
   std::vector<std::string> tasks;
+  auto add = [&tasks](const std::string& name) {
+    if (std::find(tasks.begin(), tasks.end(), name) == tasks.end()) tasks.push_back(name);
+  };
   auto matches = [](const std::string& pattern, const std::string& name) {
     auto split = [](const std::string& s) {
       auto k = s.find('/');
@@ -151,16 +159,41 @@ std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
     auto [nf, nt] = split(name);
     return (pf == "*" || pf == nf) && (pt == "*" || pt == nt);
   };
-  for (const auto& pattern : e.tasks) {
+  for (const auto& selector : e.tasks) {
+    if (selector.set) {
+      std::vector<std::string> known;
+      const std::pair<std::string, TaskSet>* found = nullptr;
+      for (const auto& fs : sets) {
+        const std::string full = fs.first + "/" + fs.second.name;
+        known.push_back(full);
+        if (selector.name != full && selector.name != fs.second.name) continue;
+        if (found != nullptr)
+          throw ConfigError(e.file, selector.line, "task.set",
+                            "'" + selector.name + "' names a set of two families; write '" + full +
+                                "' or '" + found->first + "/" + found->second.name + "'");
+        found = &fs;
+      }
+      if (found == nullptr) {
+        const std::string hint = closest_name(selector.name, known);
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw ConfigError(e.file, selector.line, "task.set",
+                          "no family has the task set '" + selector.name + "'" +
+                              (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
+                              "; known: " + (list.empty() ? "none" : list));
+      }
+      for (const auto& t : found->second.tasks) add(found->first + "/" + t);
+      continue;
+    }
     bool matched = false;
     for (const auto& name : all) {
-      if (!matches(pattern, name)) continue;
+      if (!matches(selector.name, name)) continue;
       matched = true;
-      if (std::find(tasks.begin(), tasks.end(), name) == tasks.end()) tasks.push_back(name);
+      add(name);
     }
     if (!matched) {
-      std::string hint = closest_name(pattern, all);
-      throw Error(e.file + ": task pattern '" + pattern + "' matches no task" +
+      std::string hint = closest_name(selector.name, all);
+      throw Error(e.file + ": task pattern '" + selector.name + "' matches no task" +
                   (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
     }
   }

@@ -145,6 +145,14 @@ class MetaWorldFamily final : public TaskFamily {
     return names;
   }
 
+  // Meta-World's benchmark sets (docs/metaworld.md, "Task sets"). MT50 follows when the family
+  // has all fifty tasks.
+  std::vector<TaskSet> task_sets() const override {
+    return {{"mt10", "Meta-World's MT10, its ten multi-task training tasks",
+             {"reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
+              "button-press-topdown", "peg-insert-side", "window-open", "window-close"}}};
+  }
+
   std::unique_ptr<Task> make_task(const std::string& name) const override {
     for (const auto& [known, make] : kTasks)
       if (name == known) return make(options_);

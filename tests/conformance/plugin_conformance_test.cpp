@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <set>
 
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
@@ -59,6 +61,22 @@ TEST(Conformance, EveryPluginHasAManifestAndImplementsItsKind) {
     const lwm::PluginInfo* from = lwm::plugin_of(product);
     ASSERT_NE(from, nullptr) << "the product holds its library";
     EXPECT_EQ(from->id(), info.id());
+  }
+}
+
+TEST(Conformance, TaskSetsListOnlyTheirFamilysTasksOnce) {
+  for (const auto& family : host().names("family")) {
+    auto f = host().create<lwm::TaskFamily>("family", family);
+    const std::vector<std::string> names = f->task_names();
+    std::set<std::string> set_names;
+    for (const lwm::TaskSet& s : f->task_sets()) {
+      SCOPED_TRACE(family + "/" + s.name);
+      EXPECT_TRUE(set_names.insert(s.name).second) << "one name per set";
+      EXPECT_FALSE(s.doc.empty());
+      EXPECT_FALSE(s.tasks.empty());
+      EXPECT_EQ(std::set<std::string>(s.tasks.begin(), s.tasks.end()).size(), s.tasks.size()) << "a task once";
+      for (const auto& t : s.tasks) EXPECT_NE(std::find(names.begin(), names.end(), t), names.end()) << t;
+    }
   }
 }
 

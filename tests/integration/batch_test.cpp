@@ -149,6 +149,41 @@ TEST(Batch, TaskPatternsExpandToEveryMatchingTask) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(Batch, ATaskSetExpandsToItsTasksInOrder) {
+  // <task set="metaworld/mt10"/> (or the set's bare name, which one family has) is Meta-World's
+  // MT10 in the set's order; a task it already holds is listed once.
+  fs::path dir = scratch_dir("batch", "taskset");
+  const std::string mt10[] = {"reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
+                              "button-press-topdown", "peg-insert-side", "window-open", "window-close"};
+  for (const char* set : {"metaworld/mt10", "mt10"}) {
+    std::ofstream(dir / "s.xml") << "<experiment>\n  <task set=\"" << set << "\"/>\n  <task name=\"metaworld/push\"/>\n"
+                                    "  <pipeline name=\"lwm\"/>\n</experiment>\n";
+    ASSERT_EQ(run_lwm("batch " + (dir / "s.xml").string() + " --list --out " + (dir / "out").string(), dir / "log"), 0);
+    const std::string list = read_text(dir / "log");
+    std::size_t at = 0;
+    for (const auto& t : mt10) {
+      const std::size_t next = list.find("metaworld/" + t + " ", at);
+      ASSERT_NE(next, std::string::npos) << t << " in order\n" << list;
+      at = next;
+    }
+    std::size_t n = 0;
+    for (auto p = list.find("metaworld/"); p != std::string::npos; p = list.find("metaworld/", p + 1)) ++n;
+    EXPECT_EQ(n, 10u) << list;
+  }
+  // An unknown set and a <task> with both or neither attribute are errors naming file, line and key.
+  std::ofstream(dir / "bad.xml") << "<experiment>\n  <pipeline name=\"lwm\"/>\n  <task set=\"metaworld/mt01\"/>\n</experiment>\n";
+  EXPECT_NE(run_lwm("batch " + (dir / "bad.xml").string(), dir / "log2"), 0);
+  const std::string bad = read_text(dir / "log2");
+  EXPECT_NE(bad.find("bad.xml:3: task.set: no family has the task set 'metaworld/mt01'; did you mean 'metaworld/mt10'?"),
+            std::string::npos) << bad;
+  std::ofstream(dir / "both.xml") << "<experiment>\n  <task name=\"metaworld/reach\" set=\"mt10\"/>\n"
+                                     "  <pipeline name=\"lwm\"/>\n</experiment>\n";
+  EXPECT_NE(run_lwm("batch " + (dir / "both.xml").string(), dir / "log3"), 0);
+  EXPECT_NE(read_text(dir / "log3").find("both.xml:2: task.set: <task> needs one of name="), std::string::npos)
+      << read_text(dir / "log3");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Batch, ASetNamingPipelinesOrTasksAppliesToTheirUnitsOnly) {
   fs::path dir = scratch_dir("batch", "scoped-set");
   fs::copy_file(fs::path(LWM_CONFIG_DIR) / "pipelines/lwm.xml", dir / "lwm-copy.xml", fs::copy_options::overwrite_existing);

@@ -56,6 +56,11 @@ TEST(Cli, TasksListsReach) {
   Cmd c = run_lwm("tasks");
   ASSERT_EQ(c.rc, 0) << c.out;
   EXPECT_NE(c.out.find("metaworld/reach\n"), std::string::npos) << c.out;
+  // and, after the tasks, the families' task sets with their tasks
+  const std::size_t sets = c.out.find("task sets (");
+  ASSERT_NE(sets, std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("  metaworld/mt10: ", sets), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("peg-insert-side window-open window-close\n", sets), std::string::npos) << c.out;
 }
 
 TEST(Cli, SameSeedGivesIdenticalResultFiles) {

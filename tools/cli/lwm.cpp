@@ -87,10 +87,18 @@ int list_plugins(lwm::PluginHost& host, bool verbose) {
 }
 
 int list_tasks(lwm::PluginHost& host) {
+  std::vector<std::string> sets;  // "family/set: doc: tasks"
   for (const auto& family : host.names("family")) {
     auto f = host.create<lwm::TaskFamily>("family", family);
     for (const auto& t : f->task_names()) std::cout << family << "/" << t << "\n";
+    for (const auto& s : f->task_sets()) {
+      std::string line = family + "/" + s.name + ": " + s.doc + ":";
+      for (const auto& t : s.tasks) line += " " + t;
+      sets.push_back(line);
+    }
   }
+  if (!sets.empty()) std::cout << "\ntask sets (<task set=\"family/set\"/> in an experiment file):\n";
+  for (const auto& s : sets) std::cout << "  " << s << "\n";
   return 0;
 }
 

@@ -52,9 +52,9 @@ void check_experiment(const std::filesystem::path& file) {
     for (const auto& p : s.pipelines)
       fuzz::require(std::find(e.pipelines.begin(), e.pipelines.end(), p) != e.pipelines.end(),
                     "a <set pipeline> names one of the experiment's pipelines");
-  (void)e.sets_for(e.tasks.front(), e.pipelines.front());
+  (void)e.sets_for(e.tasks.front().name, e.pipelines.front());
   Unit u;
-  u.task = e.tasks.front();
+  u.task = e.tasks.front().name;
   u.pipeline = e.pipelines.front();
   u.seed = e.seeds.back();
   (void)u.folder();

@@ -31,10 +31,18 @@ struct ExperimentSet {
   int line = 0;                        ///< in the experiment file, for errors
 };
 
+/// One <task>: a name or pattern (name="metaworld/reach", "metaworld/*"), or a family's task set
+/// (set="metaworld/mt10", TaskFamily::task_sets; a set's name alone when one family has it).
+struct TaskSelector {
+  std::string name;  ///< as written
+  bool set = false;  ///< written as set="..."
+  int line = 0;      ///< in the experiment file, for errors
+};
+
 struct Experiment {
   std::string name;
   std::string file;
-  std::vector<std::string> tasks;      ///< patterns as written
+  std::vector<TaskSelector> tasks;
   std::vector<std::string> pipelines;  ///< names or paths as written
   std::vector<std::uint64_t> seeds;
   std::vector<ExperimentSet> sets;
@@ -55,8 +63,8 @@ struct Unit {
 /// Reads an experiment file; errors name the file, line and key (ConfigError).
 Experiment load_experiment(const std::filesystem::path& file);
 
-/// Expands task patterns against the host's families ("metaworld/*" = every metaworld task) and
-/// returns every unit in a fixed order: tasks, then pipelines, then seeds.
+/// Expands task patterns and sets against the host's families ("metaworld/*" = every metaworld
+/// task) and returns every unit in a fixed order: tasks, then pipelines, then seeds.
 std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host);
 
 /// The units of shard k of n: unit i belongs to shard i mod n. "K/N" is parsed by parse_shard.

@@ -90,12 +90,22 @@ class Task {
 
 /// A family of tasks in one shared library. Its tasks run code of that library, which the family
 /// (a product of PluginHost::create) holds: keep it until its tasks are gone.
+/// A named list of a family's tasks, such as a benchmark's (Meta-World's MT10). Experiment files
+/// select one with <task set="family/name"/>.
+struct TaskSet {
+  std::string name;                ///< without the family, e.g. "mt10"
+  std::string doc;                 ///< one line
+  std::vector<std::string> tasks;  ///< names of the family's tasks, in the set's order
+};
+
 class TaskFamily : public Plugin {
  public:
   ~TaskFamily() override;
   virtual std::vector<std::string> task_names() const = 0;
   /// Throws lwm::Error for an unknown name (listing the known ones).
   virtual std::unique_ptr<Task> make_task(const std::string& name) const = 0;
+  /// The family's named task sets; each lists only names task_names() has.
+  virtual std::vector<TaskSet> task_sets() const { return {}; }
 };
 
 }  // namespace lwm
