@@ -14,6 +14,7 @@ namespace {
 using Factory = std::unique_ptr<Task> (*)(const FamilyOptions&);
 const std::pair<const char*, Factory> kTasks[] = {
     {"lift", &make_lift},
+    {"stack", &make_stack},
     {"door", &make_door},
     {"pick-place-bread", &make_pick_place_bread},
     {"pick-place-cereal", &make_pick_place_cereal},

@@ -19,6 +19,16 @@ struct LiftRanges {
 };
 inline constexpr LiftRanges kLift{0.03, 0.020, 0.022, 0.04};
 
+/// stack (stack_task.cpp): both cubes' centres drawn within +-xy of the table's centre, at any
+/// yaw, again while their horizontal radii (half size x sqrt 2) overlap; success is cubeA lifted
+/// more than `lift` above the table top, touching cubeB, and not grasped.
+struct StackRanges {
+  double xy;                  ///< each centre within +-xy in x and y
+  double half_a, half_b;      ///< cubeA's (red, moved) and cubeB's (green) half size (m)
+  double lift;                ///< m above the table top
+};
+inline constexpr StackRanges kStack{0.08, 0.02, 0.025, 0.04};
+
 /// door (door_task.cpp): the door frame (the hinge's axis at the table top) is drawn at `origin`
 /// + a uniform offset in `offset`, turned by a yaw in [yaw_lo, yaw_hi] about z; success is the
 /// hinge open more than `success`.

@@ -7,6 +7,7 @@
 namespace lwm::robosuite {
 
 std::unique_ptr<Task> make_lift(const FamilyOptions& family);
+std::unique_ptr<Task> make_stack(const FamilyOptions& family);
 std::unique_ptr<Task> make_door(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_bread(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_cereal(const FamilyOptions& family);

@@ -1,7 +1,7 @@
 // The Robosuite tasks through the family plugin: the OSC_POSE controller's step semantics; the
-// reference programs solve lift, door and the pick-place tasks by pad friction; success rules on
-// constructed states (the door's hinge angle behind its latch, each object's own quadrant); reset
-// ranges over many seeds. The ranges and thresholds are the tasks' own (robosuite/task_ranges.hpp).
+// reference programs solve lift, stack, door and the pick-place tasks by pad friction; success
+// rules on constructed states (the door's hinge angle behind its latch, each object's own
+// quadrant, the red cube on the green one); reset ranges over many seeds. The ranges and thresholds are the tasks' own (robosuite/task_ranges.hpp).
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -352,3 +352,89 @@ TEST_P(PickPlace, ReferenceProgramCarriesTheObjectIntoItsQuadrantAndLetsGo) {
 
 INSTANTIATE_TEST_SUITE_P(Objects, PickPlace, ::testing::ValuesIn(kPickCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+namespace {
+
+/// stack's observation part: cubeA_pos 0:3, cubeA_quat 3:7, cubeB_pos 7:10, cubeB_quat 10:14,
+/// cubeA_to_cubeB 14:17, gripper_to_cubeA 17:20, gripper_to_cubeB 20:23.
+Vec3 cube_b(const Eigen::VectorXd& o) { return o.segment<3>(kObject + 7); }
+
+void put(lwm::Task& task, const std::string& body, const Vec3& pos) {
+  lwm::PhysicsWorld& w = world_of(task);
+  lwm::Pose p;
+  p.pos = pos;
+  w.set_body_pose(w.body_id(body), p);
+}
+
+}  // namespace
+
+TEST(RobosuiteStack, ResetPlacesBothCubesApartAtAnyYaw) {
+  auto task = make("stack");
+  double yawmin = 1e9, yawmax = -1e9;
+  const double apart = std::sqrt(2.0) * (rs::kStack.half_a + rs::kStack.half_b);
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Eigen::VectorXd o = task->reset(seed);
+    const lwm::State s = task->state();
+    const Vec3 b = cube_b(o);
+    for (const Vec3& c : {s.obj, b}) {
+      EXPECT_LE(std::abs(c.x()), rs::kStack.xy + 1e-3);
+      EXPECT_LE(std::abs(c.y()), rs::kStack.xy + 1e-3);
+    }
+    EXPECT_NEAR(s.obj.z(), kTableZ + rs::kStack.half_a, 1e-3) << "the red cube stands on the table";
+    EXPECT_NEAR(b.z(), kTableZ + rs::kStack.half_b, 1e-3) << "so does the green one";
+    EXPECT_GT((s.obj - b).head<2>().norm(), apart - 1e-3) << "their horizontal radii apart";
+    EXPECT_LT((s.goal - (b + Vec3(0, 0, rs::kStack.half_a + rs::kStack.half_b))).norm(), 2e-3)
+        << "the goal: the red cube resting on the green one";
+    EXPECT_LT((o.segment<3>(kObject + 14) - (b - s.obj)).norm(), 1e-12) << "cubeA_to_cubeB";
+    EXPECT_LT((o.segment<3>(kObject + 17) - (s.obj - s.ee)).norm(), 1e-12) << "gripper to cubeA";
+    const Eigen::Quaterniond q(o[kObject + 6], o[kObject + 3], o[kObject + 4], o[kObject + 5]);
+    yawmin = std::min(yawmin, yaw_of(q));
+    yawmax = std::max(yawmax, yaw_of(q));
+    EXPECT_FALSE(task->step(zero()).success);
+  }
+  EXPECT_GT(yawmax - yawmin, 4.0) << "yaw covers most of the circle";
+}
+
+TEST(RobosuiteStack, SuccessIsTheRedCubeRestingOnTheGreenOneWithTheHandAway) {
+  auto task = make("stack");
+  struct Case {
+    Vec3 offset;  ///< the red cube's centre from where it rests on the green one
+    bool success;
+  };
+  // On it (dropped from 2 mm), beside it on the table, floating 5 cm above it (one step: falling).
+  const Case cases[] = {{{0, 0, 0.002}, true}, {{0.1, 0, -0.025}, false}, {{0, 0, 0.05}, false}};
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    for (const Case& c : cases) {
+      task->reset(seed);
+      const Vec3 goal = task->state().goal;
+      put(*task, "cubeA", goal + c.offset);
+      lwm::StepResult r = task->step(zero());
+      for (int t = 0; t < 5 && c.offset.z() < 0.01; ++t) r = task->step(zero());  // settle
+      SCOPED_TRACE("seed " + std::to_string(seed) + " offset " + std::to_string(c.offset.x()) + " " +
+                   std::to_string(c.offset.z()));
+      EXPECT_EQ(r.success, c.success);
+      EXPECT_EQ(r.info.at("grasped"), 0.0);
+      EXPECT_EQ(r.info.at("cubes_touch"), c.success ? 1.0 : 0.0);
+      if (c.success) {
+        EXPECT_DOUBLE_EQ(r.reward, 1.0) << "stacking pays the most, 2 / 2";
+      }
+    }
+}
+
+TEST(RobosuiteStack, ReferenceProgramSetsTheRedCubeOnTheGreenOne) {
+  int successes = 0;
+  run_reference("stack", 5, 3, [&successes](const Recorder& rec, const lwm::EpisodeRecord& e) {
+    if (!e.success) return;
+    ++successes;
+    const lwm::StepResult& last = rec.steps.back();
+    EXPECT_EQ(last.info.at("cubes_touch"), 1.0);
+    EXPECT_EQ(last.info.at("grasped"), 0.0) << "let go";
+    EXPECT_LT((rec.states.back().obj - rec.states.back().goal).norm(), 0.02) << "on the green cube";
+    bool carried = false;  // held in the pads above the table on the way
+    for (std::size_t t = 0; t < rec.steps.size(); ++t)
+      carried |= rec.steps[t].info.at("grasped") == 1.0 && rec.states[t].obj.z() > kTableZ + 0.08;
+    EXPECT_TRUE(carried);
+  });
+  EXPECT_GE(successes, 4);
+}
