@@ -27,7 +27,12 @@
   <task name="metaworld/reach-wall"/>
   <task name="metaworld/push-wall"/>
   <task name="metaworld/pick-place-wall"/>
-  <task name="robosuite/*"/>
+  <task name="robosuite/lift"/>
+  <task name="robosuite/door"/>
+  <task name="robosuite/pick-place-bread"/>
+  <task name="robosuite/pick-place-cereal"/>
+  <task name="robosuite/pick-place-can"/>
+  <task name="robosuite/pick-place-milk"/>
   <!-- the seven single-element kitchen tasks; kitchen/multi is not one of the paper's 32 -->
   <task name="kitchen/microwave"/>
   <task name="kitchen/kettle"/>

@@ -4,7 +4,12 @@
      Robosuite and Kitchen first.
        lwm batch docs/results/screen-chunk-sq/experiment.xml --jobs 2 -->
 <experiment name="screen-chunk-sq">
-  <task name="robosuite/*"/>
+  <task name="robosuite/lift"/>
+  <task name="robosuite/door"/>
+  <task name="robosuite/pick-place-bread"/>
+  <task name="robosuite/pick-place-cereal"/>
+  <task name="robosuite/pick-place-can"/>
+  <task name="robosuite/pick-place-milk"/>
   <task name="kitchen/microwave"/>
   <task name="kitchen/kettle"/>
   <task name="kitchen/light-switch"/>

@@ -6,7 +6,12 @@
        lwm batch screen --jobs 2
        lwm report results/batch/screen -->
 <experiment name="screen-ens">
-  <task name="robosuite/*"/>
+  <task name="robosuite/lift"/>
+  <task name="robosuite/door"/>
+  <task name="robosuite/pick-place-bread"/>
+  <task name="robosuite/pick-place-cereal"/>
+  <task name="robosuite/pick-place-can"/>
+  <task name="robosuite/pick-place-milk"/>
   <task name="kitchen/*"/>
   <task name="metaworld/reach"/>
   <task name="metaworld/push"/>

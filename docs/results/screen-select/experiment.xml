@@ -7,7 +7,12 @@
        lwm report results/batch/screen -->
 <experiment name="screen-select">
   <!-- the seven single-element kitchen tasks; kitchen/multi is not one of the paper's 32 -->
-  <task name="robosuite/*"/>
+  <task name="robosuite/lift"/>
+  <task name="robosuite/door"/>
+  <task name="robosuite/pick-place-bread"/>
+  <task name="robosuite/pick-place-cereal"/>
+  <task name="robosuite/pick-place-can"/>
+  <task name="robosuite/pick-place-milk"/>
   <task name="kitchen/microwave"/>
   <task name="kitchen/kettle"/>
   <task name="kitchen/light-switch"/>
