@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ompl_status.hpp"
+#include "support/error_of.hpp"
 
 using lwm::Vec3;
 
@@ -54,14 +55,7 @@ lwm::SceneDesc wall_scene() {
 const lwm::Box kBounds{Vec3(-0.3, -0.3, 0.0), Vec3(0.3, 0.3, 0.4)};
 const Vec3 kStart(-0.15, 0.05, 0.05), kGoal(0.15, -0.05, 0.05);
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lwm::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lwm_test::error_of;
 
 }  // namespace
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/error_of.hpp"
+
 namespace fs = std::filesystem;
 using lwm::PluginHost;
 using lwm::PluginLoadError;
@@ -17,14 +19,7 @@ namespace {
 
 PluginHost test_host() { return PluginHost({LWM_TEST_PLUGIN_DIR}); }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using lwm_test::error_of;
 
 bool mapped(const std::string& needle) {
   std::ifstream maps("/proc/self/maps");

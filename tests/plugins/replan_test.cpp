@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <deque>
 
+#include "support/error_of.hpp"
 #include "support/plugins.hpp"
 
 using lwm::Vec3;
@@ -86,14 +87,7 @@ std::shared_ptr<lwm::Replanner> llm(const std::map<std::string, std::string>& p 
   return host().create<lwm::Replanner>("replan", "llm", p);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lwm::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lwm_test::error_of;
 
 }  // namespace
 

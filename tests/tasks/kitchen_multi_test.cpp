@@ -19,6 +19,7 @@
 #include <functional>
 #include <map>
 
+#include "support/error_of.hpp"
 #include "support/plugins.hpp"
 #include "support/temp_dir.hpp"
 
@@ -68,14 +69,7 @@ std::vector<std::string> names(const lwm::State& s) {
   return out;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lwm::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using lwm_test::error_of;
 
 /// Checks one recorded episode against Franka Kitchen's rule, step by step, after it ended (so
 /// a record changed later would show): each element's `.done` is whether its rule has held at
