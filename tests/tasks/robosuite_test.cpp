@@ -359,13 +359,6 @@ namespace {
 /// cubeA_to_cubeB 14:17, gripper_to_cubeA 17:20, gripper_to_cubeB 20:23.
 Vec3 cube_b(const Eigen::VectorXd& o) { return o.segment<3>(kObject + 7); }
 
-void put(lwm::Task& task, const std::string& body, const Vec3& pos) {
-  lwm::PhysicsWorld& w = world_of(task);
-  lwm::Pose p;
-  p.pos = pos;
-  w.set_body_pose(w.body_id(body), p);
-}
-
 }  // namespace
 
 TEST(RobosuiteStack, ResetPlacesBothCubesApartAtAnyYaw) {
@@ -408,7 +401,7 @@ TEST(RobosuiteStack, SuccessIsTheRedCubeRestingOnTheGreenOneWithTheHandAway) {
     for (const Case& c : cases) {
       task->reset(seed);
       const Vec3 goal = task->state().goal;
-      put(*task, "cubeA", goal + c.offset);
+      teleport(*task, "cubeA", goal + c.offset);
       lwm::StepResult r = task->step(zero());
       for (int t = 0; t < 5 && c.offset.z() < 0.01; ++t) r = task->step(zero());  // settle
       SCOPED_TRACE("seed " + std::to_string(seed) + " offset " + std::to_string(c.offset.x()) + " " +
