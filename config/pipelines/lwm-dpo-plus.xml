@@ -15,6 +15,9 @@
      - the final policy is the trained one or the BC expert, each acting with its mean action or
        with samples, whichever of the four succeeds most often from 10 validation starts that no
        evaluation uses (select_episodes, act_mode choose);
+     - the BC expert predicts the next 16 actions from each state and acts with the mean of what
+       its last 16 predictions said for this step (expert_chunk, ACT's temporal ensemble), its
+       mean action fitted by squared error (bc_loss squared-error; sigma by likelihood);
      - plain Q values (no entropy backup), the expert's entropy as the target, alpha capped at
        0.3, the actor's log sigma floored at the expert's, a KL weight of 5, no random steps. -->
 <pipeline name="lwm-dpo-plus">
@@ -29,5 +32,5 @@
            noisy_demos="40" demo_noise="0.1" demo_noise_adapt="true" demo_lag="4" demo_spread="8"
            noisy_demo_share="0.3" noisy_demo_cut="2"
            demo_ratio="0.5" critic_norm="true" ibrl="true" hold_unused_channels="true"
-           select_episodes="10" act_mode="choose"/>
+           select_episodes="10" act_mode="choose" expert_chunk="16" bc_loss="squared-error"/>
 </pipeline>

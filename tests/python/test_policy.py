@@ -23,10 +23,10 @@ CONFIGS = {
     "lwm-dpo": ("lwm-dpo", {"learning_starts": 100}),
     # IBRL's choice with the expert and critics, held channels, the previous action and the time
     "lwm-dpo-plus-inputs": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
-                                             "prev_action_input": True, "time_input": True}),
+                                             "prev_action_input": True, "time_input": True, "expert_chunk": 1}),
     # an ensemble expert of three networks (expert_ensemble), the actor fitted to it
     "lwm-dpo-plus-ensemble": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
-                                               "expert_ensemble": 3}),
+                                               "expert_ensemble": 3, "expert_chunk": 1}),
     # an expert of 4-action chunks (expert_chunk): IBRL's proposals come from its temporal ensemble
     "lwm-dpo-plus-chunk": ("lwm-dpo-plus", {"noisy_demos": 2, "critic_warmup_steps": 20, "select_episodes": 0,
                                             "expert_chunk": 4}),
