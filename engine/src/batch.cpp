@@ -138,6 +138,37 @@ std::vector<std::string> Experiment::sets_for(const std::string& task, const std
   return out;
 }
 
+namespace {
+
+/// The task set `selector` names ("family/set", or a set's name alone when one family has it)
+/// among every family's `sets`; a ConfigError naming the file and line otherwise.
+const std::pair<std::string, TaskSet>& find_task_set(
+    const Experiment& e, const TaskSelector& selector,
+    const std::vector<std::pair<std::string, TaskSet>>& sets) {
+  std::vector<std::string> known;
+  const std::pair<std::string, TaskSet>* found = nullptr;
+  for (const auto& fs : sets) {
+    const std::string full = fs.first + "/" + fs.second.name;
+    known.push_back(full);
+    if (selector.name != full && selector.name != fs.second.name) continue;
+    if (found != nullptr)
+      throw ConfigError(e.file, selector.line, "task.set",
+                        "'" + selector.name + "' names a set of two families; write '" + full +
+                            "' or '" + found->first + "/" + found->second.name + "'");
+    found = &fs;
+  }
+  if (found != nullptr) return *found;
+  const std::string hint = closest_name(selector.name, known);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  throw ConfigError(e.file, selector.line, "task.set",
+                    "no family has the task set '" + selector.name + "'" +
+                        (hint.empty() ? "" : "; did you mean '" + hint + "'?") + "; known: " +
+                        (list.empty() ? "none" : list));
+}
+
+}  // namespace
+
 std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
   std::vector<std::string> all;  // every "family/task" the build has
   std::vector<std::pair<std::string, TaskSet>> sets;  // every family's task sets, by family
@@ -161,28 +192,8 @@ std::vector<Unit> expand_units(const Experiment& e, const PluginHost& host) {
   };
   for (const auto& selector : e.tasks) {
     if (selector.set) {
-      std::vector<std::string> known;
-      const std::pair<std::string, TaskSet>* found = nullptr;
-      for (const auto& fs : sets) {
-        const std::string full = fs.first + "/" + fs.second.name;
-        known.push_back(full);
-        if (selector.name != full && selector.name != fs.second.name) continue;
-        if (found != nullptr)
-          throw ConfigError(e.file, selector.line, "task.set",
-                            "'" + selector.name + "' names a set of two families; write '" + full +
-                                "' or '" + found->first + "/" + found->second.name + "'");
-        found = &fs;
-      }
-      if (found == nullptr) {
-        const std::string hint = closest_name(selector.name, known);
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        throw ConfigError(e.file, selector.line, "task.set",
-                          "no family has the task set '" + selector.name + "'" +
-                              (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
-                              "; known: " + (list.empty() ? "none" : list));
-      }
-      for (const auto& t : found->second.tasks) add(found->first + "/" + t);
+      const auto& [family, set] = find_task_set(e, selector, sets);
+      for (const auto& t : set.tasks) add(family + "/" + t);
       continue;
     }
     bool matched = false;

@@ -88,8 +88,6 @@ class Task {
   virtual const PhysicsWorld* physics() const { return nullptr; }
 };
 
-/// A family of tasks in one shared library. Its tasks run code of that library, which the family
-/// (a product of PluginHost::create) holds: keep it until its tasks are gone.
 /// A named list of a family's tasks, such as a benchmark's (Meta-World's MT10). Experiment files
 /// select one with <task set="family/name"/>.
 struct TaskSet {
@@ -98,6 +96,8 @@ struct TaskSet {
   std::vector<std::string> tasks;  ///< names of the family's tasks, in the set's order
 };
 
+/// A family of tasks in one shared library. Its tasks run code of that library, which the family
+/// (a product of PluginHost::create) holds: keep it until its tasks are gone.
 class TaskFamily : public Plugin {
  public:
   ~TaskFamily() override;
