@@ -12,18 +12,6 @@ namespace lwm::metaworld {
 
 namespace {
 
-/// Meta-World's rect_prism_tolerance: inside the box spanned by corners `zero` and `one`, the
-/// product over the axes of how far `p` is from `zero` towards `one`; 1 outside it.
-double prism_tolerance(const Vec3& p, const Vec3& zero, const Vec3& one) {
-  double product = 1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double lo = std::min(zero[i], one[i]), hi = std::max(zero[i], one[i]);
-    if (p[i] < lo || p[i] > hi) return 1.0;
-    product *= (p[i] - zero[i]) / (one[i] - zero[i]);
-  }
-  return product;
-}
-
 class PegInsertSideTask final : public SawyerGraspTask {
  public:
   explicit PegInsertSideTask(const FamilyOptions& family) : SawyerGraspTask(family, make_config()) {

@@ -1,6 +1,7 @@
 #pragma once
 // Meta-World's v2 reward building blocks (docs/metaworld.md, "Meta-World's definitions"), written
 // from their definitions.
+#include <lwm/state.hpp>
 
 namespace lwm::metaworld {
 
@@ -13,6 +14,10 @@ enum class Sigmoid { long_tail, gaussian };
 /// distance `margin` outside.
 double tolerance(double x, double lower, double upper, double margin,
                  double value_at_margin = 0.1, Sigmoid sigmoid = Sigmoid::long_tail);
+
+/// Meta-World's rect_prism_tolerance: inside the box spanned by corners `zero` and `one`, the
+/// product over the axes of how far `p` is from `zero` towards `one`; 1 outside it.
+double prism_tolerance(const Vec3& p, const Vec3& zero, const Vec3& one);
 
 /// a*b / (a + b - a*b), 0 when both are 0.
 double hamacher_product(double a, double b);

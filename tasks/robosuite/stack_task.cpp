@@ -85,14 +85,6 @@ class StackTask final : public PandaOscTask {
     return o;
   }
 
-  bool cubes_touch() const {
-    for (const Contact& c : world().contacts())
-      if (c.distance <= 1e-3 && ((c.body_a == cube_a_ && c.body_b == cube_b_) ||
-                                 (c.body_a == cube_b_ && c.body_b == cube_a_)))
-        return true;
-    return false;
-  }
-
   // Robosuite's staged reward: the best of reaching (0.25 (1 - tanh(10 d)), plus 0.25 while
   // grasped), lifting (1 once lifted, plus 0.5 (1 - tanh(horizontal distance)) to cubeB) and
   // stacking (2), scaled by 1 / 2.
@@ -101,7 +93,7 @@ class StackTask final : public PandaOscTask {
     const double d = (a - tcp()).norm();
     const bool grasped = pads_touch(cube_a_);
     const bool lifted = a.z() > kTableZ + kStack.lift;
-    const bool touching = cubes_touch();
+    const bool touching = world().in_contact(cube_a_, cube_b_, 1e-3);
     const double reach = 0.25 * (1.0 - std::tanh(10.0 * d)) + (grasped ? 0.25 : 0.0);
     const double lift = lifted ? 1.0 + 0.5 * (1.0 - std::tanh((a - b).head<2>().norm())) : 0.0;
     r.success = !grasped && lifted && touching;
