@@ -1,4 +1,4 @@
-"""The learner's exported policy.pt (format "lwm-actor-2", docs/learning.md "The exported policy
+"""The learner's exported policy.pt (format "lwm-actor-2", docs/learning-reference.md "The exported policy
 (Python)", written by plugins/learner/sac_dpo/actor_export.cpp) as a torch policy.
 
 Needs torch (Debian: python3-torch); the rest of lwm does not."""

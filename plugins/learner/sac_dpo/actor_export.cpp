@@ -1,5 +1,5 @@
 // The exported policy of learner/sac_dpo (sac_core.hpp): a plain dict that Python's torch.load
-// reads (docs/learning.md, "The exported policy").
+// reads (docs/learning-reference.md, "The exported policy (Python)").
 #include "sac_core.hpp"
 
 #include <lwm/atomic_file.hpp>
