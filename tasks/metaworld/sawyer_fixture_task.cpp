@@ -18,13 +18,14 @@ bool robot_touches(const PhysicsWorld& world, int body) {
 SawyerFixtureTask::SawyerFixtureTask(const FamilyOptions& family, TaskConfig config,
                                      const std::string& root, const std::string& joint,
                                      const std::string& site_name)
-    : SawyerXyzTask(family, std::move(config)) {
+    : SawyerGraspTask(family, std::move(config)) {
   root_ = world().body_id(root);
   joint_ = world().joint_id(joint);
   if (root_ < 0 || joint_ < 0)
     throw Error("metaworld/" + this->config().name + ": scene '" + this->config().scene +
                 "' lacks body '" + root + "' or joint '" + joint + "'");
   site_ = site(site_name);
+  root_rot_ = world().body_pose(root_).rot;
 }
 
 int SawyerFixtureTask::site(const std::string& name) const {
@@ -38,6 +39,7 @@ int SawyerFixtureTask::site(const std::string& name) const {
 void SawyerFixtureTask::place_fixture(const Vec3& pos, double joint) {
   Pose p;
   p.pos = pos;
+  p.rot = root_rot_;
   world().set_body_pose(root_, p);
   world().set_joint_state(joint_, joint, 0.0);
   object_init_ = object_position();

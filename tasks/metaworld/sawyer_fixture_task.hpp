@@ -1,8 +1,10 @@
 #pragma once
-// What the articulated-fixture tasks share (buttons, doors, locks, drawers): the fixture is a tree
-// fixed to the world whose root is re-placed on every reset (Meta-World sets model.body_pos), the
-// fixture's joint and the site the task reports as its object (a handle, a button face, a lever).
-#include "sawyer_xyz_task.hpp"
+// What the articulated-fixture tasks share (buttons, doors, locks, drawers, handles): the fixture
+// is a tree fixed to the world whose root is re-placed on every reset (Meta-World sets
+// model.body_pos), the fixture's joint and the site the task reports as its object (a handle, a
+// button face, a lever). Fixtures that are gripped (handle-pull) use the pads and the caging reward
+// of SawyerGraspTask.
+#include "sawyer_grasp_task.hpp"
 
 #include <string>
 
@@ -18,7 +20,7 @@ inline constexpr const char* kGripperShape =
 /// (diagnostics: a wall task reports it, so that a monitor or a test can see a brushed wall).
 bool robot_touches(const PhysicsWorld& world, int body);
 
-class SawyerFixtureTask : public SawyerXyzTask {
+class SawyerFixtureTask : public SawyerGraspTask {
  public:
   /// `root` is the fixture's root body, `joint` its moving joint and `site` the point reported as
   /// the object (observation 4:7 and State::obj); config.object names the moving body, whose
@@ -27,8 +29,9 @@ class SawyerFixtureTask : public SawyerXyzTask {
                     const std::string& joint, const std::string& site);
 
  protected:
-  /// Puts the fixture's root at `pos` (upright) for this episode with its joint at `joint` (0: the
-  /// scene's rest position), at rest. Records where the object (the site) then is: object_init().
+  /// Puts the fixture's root at `pos` for this episode, turned as the scene turns it, with its
+  /// joint at `joint` (0: the scene's rest position), at rest. Records where the object (the
+  /// site) then is: object_init().
   void place_fixture(const Vec3& pos, double joint = 0.0);
   /// The object's position at the start of the episode (a reward margin's reference).
   const Vec3& object_init() const { return object_init_; }
@@ -40,6 +43,7 @@ class SawyerFixtureTask : public SawyerXyzTask {
 
  private:
   int root_ = -1, joint_ = -1, site_ = -1;
+  Eigen::Quaterniond root_rot_ = Eigen::Quaterniond::Identity();  ///< the scene's orientation
   Vec3 object_init_ = Vec3::Zero();
 };
 

@@ -139,4 +139,18 @@ inline const Vec3 kWindowOpenGoal{0.2, 0.0, 0.0};
 inline const FixtureRanges kWindowClose{{{0.0, 0.75, 0.2}, {0.0, 0.9, 0.2}}, 0.05};
 inline constexpr double kWindowCloseOpened = 0.2;
 
+// The handle tasks (handle_task.cpp): the handle press's box (its origin on the table under the
+// housing) is drawn; the goal is a site of the box, "goalPress" or "goalPull". The handle starts
+// at kHandlePressStart (press: just below the top of its travel) or kHandlePullStart (pull: at
+// the bottom). Success: press and pull, the object within `success` of the goal in z; pull-side,
+// within `success` of it (Meta-World's 0.08 there; its reward's radius stays
+// kHandlePullRadius).
+inline const FixtureRanges kHandlePress{{{-0.1, 0.8, -0.001}, {0.1, 0.9, 0.001}}, 0.02};
+inline const FixtureRanges kHandlePressSide{{{-0.35, 0.65, -0.001}, {-0.25, 0.75, 0.001}}, 0.02};
+inline const FixtureRanges kHandlePull{{{-0.1, 0.8, -0.001}, {0.1, 0.9, 0.001}}, 0.05};
+inline const FixtureRanges kHandlePullSide{{{-0.35, 0.65, 0.0}, {-0.25, 0.75, 0.0}}, 0.08};
+inline constexpr double kHandlePressStart = -0.001;
+inline constexpr double kHandlePullStart = -0.1;
+inline constexpr double kHandlePullRadius = 0.05;
+
 }  // namespace lwm::metaworld

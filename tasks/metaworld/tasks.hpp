@@ -7,7 +7,8 @@
 namespace lwm::metaworld {
 
 std::unique_ptr<Task> make_reach(const FamilyOptions& family);
-// Non-grasping tasks: pushing, reaching past walls, buttons, doors, drawers.
+// Tasks with a puck or a fixture: pushing, reaching past walls, buttons, doors, drawers, windows,
+// handles.
 std::unique_ptr<Task> make_push(const FamilyOptions& family);
 std::unique_ptr<Task> make_push_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_reach_wall(const FamilyOptions& family);
@@ -22,6 +23,10 @@ std::unique_ptr<Task> make_drawer_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_window_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_peg_insert_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_window_close(const FamilyOptions& family);
+std::unique_ptr<Task> make_handle_press(const FamilyOptions& family);
+std::unique_ptr<Task> make_handle_press_side(const FamilyOptions& family);
+std::unique_ptr<Task> make_handle_pull(const FamilyOptions& family);
+std::unique_ptr<Task> make_handle_pull_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);

@@ -1,10 +1,11 @@
-// The non-grasping Meta-World tasks (push, push-wall, reach-wall, the four button tasks,
-// door-open, door-lock, drawer-open, drawer-close, window-open, window-close) through the family
-// plugin, as the runner loads them: reset
+// The Meta-World tasks with a puck or a fixture (push, push-wall, reach-wall, the four button
+// tasks, door-open, door-lock, drawer-open, drawer-close, window-open, window-close, the four
+// handle tasks) through the family plugin, as the runner loads them: reset
 // ranges over many seeds, the success rule against the observation on every step of real
 // episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
 // the reference programs succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
+#include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
 #include <lwm/stage.hpp>
 #include <lwm/task.hpp>
@@ -54,6 +55,35 @@ const Vec3 kDrawn(kNaN, kNaN, kNaN);
 
 // The button's travel (the scenes' joint range): pressed by at least this minus the threshold.
 constexpr double kButtonTravel = 0.06;
+
+/// A handle task as assets/scenes/metaworld/handle.xml builds it, in world axes.
+struct HandleCase {
+  std::string name;
+  const mw::FixtureRanges& r;
+  Vec3 site;         ///< the object site from the box's origin, with the handle at `start`
+  Vec3 target;       ///< the goal site from the box's origin
+  double start;      ///< the handle's joint on reset
+  double threshold;  ///< the joint position at which Meta-World's rule starts to hold
+  bool all_axes;     ///< the rule bounds |obj - goal| (else |obj z - goal z|)
+  double full_reward_radius;  ///< the reward is 10 with obj_to_target within this
+};
+
+std::vector<HandleCase> handle_cases() {
+  const double press = mw::kHandlePressStart, pull = mw::kHandlePullStart;
+  // Joint q puts the grip's axis at z 0.15 + q; the press site is 0.022 m above it, the pull
+  // site 0.014 m; pull-side's site is 0.046 m behind the axis at its height.
+  const double side_dz = std::sqrt(std::pow(mw::kHandlePullSide.success, 2) - std::pow(0.046, 2));
+  return {
+      {"handle-press", mw::kHandlePress, {0, -0.216, 0.172 + press}, {0, -0.216, 0.075}, press,
+       0.075 + mw::kHandlePress.success - 0.172, false, mw::kHandlePress.success},
+      {"handle-press-side", mw::kHandlePressSide, {0.216, 0, 0.172 + press}, {0.216, 0, 0.075},
+       press, 0.075 + mw::kHandlePressSide.success - 0.172, false, mw::kHandlePressSide.success},
+      {"handle-pull", mw::kHandlePull, {0.05, -0.216, 0.164 + pull}, {0, -0.216, 0.172}, pull,
+       0.172 - mw::kHandlePull.success - 0.164, false, mw::kHandlePullRadius},
+      {"handle-pull-side", mw::kHandlePullSide, {0.17, 0, 0.15 + pull}, {0.216, 0, 0.172}, pull,
+       0.172 - side_dz - 0.15, true, mw::kHandlePullRadius},
+  };
+}
 
 std::vector<Case> cases() {
   auto at = [](const lwm::State& s) { return s.obj; };
@@ -140,6 +170,19 @@ std::vector<Case> cases() {
                mw::kWindowClose.fixture.lo, mw::kWindowClose.fixture.hi,
                [](const Vec3& f) { return f; }, {}, {}, 0, along(0, mw::kWindowClose.success),
                "window_q", mw::kWindowCloseOpened - 0.04, false, mw::kWindowCloseOpened});
+  // The handle tasks: in the box's frame the grip's axis is 0.216 m in front (-y) and 0.15 m up
+  // at joint 0; the side variants turn that frame +90 degrees about z (front = +x).
+  for (const HandleCase& h : handle_cases()) {
+    const Vec3 site = h.site, target = h.target;
+    std::function<bool(const Eigen::VectorXd&, const lwm::State&)> success = along(2, h.r.success);
+    if (h.all_axes) {
+      const double radius = h.r.success;
+      success = [radius](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= radius; };
+    }
+    c.push_back({h.name, [site](const lwm::State& s) { return Vec3(s.obj - site); }, h.r.fixture.lo,
+                 h.r.fixture.hi, [target](const Vec3& b) { return Vec3(b + target); }, {}, {}, 0,
+                 success, "handle_q", std::abs(h.threshold - h.start), false, h.start});
+  }
   return c;
 }
 
@@ -243,6 +286,9 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
     if (!c.joint.empty()) {
       EXPECT_GE(std::abs(last.info.at(c.joint) - c.joint_start), c.pushed) << c.joint;
       EXPECT_LT((rec.states.back().ee - rec.states.back().obj).norm(), 0.1) << "the hand did it";
+      if (last.info.count("grasped")) {
+        EXPECT_EQ(last.info.at("grasped"), 1.0) << "pulled up between the pads";
+      }
     } else if (c.name != "reach-wall") {
       EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.1) << "the puck travelled";
     }
@@ -251,6 +297,31 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MetaWorld, Articulated, ::testing::ValuesIn(cases()), lwm_test::ParamName());
+
+TEST(MetaWorldArticulated, HandleRuleHoldsPastItsThresholdAndNotBefore) {
+  // The reset puts the handle where task_ranges.hpp says; with the handle set on either side of
+  // the joint position at which Meta-World's rule starts to hold (from the scene's geometry), the
+  // task's success follows it, through the whole travel.
+  for (const HandleCase& h : handle_cases()) {
+    SCOPED_TRACE(h.name);
+    auto task = make(h.name);
+    lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
+    const int joint = w.joint_id("handle");
+    ASSERT_GE(joint, 0);
+    task->reset(5);
+    EXPECT_NEAR(w.joint_position(joint), h.start, 1e-12);
+    const double towards = h.threshold < h.start ? -1.0 : 1.0;  // press: down; pull: up
+    for (const double q : {h.start, h.threshold - 0.008 * towards, h.threshold + 0.008 * towards,
+                           towards < 0 ? -0.1 : 0.0}) {
+      task->reset(5);
+      w.set_joint_state(joint, q, 0.0);
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      EXPECT_NEAR(r.info.at("handle_q"), q, 1e-3) << "only the damper moves it";
+      EXPECT_EQ(r.success, (q - h.threshold) * towards > 0) << "handle at " << q;
+      EXPECT_EQ(r.info.at("obj_to_target") <= h.full_reward_radius, r.reward == 10.0);
+    }
+  }
+}
 
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
   // Meta-World's door-lock hand box reaches z = -0.15
@@ -272,7 +343,11 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
       {"window-open", "goal = frame centre + (0.2, 0, 0)"},
-      {"window-close", "starts open by 0.2 m"}};
+      {"window-close", "starts open by 0.2 m"},
+      {"handle-press", "pressed down by at least 0.076 m"},
+      {"handle-press-side", "turned so that its handle points +x"},
+      {"handle-pull", "raised by at least 0.058 m"},
+      {"handle-pull-side", "across its 0.064 m width"}};
   for (const auto& [name, text] : expect) {
     auto task = make(name);
     EXPECT_NE(task->spec().description_detailed.find(text), std::string::npos) << name;

@@ -1,0 +1,7 @@
+<!-- Meta-World handle-press (docs/metaworld.md, "Meta-World's definitions"): the handle press
+     (handle.xml) facing the robot; tasks/metaworld/task_ranges.hpp draws where it stands. -->
+<scene name="metaworld/handle-press">
+  <include file="sawyer_table.xml"/>
+  <body name="box" pos="0 0.88 0"/>
+  <include file="handle.xml"/>
+</scene>
