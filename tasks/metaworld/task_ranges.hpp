@@ -153,4 +153,22 @@ inline constexpr double kHandlePressStart = -0.001;
 inline constexpr double kHandlePullStart = -0.1;
 inline constexpr double kHandlePullRadius = 0.05;
 
+// The plate tasks (plate_slide_task.cpp): the plate slides on two joints from its channel at
+// kPlateChannel and starts offset from it by its variant's k*Start (its joints: x, y); `object` is
+// Meta-World's nominal object position, a point (its rewards' margins are measured from there,
+// which for the back variants is the net, not the plate), `goal` the drawn goal. Success: the
+// plate's centre within `success` of the goal.
+inline const Vec3 kPlateChannel{0.0, 0.6, 0.015};
+inline const DrawnRanges kPlateSlide{{{0.0, 0.6, 0.0}, {0.0, 0.6, 0.0}},
+                                     {{-0.1, 0.85, 0.0}, {0.1, 0.9, 0.0}}, 0.0, 0.07};
+inline const DrawnRanges kPlateSlideSide{{{0.0, 0.6, 0.0}, {0.0, 0.6, 0.0}},
+                                         {{-0.3, 0.54, 0.0}, {-0.25, 0.66, 0.0}}, 0.0, 0.07};
+inline const DrawnRanges kPlateSlideBack{{{0.0, 0.85, 0.0}, {0.0, 0.85, 0.0}},
+                                         {{-0.1, 0.6, 0.015}, {0.1, 0.6, 0.015}}, 0.0, 0.07};
+inline const DrawnRanges kPlateSlideBackSide{{{-0.25, 0.6, 0.0}, {-0.25, 0.6, 0.0}},
+                                             {{-0.05, 0.6, 0.015}, {0.15, 0.6, 0.015}}, 0.0, 0.07};
+inline const Vec3 kPlateSlideStart{0.0, 0.0, 0.0};
+inline const Vec3 kPlateSlideBackStart{0.0, 0.15, 0.0};
+inline const Vec3 kPlateSlideBackSideStart{-0.15, 0.0, 0.0};
+
 }  // namespace lwm::metaworld

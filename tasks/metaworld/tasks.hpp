@@ -7,8 +7,8 @@
 namespace lwm::metaworld {
 
 std::unique_ptr<Task> make_reach(const FamilyOptions& family);
-// Tasks with a puck or a fixture: pushing, reaching past walls, buttons, doors, drawers, windows,
-// handles.
+// Tasks with a puck, a plate or a fixture: pushing, reaching past walls, buttons, doors, drawers,
+// windows, handles, plates.
 std::unique_ptr<Task> make_push(const FamilyOptions& family);
 std::unique_ptr<Task> make_push_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_reach_wall(const FamilyOptions& family);
@@ -27,6 +27,10 @@ std::unique_ptr<Task> make_handle_press(const FamilyOptions& family);
 std::unique_ptr<Task> make_handle_press_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_handle_pull(const FamilyOptions& family);
 std::unique_ptr<Task> make_handle_pull_side(const FamilyOptions& family);
+std::unique_ptr<Task> make_plate_slide(const FamilyOptions& family);
+std::unique_ptr<Task> make_plate_slide_side(const FamilyOptions& family);
+std::unique_ptr<Task> make_plate_slide_back(const FamilyOptions& family);
+std::unique_ptr<Task> make_plate_slide_back_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);

@@ -1,6 +1,6 @@
 // The Meta-World tasks with a puck or a fixture (push, push-wall, reach-wall, the four button
 // tasks, door-open, door-lock, drawer-open, drawer-close, window-open, window-close, the four
-// handle tasks) through the family plugin, as the runner loads them: reset
+// handle tasks, the four plate tasks) through the family plugin, as the runner loads them: reset
 // ranges over many seeds, the success rule against the observation on every step of real
 // episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
 // the reference programs succeeding through the whole LWM pipeline.
@@ -12,9 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <tuple>
 
 #include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
@@ -46,6 +48,7 @@ struct Case {
   double pushed = 0.0;    ///< the joint is at least this far from its start after a success
   bool wall = false;      ///< the task reports wall_contact
   double joint_start = 0.0;  ///< the fixture's joint on reset
+  double travel = 0.1;    ///< puck tasks: the puck moved at least this far in a success
 };
 
 Vec3 obj(const Eigen::VectorXd& o) { return o.segment<3>(4); }
@@ -67,6 +70,13 @@ struct HandleCase {
   bool all_axes;     ///< the rule bounds |obj - goal| (else |obj z - goal z|)
   double full_reward_radius;  ///< the reward is 10 with obj_to_target within this
 };
+
+std::vector<std::tuple<const char*, mw::DrawnRanges, Vec3>> plate_cases() {
+  return {{"plate-slide", mw::kPlateSlide, mw::kPlateSlideStart},
+          {"plate-slide-side", mw::kPlateSlideSide, mw::kPlateSlideStart},
+          {"plate-slide-back", mw::kPlateSlideBack, mw::kPlateSlideBackStart},
+          {"plate-slide-back-side", mw::kPlateSlideBackSide, mw::kPlateSlideBackSideStart}};
+}
 
 std::vector<HandleCase> handle_cases() {
   const double press = mw::kHandlePressStart, pull = mw::kHandlePullStart;
@@ -170,6 +180,14 @@ std::vector<Case> cases() {
                mw::kWindowClose.fixture.lo, mw::kWindowClose.fixture.hi,
                [](const Vec3& f) { return f; }, {}, {}, 0, along(0, mw::kWindowClose.success),
                "window_q", mw::kWindowCloseOpened - 0.04, false, mw::kWindowCloseOpened});
+  // The plate tasks: the plate starts at its channel plus the variant's joints and is held there
+  // by them; success as for a puck. The nearest goal of plate-slide-back-side is 0.1 m away.
+  for (const auto& [name, r, start] : plate_cases()) {
+    Case k = puck(name, r, false, false);
+    k.lo = k.hi = mw::kPlateChannel + start;
+    k.travel = 0.02;
+    c.push_back(k);
+  }
   // The handle tasks: in the box's frame the grip's axis is 0.216 m in front (-y) and 0.15 m up
   // at joint 0; the side variants turn that frame +90 degrees about z (front = +x).
   for (const HandleCase& h : handle_cases()) {
@@ -290,7 +308,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
         EXPECT_EQ(last.info.at("grasped"), 1.0) << "pulled up between the pads";
       }
     } else if (c.name != "reach-wall") {
-      EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.1) << "the puck travelled";
+      EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), c.travel) << "the puck travelled";
     }
   }
   EXPECT_GE(successes, episodes - 1);
@@ -323,6 +341,42 @@ TEST(MetaWorldArticulated, HandleRuleHoldsPastItsThresholdAndNotBefore) {
   }
 }
 
+TEST(MetaWorldArticulated, PlateRuleHoldsWithinItsRadiusAndNotBeyond) {
+  // The plate set (through its two joints) at distances either side of the radius from the goal:
+  // success follows Meta-World's rule and the reward is 10 within 0.05 m only.
+  for (const auto& [name, r, start] : plate_cases()) {
+    SCOPED_TRACE(name);
+    auto task = make(name);
+    lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
+    const int jx = w.joint_id("plate_x"), jy = w.joint_id("plate_y");
+    ASSERT_GE(jx, 0);
+    ASSERT_GE(jy, 0);
+    task->reset(7);
+    EXPECT_NEAR(w.joint_position(jx), start.x(), 1e-12);
+    EXPECT_NEAR(w.joint_position(jy), start.y(), 1e-12);
+    const Vec3 goal = task->state().goal;
+    // The plate at the goal's y where its joint reaches it (y >= 0.6), offset along x towards
+    // the middle of the table.
+    const Vec3 near(goal.x(), std::max(goal.y(), mw::kPlateChannel.y()), mw::kPlateChannel.z());
+    const double side = goal.x() > 0 ? -1.0 : 1.0, off = (near - goal).norm();
+    int tried = 0;
+    for (const double d : {0.04, r.success - 0.005, r.success + 0.005}) {
+      if (d <= off) continue;  // a goal below y 0.6 is at least `off` from every plate position
+      ++tried;
+      task->reset(7);
+      const Vec3 p = near + Vec3(side * std::sqrt(d * d - off * off), 0, 0);
+      w.set_joint_state(jx, p.x() - mw::kPlateChannel.x(), 0.0);
+      w.set_joint_state(jy, p.y() - mw::kPlateChannel.y(), 0.0);
+      const lwm::StepResult res = task->step(lwm::Action::Zero(4));
+      // Within 3 mm: a plate set against the net's side is pushed out of it in the step.
+      EXPECT_NEAR(res.info.at("obj_to_target"), d, 3e-3);
+      EXPECT_EQ(res.success, d <= r.success) << "at " << d;
+      EXPECT_EQ(res.reward == 10.0, d < 0.05) << "at " << d;
+    }
+    EXPECT_GE(tried, 2) << "both sides of the radius";
+  }
+}
+
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
   // Meta-World's door-lock hand box reaches z = -0.15
   // (docs/metaworld.md, "Meta-World's definitions"); the tcp box is it shifted by the hand -> tcp
@@ -347,7 +401,11 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"handle-press", "pressed down by at least 0.076 m"},
       {"handle-press-side", "turned so that its handle points +x"},
       {"handle-pull", "raised by at least 0.058 m"},
-      {"handle-pull-side", "across its 0.064 m width"}};
+      {"handle-pull-side", "across its 0.064 m width"},
+      {"plate-slide", "The net stands at the goal"},
+      {"plate-slide-side", "x > -0.188"},
+      {"plate-slide-back", "Drag it by friction"},
+      {"plate-slide-back-side", "(-0.25, 0.6)"}};
   for (const auto& [name, text] : expect) {
     auto task = make(name);
     EXPECT_NE(task->spec().description_detailed.find(text), std::string::npos) << name;
