@@ -1,8 +1,9 @@
-// The button tasks (sawyer_button_press_v3, _topdown_v3, _topdown_wall_v3, _wall_v3;
-// docs/metaworld.md, "Meta-World's definitions"): press a spring-loaded button into its box. The
-// button slides 0.06 m; the task's object is the centre of the button's cap face, its goal the site
-// "hole", where that face sits when the button is fully pressed, and success is the face within a
-// threshold of the hole along the press axis.
+// The button tasks (sawyer_button_press_v3, _topdown_v3, _topdown_wall_v3, _wall_v3,
+// sawyer_coffee_button_v3; docs/metaworld.md, "Meta-World's definitions"): press a button into
+// its box (a spring-loaded one, 0.06 m of travel) or into the coffee machine (0.03 m, no spring).
+// The task's object is the centre of the button's face, its goal the site "hole", where that face
+// sits when the button is fully pressed, and success is the face within a threshold of the hole
+// along the press axis.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
 #include "task_ranges.hpp"
@@ -24,15 +25,15 @@ struct ButtonVariant {
   int axis;  ///< 1: the button faces -y and is pressed along +y; 2: faces up, pressed down
   const char* text;
   std::string geometry;
+  const char* root = "box";  ///< the fixture's root body
+  double travel = kButtonTravel;  ///< the scene's joint range
+  bool mug = false;  ///< coffee-button: the mug is put under the machine's spout on reset
 };
 
-// The button's travel (the scenes' joint range -0.06..0).
-constexpr double kTravel = 0.06;
-
 // "Success: |goal <axis> - obj <axis>| <= <threshold>, i.e. pressed by at least <the rest>."
-std::string success_text(const FixtureRanges& r, const char* axis) {
+std::string success_text(const FixtureRanges& r, const char* axis, double travel = kButtonTravel) {
   return "Success: |goal " + std::string(axis) + " - obj " + axis + "| <= " + fmt(r.success) +
-         ", i.e. pressed by at least " + fmt(kTravel - r.success) + " m.";
+         ", i.e. pressed by at least " + fmt(travel - r.success) + " m.";
 }
 
 const ButtonVariant kButtonPressVariant{
@@ -92,10 +93,29 @@ const ButtonVariant kButtonPressTopdownWallVariant{
     "button box" + topdown_box(kButtonPressTopdownWall) +
         "Stay above the wall, then press down with the closed claws centred over the cap."};
 
+const ButtonVariant kCoffeeButtonVariant{
+    "coffee-button", "scenes/metaworld/coffee-button.xml", kCoffeeButton, 1,
+    "Coffee button: press the button on the front of the coffee machine, which faces the robot, "
+    "into the machine. obj is the centre of the button's face; goal is where that face is when "
+    "fully pressed.",
+    "The coffee machine (0.2 m wide, 0.37 m tall, standing on the table) has the centre of its "
+    "base drawn with " + fmt_ranges(kCoffeeButton.fixture, "xy") + ", z = 0 (to +-0.001). The "
+    "button is a cylinder along y (radius 0.032 m) whose face, obj, is 0.22 m in front of the "
+    "machine's centre (-y) at z 0.3, 0.037 m proud of the machine's head; the head's top is at "
+    "z 0.37 and its opening round the button is 0.076 m wide and 0.068 m tall. The button slides "
+    "into the machine (+y) by up to " + fmt(kCoffeeButtonTravel) + " m, with no spring; goal is "
+    "where its face is when fully pressed (obj + (0, " + fmt(kCoffeeButtonTravel) + ", 0) at the "
+    "start). " + success_text(kCoffeeButton, "y", kCoffeeButtonTravel) + " A mug stands on the "
+    "table under the machine's spout, 0.22 m in front of the machine's centre. The palm, which "
+    "reaches 0.05 m further forward than the closed claws, must pass over the head: press with "
+    "the closed claws moving along +y and ee at z 0.337 (the palm then clears the head's top, "
+    "the claws press the upper part of the button's face).",
+    "coffee_machine", kCoffeeButtonTravel, true};
+
 class ButtonPressTask final : public SawyerFixtureTask {
  public:
   ButtonPressTask(const FamilyOptions& family, const ButtonVariant& v)
-      : SawyerFixtureTask(family, make_config(v), "box", "button", "button_face"), v_(v) {
+      : SawyerFixtureTask(family, make_config(v), v.root, "button", "button_face"), v_(v) {
     hole_ = site("hole");
     wall_ = world().body_id("wall");  // the wall variants only
     describe(v.text, v.geometry + kGripperShape);
@@ -114,7 +134,9 @@ class ButtonPressTask final : public SawyerFixtureTask {
   }
 
   void reset_model(std::mt19937_64& rng) override {
-    place_fixture(uniform(rng, v_.ranges.fixture.lo, v_.ranges.fixture.hi));
+    const Vec3 root = uniform(rng, v_.ranges.fixture.lo, v_.ranges.fixture.hi);
+    if (v_.mug) place_body("mug", root + kCoffeeMug);
+    place_fixture(root);
     goal_ = site_position(hole_);
     to_target_init_ = std::abs(goal_[v_.axis] - object_init()[v_.axis]);
   }
@@ -157,6 +179,9 @@ std::unique_ptr<Task> make_button_press_topdown(const FamilyOptions& family) {
 }
 std::unique_ptr<Task> make_button_press_topdown_wall(const FamilyOptions& family) {
   return std::make_unique<ButtonPressTask>(family, kButtonPressTopdownWallVariant);
+}
+std::unique_ptr<Task> make_coffee_button(const FamilyOptions& family) {
+  return std::make_unique<ButtonPressTask>(family, kCoffeeButtonVariant);
 }
 
 }  // namespace lwm::metaworld

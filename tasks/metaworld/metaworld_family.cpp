@@ -37,6 +37,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"plate-slide-side", &make_plate_slide_side},
     {"plate-slide-back", &make_plate_slide_back},
     {"plate-slide-back-side", &make_plate_slide_back_side},
+    {"coffee-button", &make_coffee_button},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},

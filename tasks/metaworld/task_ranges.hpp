@@ -93,6 +93,12 @@ inline const FixtureRanges kButtonPress{{{-0.1, 0.85, 0.115}, {0.1, 0.9, 0.115}}
 inline const FixtureRanges kButtonPressWall{{{-0.05, 0.85, 0.115}, {0.05, 0.9, 0.115}}, 0.03};
 inline const FixtureRanges kButtonPressTopdown{{{-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}}, 0.024};
 inline const FixtureRanges kButtonPressTopdownWall{{{-0.1, 0.8, 0.115}, {0.1, 0.9, 0.115}}, 0.024};
+inline constexpr double kButtonTravel = 0.06;  ///< the box buttons' joint range -0.06..0
+// coffee-button: the machine's base centre is drawn; its button travels kCoffeeButtonTravel
+// (no spring) and the mug is put at machine + kCoffeeMug, under the spout.
+inline const FixtureRanges kCoffeeButton{{{-0.1, 0.8, -0.001}, {0.1, 0.9, 0.001}}, 0.02};
+inline constexpr double kCoffeeButtonTravel = 0.03;
+inline const Vec3 kCoffeeMug{0.0, -0.22, 0.0};
 
 // door-open (door_open_task.cpp): the safe's centre is drawn, goal = centre + kDoorOpenGoal;
 // success is the handle within `success` of the goal in x. kDoorOpenGoalSpace is Meta-World's

@@ -1,5 +1,5 @@
 // The Meta-World tasks with a puck or a fixture (push, push-wall, reach-wall, the four button
-// tasks, door-open, door-lock, drawer-open, drawer-close, window-open, window-close, the four
+// tasks and coffee-button, door-open, door-lock, drawer-open, drawer-close, window-open, window-close, the four
 // handle tasks, the four plate tasks) through the family plugin, as the runner loads them: reset
 // ranges over many seeds, the success rule against the observation on every step of real
 // episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
@@ -139,6 +139,13 @@ std::vector<Case> cases() {
         std::tuple{"button-press-topdown-wall", mw::kButtonPressTopdownWall, true}})
     c.push_back({name, top, r.fixture.lo, r.fixture.hi, pressed_down, {}, {}, 0,
                  along(2, r.success), "button_q", kButtonTravel - r.success, wall});
+  // coffee-button: the face 0.22 m in front of the machine's base centre, 0.3 m up; it travels
+  // kCoffeeButtonTravel into the machine.
+  const double coffee = mw::kCoffeeButton.success;
+  c.push_back({"coffee-button", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, -0.22, 0.3)); },
+               mw::kCoffeeButton.fixture.lo, mw::kCoffeeButton.fixture.hi,
+               [](const Vec3& m) { return Vec3(m + Vec3(0, -0.22 + mw::kCoffeeButtonTravel, 0.3)); },
+               {}, {}, 0, along(1, coffee), "button_q", mw::kCoffeeButtonTravel - coffee, false});
   // door-open: the handle site is at hinge + (0.3, -0.08, 0), the hinge at door + (-0.185, -0.1, 0).
   c.push_back({"door-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.115, -0.18, 0)); },
                mw::kDoorOpen.fixture.lo, mw::kDoorOpen.fixture.hi,
@@ -392,6 +399,7 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"button-press", "0.06 m"},
       {"button-press-wall", "y [0.59, 0.61]"},
       {"button-press-topdown-wall", "y [0.69, 0.71]"},
+      {"coffee-button", "ee at z 0.337"},
       {"door-open", "goal + (0.115, 0.35, 0)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
       {"drawer-open", "0.16 m"},
