@@ -23,6 +23,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"button-press-topdown-wall", &make_button_press_topdown_wall},
     {"button-press-wall", &make_button_press_wall},
     {"door-open", &make_door_open},
+    {"door-close", &make_door_close},
     {"door-lock", &make_door_lock},
     {"drawer-open", &make_drawer_open},
     {"drawer-close", &make_drawer_close},

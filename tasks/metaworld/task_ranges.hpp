@@ -107,6 +107,15 @@ inline const FixtureRanges kDoorOpen{{{0.0, 0.85, 0.15}, {0.1, 0.95, 0.15}}, 0.0
 inline const Vec3 kDoorOpenGoal{-0.3, -0.45, 0.0};
 inline const Box kDoorOpenGoalSpace{{-0.3, 0.4, 0.15}, {-0.2, 0.5, 0.15}};
 
+// door-close (door_close_task.cpp): the safe's centre is drawn as for door-open and the door
+// starts open by kDoorCloseOpened rad; goal = centre + kDoorCloseGoal; success is the handle
+// within `success` of the goal. Meta-World's goal is 0.071 m from its handle's closed position, at
+// (0.06, -0.038, 0) from it; kDoorCloseGoal keeps that offset from this handle's closed position,
+// centre + (0.115, -0.18, 0) (Meta-World's door + (0.2, -0.2, 0) would be 0.087 m from it).
+inline const FixtureRanges kDoorClose{{{0.0, 0.85, 0.15}, {0.1, 0.95, 0.15}}, 0.08};
+inline const Vec3 kDoorCloseGoal{0.115 + 0.06, -0.18 - 0.038, 0.0};
+inline constexpr double kDoorCloseOpened = 1.5708;
+
 // door-lock (door_lock_task.cpp): the safe's centre is drawn, goal = the lever's pin (body
 // "lock_link") + kDoorLockGoal; success is the lever's tip within `success` of the goal in z.
 inline const FixtureRanges kDoorLock{{{-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15}}, 0.02};

@@ -1,6 +1,7 @@
-// The Meta-World tasks with a puck or a fixture (push, push-wall, reach-wall, the four button
-// tasks and coffee-button, door-open, door-lock, drawer-open, drawer-close, window-open, window-close, the four
-// handle tasks, the four plate tasks) through the family plugin, as the runner loads them: reset
+// The Meta-World tasks with a puck, a plate or a fixture (push, push-wall, reach-wall, the four
+// button tasks and coffee-button, door-open, door-close, door-lock, drawer-open, drawer-close,
+// window-open, window-close, the four handle tasks, the four plate tasks) through the family
+// plugin, as the runner loads them: reset
 // ranges over many seeds, the success rule against the observation on every step of real
 // episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
 // the reference programs succeeding through the whole LWM pipeline.
@@ -49,6 +50,7 @@ struct Case {
   bool wall = false;      ///< the task reports wall_contact
   double joint_start = 0.0;  ///< the fixture's joint on reset
   double travel = 0.1;    ///< puck tasks: the puck moved at least this far in a success
+  double hand_to_obj = 0.1;  ///< fixture tasks: the hand ends a success within this of obj
 };
 
 Vec3 obj(const Eigen::VectorXd& o) { return o.segment<3>(4); }
@@ -151,6 +153,18 @@ std::vector<Case> cases() {
                mw::kDoorOpen.fixture.lo, mw::kDoorOpen.fixture.hi,
                [](const Vec3& d) { return Vec3(d + mw::kDoorOpenGoal); }, {}, {}, 0,
                along(0, mw::kDoorOpen.success), "door_angle", 1.4, false});
+  // door-close: the same door, turned open by kDoorCloseOpened about its hinge on reset.
+  const Vec3 open_handle =
+      Vec3(-0.185, -0.1, 0) + Eigen::AngleAxisd(-mw::kDoorCloseOpened, Vec3::UnitZ()) * Vec3(0.3, -0.08, 0);
+  const double door_shut = mw::kDoorClose.success;
+  // The program pushes the panel near its top, 0.03 m beyond the handle and 0.095 m above it.
+  Case door_close{"door-close", [open_handle](const lwm::State& s) { return Vec3(s.obj - open_handle); },
+                  mw::kDoorClose.fixture.lo, mw::kDoorClose.fixture.hi,
+                  [](const Vec3& d) { return Vec3(d + mw::kDoorCloseGoal); }, {}, {}, 0,
+                  [door_shut](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= door_shut; },
+                  "door_angle", 1.35, false, -mw::kDoorCloseOpened};
+  door_close.hand_to_obj = 0.13;
+  c.push_back(door_close);
   // door-lock: the pin at door + (0, -0.185, -0.01), the object 0.09 m out along the lever, on its
   // top front edge; the goal relative to the pin.
   c.push_back({"door-lock", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.09, -0.2, 0.0)); },
@@ -310,7 +324,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
     const lwm::StepResult& last = rec.steps.back();
     if (!c.joint.empty()) {
       EXPECT_GE(std::abs(last.info.at(c.joint) - c.joint_start), c.pushed) << c.joint;
-      EXPECT_LT((rec.states.back().ee - rec.states.back().obj).norm(), 0.1) << "the hand did it";
+      EXPECT_LT((rec.states.back().ee - rec.states.back().obj).norm(), c.hand_to_obj) << "the hand did it";
       if (last.info.count("grasped")) {
         EXPECT_EQ(last.info.at("grasped"), 1.0) << "pulled up between the pads";
       }
@@ -401,6 +415,7 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"button-press-topdown-wall", "y [0.69, 0.71]"},
       {"coffee-button", "ee at z 0.337"},
       {"door-open", "goal + (0.115, 0.35, 0)"},
+      {"door-close", "goal + (-0.36, 0.118, 0)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
