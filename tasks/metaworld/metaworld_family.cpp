@@ -39,6 +39,8 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"plate-slide-back", &make_plate_slide_back},
     {"plate-slide-back-side", &make_plate_slide_back_side},
     {"coffee-button", &make_coffee_button},
+    {"faucet-open", &make_faucet_open},
+    {"faucet-close", &make_faucet_close},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},

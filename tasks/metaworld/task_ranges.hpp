@@ -186,4 +186,13 @@ inline const Vec3 kPlateSlideStart{0.0, 0.0, 0.0};
 inline const Vec3 kPlateSlideBackStart{0.0, 0.15, 0.0};
 inline const Vec3 kPlateSlideBackSideStart{-0.15, 0.0, 0.0};
 
+// faucet-open, faucet-close (faucet_task.cpp): the faucet's base is drawn; the goal is
+// base + (+-kFaucetHandleLength, 0, 0.125), where the handle points once turned a quarter turn
+// towards +x (open) or -x (close); success is the object (faucet-open: the site plus
+// kFaucetOpenOffset, as Meta-World measures it) within `success` of the goal.
+inline const FixtureRanges kFaucetOpen{{{-0.05, 0.8, 0.0}, {0.05, 0.85, 0.0}}, 0.07};
+inline const FixtureRanges kFaucetClose{{{-0.1, 0.8, 0.0}, {0.1, 0.85, 0.0}}, 0.07};
+inline constexpr double kFaucetHandleLength = 0.175;
+inline const Vec3 kFaucetOpenOffset{-0.04, 0.0, 0.03};
+
 }  // namespace lwm::metaworld

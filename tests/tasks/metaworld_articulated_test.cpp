@@ -1,10 +1,10 @@
 // The Meta-World tasks with a puck, a plate or a fixture (push, push-wall, reach-wall, the four
 // button tasks and coffee-button, door-open, door-close, door-lock, drawer-open, drawer-close,
-// window-open, window-close, the four handle tasks, the four plate tasks) through the family
-// plugin, as the runner loads them: reset
-// ranges over many seeds, the success rule against the observation on every step of real
-// episodes, the fixture's joint moving only when the hand works it, walls left untouched, and
-// the reference programs succeeding through the whole LWM pipeline.
+// window-open, window-close, faucet-open, faucet-close, the four handle tasks, the four plate
+// tasks) through the family plugin, as the runner loads them: reset ranges over many seeds, the
+// success rule against the observation on every step of real episodes, the fixture's joint moving
+// only when the hand works it, walls left untouched, and the reference programs succeeding through
+// the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -201,6 +201,22 @@ std::vector<Case> cases() {
                mw::kWindowClose.fixture.lo, mw::kWindowClose.fixture.hi,
                [](const Vec3& f) { return f; }, {}, {}, 0, along(0, mw::kWindowClose.success),
                "window_q", mw::kWindowCloseOpened - 0.04, false, mw::kWindowCloseOpened});
+  // faucet-open / -close: the site 0.175 m out along the handle (which points -y at first),
+  // 0.015 m to its -x (open) or +x (close) side and 0.114 m above the base; the goal where the
+  // handle's end is after a quarter turn. faucet-open measures the site shifted by
+  // kFaucetOpenOffset. Success needs about 1.38 (open) and 1.26 rad (close).
+  for (const double dir : {1.0, -1.0}) {
+    const mw::FixtureRanges& r = dir > 0 ? mw::kFaucetOpen : mw::kFaucetClose;
+    const Vec3 site(-dir * 0.015, -0.175, 0.114);
+    const Vec3 shift = dir > 0 ? mw::kFaucetOpenOffset : Vec3::Zero();
+    const double radius = r.success;
+    c.push_back({dir > 0 ? "faucet-open" : "faucet-close",
+                 [site](const lwm::State& s) { return Vec3(s.obj - site); }, r.fixture.lo, r.fixture.hi,
+                 [dir](const Vec3& b) { return Vec3(b + Vec3(dir * mw::kFaucetHandleLength, 0, 0.125)); },
+                 {}, {}, 0,
+                 [shift, radius](const auto& o, const auto&) { return (obj(o) + shift - goal(o)).norm() <= radius; },
+                 "faucet_angle", dir > 0 ? 1.3 : 1.2, false});
+  }
   // The plate tasks: the plate starts at its channel plus the variant's joints and is held there
   // by them; success as for a puck. The nearest goal of plate-slide-back-side is 0.1 m away.
   for (const auto& [name, r, start] : plate_cases()) {
@@ -416,6 +432,8 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"coffee-button", "ee at z 0.337"},
       {"door-open", "goal + (0.115, 0.35, 0)"},
       {"door-close", "goal + (-0.36, 0.118, 0)"},
+      {"faucet-open", "goal = axis + (0.175, 0, 0.125)"},
+      {"faucet-close", "goal = axis + (-0.175, 0, 0.125)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
