@@ -195,4 +195,12 @@ inline const FixtureRanges kFaucetClose{{{-0.1, 0.8, 0.0}, {0.1, 0.85, 0.0}}, 0.
 inline constexpr double kFaucetHandleLength = 0.175;
 inline const Vec3 kFaucetOpenOffset{-0.04, 0.0, 0.03};
 
+// lever-pull (lever_pull_task.cpp): the stand's origin is drawn; the lever's ball starts at
+// stand + (0.12, -kLeverRadius, 0.25) and the goal is stand + (0.12, 0, 0.25 + kLeverRadius), the
+// ball with the lever straight up; success is the lever within kLeverPullTolerance rad of
+// vertical.
+inline const FixtureRanges kLeverPull{{{-0.1, 0.7, 0.0}, {0.1, 0.8, 0.0}}, 0.0};
+inline constexpr double kLeverRadius = 0.2;
+inline constexpr double kLeverPullTolerance = 3.141592653589793 / 24.0;
+
 }  // namespace lwm::metaworld

@@ -1,10 +1,10 @@
 // The Meta-World tasks with a puck, a plate or a fixture (push, push-wall, reach-wall, the four
 // button tasks and coffee-button, door-open, door-close, door-lock, drawer-open, drawer-close,
-// window-open, window-close, faucet-open, faucet-close, the four handle tasks, the four plate
-// tasks) through the family plugin, as the runner loads them: reset ranges over many seeds, the
-// success rule against the observation on every step of real episodes, the fixture's joint moving
-// only when the hand works it, walls left untouched, and the reference programs succeeding through
-// the whole LWM pipeline.
+// window-open, window-close, faucet-open, faucet-close, lever-pull, the four handle tasks, the
+// four plate tasks) through the family plugin, as the runner loads them: reset ranges over many
+// seeds, the success rule against the observation on every step of real episodes, the fixture's
+// joint moving only when the hand works it, walls left untouched, and the reference programs
+// succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -217,6 +217,19 @@ std::vector<Case> cases() {
                  [shift, radius](const auto& o, const auto&) { return (obj(o) + shift - goal(o)).norm() <= radius; },
                  "faucet_angle", dir > 0 ? 1.3 : 1.2, false});
   }
+  // lever-pull: the ball 0.2 m along -y from the axis at stand + (0.12, 0, 0.25); the rule holds
+  // with the lever within kLeverPullTolerance of vertical, i.e. the ball within
+  // 0.2 sin(tolerance) of the goal in y (it cannot pass the vertical). The program lifts the ball
+  // with the top of the palm, ee 0.15 m from it.
+  Case lever{"lever-pull", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0.12, -mw::kLeverRadius, 0.25)); },
+             mw::kLeverPull.fixture.lo, mw::kLeverPull.fixture.hi,
+             [](const Vec3& st) { return Vec3(st + Vec3(0.12, 0, 0.25 + mw::kLeverRadius)); }, {}, {}, 0,
+             [](const auto& o, const auto&) {
+               return obj(o).y() >= goal(o).y() - mw::kLeverRadius * std::sin(mw::kLeverPullTolerance);
+             },
+             "lever_angle", 1.43, false};
+  lever.hand_to_obj = 0.16;
+  c.push_back(lever);
   // The plate tasks: the plate starts at its channel plus the variant's joints and is held there
   // by them; success as for a puck. The nearest goal of plate-slide-back-side is 0.1 m away.
   for (const auto& [name, r, start] : plate_cases()) {
@@ -434,6 +447,7 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"door-close", "goal + (-0.36, 0.118, 0)"},
       {"faucet-open", "goal = axis + (0.175, 0, 0.125)"},
       {"faucet-close", "goal = axis + (-0.175, 0, 0.125)"},
+      {"lever-pull", "ee at obj + (0, -0.062, -0.135)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
