@@ -42,6 +42,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"faucet-open", &make_faucet_open},
     {"faucet-close", &make_faucet_close},
     {"lever-pull", &make_lever_pull},
+    {"dial-turn", &make_dial_turn},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},

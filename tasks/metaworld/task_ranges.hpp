@@ -203,4 +203,12 @@ inline const FixtureRanges kLeverPull{{{-0.1, 0.7, 0.0}, {0.1, 0.8, 0.0}}, 0.0};
 inline constexpr double kLeverRadius = 0.2;
 inline constexpr double kLeverPullTolerance = 3.141592653589793 / 24.0;
 
+// dial-turn (dial_turn_task.cpp): the dial's origin (on the table under its axis) is drawn; the
+// object is the point kDialRadius from the axis that turns with the knob, at first along -y; goal
+// = dial + kDialTurnGoal; success is the object within `success` of the goal (the knob turned by
+// about 1.37 rad or more either way).
+inline const FixtureRanges kDialTurn{{{-0.1, 0.7, 0.0}, {0.1, 0.8, 0.0}}, 0.07};
+inline constexpr double kDialRadius = 0.05;
+inline const Vec3 kDialTurnGoal{0.0, 0.03, 0.03};
+
 }  // namespace lwm::metaworld

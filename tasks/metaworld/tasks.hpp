@@ -8,7 +8,7 @@ namespace lwm::metaworld {
 
 std::unique_ptr<Task> make_reach(const FamilyOptions& family);
 // Tasks with a puck, a plate or a fixture: pushing, reaching past walls, buttons, doors, drawers,
-// windows, handles, plates, faucets, a lever.
+// windows, handles, plates, faucets, a lever, a dial.
 std::unique_ptr<Task> make_push(const FamilyOptions& family);
 std::unique_ptr<Task> make_push_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_reach_wall(const FamilyOptions& family);
@@ -36,6 +36,7 @@ std::unique_ptr<Task> make_plate_slide_back_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_faucet_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_faucet_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_lever_pull(const FamilyOptions& family);
+std::unique_ptr<Task> make_dial_turn(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);

@@ -1,10 +1,10 @@
 // The Meta-World tasks with a puck, a plate or a fixture (push, push-wall, reach-wall, the four
 // button tasks and coffee-button, door-open, door-close, door-lock, drawer-open, drawer-close,
-// window-open, window-close, faucet-open, faucet-close, lever-pull, the four handle tasks, the
-// four plate tasks) through the family plugin, as the runner loads them: reset ranges over many
-// seeds, the success rule against the observation on every step of real episodes, the fixture's
-// joint moving only when the hand works it, walls left untouched, and the reference programs
-// succeeding through the whole LWM pipeline.
+// window-open, window-close, faucet-open, faucet-close, lever-pull, dial-turn, the four handle
+// tasks, the four plate tasks) through the family plugin, as the runner loads them: reset ranges
+// over many seeds, the success rule against the observation on every step of real episodes, the
+// fixture's joint moving only when the hand works it, walls left untouched, and the reference
+// programs succeeding through the whole LWM pipeline.
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/plugin_host.hpp>
@@ -230,6 +230,16 @@ std::vector<Case> cases() {
              "lever_angle", 1.43, false};
   lever.hand_to_obj = 0.16;
   c.push_back(lever);
+  // dial-turn: the rim point kDialRadius along -y from the axis at the table's height; the goal
+  // above and behind the axis. The rule needs the knob turned by acos(0.2) rad either way.
+  const double dial = mw::kDialTurn.success;
+  Case dial_turn{"dial-turn", [](const lwm::State& s) { return Vec3(s.obj + Vec3(0, mw::kDialRadius, 0)); },
+                 mw::kDialTurn.fixture.lo, mw::kDialTurn.fixture.hi,
+                 [](const Vec3& d) { return Vec3(d + mw::kDialTurnGoal); }, {}, {}, 0,
+                 [dial](const auto& o, const auto&) { return (obj(o) - goal(o)).norm() <= dial; },
+                 "dial_angle", 1.36, false};
+  dial_turn.hand_to_obj = 0.12;
+  c.push_back(dial_turn);
   // The plate tasks: the plate starts at its channel plus the variant's joints and is held there
   // by them; success as for a puck. The nearest goal of plate-slide-back-side is 0.1 m away.
   for (const auto& [name, r, start] : plate_cases()) {
@@ -427,6 +437,25 @@ TEST(MetaWorldArticulated, PlateRuleHoldsWithinItsRadiusAndNotBeyond) {
   }
 }
 
+TEST(MetaWorldArticulated, DialRuleHoldsPastItsAngleEitherWay) {
+  // With the knob set either side of acos(0.2), where the rim point comes within 0.07 m of the
+  // goal (from the scene's geometry), turned either way, success follows; the knob stays put.
+  auto task = make("dial-turn");
+  lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
+  const int joint = w.joint_id("dial");
+  ASSERT_GE(joint, 0);
+  const double threshold = std::acos(0.2);
+  for (const double sign : {1.0, -1.0})
+    for (const double q : {0.0, threshold - 0.03, threshold + 0.03, 2.5}) {
+      task->reset(4);
+      w.set_joint_state(joint, sign * q, 0.0);
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      EXPECT_NEAR(r.info.at("dial_angle"), sign * q, 1e-3);
+      EXPECT_EQ(r.success, q > threshold) << "knob at " << sign * q;
+      EXPECT_LE(r.reward, 10.0);
+    }
+}
+
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
   // Meta-World's door-lock hand box reaches z = -0.15
   // (docs/metaworld.md, "Meta-World's definitions"); the tcp box is it shifted by the hand -> tcp
@@ -448,6 +477,7 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"faucet-open", "goal = axis + (0.175, 0, 0.125)"},
       {"faucet-close", "goal = axis + (-0.175, 0, 0.125)"},
       {"lever-pull", "ee at obj + (0, -0.062, -0.135)"},
+      {"dial-turn", "axis = goal - (0, 0.03, 0.03)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
