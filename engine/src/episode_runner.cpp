@@ -116,43 +116,123 @@ struct SubstateProgress {
   }
 };
 
+/// Asks `replanner` to repair `waypoints` after `feedback`, the robot heading for waypoint
+/// `at_waypoint`; a throw becomes a failed result whose note says so.
+ReplanResult ask_replanner(Replanner& replanner, const Stages& stages, Task& task, const Trajectory& waypoints,
+                           int at_waypoint, const Feedback& feedback, const Program* program) {
+  try {
+    const State now = task.state();
+    ReplanRequest req{task, now, waypoints, at_waypoint, feedback, stages.world_model.get(), stages.codespace.get(),
+                      program};
+    return replanner.replan(req);
+  } catch (const std::exception& e) {
+    ReplanResult result;
+    result.note = std::string("the replanner threw: ") + e.what();
+    return result;
+  }
+}
+
+/// The program of `p` for a replan request: null when there is none.
+const Program* program_or_null(const Program& p) { return p.source.empty() && p.origin.empty() ? nullptr : &p; }
+
+/// The runner's planner as an oracle (PlannerOracle, stage.hpp): the same program, sub-states
+/// and rule for moving on, and with a feedback stage the same checks, watches and replans as
+/// run_episode, so that driving the task with its actions repeats the runner's episode.
 class RunnerOracle final : public PlannerOracle {
  public:
-  RunnerOracle(Task& task, Stages stages, RunConfig run, std::shared_ptr<TrajectoryFn> fn)
-      : task_(task), stages_(std::move(stages)), run_(run), fn_(std::move(fn)) {}
+  RunnerOracle(Task& task, Stages stages, RunConfig run, std::shared_ptr<TrajectoryFn> fn, Program program)
+      : task_(task), stages_(std::move(stages)), run_(run), fn_(std::move(fn)), program_(std::move(program)) {
+    if (!stages_.feedback) stages_.replan = nullptr;  // the runner replans only on feedback
+  }
 
   bool begin_episode() override {
-    subs_ = Upsampled{};
+    waypoints_.clear();
+    plan_ = Upsampled{};
     at_ = SubstateProgress{};
+    replans_ = 0;
+    step_ = 0;
     try {
+      if (stages_.feedback) stages_.feedback->begin_episode(task_);
       CallResult call = fn_->call(task_.state());
-      if (call.ok) subs_ = upsample_checked(stages_.upsample, call.waypoints);
+      if (call.ok) {
+        waypoints_ = std::move(call.waypoints);
+        plan_ = upsample_checked(stages_.upsample, waypoints_);
+      }
+      check_plan();
     } catch (const std::exception&) {
-      subs_ = Upsampled{};
+      plan_ = Upsampled{};
     }
-    return !subs_.substates.empty();
+    return !plan_.substates.empty();
   }
   std::optional<Action> action() override {
-    if (subs_.substates.empty()) return std::nullopt;
+    if (plan_.substates.empty()) return std::nullopt;
     try {
       at_.before_step(task_);
-      return stages_.action->plan(task_.action_model(), task_.state(), subs_.substates[at_.i]);
+      return stages_.action->plan(task_.action_model(), task_.state(), plan_.substates[at_.i]);
     } catch (const std::exception&) {
       return std::nullopt;
     }
   }
-  void stepped() override {
-    if (!subs_.substates.empty()) at_.stepped(task_, subs_.substates, run_);
+  void stepped(const StepResult& result) override {
+    if (plan_.substates.empty()) return;
+    const int t = step_++;
+    try {
+      if (stages_.feedback) {
+        std::optional<Feedback> f = stages_.feedback->watch(task_, result, plan_.substates[at_.i], t, static_cast<int>(at_.i));
+        if (f) {
+          const int wp = at_.i < plan_.waypoint_of.size() ? plan_.waypoint_of[at_.i] : 0;
+          if (f->step < 0) f->step = t;
+          if (f->waypoint < 0) f->waypoint = wp;
+          if (repair(std::move(*f), wp)) {
+            check_plan();
+            at_ = SubstateProgress{};
+            return;
+          }
+        }
+      }
+      at_.stepped(task_, plan_.substates, run_);
+    } catch (const std::exception&) {
+      plan_ = Upsampled{};  // as a stage error ends the runner's episode: no more actions
+    }
   }
-  std::vector<Vec3> planned() const override { return ee_path(subs_); }
+  std::vector<Vec3> planned() const override { return ee_path(plan_); }
 
  private:
+  /// run_episode's check before executing a plan, and of every replacement in turn.
+  void check_plan() {
+    while (stages_.feedback && !plan_.substates.empty()) {
+      std::optional<Feedback> f = stages_.feedback->check_plan(task_, plan_);
+      if (!f) return;
+      const int wp = plan_.waypoint_of.empty() ? 0 : plan_.waypoint_of.front();
+      if (f->waypoint < 0) f->waypoint = plan_.waypoint_of.empty() ? -1 : wp;
+      if (!repair(std::move(*f), wp)) return;
+    }
+  }
+  /// While replans are left, asks the replanner; true when the plan was replaced.
+  bool repair(Feedback f, int at_waypoint) {
+    if (!stages_.replan || replans_ >= run_.max_replans) return false;
+    ++replans_;
+    cap_text(f.text, kMaxFeedbackBytes);
+    ReplanResult r = ask_replanner(*stages_.replan, stages_, task_, waypoints_, at_waypoint, f, program_or_null(program_));
+    if (!r.ok || r.waypoints.empty()) return false;
+    waypoints_ = std::move(r.waypoints);
+    plan_ = upsample_checked(stages_.upsample, waypoints_);
+    if (r.fn) {  // later episodes use the repaired program too, as the runner's do
+      fn_ = r.fn;
+      program_ = r.program;
+    }
+    return true;
+  }
+
   Task& task_;
   Stages stages_;
   RunConfig run_;
   std::shared_ptr<TrajectoryFn> fn_;
-  Upsampled subs_;
+  Program program_;
+  Trajectory waypoints_;
+  Upsampled plan_;  ///< of waypoints_
   SubstateProgress at_;
+  int replans_ = 0, step_ = 0;
 };
 
 }  // namespace
@@ -192,17 +272,8 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
         const auto r0 = std::chrono::steady_clock::now();
         fr.replanned = true;
         ++rec.replans;
-        ReplanResult result;
-        try {
-          const State now = task_.state();
-          ReplanRequest req{task_, now, waypoints, at_waypoint, fr.feedback, stages_.world_model.get(),
-                            stages_.codespace.get(),
-                            current_.source.empty() && current_.origin.empty() ? nullptr : &current_};
-          result = replanner->replan(req);
-        } catch (const std::exception& e) {
-          result = ReplanResult{};
-          result.note = std::string("the replanner threw: ") + e.what();
-        }
+        ReplanResult result =
+            ask_replanner(*replanner, stages_, task_, waypoints, at_waypoint, fr.feedback, program_or_null(current_));
         rec.llm_calls += result.llm_calls;
         rec.cache_hits += result.cache_hits;
         fr.note = capped_text(result.note, kMaxNoteBytes);
@@ -332,7 +403,7 @@ EpisodeRecord EpisodeRunner::run_episode(int index, EpisodeTransitions* transiti
 
 std::shared_ptr<PlannerOracle> EpisodeRunner::oracle() const {
   if (!fn_) return nullptr;
-  return std::make_shared<RunnerOracle>(task_, stages_, run_, fn_);
+  return std::make_shared<RunnerOracle>(task_, stages_, run_, fn_, current_);
 }
 
 }  // namespace lwm

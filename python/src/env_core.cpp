@@ -97,7 +97,7 @@ EnvStep EnvCore::step(const Eigen::VectorXd& a) {
   StepResult r = task_->step(a);
   ++elapsed_;
   actions_.push_back(a);
-  if (planner_ && planner_->has_plan) planner_->oracle->stepped();
+  if (planner_ && planner_->has_plan) planner_->oracle->stepped(r);
   EnvStep out;
   out.obs = std::move(r.obs);
   out.reward = r.reward;
@@ -141,8 +141,8 @@ void EnvCore::ensure_planner() {
   task_->reset(episode_seed_);
   if (planner_->oracle) planner_->has_plan = planner_->oracle->begin_episode();
   for (const auto& a : actions_) {
-    task_->step(a);
-    if (planner_->has_plan) planner_->oracle->stepped();
+    const StepResult r = task_->step(a);
+    if (planner_->has_plan) planner_->oracle->stepped(r);
   }
 }
 

@@ -117,10 +117,17 @@ MazeTask::MazeTask(MazeLayout layout) : layout_(std::move(layout)) {
   spec_.allowed_contacts = {"agent"};
   spec_.action_low = -Eigen::VectorXd::Ones(2);
   spec_.action_high = Eigen::VectorXd::Ones(2);
-  spec_.obs_low.resize(8);
-  spec_.obs_high.resize(8);
-  spec_.obs_low << x0, y0, x0, y0, 0, 0, 0, 0;
-  spec_.obs_high << x1, y1, x1, y1, 1, 1, 1, 1;
+  // A dynamic layout's observation ends with its blocker: x, y and 1 once it has appeared
+  // (the grid's corner and 0 before), so that a learned policy sees what it has to avoid.
+  const int dims = layout_.dynamic ? 11 : 8;
+  spec_.obs_low.resize(dims);
+  spec_.obs_high.resize(dims);
+  spec_.obs_low.head(8) << x0, y0, x0, y0, 0, 0, 0, 0;
+  spec_.obs_high.head(8) << x1, y1, x1, y1, 1, 1, 1, 1;
+  if (layout_.dynamic) {
+    spec_.obs_low.tail(3) << x0, y0, 0;
+    spec_.obs_high.tail(3) << x1, y1, 1;
+  }
 
   std::string map;
   for (int j = ny() - 1; j >= 0; --j) map += "  y " + std::to_string(j) + (j < 10 ? "  " : " ") + layout_.rows[j] + "\n";
@@ -283,13 +290,17 @@ State MazeTask::state() const {
 }
 
 Eigen::VectorXd MazeTask::observation() const {
-  Eigen::VectorXd o(8);
-  o << pos_.x(), pos_.y(), goal_.x(), goal_.y(), 0, 0, 0, 0;
+  Eigen::VectorXd o = Eigen::VectorXd::Zero(spec_.obs_low.size());
+  o.head(4) << pos_.x(), pos_.y(), goal_.x(), goal_.y();
   // Whether a full one-cell move is blocked towards +x, -x, +y, -y.
   const double dirs[4][2] = {{0, kCell}, {0, -kCell}, {1, kCell}, {1, -kCell}};
   for (int k = 0; k < 4; ++k) {
     const int axis = static_cast<int>(dirs[k][0]);
     o[4 + k] = std::abs(free_travel(pos_, axis, dirs[k][1])) < kCell - 1e-9 ? 1.0 : 0.0;
+  }
+  if (layout_.dynamic) {
+    const Vec3 b = world_->body_pose(blocker_).pos;
+    o.tail(3) << b.x(), b.y(), blocker_placed_ ? 1.0 : 0.0;  // parked: clipped to the corner
   }
   return o.cwiseMax(spec_.obs_low).cwiseMin(spec_.obs_high);
 }

@@ -272,7 +272,14 @@ Eigen::VectorXd SawyerXyzTask::current_obs_part() const {
   f.segment<3>(4) = object_position();
   const Eigen::Quaterniond q = object_orientation();
   f.segment<4>(7) << q.x(), q.y(), q.z(), q.w();  // scipy order, xyzw
-  return f;  // 11..17: no second object
+  if (obstacle_ >= 0) {
+    // A dynamic variant's panel takes the second object's slots, so that a learned policy can
+    // see what it has to avoid (docs/dynamic.md); parked below the table until it appears.
+    const Pose p = world_->body_pose(obstacle_);
+    f.segment<3>(11) = p.pos;
+    f.segment<4>(14) << p.rot.x(), p.rot.y(), p.rot.z(), p.rot.w();
+  }
+  return f;  // otherwise 11..17 stay zero: no second object
 }
 
 Eigen::VectorXd SawyerXyzTask::observe() {

@@ -218,8 +218,9 @@ TEST(PlannerOracle, MovesOnByTheRunnersRuleWithAStillGripperToo) {
   for (bool done = false; !done && length < 100;) {
     const auto a = oracle->action();
     ASSERT_TRUE(a.has_value());
-    done = f.task.step(*a).success;
-    oracle->stepped();
+    const lwm::StepResult step = f.task.step(*a);
+    done = step.success;
+    oracle->stepped(step);
     ++length;
   }
   EXPECT_EQ(length, e.length);
@@ -276,8 +277,7 @@ TEST(PlannerOracle, DrivingTheTaskWithItsActionsRepeatsThePlannersEpisode) {
     const std::optional<Action> a = oracle->action();
     ASSERT_TRUE(a.has_value());
     EXPECT_EQ(*a, t.action);
-    f.task.step(*a);
-    oracle->stepped();
+    oracle->stepped(f.task.step(*a));
   }
 }
 
@@ -292,8 +292,7 @@ TEST(PlannerOracle, LabelsTheStatesOfAnotherDriverAndFailsSoftly) {
   Action away = Action::Zero(4);
   away[1] = -1;
   for (int k = 0; k < 30; ++k) {
-    f.task.step(away);
-    oracle->stepped();
+    oracle->stepped(f.task.step(away));
   }
   const std::optional<Action> label = oracle->action();
   ASSERT_TRUE(label.has_value());
@@ -303,7 +302,7 @@ TEST(PlannerOracle, LabelsTheStatesOfAnotherDriverAndFailsSoftly) {
   f.task.reset(lwm::episode_seed(f.run.seed, 1));
   EXPECT_FALSE(oracle->begin_episode());
   EXPECT_FALSE(oracle->action().has_value());
-  oracle->stepped();
+  oracle->stepped(f.task.step(away));
   f.cs->fn->throw_on = {f.cs->fn->calls};
   EXPECT_FALSE(oracle->begin_episode());
 }
@@ -562,4 +561,45 @@ TEST(EpisodeRunnerFeedback, AProgramFailureGoesToTheReplannerAndItsProgramIsKept
   auto rg = g.runner();
   rg.prepare();
   EXPECT_EQ(rg.run_episode(0).status, lwm::EpisodeStatus::program_error);
+}
+
+TEST(PlannerOracleFeedback, RepeatsTheRunnersEpisodeThroughACheckedAndAWatchedReplan) {
+  FeedbackFixture f;
+  f.monitor->flag_plans = 1;  // the first plan collides
+  f.monitor->stall_at = 4;    // and a stall at step 4
+  auto r = f.runner();
+  ASSERT_TRUE(r.prepare().ok);
+  lwm::EpisodeTransitions recorded;
+  const auto e = r.run_episode(0, &recorded);
+  ASSERT_EQ(e.status, lwm::EpisodeStatus::success);
+  ASSERT_EQ(e.replans_ok, 2);
+  auto oracle = r.oracle();
+  ASSERT_NE(oracle, nullptr);
+  f.monitor->checks = 0;  // the same feedback again in the oracle's episode
+  f.replanner->kinds.clear();
+  f.task.reset(lwm::episode_seed(f.run.seed, 0));
+  ASSERT_TRUE(oracle->begin_episode());
+  for (const auto& t : recorded) {
+    const std::optional<Action> a = oracle->action();
+    ASSERT_TRUE(a.has_value());
+    EXPECT_EQ(*a, t.action);
+    oracle->stepped(f.task.step(*a));
+  }
+  EXPECT_EQ(f.replanner->kinds, (std::vector{lwm::FeedbackKind::collision, lwm::FeedbackKind::stall}));
+  EXPECT_TRUE(passes_near(oracle->planned(), f.replanner->side, 0.02)) << "the oracle follows the detour";
+}
+
+TEST(PlannerOracleFeedback, MaxReplansBoundsTheOraclesReplansPerEpisode) {
+  FeedbackFixture f;
+  f.monitor->flag_plans = 1000;  // every plan collides
+  f.run.max_replans = 2;
+  auto r = f.runner();
+  ASSERT_TRUE(r.prepare().ok);
+  auto oracle = r.oracle();
+  for (int episode = 0; episode < 2; ++episode) {
+    f.replanner->kinds.clear();
+    f.task.reset(lwm::episode_seed(f.run.seed, episode));
+    EXPECT_TRUE(oracle->begin_episode()) << "a plan that still collides is followed";
+    EXPECT_EQ(f.replanner->kinds.size(), 2u) << "episode " << episode << ": at most run.max_replans";
+  }
 }

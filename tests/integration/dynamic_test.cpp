@@ -4,6 +4,7 @@
 // fail; with feedback/fcl (which re-sweeps when the scene changes) and replan/ompl they succeed.
 // Also the paper's Fig. 1a: a straight-line program on maze/paper fails without feedback and
 // reaches the goal in every episode with it.
+#include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/planning.hpp>
 #include <lwm/plugin_host.hpp>
@@ -65,6 +66,33 @@ lwm::RunReport run(const std::string& pipeline, const std::string& task, int epi
   lwm::apply_overrides(c, {}, sets);
   lwm::validate_pipeline(c, host());
   return lwm::run_unit(host(), c);
+}
+
+/// The planner stages of lwm (and with `feedback`, of lwm-feedback: feedback/fcl, replan/ompl).
+lwm::Stages planner_stages(bool feedback) {
+  lwm::Stages s{host().create<lwm::WorldModel>("world_model", "reference", {}),
+                host().create<lwm::CodeSpace>("codespace", "lua", {}),
+                host().create<lwm::Upsampler>("upsample", "linear", {}),
+                host().create<lwm::ActionPlanner>("action", "newton", {})};
+  if (feedback) {
+    s.feedback = host().create<lwm::FeedbackMonitor>("feedback", "fcl", {});
+    s.replan = host().create<lwm::Replanner>("replan", "ompl", {});
+  }
+  return s;
+}
+
+/// Drives `task` from the reset with seed `seed` by `oracle`'s actions; whether it succeeded.
+bool drive(lwm::Task& task, lwm::PlannerOracle& oracle, std::uint64_t seed) {
+  task.reset(seed);
+  if (!oracle.begin_episode()) return false;
+  for (int t = 0; t < task.spec().horizon; ++t) {
+    const std::optional<lwm::Action> a = oracle.action();
+    if (!a) return false;
+    const lwm::StepResult r = task.step(*a);
+    if (r.success) return true;
+    oracle.stepped(r);
+  }
+  return false;
 }
 
 }  // namespace
@@ -192,4 +220,61 @@ TEST(Dynamic, MazeStraightLineProgramReachesTheGoalOnlyWithFeedback) {
     EXPECT_TRUE(with.episodes[i].success) << "episode " << i;
     EXPECT_GE(with.episodes[i].replans_ok, 1) << "episode " << i << ": the sweep must catch the line before it runs";
   }
+}
+
+// A learned policy must see what it has to avoid: a Meta-World variant's panel fills the second
+// object's slots of the observation (11:14 position, 14:18 quaternion), which its base task
+// leaves at zero.
+TEST(Dynamic, AMetaWorldVariantObservesItsObstacleInTheSecondObjectsSlots) {
+  std::shared_ptr<lwm::TaskFamily> fam;
+  auto base = make("metaworld/reach", fam);
+  EXPECT_TRUE(base->reset(0).segment(11, 7).isZero());
+  auto task = make("metaworld/reach-dynamic", fam);
+  const Eigen::VectorXd first = task->reset(0);
+  EXPECT_EQ(first[13], task->spec().obs_low[13]) << "parked below the table (clipped to the bounds)";
+  lwm::EpisodeRunner runner(*task, planner_stages(false), lwm::RunConfig{});
+  ASSERT_TRUE(runner.prepare().ok);
+  auto oracle = runner.oracle();
+  task->reset(lwm::episode_seed(0, 0));
+  ASSERT_TRUE(oracle->begin_episode());
+  const int obstacle = task->physics()->body_id("obstacle");
+  bool seen = false;
+  for (int t = 0; t < 100 && !seen; ++t) {
+    const lwm::StepResult r = task->step(*oracle->action());
+    oracle->stepped(r);
+    if (r.info.at("obstacle") == 0) continue;
+    seen = true;
+    const lwm::Pose p = task->physics()->body_pose(obstacle);
+    EXPECT_LT((r.obs.segment<3>(11) - p.pos).norm(), 1e-12);
+    EXPECT_LT(std::abs(std::abs(r.obs.segment<4>(14).dot(Eigen::Vector4d(p.rot.x(), p.rot.y(), p.rot.z(), p.rot.w()))) - 1), 1e-9);
+    EXPECT_GT(r.obs[13], 0.0) << "above the table once it appeared";
+  }
+  EXPECT_TRUE(seen) << "the panel appears in episode 0";
+}
+
+// The planner oracle of a pipeline with feedback (which the learners' noisy demonstrations, DAgger
+// and traces follow) watches and replans as the episode runner does: its actions repeat the
+// runner's detour around the panel, while the oracle without feedback runs into it.
+TEST(Dynamic, ThePlannerOracleWithFeedbackRepeatsTheRunnersDetour) {
+  std::shared_ptr<lwm::TaskFamily> fam;
+  auto task = make("metaworld/reach-dynamic", fam);
+  lwm::EpisodeRunner runner(*task, planner_stages(true), lwm::RunConfig{});
+  ASSERT_TRUE(runner.prepare().ok);
+  lwm::EpisodeTransitions recorded;
+  const lwm::EpisodeRecord e = runner.run_episode(0, &recorded);
+  ASSERT_EQ(e.status, lwm::EpisodeStatus::success) << e.feedback;
+  ASSERT_GE(e.replans_ok, 1);
+  auto oracle = runner.oracle();
+  task->reset(e.seed);
+  ASSERT_TRUE(oracle->begin_episode());
+  for (const lwm::Transition& t : recorded) {
+    const std::optional<lwm::Action> a = oracle->action();
+    ASSERT_TRUE(a.has_value());
+    ASSERT_EQ(*a, t.action);
+    oracle->stepped(task->step(*a));
+  }
+  EXPECT_TRUE(drive(*task, *oracle, e.seed)) << "and again from the same start";
+  lwm::EpisodeRunner plain(*task, planner_stages(false), lwm::RunConfig{});
+  ASSERT_TRUE(plain.prepare().ok);
+  EXPECT_FALSE(drive(*task, *plain.oracle(), e.seed));
 }

@@ -119,7 +119,7 @@ class LineOracle final : public lwm::PlannerOracle {
   std::optional<lwm::Action> action() override {
     return (lwm::Action(2) << std::min(1.0, (1.0 - task_.state().ee.x()) / 0.1), task_.t < 3 ? -1.0 : 1.0).finished();
   }
-  void stepped() override {}
+  void stepped(const lwm::StepResult&) override {}
   std::vector<lwm::Vec3> planned() const override { return {}; }
 
  private:

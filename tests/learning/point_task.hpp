@@ -108,7 +108,7 @@ class PointOracle final : public PlannerOracle {
     if (steps_ != task_.episode_steps()) ++out_of_step;
     return task_.expert_action() * (steps_ < 5 ? 0.5 : 1.0);
   }
-  void stepped() override { ++steps_; }
+  void stepped(const StepResult&) override { ++steps_; }
   /// Two sub-states: the start and the goal.
   std::vector<Vec3> planned() const override { return plan_; }
 

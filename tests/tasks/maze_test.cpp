@@ -119,14 +119,24 @@ TEST(Maze, TheBlockerAppearsOnTheShortestPathAheadAndTheSweepSeesIt) {
     const int blocker = task->physics()->body_id("blocker");
     ASSERT_GE(blocker, 0);
     for (std::uint64_t seed = 0; seed < 5; ++seed) {
-      task->reset(seed);
+      const Eigen::VectorXd first = task->reset(seed);
+      ASSERT_EQ(first.size(), 11) << "a dynamic maze observes its blocker";
+      EXPECT_EQ(first[10], 0.0) << "not there yet";
       const Vec3 parked = task->physics()->body_pose(blocker).pos;
       lwm::GripperScene scene(*task);
       bool appeared = false;
+      Eigen::VectorXd obs;
       // Waiting in place: the blocker's time comes anyway, on the path ahead of the start cell.
-      for (int t = 0; t < 60 && !appeared; ++t) appeared = task->step(act(0, 0)).info.at("obstacle") > 0;
+      for (int t = 0; t < 60 && !appeared; ++t) {
+        const lwm::StepResult r = task->step(act(0, 0));
+        appeared = r.info.at("obstacle") > 0;
+        obs = r.obs;
+      }
       ASSERT_TRUE(appeared) << "seed " << seed << ": the blocker appears within the first steps";
       const Vec3 at = task->physics()->body_pose(blocker).pos;
+      EXPECT_EQ(obs[10], 1.0);
+      EXPECT_EQ(obs[8], at.x()) << "the observation holds where it appeared";
+      EXPECT_EQ(obs[9], at.y());
       EXPECT_GT((at - parked).norm(), 0.5);
       EXPECT_FALSE(in_obstacle_cell(*task, at)) << "on a free cell";
       const Vec3 agent = task->state().ee;

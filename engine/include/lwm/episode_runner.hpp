@@ -86,8 +86,10 @@ class EpisodeRunner {
   /// and feedback (lwm/episode_observer.hpp).
   EpisodeRecord run_episode(int index, EpisodeTransitions* transitions = nullptr,
                             EpisodeObserver* observer = nullptr);
-  /// The compiled program, upsampler and action planner as an oracle on the runner's task
-  /// (no feedback or replanning); null when there is no compiled program.
+  /// The compiled program, upsampler and action planner as an oracle on the runner's task, with
+  /// the runner's feedback stage and replanner when it has them (PlannerOracle, stage.hpp); null
+  /// when there is no compiled program. The oracle shares the runner's stages: use one of the two
+  /// at a time.
   std::shared_ptr<PlannerOracle> oracle() const;
 
  private:

@@ -20,8 +20,9 @@ namespace lwm {
 /// Bump when any header in engine/include/lwm changes layout or virtual-function order.
 // 2: Task::physics(), feedback and replan stages; 3: outcomes are enums; 4: Upsampled (sub-states
 // with their waypoints), FeedbackMonitor::prepare, HostContext::library; 5: ParamSpec::range;
-// 6: Controller::add_diagnostics; 7: State::elements, ArmTask::elements; 8: TaskFamily::task_sets.
-constexpr int kPluginAbi = 8;
+// 6: Controller::add_diagnostics; 7: State::elements, ArmTask::elements; 8: TaskFamily::task_sets;
+// 9: PlannerOracle::stepped(const StepResult&) (the oracle watches and replans with feedback).
+constexpr int kPluginAbi = 9;
 
 /// A manifest's kind is one of the names in kinds.hpp (kKinds): "family" or a stage slot.
 extern "C" {

@@ -141,18 +141,24 @@ struct LearningCurvePoint {
 };
 
 /// The planner as an oracle for the learner (DAgger-style relabelling): whoever drives the task,
-/// it follows along and says what the planner would do in the task's current state. One episode
-/// at a time, on the learner's task; not thread-safe.
+/// it follows along and says what the planner would do in the task's current state. With a
+/// feedback stage in the pipeline it checks, watches and replans as the episode runner does, so
+/// a dynamic task's obstacle is detoured around (docs/dynamic.md). One episode at a time, on the
+/// learner's task; not thread-safe.
 class PlannerOracle {
  public:
   virtual ~PlannerOracle();
   /// Right after the task's reset: calls the program on the task's state and upsamples the
-  /// waypoints. False when there is no plan for this state (action() is then empty).
+  /// waypoints; with a feedback stage, checks the plan and lets the replanner repair it. False
+  /// when there is no plan for this state (action() is then empty). A program that fails is not
+  /// sent to the replanner here (the runner's episodes do that).
   virtual bool begin_episode() = 0;
   /// The planner's action in the task's current state, toward the sub-state it is on.
   virtual std::optional<Action> action() = 0;
-  /// After every task step: moves on to the next sub-state by the episode runner's rule.
-  virtual void stepped() = 0;
+  /// After every task step, with that step's result: moves on to the next sub-state by the
+  /// episode runner's rule; with a feedback stage, first watches the step and, on feedback, lets
+  /// the replanner replace the plan (at most run.max_replans times per episode), as the runner does.
+  virtual void stepped(const StepResult& result) = 0;
   /// The end-effector positions of this episode's sub-states (empty without a plan).
   virtual std::vector<Vec3> planned() const = 0;
 };

@@ -90,7 +90,7 @@ std::vector<PolicyTrace> trace_policy(Agent& agent, const Env& env, PlannerOracl
           const std::optional<Action> a = oracle->action();
           if (!a) break;
           const StepResult r = env.task.step(*a);
-          oracle->stepped();
+          oracle->stepped(r);
           tr.planner_actions.push_back(*a);
           record_point(env.task, tr.planner_path, tr.planner_gripper, tr.planner_object);
           tr.planner_success = tr.planner_success || r.success;
@@ -111,8 +111,9 @@ void restore_episode(const Env& env, std::uint64_t seed, LoopState& st,
   for (std::size_t k = 0; k < st.actions.size(); ++k) {
     const long t = static_cast<long>(k);
     if (seen) seen(env.input(obs, k > 0 ? st.actions[k - 1] : Eigen::VectorXd(), t), t);
-    obs = env.task.step(env.to_box(st.actions[k])).obs;
-    if (env.oracle != nullptr) env.oracle->stepped();
+    StepResult r = env.task.step(env.to_box(st.actions[k]));
+    if (env.oracle != nullptr) env.oracle->stepped(r);
+    obs = std::move(r.obs);
   }
   if (obs.size() != st.obs.size() || obs != st.obs) {
     ++st.replay_mismatches;

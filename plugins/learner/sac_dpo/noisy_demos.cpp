@@ -89,7 +89,7 @@ NoisyDemoResult noisy_demonstrations(const Env& env, PlannerOracle& oracle, at::
       const Eigen::VectorXd a =
           (executed + Eigen::Map<const Eigen::VectorXd>(eps.data_ptr<double>(), label.size())).cwiseMax(-1.0).cwiseMin(1.0);
       const StepResult r = env.task.step(env.to_box(a));
-      oracle.stepped();
+      oracle.stepped(r);
       ++res.steps;
       const Eigen::VectorXd in = env.input(obs, prev, len - 1);
       replay.add(in, a, r.reward, env.input(r.obs, a, len), !bootstraps(env.recorded(r, len), o.success_is_terminal));

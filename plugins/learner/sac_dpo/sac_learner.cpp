@@ -340,7 +340,7 @@ void LearnerRun::training_step() {
       labelled_.add(in, env_.to_unit(*label), 0.0, in, true);
   }
   const StepResult r = task_.step(env_.to_box(a));
-  if (dagger_) env_.oracle->stepped();
+  if (dagger_) env_.oracle->stepped(r);
   ++st_.ep_length;
   replay_.add(in, a, r.reward, env_.input(r.obs, a, st_.ep_length),
               !bootstraps(env_.recorded(r, st_.ep_length), o_.success_is_terminal));
