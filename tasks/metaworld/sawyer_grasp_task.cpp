@@ -22,6 +22,12 @@ SawyerGraspTask::SawyerGraspTask(const FamilyOptions& family, TaskConfig config)
   }
 }
 
+Eigen::VectorXd SawyerGraspTask::reset(std::uint64_t seed) {
+  Eigen::VectorXd obs = SawyerXyzTask::reset(seed);
+  for (int s = 0; s < 2; ++s) pad_init_[s] = pad_center(s);
+  return obs;
+}
+
 Vec3 SawyerGraspTask::pad_center(int side) const {
   return world().body_pose(pad_[side]).iso() * pad_offset_[side];
 }
@@ -67,6 +73,27 @@ double SawyerGraspTask::gripper_caging_reward(const Action& a, const Vec3& obj,
     out = 0.5 * (out + reach);
   }
   return out;
+}
+
+double SawyerGraspTask::pushing_caging_reward(const Vec3& obj, const Vec3& obj_init,
+                                              const PushCagingParams& p) const {
+  // The left pad (index 0) is on the +y side of the tcp, the right one on the -y side; each
+  // counts from the object's centre towards its own side, so a pad on the wrong side scores low.
+  const double pad_reach = 0.05;
+  const double gap[2] = {pad_center(0).y() - obj.y(), obj.y() - pad_center(1).y()};
+  double caging[2], gripping[2];
+  for (int s = 0; s < 2; ++s) {
+    const double margin = std::abs(std::abs(obj.y() - pad_init_[s].y()) - pad_reach);
+    caging[s] = tolerance(gap[s], p.obj_radius, pad_reach, margin);
+    gripping[s] = tolerance(gap[s], p.obj_radius, p.obj_radius + p.grip_slack, margin);
+  }
+  const Vec3 t = tcp(), t0 = init_tcp();
+  const double xz = std::hypot(t.x() - obj.x(), t.z() - obj.z());
+  const double xz_margin = std::hypot(obj_init.x() - t0.x(), obj_init.z() - t0.z()) - p.xz_thresh;
+  const double caged =
+      hamacher_product(hamacher_product(caging[0], caging[1]), tolerance(xz, 0.0, p.xz_thresh, xz_margin));
+  const double gripped = caged > 0.95 ? hamacher_product(gripping[0], gripping[1]) : 0.0;
+  return 0.5 * (caged + gripped);
 }
 
 void SawyerGraspTask::report_grasp(StepResult& r, double grasp, double in_place) const {

@@ -211,4 +211,20 @@ inline const FixtureRanges kDialTurn{{{-0.1, 0.7, 0.0}, {0.1, 0.8, 0.0}}, 0.07};
 inline constexpr double kDialRadius = 0.05;
 inline const Vec3 kDialTurnGoal{0.0, 0.03, 0.03};
 
+// push-back, sweep-into, sweep (pushed_object_task.cpp): the block's centre is drawn in `object`.
+// push-back: the goal on the table in `goal`, drawn again while closer than `apart` in x-y;
+// success is the block within `success` of it. sweep-into: the goal is fixed at the hole's
+// centre, the block drawn again while closer than `apart` to it; success measures x-y only.
+// sweep: the goal is (kSweepGoalX, the block's y at the start, kSweepGoalZ), near the table's
+// +x edge, so `goal` bounds only x and z; success is the block within `success` of it.
+inline const DrawnRanges kPushBack{{{-0.1, 0.8, 0.02}, {0.1, 0.85, 0.02}},
+                                   {{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}}, 0.15, 0.07};
+inline const Vec3 kSweepIntoGoal{0.0, 0.84, 0.02};
+inline const DrawnRanges kSweepInto{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                                    {kSweepIntoGoal, kSweepIntoGoal}, 0.15, 0.05};
+inline constexpr double kSweepGoalX = 0.5, kSweepGoalZ = 0.01;
+inline const DrawnRanges kSweep{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
+                                {{kSweepGoalX, 0.6, kSweepGoalZ}, {kSweepGoalX, 0.7, kSweepGoalZ}},
+                                0.0, 0.05};
+
 }  // namespace lwm::metaworld

@@ -1,0 +1,143 @@
+// The Meta-World tasks whose block is slid over the table (push-back, sweep-into, sweep) through
+// the family plugin, as the runner loads them: reset ranges and rejection over many seeds, the
+// success rule on constructed states (the block teleported near the goal) and against the
+// observation on every step of real episodes, and the reference programs succeeding through the
+// whole LWM pipeline. Ranges and radii are the tasks' own (metaworld/task_ranges.hpp); the rest is
+// written from docs/metaworld.md, "Meta-World's definitions".
+#include <lwm/episode_runner.hpp>
+#include <lwm/physics.hpp>
+#include <lwm/task.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "metaworld/task_ranges.hpp"
+#include "support/param_name.hpp"
+#include "support/plugins.hpp"
+
+namespace {
+
+using lwm::Vec3;
+namespace mw = lwm::metaworld;
+
+std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
+
+Vec3 obj(const Eigen::VectorXd& o) { return o.segment<3>(4); }
+Vec3 goal(const Eigen::VectorXd& o) { return o.segment<3>(36); }
+
+struct Case {
+  std::string name;
+  const mw::DrawnRanges& r;
+  bool planar;     ///< the rule measures x-y only (sweep-into)
+  bool goal_at_y;  ///< the goal takes the block's starting y (sweep)
+};
+
+/// Meta-World's rule for the case, from the observation.
+bool rule(const Case& c, const Eigen::VectorXd& o) {
+  Vec3 d = obj(o) - goal(o);
+  if (c.planar) d.z() = 0.0;
+  return d.norm() <= c.r.success;
+}
+
+std::vector<Case> cases() {
+  return {{"push-back", mw::kPushBack, false, false},
+          {"sweep-into", mw::kSweepInto, true, false},
+          {"sweep", mw::kSweep, false, true}};
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class Pushed : public ::testing::TestWithParam<Case> {};
+
+}  // namespace
+
+TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Eigen::VectorXd o = task->reset(seed);
+    const lwm::State s = task->state();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_GE(s.obj[i], c.r.object.lo[i] - 1e-3) << "axis " << i;  // the block settles
+      EXPECT_LE(s.obj[i], c.r.object.hi[i] + 1e-3) << "axis " << i;
+      const double g_lo = c.goal_at_y && i == 1 ? s.obj.y() - 1e-3 : c.r.goal.lo[i];
+      const double g_hi = c.goal_at_y && i == 1 ? s.obj.y() + 1e-3 : c.r.goal.hi[i];
+      EXPECT_GE(s.goal[i], g_lo) << "goal axis " << i;
+      EXPECT_LE(s.goal[i], g_hi) << "goal axis " << i;
+    }
+    if (c.r.apart > 0) EXPECT_GE((s.obj - s.goal).head<2>().norm(), c.r.apart - 1e-3);
+    EXPECT_LT((obj(o) - s.obj).norm(), 1e-12);
+    EXPECT_LT((goal(o) - s.goal).norm(), 1e-12);
+    EXPECT_FALSE(rule(c, o));
+    lo = lo.cwiseMin(s.obj);
+    hi = hi.cwiseMax(s.obj);
+  }
+  for (int i = 0; i < 2; ++i) EXPECT_GT(hi[i] - lo[i], 0.6 * (c.r.object.hi[i] - c.r.object.lo[i]));
+}
+
+TEST_P(Pushed, RuleHoldsWithinTheRadiusAndNotBeyond) {
+  // The block teleported beside the goal, along x, either side of the radius: success follows the
+  // rule, and the reward is 10 within 0.05 m only. For sweep-into the block is also put above the
+  // goal's height: the rule counts x-y only.
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
+  const int block = w.body_id("block");
+  ASSERT_GE(block, 0);
+  for (const double d : {0.03, c.r.success - 0.006, c.r.success + 0.006}) {
+    for (const double up : {0.0, c.planar ? 0.1 : 0.0}) {
+      task->reset(2);
+      const lwm::State s0 = task->state();
+      // On the table (sweep's goal is 0.01 m below the block's centre there); sweep-into's block
+      // is inside the 0.2 m hole, over its pocket.
+      lwm::Pose p;
+      p.pos = Vec3(s0.goal.x() - d, s0.goal.y(), std::max(s0.goal.z(), 0.02) + up);
+      w.set_body_pose(block, p);
+      const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      EXPECT_EQ(r.success, rule(c, r.obs)) << "at " << d;
+      EXPECT_EQ(r.success, d <= c.r.success) << "at " << d << " up " << up;
+      EXPECT_EQ(r.reward == 10.0, r.info.at("obj_to_target") < 0.05) << "at " << d;
+    }
+  }
+}
+
+TEST_P(Pushed, ReferenceProgramMeetsTheRule) {
+  // Episodes of the LWM pipeline with the shipped program: the task's success flag equals the rule
+  // on the observation at every step; the block really travelled, held between the pads.
+  const Case& c = GetParam();
+  auto task = make(c.name);
+  lwm_test::Recorder rec(*task);
+  lwm::RunConfig run;
+  run.seed = 11;
+  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
+  const lwm::ProgramRecord& program = runner.prepare();
+  ASSERT_TRUE(program.ok) << program.error;
+  int successes = 0;
+  const int episodes = 6;
+  for (int ep = 0; ep < episodes; ++ep) {
+    SCOPED_TRACE("episode " + std::to_string(ep));
+    const lwm::EpisodeRecord e = runner.run_episode(ep);
+    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
+    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
+      const lwm::StepResult& r = rec.steps[t];
+      ASSERT_FALSE(r.physics_fault) << "step " << t;
+      ASSERT_EQ(r.success, rule(c, r.obs)) << "step " << t;
+      ASSERT_GE(r.reward, 0.0);
+      ASSERT_LE(r.reward, 10.0);
+    }
+    EXPECT_FALSE(rec.steps.front().success);
+    if (!e.success) continue;
+    ++successes;
+    // Every goal is at least 0.15 m from the block in x-y and the radius at most 0.07 m.
+    EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.075) << "the block travelled";
+    EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "held between the pads";
+  }
+  EXPECT_GE(successes, episodes - 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(MetaWorld, Pushed, ::testing::ValuesIn(cases()), lwm_test::ParamName());
