@@ -23,8 +23,9 @@ std::uint64_t random_seed() {
   return (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
 }
 
-/// The planner stages of a validated pipeline, created through the host (host_mutex() held).
-Stages planner_stages(const PipelineConfig& c, const std::string& pipeline) {
+/// The planner stages of a validated pipeline, created through the host (host_mutex() held);
+/// with `feedback`, also its feedback and replan stages when it has them.
+Stages planner_stages(const PipelineConfig& c, const std::string& pipeline, bool feedback = false) {
   if (c.stages.count(std::string(kind_name(PluginKind::world_model))) == 0)
     throw Error("pipeline '" + pipeline + "' has no planner stages (world_model, codespace, upsample, action)");
   PluginHost& h = host();
@@ -38,6 +39,10 @@ Stages planner_stages(const PipelineConfig& c, const std::string& pipeline) {
   make(PluginKind::codespace, s.codespace);
   make(PluginKind::upsample, s.upsample);
   make(PluginKind::action, s.action);
+  if (feedback && c.stages.count(std::string(kind_name(PluginKind::feedback))) != 0) {
+    make(PluginKind::feedback, s.feedback);
+    if (c.stages.count(std::string(kind_name(PluginKind::replan))) != 0) make(PluginKind::replan, s.replan);
+  }
   return s;
 }
 
@@ -128,7 +133,7 @@ void EnvCore::ensure_planner() {
   {
     std::lock_guard<std::mutex> lock(host_mutex());
     const PipelineConfig c = pipeline_config(planner_pipeline_, planner_stages_, planner_sets_);
-    p->stages = planner_stages(c, planner_pipeline_);
+    p->stages = planner_stages(c, planner_pipeline_, true);  // the oracle watches and replans with them
     p->run = c.run_config;
   }
   p->runner = std::make_unique<EpisodeRunner>(*task_, p->stages, p->run);

@@ -106,3 +106,25 @@ def test_planner_errors():
         env.reset()
         env.planner_action()
     assert issubclass(lwm.PlannerError, RuntimeError)
+
+
+def test_a_feedback_pipelines_planner_detours_as_the_cli_does(tmp_path):
+    # set_planner("lwm-feedback"): the oracle checks, watches and replans as the CLI's episodes
+    # do, so on a dynamic variant it goes round the panel that stops the plain planner.
+    result = cli_run("metaworld/reach-dynamic", "lwm-feedback", seed=0, episodes=2, out=tmp_path)
+    env = lwm.make("metaworld/reach-dynamic", seed=0)
+    env.set_planner("lwm-feedback")
+    for rec in result["episodes"]:
+        assert rec["success"] and rec["replans_ok"] >= 1
+        _, info = env.reset()
+        assert info["episode_seed"] == rec["seed"]
+        success, length = False, 0
+        for _ in range(env.horizon):
+            _, _, term, trunc, info = env.step(env.planner_action())
+            length += 1
+            success = info["success"]
+            if success or term or trunc:
+                break
+        assert success and length == rec["length"]
+    plain = lwm.make("metaworld/reach-dynamic")
+    assert not plain.run_planner(seed=0)["episode_success"], "without feedback it runs into the panel"
