@@ -46,6 +46,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"push-back", &make_push_back},
     {"sweep-into", &make_sweep_into},
     {"sweep", &make_sweep},
+    {"soccer", &make_soccer},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},

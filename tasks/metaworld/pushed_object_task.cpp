@@ -1,15 +1,18 @@
-// push-back, sweep-into, sweep (sawyer_push_back_v3, sawyer_sweep_into_goal_v3, sawyer_sweep_v3;
-// docs/metaworld.md, "Meta-World's definitions"): bring a block over the table to a goal on the
-// table: back towards the robot, into the table's hole, or sideways to near the table's +x edge.
+// push-back, sweep-into, sweep, soccer (sawyer_push_back_v3, sawyer_sweep_into_goal_v3,
+// sawyer_sweep_v3, sawyer_soccer_v3; docs/metaworld.md, "Meta-World's definitions"): bring a block
+// over the table to a goal on the table: back towards the robot, into the table's hole, or
+// sideways to near the table's +x edge; or get a ball into a soccer goal.
 // They share Meta-World's pushing caging term (SawyerGraspTask::pushing_caging_reward) and differ
 // in their ranges (task_ranges.hpp), scenes and how the reward joins caging and progress.
 #include "reward_shaping.hpp"
-#include "sawyer_grasp_task.hpp"
+#include "sawyer_fixture_task.hpp"
 #include "task_ranges.hpp"
 #include "tasks.hpp"
 
 #include <lwm/text.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <tuple>
 
@@ -24,6 +27,8 @@ enum class PushReward {
   hamacher_with_bonus,
   /// 2 caging + 6 hamacher(caging, in_place) (sweep, sweep-into).
   weighted,
+  /// 3 caging + 6.5 in_place, in_place cut down for a ball beside the goal past its line (soccer).
+  soccer,
 };
 
 /// Where a variant's goal comes from.
@@ -41,6 +46,9 @@ struct PushedVariant {
   bool planar;             ///< success and in_place measure x-y only (the goal at the block's z)
   PushCagingParams caging;
   PushReward reward;
+  const char* object;      ///< the scene body slid
+  const char* goal_body;   ///< a body moved to the goal on reset (nullptr: none)
+  Vec3 scale;              ///< distances to the goal count each axis this many times
   const char* text;
   std::string geometry;
 };
@@ -49,7 +57,7 @@ const std::string kBlock = "The block is a cube of half size 0.02 m (its centre 
 
 const PushedVariant kPushBackVariant{
     "push-back", "scenes/metaworld/push-back.xml", kPushBack, PushGoal::drawn, false,
-    {0.007, 0.003, 0.01}, PushReward::hamacher_with_bonus,
+    {0.007, 0.003, 0.01}, PushReward::hamacher_with_bonus, "block", nullptr, {1, 1, 1},
     "Push back: bring the block from the far side of the table back towards the robot, to the "
     "goal position on the table.",
     "Success: the block's centre is within " + fmt(kPushBack.success) + " m of the goal. " +
@@ -62,7 +70,7 @@ const PushedVariant kPushBackVariant{
 
 const PushedVariant kSweepIntoVariant{
     "sweep-into", "scenes/metaworld/sweep-into.xml", kSweepInto, PushGoal::fixed, true,
-    {0.02, 0.005, 0.01}, PushReward::weighted,
+    {0.02, 0.005, 0.01}, PushReward::weighted, "block", nullptr, {1, 1, 1},
     "Sweep into: slide the block over the table into the square hole in the table; goal is the "
     "hole's centre.",
     "Success: the block's centre within " + fmt(kSweepInto.success) + " m of the goal in x-y "
@@ -76,13 +84,32 @@ const PushedVariant kSweepIntoVariant{
 
 const PushedVariant kSweepVariant{
     "sweep", "scenes/metaworld/sweep.xml", kSweep, PushGoal::block_y, false,
-    {0.02, 0.01, 0.005}, PushReward::weighted,
+    {0.02, 0.01, 0.005}, PushReward::weighted, "block", nullptr, {1, 1, 1},
     "Sweep: slide the block sideways along the table towards its +x edge, to the goal position.",
     "Success: the block's centre within " + fmt(kSweep.success) + " m of the goal. " + kBlock +
         "0.1 kg, drawn with " + fmt_ranges(kSweep.object, "xy") + "; goal = (" +
         fmt(kSweepGoalX) + ", the block's starting y, " + fmt(kSweepGoalZ) + "). The claws close "
         "along y; closed around the block with ee about 0.01 m above its centre they hold it "
         "while it slides. The gripper's lowest point is 0.015 m below ee."};
+
+const PushedVariant kSoccerVariant{
+    "soccer", "scenes/metaworld/soccer.xml", kSoccer, PushGoal::drawn, false,
+    {0.013, 0.01, 0.005}, PushReward::soccer, "ball", "soccer_goal", kSoccerScale,
+    "Soccer: get the ball lying on the table into the soccer goal; goal is the middle of the "
+    "goal's floor.",
+    "Success: |(obj - goal) * (" + fmt(kSoccerScale.x()) + ", 1, 1)| <= " + fmt(kSoccer.success) +
+        ", i.e. the ball inside the goal, within about 0.02 m of its middle in x. The ball is a "
+        "sphere of radius 0.026 m (0.04 kg; it rolls freely), drawn with " +
+        fmt_ranges(kSoccer.object, "xy") + "; the goal with " + fmt_ranges(kSoccer.goal, "xy") +
+        ", at least " + fmt(kSoccer.apart) + " m from the ball in x-y. The soccer goal stands "
+        "around goal, its mouth towards -y: side walls at goal x +-0.09, a roof from 0.154 m up "
+        "reaching 0.064 m in front of goal, and a back leaning from goal y + 0.049 at the table "
+        "to goal y - 0.001 at the top; a ball rolled in rests against the back with its centre "
+        "about 0.014 m behind goal. The hand cannot follow the ball in: the wrist (a vertical "
+        "capsule of radius 0.035 m round ee's axis, from 0.105 m above ee) meets the roof once ee "
+        "is less than 0.1 m in front of goal. Carry the ball between the pads to in line with the "
+        "goal, let go, and push it with the closed claws at full speed so that it rolls in." +
+        std::string(kGripperShape)};
 
 class PushedObjectTask final : public SawyerGraspTask {
  public:
@@ -97,7 +124,7 @@ class PushedObjectTask final : public SawyerGraspTask {
     c.name = v.name;
     c.scene = v.scene;
     c.goal_space = v.ranges.goal;
-    c.object = "block";
+    c.object = v.object;
     return c;
   }
 
@@ -113,22 +140,28 @@ class PushedObjectTask final : public SawyerGraspTask {
         goal_ = {r.goal.lo.x(), obj_init_.y(), r.goal.lo.z()};
         break;
     }
-    place_body("block", obj_init_);
+    place_body(v_.object, obj_init_);
+    if (v_.goal_body) place_body(v_.goal_body, goal_);
   }
 
-  /// The point the block is measured against: the goal, at the block's height when planar.
-  Vec3 target(const Vec3& obj) const { return v_.planar ? Vec3(goal_.x(), goal_.y(), obj.z()) : goal_; }
+  /// The block's distance to the goal (at the block's height when planar), axes scaled.
+  double distance(const Vec3& obj, const Vec3& goal) const {
+    return (obj - (v_.planar ? Vec3(goal.x(), goal.y(), obj.z()) : goal)).cwiseProduct(v_.scale).norm();
+  }
 
   void evaluate(const Action&, StepResult& r) override {
-    // Meta-World's rewards for these tasks: in_place long-tailed within 0.05 m with the block's
-    // starting distance as margin, the caging term of pushing_caging_reward, joined as
-    // PushReward says; 10 within 0.05 m.
+    // Meta-World's rewards for these tasks: in_place long-tailed within 0.05 m (soccer: its
+    // radius) with the block's starting distance as margin (soccer: how far the ball has come,
+    // as Meta-World has it), the caging term of pushing_caging_reward, joined as PushReward says;
+    // 10 within that radius.
     const Vec3 obj = object_position();
-    const double to_target = (obj - target(obj)).norm();
-    const double start_to_target = (obj_init_ - target(obj)).norm();
+    const bool soccer = v_.reward == PushReward::soccer;
+    const double to_target = distance(obj, goal_);
+    const double start_to_target = distance(obj_init_, goal_);
     const double tcp_to_obj = (obj - tcp()).norm();
-    const double radius = 0.05;
-    const double in_place = tolerance(to_target, 0.0, radius, start_to_target);
+    const double radius = soccer ? v_.ranges.success : 0.05;
+    double in_place = tolerance(to_target, 0.0, radius,
+                                soccer ? distance(obj, obj_init_) : start_to_target);
     const double caging = pushing_caging_reward(obj, obj_init_, v_.caging);
     double reward = 0.0;
     switch (v_.reward) {
@@ -138,6 +171,13 @@ class PushedObjectTask final : public SawyerGraspTask {
           reward += 1.0 + 5.0 * in_place;
         break;
       case PushReward::weighted: reward = 2.0 * caging + 6.0 * hamacher_product(caging, in_place); break;
+      case PushReward::soccer: {
+        const double goal_line = goal_.y() - 0.1;
+        if (obj.y() > goal_line && std::abs(obj.x() - goal_.x()) > 0.1)
+          in_place = std::clamp(in_place - 2.0 * (obj.y() - goal_line) / (1.0 - goal_line), 0.0, 1.0);
+        reward = 3.0 * caging + 6.5 * in_place;
+        break;
+      }
     }
     r.success = to_target <= v_.ranges.success;
     r.reward = to_target < radius ? 10.0 : reward;
@@ -163,6 +203,10 @@ std::unique_ptr<Task> make_sweep_into(const FamilyOptions& family) {
 
 std::unique_ptr<Task> make_sweep(const FamilyOptions& family) {
   return std::make_unique<PushedObjectTask>(family, kSweepVariant);
+}
+
+std::unique_ptr<Task> make_soccer(const FamilyOptions& family) {
+  return std::make_unique<PushedObjectTask>(family, kSoccerVariant);
 }
 
 }  // namespace lwm::metaworld

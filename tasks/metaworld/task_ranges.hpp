@@ -227,4 +227,11 @@ inline const DrawnRanges kSweep{{{-0.1, 0.6, 0.02}, {0.1, 0.7, 0.02}},
                                 {{kSweepGoalX, 0.6, kSweepGoalZ}, {kSweepGoalX, 0.7, kSweepGoalZ}},
                                 0.0, 0.05};
 
+// soccer (pushed_object_task.cpp): the ball's centre is drawn in `object`, the goal (where the
+// soccer goal's frame stands on the table) in `goal`, apart in x-y; success is the ball within
+// `success` of the goal with x counted kSoccerScale.x() times.
+inline const DrawnRanges kSoccer{{{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}},
+                                 {{-0.1, 0.8, 0.0}, {0.1, 0.9, 0.0}}, 0.15, 0.07};
+inline const Vec3 kSoccerScale{3.0, 1.0, 1.0};
+
 }  // namespace lwm::metaworld

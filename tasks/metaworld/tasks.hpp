@@ -37,10 +37,11 @@ std::unique_ptr<Task> make_faucet_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_faucet_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_lever_pull(const FamilyOptions& family);
 std::unique_ptr<Task> make_dial_turn(const FamilyOptions& family);
-// Blocks slid over the table: back, into the table's hole, sideways.
+// Blocks slid over the table (back, into the table's hole, sideways), a ball into a goal.
 std::unique_ptr<Task> make_push_back(const FamilyOptions& family);
 std::unique_ptr<Task> make_sweep_into(const FamilyOptions& family);
 std::unique_ptr<Task> make_sweep(const FamilyOptions& family);
+std::unique_ptr<Task> make_soccer(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);

@@ -1,4 +1,5 @@
-// The Meta-World tasks whose block is slid over the table (push-back, sweep-into, sweep) through
+// The Meta-World tasks whose block or ball is slid over the table (push-back, sweep-into, sweep,
+// soccer) through
 // the family plugin, as the runner loads them: reset ranges and rejection over many seeds, the
 // success rule on constructed states (the block teleported near the goal) and against the
 // observation on every step of real episodes, and the reference programs succeeding through the
@@ -33,19 +34,26 @@ struct Case {
   const mw::DrawnRanges& r;
   bool planar;     ///< the rule measures x-y only (sweep-into)
   bool goal_at_y;  ///< the goal takes the block's starting y (sweep)
+  std::string body = "block";  ///< the scene body slid
+  double rest_z = 0.02;        ///< its centre's height resting on the table
+  Vec3 scale = Vec3::Ones();   ///< the rule's weights per axis (soccer: x three times)
+  std::string goal_body;       ///< a body the reset puts at the goal ("" none)
+  bool held = true;            ///< the program ends with the object between the pads
 };
 
 /// Meta-World's rule for the case, from the observation.
 bool rule(const Case& c, const Eigen::VectorXd& o) {
-  Vec3 d = obj(o) - goal(o);
+  Vec3 d = (obj(o) - goal(o)).cwiseProduct(c.scale);
   if (c.planar) d.z() = 0.0;
   return d.norm() <= c.r.success;
 }
 
 std::vector<Case> cases() {
+  Case soccer{"soccer", mw::kSoccer, false, false, "ball", 0.026, mw::kSoccerScale, "soccer_goal", false};
   return {{"push-back", mw::kPushBack, false, false},
           {"sweep-into", mw::kSweepInto, true, false},
-          {"sweep", mw::kSweep, false, true}};
+          {"sweep", mw::kSweep, false, true},
+          soccer};
 }
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -63,8 +71,9 @@ TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
     const Eigen::VectorXd o = task->reset(seed);
     const lwm::State s = task->state();
     for (int i = 0; i < 3; ++i) {
-      EXPECT_GE(s.obj[i], c.r.object.lo[i] - 1e-3) << "axis " << i;  // the block settles
-      EXPECT_LE(s.obj[i], c.r.object.hi[i] + 1e-3) << "axis " << i;
+      const double settle = i == 2 ? 5e-3 : 1e-3;  // the ball is drawn 4 mm above its rest
+      EXPECT_GE(s.obj[i], c.r.object.lo[i] - settle) << "axis " << i;
+      EXPECT_LE(s.obj[i], c.r.object.hi[i] + settle) << "axis " << i;
       const double g_lo = c.goal_at_y && i == 1 ? s.obj.y() - 1e-3 : c.r.goal.lo[i];
       const double g_hi = c.goal_at_y && i == 1 ? s.obj.y() + 1e-3 : c.r.goal.hi[i];
       EXPECT_GE(s.goal[i], g_lo) << "goal axis " << i;
@@ -74,6 +83,10 @@ TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
     EXPECT_LT((obj(o) - s.obj).norm(), 1e-12);
     EXPECT_LT((goal(o) - s.goal).norm(), 1e-12);
     EXPECT_FALSE(rule(c, o));
+    if (!c.goal_body.empty()) {
+      const lwm::PhysicsWorld& w = *task->physics();
+      EXPECT_LT((w.body_pose(w.body_id(c.goal_body)).pos - s.goal).norm(), 1e-9) << "the goal stands there";
+    }
     lo = lo.cwiseMin(s.obj);
     hi = hi.cwiseMax(s.obj);
   }
@@ -81,27 +94,32 @@ TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
 }
 
 TEST_P(Pushed, RuleHoldsWithinTheRadiusAndNotBeyond) {
-  // The block teleported beside the goal, along x, either side of the radius: success follows the
-  // rule, and the reward is 10 within 0.05 m only. For sweep-into the block is also put above the
-  // goal's height: the rule counts x-y only.
+  // The object teleported in front of the goal (along -y), resting on the table, at weighted
+  // distances either side of the radius: success follows the rule, and the reward is 10 within
+  // the reward's radius only (soccer: the success radius; the others 0.05 m). For sweep-into the
+  // block is also put above the goal's height: the rule counts x-y only.
   const Case& c = GetParam();
   auto task = make(c.name);
   lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
-  const int block = w.body_id("block");
-  ASSERT_GE(block, 0);
-  for (const double d : {0.03, c.r.success - 0.006, c.r.success + 0.006}) {
+  const int body = w.body_id(c.body);
+  ASSERT_GE(body, 0);
+  const double full_marks = c.goal_body.empty() ? 0.05 : c.r.success;
+  for (const double d : {0.045, c.r.success - 0.004, c.r.success + 0.004}) {
     for (const double up : {0.0, c.planar ? 0.1 : 0.0}) {
       task->reset(2);
       const lwm::State s0 = task->state();
-      // On the table (sweep's goal is 0.01 m below the block's centre there); sweep-into's block
-      // is inside the 0.2 m hole, over its pocket.
+      // Resting on the table (sweep's goal is 0.01 m below the block's centre there, soccer's
+      // 0.026 m below the ball's); sweep-into's block is inside the 0.2 m hole, over its pocket.
+      const double dz = c.planar ? 0.0 : (c.rest_z - s0.goal.z()) * c.scale.z();
+      ASSERT_GT(d, dz);
       lwm::Pose p;
-      p.pos = Vec3(s0.goal.x() - d, s0.goal.y(), std::max(s0.goal.z(), 0.02) + up);
-      w.set_body_pose(block, p);
+      p.pos = Vec3(s0.goal.x(), s0.goal.y() - std::sqrt(d * d - dz * dz), c.rest_z + up);
+      w.set_body_pose(body, p);
       const lwm::StepResult r = task->step(lwm::Action::Zero(4));
+      EXPECT_NEAR(r.info.at("obj_to_target"), d, 2e-3);
       EXPECT_EQ(r.success, rule(c, r.obs)) << "at " << d;
       EXPECT_EQ(r.success, d <= c.r.success) << "at " << d << " up " << up;
-      EXPECT_EQ(r.reward == 10.0, r.info.at("obj_to_target") < 0.05) << "at " << d;
+      EXPECT_EQ(r.reward == 10.0, r.info.at("obj_to_target") < full_marks) << "at " << d;
     }
   }
 }
@@ -133,9 +151,9 @@ TEST_P(Pushed, ReferenceProgramMeetsTheRule) {
     EXPECT_FALSE(rec.steps.front().success);
     if (!e.success) continue;
     ++successes;
-    // Every goal is at least 0.15 m from the block in x-y and the radius at most 0.07 m.
-    EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.075) << "the block travelled";
-    EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "held between the pads";
+    // Every goal is at least 0.15 m from the object in x-y and the radius at most 0.07 m.
+    EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.075) << "the object travelled";
+    EXPECT_EQ(rec.steps.back().info.at("grasped"), c.held ? 1.0 : 0.0) << "between the pads or not";
   }
   EXPECT_GE(successes, episodes - 1);
 }
