@@ -47,6 +47,8 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"sweep-into", &make_sweep_into},
     {"sweep", &make_sweep},
     {"soccer", &make_soccer},
+    {"coffee-push", &make_coffee_push},
+    {"coffee-pull", &make_coffee_pull},
     {"pick-place", &make_pick_place},
     {"pick-place-wall", &make_pick_place_wall},
     {"bin-picking", &make_bin_picking},

@@ -234,4 +234,17 @@ inline const DrawnRanges kSoccer{{{-0.1, 0.6, 0.03}, {0.1, 0.7, 0.03}},
                                  {{-0.1, 0.8, 0.0}, {0.1, 0.9, 0.0}}, 0.15, 0.07};
 inline const Vec3 kSoccerScale{3.0, 1.0, 1.0};
 
+// coffee-push, coffee-pull (coffee_mug_task.cpp): the mug's origin (the middle of its bottom) and
+// the goal are drawn in `object` and `goal`, apart in x-y; the machine stands at
+// kCoffeeMachineFromSpout behind the goal (push) or the mug's start (pull), so that the spot under
+// its spout is there. The object is the mug's centre of mass, kCoffeeMugCom above its origin (the
+// handle pulls it towards +x); success is it within `success` of the goal, which is on the table.
+inline const DrawnRanges kCoffeePush{{{-0.1, 0.55, 0.0}, {0.1, 0.65, 0.0}},
+                                     {{-0.05, 0.7, 0.0}, {0.05, 0.75, 0.0}}, 0.15, 0.07};
+inline const DrawnRanges kCoffeePull{{{-0.05, 0.7, 0.0}, {0.05, 0.75, 0.0}},
+                                     {{-0.1, 0.55, 0.0}, {0.1, 0.65, 0.0}}, 0.15, 0.07};
+inline const Vec3 kCoffeeMachineFromSpout{0.0, 0.22, 0.0};
+inline const Vec3 kCoffeeMugCom{0.0031, 0.0, 0.0356};
+inline const Vec3 kCoffeeMugScale{2.0, 2.0, 1.0};  ///< the reward's weights per axis
+
 }  // namespace lwm::metaworld

@@ -1,5 +1,5 @@
-// The Meta-World tasks whose block or ball is slid over the table (push-back, sweep-into, sweep,
-// soccer) through
+// The Meta-World tasks whose block, ball or mug is slid over the table (push-back, sweep-into,
+// sweep, soccer, coffee-push, coffee-pull) through
 // the family plugin, as the runner loads them: reset ranges and rejection over many seeds, the
 // success rule on constructed states (the block teleported near the goal) and against the
 // observation on every step of real episodes, and the reference programs succeeding through the
@@ -39,6 +39,13 @@ struct Case {
   Vec3 scale = Vec3::Ones();   ///< the rule's weights per axis (soccer: x three times)
   std::string goal_body;       ///< a body the reset puts at the goal ("" none)
   bool held = true;            ///< the program ends with the object between the pads
+  Vec3 com = Vec3::Zero();     ///< the object point from the body's origin (the mug's centre of mass)
+  /// The goal body stands at this offset from the goal, or (at_start) from the body's start.
+  Vec3 stand = Vec3::Zero();
+  bool at_start = false;
+  /// The reward is 10 with the object within `full_marks` of the goal, axes weighted so.
+  double full_marks = 0.05;
+  Vec3 reward_scale = Vec3::Ones();
 };
 
 /// Meta-World's rule for the case, from the observation.
@@ -50,10 +57,22 @@ bool rule(const Case& c, const Eigen::VectorXd& o) {
 
 std::vector<Case> cases() {
   Case soccer{"soccer", mw::kSoccer, false, false, "ball", 0.026, mw::kSoccerScale, "soccer_goal", false};
+  soccer.full_marks = mw::kSoccer.success;
+  soccer.reward_scale = mw::kSoccerScale;
+  // The coffee machine stands behind the goal (push) or the mug's start (pull), the spot under
+  // its spout there; the object is the mug's centre of mass; the reward weighs x and y twice.
+  auto mug = [](const char* name, const mw::DrawnRanges& r, bool pull) {
+    Case k{name, r, false, false, "mug", mw::kCoffeeMugCom.z(), Vec3::Ones(), "coffee_machine", true,
+           mw::kCoffeeMugCom, mw::kCoffeeMachineFromSpout, pull};
+    k.reward_scale = mw::kCoffeeMugScale;
+    return k;
+  };
   return {{"push-back", mw::kPushBack, false, false},
           {"sweep-into", mw::kSweepInto, true, false},
           {"sweep", mw::kSweep, false, true},
-          soccer};
+          soccer,
+          mug("coffee-push", mw::kCoffeePush, false),
+          mug("coffee-pull", mw::kCoffeePull, true)};
 }
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -70,40 +89,42 @@ TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const Eigen::VectorXd o = task->reset(seed);
     const lwm::State s = task->state();
+    const Vec3 origin = s.obj - c.com;  // the body's origin (the mug stands upright)
     for (int i = 0; i < 3; ++i) {
       const double settle = i == 2 ? 5e-3 : 1e-3;  // the ball is drawn 4 mm above its rest
-      EXPECT_GE(s.obj[i], c.r.object.lo[i] - settle) << "axis " << i;
-      EXPECT_LE(s.obj[i], c.r.object.hi[i] + settle) << "axis " << i;
+      EXPECT_GE(origin[i], c.r.object.lo[i] - settle) << "axis " << i;
+      EXPECT_LE(origin[i], c.r.object.hi[i] + settle) << "axis " << i;
       const double g_lo = c.goal_at_y && i == 1 ? s.obj.y() - 1e-3 : c.r.goal.lo[i];
       const double g_hi = c.goal_at_y && i == 1 ? s.obj.y() + 1e-3 : c.r.goal.hi[i];
       EXPECT_GE(s.goal[i], g_lo) << "goal axis " << i;
       EXPECT_LE(s.goal[i], g_hi) << "goal axis " << i;
     }
-    if (c.r.apart > 0) EXPECT_GE((s.obj - s.goal).head<2>().norm(), c.r.apart - 1e-3);
+    if (c.r.apart > 0) EXPECT_GE((origin - s.goal).head<2>().norm(), c.r.apart - 1e-3);
     EXPECT_LT((obj(o) - s.obj).norm(), 1e-12);
     EXPECT_LT((goal(o) - s.goal).norm(), 1e-12);
     EXPECT_FALSE(rule(c, o));
     if (!c.goal_body.empty()) {
       const lwm::PhysicsWorld& w = *task->physics();
-      EXPECT_LT((w.body_pose(w.body_id(c.goal_body)).pos - s.goal).norm(), 1e-9) << "the goal stands there";
+      const Vec3 stand = (c.at_start ? Vec3(origin.x(), origin.y(), 0.0) : s.goal) + c.stand;
+      EXPECT_LT((w.body_pose(w.body_id(c.goal_body)).pos - stand).norm(), 2e-3) << "the goal's fixture stands there";
     }
-    lo = lo.cwiseMin(s.obj);
-    hi = hi.cwiseMax(s.obj);
+    lo = lo.cwiseMin(origin);
+    hi = hi.cwiseMax(origin);
   }
-  for (int i = 0; i < 2; ++i) EXPECT_GT(hi[i] - lo[i], 0.6 * (c.r.object.hi[i] - c.r.object.lo[i]));
+  // The draws cover their ranges, less what the rejection from the goal cuts off.
+  for (int i = 0; i < 2; ++i) EXPECT_GT(hi[i] - lo[i], 0.5 * (c.r.object.hi[i] - c.r.object.lo[i]));
 }
 
 TEST_P(Pushed, RuleHoldsWithinTheRadiusAndNotBeyond) {
   // The object teleported in front of the goal (along -y), resting on the table, at weighted
   // distances either side of the radius: success follows the rule, and the reward is 10 within
-  // the reward's radius only (soccer: the success radius; the others 0.05 m). For sweep-into the
+  // the reward's weighted radius only (Case::full_marks). For sweep-into the
   // block is also put above the goal's height: the rule counts x-y only.
   const Case& c = GetParam();
   auto task = make(c.name);
   lwm::PhysicsWorld& w = *const_cast<lwm::PhysicsWorld*>(task->physics());
   const int body = w.body_id(c.body);
   ASSERT_GE(body, 0);
-  const double full_marks = c.goal_body.empty() ? 0.05 : c.r.success;
   for (const double d : {0.045, c.r.success - 0.004, c.r.success + 0.004}) {
     for (const double up : {0.0, c.planar ? 0.1 : 0.0}) {
       task->reset(2);
@@ -113,13 +134,16 @@ TEST_P(Pushed, RuleHoldsWithinTheRadiusAndNotBeyond) {
       const double dz = c.planar ? 0.0 : (c.rest_z - s0.goal.z()) * c.scale.z();
       ASSERT_GT(d, dz);
       lwm::Pose p;
-      p.pos = Vec3(s0.goal.x(), s0.goal.y() - std::sqrt(d * d - dz * dz), c.rest_z + up);
+      p.pos = Vec3(s0.goal.x(), s0.goal.y() - std::sqrt(d * d - dz * dz), c.rest_z + up) - c.com;
       w.set_body_pose(body, p);
       const lwm::StepResult r = task->step(lwm::Action::Zero(4));
       EXPECT_NEAR(r.info.at("obj_to_target"), d, 2e-3);
       EXPECT_EQ(r.success, rule(c, r.obs)) << "at " << d;
       EXPECT_EQ(r.success, d <= c.r.success) << "at " << d << " up " << up;
-      EXPECT_EQ(r.reward == 10.0, r.info.at("obj_to_target") < full_marks) << "at " << d;
+      Vec3 off = (obj(r.obs) - goal(r.obs)).cwiseProduct(c.reward_scale);
+      if (c.planar) off.z() = 0.0;
+      const double weighted = off.norm();
+      EXPECT_EQ(r.reward == 10.0, weighted < c.full_marks) << "at " << d;
     }
   }
 }

@@ -10,7 +10,8 @@
      0..0.03, damping 1, no spring. Site "button_face" is the middle of its face, site "hole"
      where that face is at full travel. The mug (body "mug", a free body, origin at its bottom
      centre) is a cylinder of radius 0.028 m and 0.066 m tall (0.1 kg) with a small handle
-     towards +x (10 g); the task puts it under the spout. -->
+     towards +x (10 g); coffee-button puts it under the spout, coffee-push and coffee-pull move it
+     and report site "mug_com", its centre of mass. -->
 <scene name="metaworld/coffee_machine">
   <body name="coffee_machine" pos="0 0.9 0">
     <geom name="base" type="box" size="0.1 0.098 0.115" pos="0 0 0.115"/>
@@ -35,5 +36,6 @@
     <geom name="cup" type="cylinder" size="0.028 0.033" pos="0 0 0.035"/>
     <geom name="mug_handle" type="cylinder" size="0.02 0.005" pos="0.034 0 0.042"
           euler="1.5707963 0 0"/>
+    <site name="mug_com" pos="0.0031 0 0.0356"/>
   </body>
 </scene>
