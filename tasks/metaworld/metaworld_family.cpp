@@ -57,6 +57,10 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"box-close", &make_box_close},
     {"hammer", &make_hammer},
     {"assembly", &make_assembly},
+    {"pick-out-of-hole", &make_pick_out_of_hole},
+    {"shelf-place", &make_shelf_place},
+    {"peg-unplug-side", &make_peg_unplug_side},
+    {"disassemble", &make_disassemble},
 };
 
 // Dynamic-environment variants (docs/dynamic.md): the base task, plus an obstacle that appears

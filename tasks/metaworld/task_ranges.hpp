@@ -247,4 +247,35 @@ inline const Vec3 kCoffeeMachineFromSpout{0.0, 0.22, 0.0};
 inline const Vec3 kCoffeeMugCom{0.0031, 0.0, 0.0356};
 inline const Vec3 kCoffeeMugScale{2.0, 2.0, 1.0};  ///< the reward's weights per axis
 
+// pick-out-of-hole (pick_out_of_hole_task.cpp): the puck stands at `object` (fixed) on the floor of
+// a hole in a raised layer kRaisedLayer thick; the goal in the air is drawn in `goal`, apart in
+// x-y (always, from these ranges); success is the puck's centre within `success` of the goal.
+inline const DrawnRanges kPickOutOfHole{{{0.0, 0.75, 0.02}, {0.0, 0.75, 0.02}},
+                                        {{-0.1, 0.5, 0.15}, {0.1, 0.6, 0.3}}, 0.15, 0.07};
+inline constexpr double kRaisedLayer = 0.054;
+
+// shelf-place (shelf_place_task.cpp): the block's centre is drawn in `object`, the goal in `goal`,
+// apart in x-y; the shelf stands under the goal, kShelfGoal below it, so the goal is 0.03 m above
+// the centre of a block resting on its middle board; success is the block's centre within
+// `success` of the goal.
+inline const DrawnRanges kShelfPlace{{{-0.1, 0.5, 0.02}, {0.1, 0.6, 0.02}},
+                                     {{-0.1, 0.8, 0.3}, {0.1, 0.9, 0.3}}, 0.1, 0.07};
+inline const Vec3 kShelfGoal{0.0, 0.0, 0.3};
+
+// peg-unplug-side (peg_unplug_side_task.cpp): the socket's origin is drawn in `fixture`; the plug
+// lies in it at socket + kPlugInSocket, its object the site "pegEnd" kPlugEnd further along +x;
+// goal = plug + kPlugGoal; success is the object within `success` of the goal.
+inline const FixtureRanges kPegUnplugSide{{{-0.25, 0.6, -0.001}, {-0.15, 0.8, 0.001}}, 0.07};
+inline const Vec3 kPlugInSocket{0.044, 0.0, 0.131};
+inline const Vec3 kPlugEnd{0.04, 0.0, 0.0};
+inline const Vec3 kPlugGoal{0.15, 0.0, 0.0};
+
+// disassemble (disassemble_task.cpp): the nut's centre is drawn in `object` and the peg stands
+// under it; a point is drawn in `goal` only to be rejected while closer than `apart` to the nut in
+// x-y (Meta-World's draw, which biases where the nut lies); the goal is nut + kDisassembleLift.
+// Success: obj (the handle's site) above the goal.
+inline const DrawnRanges kDisassemble{{{0.0, 0.6, 0.025}, {0.1, 0.75, 0.025}},
+                                      {{-0.1, 0.6, 0.17}, {0.1, 0.75, 0.17}}, 0.1, 0.0};
+inline const Vec3 kDisassembleLift{0.0, 0.0, 0.15};
+
 }  // namespace lwm::metaworld

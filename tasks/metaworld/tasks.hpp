@@ -53,5 +53,9 @@ std::unique_ptr<Task> make_basketball(const FamilyOptions& family);
 std::unique_ptr<Task> make_box_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_hammer(const FamilyOptions& family);
 std::unique_ptr<Task> make_assembly(const FamilyOptions& family);
+std::unique_ptr<Task> make_pick_out_of_hole(const FamilyOptions& family);
+std::unique_ptr<Task> make_shelf_place(const FamilyOptions& family);
+std::unique_ptr<Task> make_peg_unplug_side(const FamilyOptions& family);
+std::unique_ptr<Task> make_disassemble(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld

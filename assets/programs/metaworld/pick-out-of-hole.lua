@@ -1,0 +1,34 @@
+-- Reference program for metaworld/pick-out-of-hole (plays the LLM's part offline).
+-- Come down into the hole over the puck with the gripper open, close and wait while the grip
+-- settles, lift straight up (easing in) until the puck is well clear of the raised layer
+-- (0.054 m thick), carry it to the goal and hold it there.
+-- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
+-- Closure 1 squeezes; the pads stop on the 4 cm puck at a closure of about 0.5, so while carrying
+-- the program asks for 0.6: still a full-force squeeze, and the engine sees the gripper settled.
+function generate_trajectory(init_obj, goal, init_ee, init_gripper)
+  local px, py, pz = init_obj[1], init_obj[2], init_obj[3]
+  local grasp_z = math.max(0.025, pz + 0.005)   -- pads around the puck's middle
+  local clear_z = 0.054 + 0.08                  -- the puck's bottom 4 cm over the layer
+  local carry_z = math.max(clear_z, goal[3] + 0.005)
+  local g = { goal[1], goal[2], goal[3] }
+  local hold = 0.6
+  local w = {}
+  local function add(x, y, z, grip, obj)
+    w[#w + 1] = { { x, y, z }, obj or { x, y, z - 0.005 }, g, grip }
+  end
+  local obj0 = { px, py, pz }
+  add(init_ee[1], init_ee[2], init_ee[3], 0.0, obj0)
+  add(px, py, clear_z, 0.0, obj0)
+  add(px, py, grasp_z, 0.0, obj0)
+  for _ = 1, 3 do add(px, py, grasp_z, 1.0, obj0) end    -- close, let the grip settle
+  local z = grasp_z
+  for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
+    z = z + dz
+    add(px, py, z, hold)
+  end
+  add(px, py, carry_z, hold)
+  add(goal[1], goal[2], carry_z, hold)
+  local gz = goal[3] + 0.005
+  for _ = 1, 5 do add(goal[1], goal[2], gz, hold) end    -- onto the goal and hold
+  return w
+end
