@@ -25,6 +25,7 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"door-open", &make_door_open},
     {"door-close", &make_door_close},
     {"door-lock", &make_door_lock},
+    {"door-unlock", &make_door_unlock},
     {"drawer-open", &make_drawer_open},
     {"drawer-close", &make_drawer_close},
     {"window-open", &make_window_open},

@@ -120,6 +120,17 @@ inline constexpr double kDoorCloseOpened = 1.5708;
 // "lock_link") + kDoorLockGoal; success is the lever's tip within `success` of the goal in z.
 inline const FixtureRanges kDoorLock{{{-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15}}, 0.02};
 inline const Vec3 kDoorLockGoal{0.0, -0.04, -0.1};
+// door-unlock (door_lock_task.cpp): the same safe and range, the lever on its pin kDoorUnlockPin
+// from the safe's centre (Meta-World's height) and turned down by kDoorUnlockStart on reset;
+// goal = pin + kDoorUnlockGoal; success is the lever's bottom front edge within `success` of the
+// goal in x.
+inline const FixtureRanges kDoorUnlock{{{-0.1, 0.8, 0.15}, {0.1, 0.85, 0.15}}, 0.02};
+inline const Vec3 kDoorUnlockPin{0.0, -0.185, 0.061};
+inline const Vec3 kDoorUnlockGoal{0.1, -0.04, 0.0};
+inline constexpr double kDoorUnlockStart = 1.5708;
+// Meta-World's declared goal range (the observation's bounds), moved along -y by the 0.067 m this
+// pin stands further off the door than Meta-World's.
+inline const Box kDoorUnlockGoalSpace{{0.0, 0.64 - 0.067, 0.21}, {0.2, 0.7 - 0.067, 0.2111}};
 
 // drawer-open (drawer_open_task.cpp): the cabinet (its origin on the table under its centre) is
 // drawn, goal = cabinet + kDrawerOpenGoal (the handle's height, 0.36 m in front of the centre);

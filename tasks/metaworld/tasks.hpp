@@ -20,6 +20,7 @@ std::unique_ptr<Task> make_coffee_button(const FamilyOptions& family);
 std::unique_ptr<Task> make_door_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_door_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_door_lock(const FamilyOptions& family);
+std::unique_ptr<Task> make_door_unlock(const FamilyOptions& family);
 std::unique_ptr<Task> make_drawer_open(const FamilyOptions& family);
 std::unique_ptr<Task> make_drawer_close(const FamilyOptions& family);
 std::unique_ptr<Task> make_window_open(const FamilyOptions& family);

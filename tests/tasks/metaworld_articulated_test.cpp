@@ -1,7 +1,7 @@
 // The Meta-World tasks with a puck, a plate or a fixture (push, push-wall, reach-wall, the four
-// button tasks and coffee-button, door-open, door-close, door-lock, drawer-open, drawer-close,
-// window-open, window-close, faucet-open, faucet-close, lever-pull, dial-turn, the four handle
-// tasks, the four plate tasks) through the family plugin, as the runner loads them: reset ranges
+// button tasks and coffee-button, door-open, door-close, door-lock, door-unlock, drawer-open,
+// drawer-close, window-open, window-close, faucet-open, faucet-close, lever-pull, dial-turn, the
+// four handle tasks, the four plate tasks) through the family plugin, as the runner loads them: reset ranges
 // over many seeds, the success rule against the observation on every step of real episodes, the
 // fixture's joint moving only when the hand works it, walls left untouched, and the reference
 // programs succeeding through the whole LWM pipeline.
@@ -171,6 +171,18 @@ std::vector<Case> cases() {
                mw::kDoorLock.fixture.lo, mw::kDoorLock.fixture.hi,
                [](const Vec3& d) { return Vec3(d + Vec3(0, -0.185, -0.01) + mw::kDoorLockGoal); },
                {}, {}, 0, along(2, mw::kDoorLock.success), "lock_angle", 1.15, false});
+  // door-unlock: the lever on its pin at Meta-World's height, hanging down at the start, the
+  // object on its -x face 0.09 m below the pin; the goal beside the pin in x. The program turns
+  // it with the palm's upper edge, 0.108 m from ee, so ee ends up to 0.17 m from the object.
+  const double q0 = mw::kDoorUnlockStart;  // the site (0.09, -0.015, -0.01) turned about y by q0
+  const Vec3 unlock_obj = mw::kDoorUnlockPin + Vec3(0.09 * std::cos(q0) - 0.01 * std::sin(q0), -0.015,
+                                                    -0.09 * std::sin(q0) - 0.01 * std::cos(q0));
+  Case unlock{"door-unlock", [unlock_obj](const lwm::State& s) { return Vec3(s.obj - unlock_obj); },
+              mw::kDoorUnlock.fixture.lo, mw::kDoorUnlock.fixture.hi,
+              [](const Vec3& d) { return Vec3(d + mw::kDoorUnlockPin + mw::kDoorUnlockGoal); }, {}, {}, 0,
+              along(0, mw::kDoorUnlock.success), "lock_angle", 1.2, false, mw::kDoorUnlockStart};
+  unlock.hand_to_obj = 0.18;
+  c.push_back(unlock);
   // drawer-open: the handle 0.21 m in front of the cabinet centre, 0.09 m up.
   const double drawer = mw::kDrawerOpen.success;
   c.push_back({"drawer-open", [](const lwm::State& s) { return Vec3(s.obj - Vec3(0, -0.21, 0.09)); },
@@ -479,6 +491,7 @@ TEST(MetaWorldArticulated, DetailedTextsCarryTheGeometryThatMatters) {
       {"lever-pull", "ee at obj + (0, -0.062, -0.135)"},
       {"dial-turn", "axis = goal - (0, 0.03, 0.03)"},
       {"door-lock", "centre + (0, -0.185, -0.01)"},
+      {"door-unlock", "pin = centre + (0, -0.185, 0.061)"},
       {"drawer-open", "0.16 m"},
       {"drawer-close", "pulled out along -y by 0.15 m"},
       {"window-open", "goal = frame centre + (0.2, 0, 0)"},
