@@ -278,3 +278,24 @@ TEST(Dynamic, ThePlannerOracleWithFeedbackRepeatsTheRunnersDetour) {
   ASSERT_TRUE(plain.prepare().ok);
   EXPECT_FALSE(drive(*task, *plain.oracle(), e.seed));
 }
+
+// The learners with feedback are the learners as they are, with lwm-feedback's stages: a change
+// of either learner's settings must reach its feedback twin too.
+TEST(Dynamic, TheFeedbackLearnersAreTheLearnersWithLwmFeedbacksStages) {
+  const auto load = [](const std::string& name) {
+    return lwm::load_pipeline(fs::path(LWM_CONFIG_DIR) / "pipelines" / (name + ".xml"));
+  };
+  const lwm::PipelineConfig fed = load("lwm-feedback");
+  for (const char* learner : {"lwm-dpo", "lwm-dpo-plus"}) {
+    SCOPED_TRACE(learner);
+    const lwm::PipelineConfig plain = load(learner), twin = load(std::string(learner) + "-feedback");
+    EXPECT_EQ(twin.values("learner"), plain.values("learner"));
+    for (const char* slot : {"world_model", "codespace", "upsample", "action"})
+      EXPECT_EQ(twin.values(slot), plain.values(slot)) << slot;
+    for (const char* slot : {"feedback", "replan"}) {
+      ASSERT_EQ(twin.stages.count(slot), 1u) << slot;
+      EXPECT_EQ(twin.stages.at(slot).plugin, fed.stages.at(slot).plugin) << slot;
+      EXPECT_EQ(twin.values(slot), fed.values(slot)) << slot;
+    }
+  }
+}
