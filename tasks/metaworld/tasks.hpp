@@ -46,6 +46,8 @@ std::unique_ptr<Task> make_soccer(const FamilyOptions& family);
 // The coffee machine's mug, slid to under its spout or out from under it.
 std::unique_ptr<Task> make_coffee_push(const FamilyOptions& family);
 std::unique_ptr<Task> make_coffee_pull(const FamilyOptions& family);
+// Objects grasped and carried: picked and placed, out of a hole, onto a shelf, off a peg, out of a
+// socket.
 std::unique_ptr<Task> make_pick_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_wall(const FamilyOptions& family);
 std::unique_ptr<Task> make_bin_picking(const FamilyOptions& family);
