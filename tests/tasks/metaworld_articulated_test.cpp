@@ -22,6 +22,7 @@
 #include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
+#include "support/reference_episodes.hpp"
 
 namespace {
 
@@ -337,7 +338,9 @@ TEST_P(Articulated, IdleArmLeavesTheSceneAlone) {
     if (!c.joint.empty()) {
       ASSERT_LT(std::abs(r.info.at(c.joint) - c.joint_start), 2e-3) << c.joint << " at step " << t;
     }
-    if (c.wall) ASSERT_EQ(r.info.at("wall_contact"), 0.0);
+    if (c.wall) {
+      ASSERT_EQ(r.info.at("wall_contact"), 0.0);
+    }
   }
   EXPECT_LT((task->state().obj - s0.obj).norm(), 2e-3);
   EXPECT_LT((task->state().ee - s0.ee).norm(), 2e-3);
@@ -349,29 +352,14 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
   // success; the fixture's joint (or the puck) has really moved; walls are never touched.
   const Case& c = GetParam();
   auto task = make(c.name);
-  Recorder rec(*task);
-  lwm::RunConfig run;
-  run.seed = 11;
-  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
-  const lwm::ProgramRecord& program = runner.prepare();
-  ASSERT_TRUE(program.ok) << program.error;
-  int successes = 0;
   const int episodes = 6;
-  for (int ep = 0; ep < episodes; ++ep) {
-    SCOPED_TRACE("episode " + std::to_string(ep));
-    const lwm::EpisodeRecord e = runner.run_episode(ep);
-    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
-    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
-      const lwm::StepResult& r = rec.steps[t];
-      ASSERT_FALSE(r.physics_fault) << "step " << t;
-      ASSERT_EQ(r.success, c.success(r.obs, rec.states[t])) << "step " << t;
-      if (c.wall) ASSERT_EQ(r.info.at("wall_contact"), 0.0) << "the gripper brushed the wall at step " << t;
-      ASSERT_GE(r.reward, 0.0);
-      ASSERT_LE(r.reward, 10.0);
+  const auto rule = [&](const Recorder& rec, std::size_t t) {
+    if (c.wall) {
+      EXPECT_EQ(rec.steps[t].info.at("wall_contact"), 0.0) << "the gripper brushed the wall at step " << t;
     }
-    EXPECT_FALSE(rec.steps.front().success);
-    if (!e.success) continue;
-    ++successes;
+    return c.success(rec.steps[t].obs, rec.states[t]);
+  };
+  const int successes = lwm_test::check_reference_episodes(*task, episodes, rule, [&](const Recorder& rec) {
     const lwm::StepResult& last = rec.steps.back();
     if (!c.joint.empty()) {
       EXPECT_GE(std::abs(last.info.at(c.joint) - c.joint_start), c.pushed) << c.joint;
@@ -382,7 +370,7 @@ TEST_P(Articulated, ReferenceProgramWorksTheFixtureAndMeetsTheRule) {
     } else if (c.name != "reach-wall") {
       EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), c.travel) << "the puck travelled";
     }
-  }
+  });
   EXPECT_GE(successes, episodes - 1);
 }
 

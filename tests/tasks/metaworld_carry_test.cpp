@@ -18,6 +18,7 @@
 #include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
+#include "support/reference_episodes.hpp"
 
 namespace {
 
@@ -156,31 +157,13 @@ TEST_P(Carry, RuleFollowsTheObject) {
 TEST_P(Carry, ReferenceProgramMeetsTheRule) {
   const Case& c = GetParam();
   auto task = make(c.name);
-  lwm_test::Recorder rec(*task);
-  lwm::RunConfig run;
-  run.seed = 11;
-  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
-  const lwm::ProgramRecord& program = runner.prepare();
-  ASSERT_TRUE(program.ok) << program.error;
-  int successes = 0;
   const int episodes = 6;
-  for (int ep = 0; ep < episodes; ++ep) {
-    SCOPED_TRACE("episode " + std::to_string(ep));
-    const lwm::EpisodeRecord e = runner.run_episode(ep);
-    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
-    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
-      const lwm::StepResult& r = rec.steps[t];
-      ASSERT_FALSE(r.physics_fault) << "step " << t;
-      ASSERT_EQ(r.success, c.rule(r.obs)) << "step " << t;
-      ASSERT_GE(r.reward, 0.0);
-      ASSERT_LE(r.reward, 10.0);
-    }
-    EXPECT_FALSE(rec.steps.front().success);
-    if (!e.success) continue;
-    ++successes;
-    EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), c.travel) << "the object travelled";
-    EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "held between the pads";
-  }
+  const int successes = lwm_test::check_reference_episodes(
+      *task, episodes, [&](const lwm_test::Recorder& rec, std::size_t t) { return c.rule(rec.steps[t].obs); },
+      [&](const lwm_test::Recorder& rec) {
+        EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), c.travel) << "the object travelled";
+        EXPECT_EQ(rec.steps.back().info.at("grasped"), 1.0) << "held between the pads";
+      });
   EXPECT_GE(successes, episodes - 1);
 }
 

@@ -18,6 +18,7 @@
 #include "metaworld/task_ranges.hpp"
 #include "support/param_name.hpp"
 #include "support/plugins.hpp"
+#include "support/reference_episodes.hpp"
 
 namespace {
 
@@ -99,7 +100,9 @@ TEST_P(Pushed, ResetDrawsMetaWorldsRanges) {
       EXPECT_GE(s.goal[i], g_lo) << "goal axis " << i;
       EXPECT_LE(s.goal[i], g_hi) << "goal axis " << i;
     }
-    if (c.r.apart > 0) EXPECT_GE((origin - s.goal).head<2>().norm(), c.r.apart - 1e-3);
+    if (c.r.apart > 0) {
+      EXPECT_GE((origin - s.goal).head<2>().norm(), c.r.apart - 1e-3);
+    }
     EXPECT_LT((obj(o) - s.obj).norm(), 1e-12);
     EXPECT_LT((goal(o) - s.goal).norm(), 1e-12);
     EXPECT_FALSE(rule(c, o));
@@ -153,32 +156,14 @@ TEST_P(Pushed, ReferenceProgramMeetsTheRule) {
   // on the observation at every step; the block really travelled, held between the pads.
   const Case& c = GetParam();
   auto task = make(c.name);
-  lwm_test::Recorder rec(*task);
-  lwm::RunConfig run;
-  run.seed = 11;
-  lwm::EpisodeRunner runner(rec, lwm_test::reference_stages(), run);
-  const lwm::ProgramRecord& program = runner.prepare();
-  ASSERT_TRUE(program.ok) << program.error;
-  int successes = 0;
   const int episodes = 6;
-  for (int ep = 0; ep < episodes; ++ep) {
-    SCOPED_TRACE("episode " + std::to_string(ep));
-    const lwm::EpisodeRecord e = runner.run_episode(ep);
-    ASSERT_FALSE(rec.steps.empty()) << e.status << ": " << e.feedback;
-    for (std::size_t t = 0; t < rec.steps.size(); ++t) {
-      const lwm::StepResult& r = rec.steps[t];
-      ASSERT_FALSE(r.physics_fault) << "step " << t;
-      ASSERT_EQ(r.success, rule(c, r.obs)) << "step " << t;
-      ASSERT_GE(r.reward, 0.0);
-      ASSERT_LE(r.reward, 10.0);
-    }
-    EXPECT_FALSE(rec.steps.front().success);
-    if (!e.success) continue;
-    ++successes;
-    // Every goal is at least 0.15 m from the object in x-y and the radius at most 0.07 m.
-    EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.075) << "the object travelled";
-    EXPECT_EQ(rec.steps.back().info.at("grasped"), c.held ? 1.0 : 0.0) << "between the pads or not";
-  }
+  const int successes = lwm_test::check_reference_episodes(
+      *task, episodes, [&](const lwm_test::Recorder& rec, std::size_t t) { return rule(c, rec.steps[t].obs); },
+      [&](const lwm_test::Recorder& rec) {
+        // Every goal is at least 0.15 m from the object in x-y and the radius at most 0.07 m.
+        EXPECT_GT((rec.states.back().obj - rec.start.obj).norm(), 0.075) << "the object travelled";
+        EXPECT_EQ(rec.steps.back().info.at("grasped"), c.held ? 1.0 : 0.0) << "between the pads or not";
+      });
   EXPECT_GE(successes, episodes - 1);
 }
 
