@@ -62,6 +62,8 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"shelf-place", &make_shelf_place},
     {"peg-unplug-side", &make_peg_unplug_side},
     {"disassemble", &make_disassemble},
+    {"stick-push", &make_stick_push},
+    {"stick-pull", &make_stick_pull},
 };
 
 // Dynamic-environment variants (docs/dynamic.md): the base task, plus an obstacle that appears

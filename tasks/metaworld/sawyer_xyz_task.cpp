@@ -278,6 +278,9 @@ Eigen::VectorXd SawyerXyzTask::current_obs_part() const {
     const Pose p = world_->body_pose(obstacle_);
     f.segment<3>(11) = p.pos;
     f.segment<4>(14) << p.rot.x(), p.rot.y(), p.rot.z(), p.rot.w();
+  } else if (const std::optional<SecondObject> second = second_object()) {
+    f.segment<3>(11) = second->pos;
+    f.segment<4>(14) = second->quat_xyzw;
   }
   return f;  // otherwise 11..17 stay zero: no second object
 }

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -42,6 +43,13 @@ struct FamilyOptions {
   double finger_force = 60.0;  ///< N: the most each claw's servo pushes with (docs/metaworld.md)
   /// Set by the family for a task's dynamic variant: the task is then named `<name>-dynamic`.
   std::function<DynamicObstacle()> dynamic;
+};
+
+/// A second object in the observation (slots 11:18): Meta-World's `_get_pos_objects` and
+/// `_get_quat_objects` beyond the first object, e.g. stick-push's thermos.
+struct SecondObject {
+  Vec3 pos = Vec3::Zero();                                 ///< observation 11:14
+  Eigen::Vector4d quat_xyzw = Eigen::Vector4d::Zero();     ///< observation 14:18, x y z w
 };
 
 /// What differs between tasks in the shared part.
@@ -76,6 +84,10 @@ class SawyerXyzTask : public ArmTask {
   /// Observation object 1 and State::obj (default: the position of config.object).
   Vec3 object_position() const override;
   virtual Eigen::Quaterniond object_orientation() const;
+  /// Observation 11:18: the task's second object. None by default, and the slots stay zero, as
+  /// Meta-World's do for a task with one object; a dynamic variant's panel takes the slots before
+  /// this is asked (docs/dynamic.md). State (and so a program) does not carry it.
+  virtual std::optional<SecondObject> second_object() const { return std::nullopt; }
 
   PhysicsWorld& world() { return *world_; }
   const PhysicsWorld& world() const { return *world_; }

@@ -289,4 +289,25 @@ inline const DrawnRanges kDisassemble{{{0.0, 0.6, 0.025}, {0.1, 0.75, 0.025}},
                                       {{-0.1, 0.6, 0.17}, {0.1, 0.75, 0.17}}, 0.1, 0.0};
 inline const Vec3 kDisassembleLift{0.0, 0.0, 0.15};
 
+// stick-push, stick-pull (stick_task.cpp): the stick's centre is drawn in `object` (lying on the
+// table), the goal in `goal`, apart in x-y (always, from these ranges); the thermos stands on its
+// slides from its rail at kThermosRail, set to kStickPushSlides / kStickPullSlides on reset.
+// stick-push: success is the thermos's axis point at the loop's height (site "thermos_axis")
+// within `success` of the goal, with the stick held by both pads, lifted 0.01 m and the gripper
+// not shut. stick-pull: the loop's middle (site "insertion") within `success` of the goal, with
+// the stick's end through the loop: at least level with it in x, within kStickInLoop of it in y
+// and z. The loop stands kLoopStandOff further out from the thermos than Meta-World's
+// (docs/metaworld.md), so stick-pull's y slide starts that much further out than Meta-World's
+// 0.09 and the loop's middle starts where Meta-World's does.
+inline const DrawnRanges kStickPush{{{-0.08, 0.58, 0.02}, {-0.03, 0.62, 0.02}},
+                                    {{0.399, 0.55, 0.132}, {0.401, 0.6, 0.132}}, 0.1, 0.12};
+inline const DrawnRanges kStickPull{{{-0.1, 0.55, 0.02}, {0.0, 0.65, 0.02}},
+                                    {{0.35, 0.45, 0.02}, {0.45, 0.55, 0.02}}, 0.1, 0.12};
+inline const Vec3 kThermosRail{0.2, 0.6, 0.0};
+inline constexpr double kLoopStandOff = 0.045;
+inline const Vec3 kLoopFromAxis{0.0, -0.09 - kLoopStandOff, 0.132};  ///< site "insertion"
+inline const Vec3 kStickPushSlides{0.0, 0.0, 0.0};   ///< obj_slidex, obj_slidey
+inline const Vec3 kStickPullSlides{0.0, 0.09 + kLoopStandOff, 0.0};
+inline const Vec3 kStickInLoop{0.0, 0.04, 0.06};     ///< y and z bounds of stick-pull's rule
+
 }  // namespace lwm::metaworld

@@ -60,5 +60,8 @@ std::unique_ptr<Task> make_pick_out_of_hole(const FamilyOptions& family);
 std::unique_ptr<Task> make_shelf_place(const FamilyOptions& family);
 std::unique_ptr<Task> make_peg_unplug_side(const FamilyOptions& family);
 std::unique_ptr<Task> make_disassemble(const FamilyOptions& family);
+// A stick grasped and used as a tool on a thermos that slides on the table.
+std::unique_ptr<Task> make_stick_push(const FamilyOptions& family);
+std::unique_ptr<Task> make_stick_pull(const FamilyOptions& family);
 
 }  // namespace lwm::metaworld
