@@ -158,7 +158,14 @@ const std::pair<std::string, TaskSet>& find_task_set(
     found = &fs;
   }
   if (found != nullptr) return *found;
-  const std::string hint = closest_name(selector.name, known);
+  // A bare name is compared with the sets' bare names; the hint is given in full.
+  const bool bare = selector.name.find('/') == std::string::npos;
+  std::vector<std::string> names;
+  for (const auto& fs : sets) names.push_back(bare ? fs.second.name : fs.first + "/" + fs.second.name);
+  const std::string closest = closest_name(selector.name, names);
+  std::string hint;
+  for (std::size_t i = 0; i < names.size() && hint.empty() && !closest.empty(); ++i)
+    if (names[i] == closest) hint = known[i];
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   throw ConfigError(e.file, selector.line, "task.set",

@@ -172,12 +172,24 @@ class MetaWorldFamily final : public TaskFamily {
     return names;
   }
 
-  // Meta-World's benchmark sets (docs/metaworld.md, "Task sets"). MT50 follows when the family
-  // has all fifty tasks.
+  // Meta-World's benchmark sets (docs/metaworld.md, "Task sets"), in Meta-World's order: MT10's
+  // as its list has them, MT50's as Meta-World lists all its environments (env_dict.py's
+  // ALL_V3_ENVIRONMENTS, which MT50 is).
   std::vector<TaskSet> task_sets() const override {
     return {{"mt10", "Meta-World's MT10, its ten multi-task training tasks",
              {"reach", "push", "pick-place", "door-open", "drawer-open", "drawer-close",
-              "button-press-topdown", "peg-insert-side", "window-open", "window-close"}}};
+              "button-press-topdown", "peg-insert-side", "window-open", "window-close"}},
+            {"mt50", "Meta-World's MT50, all fifty of its tasks",
+             {"assembly", "basketball", "bin-picking", "box-close", "button-press-topdown",
+              "button-press-topdown-wall", "button-press", "button-press-wall", "coffee-button",
+              "coffee-pull", "coffee-push", "dial-turn", "disassemble", "door-close", "door-lock",
+              "door-open", "door-unlock", "hand-insert", "drawer-close", "drawer-open",
+              "faucet-open", "faucet-close", "hammer", "handle-press-side", "handle-press",
+              "handle-pull-side", "handle-pull", "lever-pull", "pick-place-wall",
+              "pick-out-of-hole", "pick-place", "plate-slide", "plate-slide-side",
+              "plate-slide-back", "plate-slide-back-side", "peg-insert-side", "peg-unplug-side",
+              "soccer", "stick-push", "stick-pull", "push", "push-wall", "push-back", "reach",
+              "reach-wall", "shelf-place", "sweep-into", "sweep", "window-open", "window-close"}}};
   }
 
   std::unique_ptr<Task> make_task(const std::string& name) const override {
