@@ -47,15 +47,15 @@ function phases.microwave(e)
   local r = math.sqrt((o[1] - cx) ^ 2 + (o[2] - cy) ^ 2)
   local phi0 = math.atan(o[2] - cy, o[1] - cx)
   local z = o[3] + 0.005
-  local hold, turn, steps = 0.8, -0.9, 18
+  local turn, steps = -0.9, 18
   approach(o[1], o[2], z, 0.08, 0.0)
   add(o[1], o[2], z, 0.0)
-  for _ = 1, 3 do add(o[1], o[2], z, hold) end      -- close on the pin
+  for _ = 1, 3 do add(o[1], o[2], z, 1.0) end       -- close on the pin
   local x, y
   for i = 1, steps do
     local phi = phi0 + turn * i / steps
     x, y = cx + r * math.cos(phi), cy + r * math.sin(phi)
-    add(x, y, z, hold, { x, y, o[3] })
+    add(x, y, z, 1.0, { x, y, o[3] })
   end
   for _ = 1, 2 do add(x, y, z, 0.0) end             -- let go of the pin
   rise()

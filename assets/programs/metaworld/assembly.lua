@@ -5,9 +5,8 @@
 -- centre (0.08 m along -x from the grip) is over the peg, lower it straight down around the
 -- peg and let go.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 2 cm handle at a closure of about 0.78, so while
--- carrying the program asks for 0.85: the fingers still squeeze at full force, and the engine sees
--- the gripper as settled and moves on without waiting at every waypoint.
+-- Closure 1 squeezes, from the grasp to the release; the pads stop on the nut's 2 cm handle at
+-- about 0.78.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local inward = 0.05                            -- grip this far from obj towards the ring
   local hx, hy, hz = init_obj[1] - inward, init_obj[2], init_obj[3]
@@ -16,7 +15,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local arm = 0.13 - inward                      -- grip to the nut's centre, along -x
   local carry_z = pz + 0.08                      -- the ring's bottom 0.024 m below ee
   local g = { px, py, pz }
-  local hold = 0.85
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x + inward, y, z - grip_dz }, g, grip }
@@ -30,15 +28,15 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(hx, hy, z, hold)
+    add(hx, hy, z, 1.0)
   end
-  add(hx, hy, carry_z, hold)
+  add(hx, hy, carry_z, 1.0)
   local ex, ey = px + arm, py                    -- the ring's centre over the peg
-  add(ex, ey, carry_z, hold)
-  for _ = 1, 2 do add(ex, ey, carry_z, hold) end           -- settle over the peg
+  add(ex, ey, carry_z, 1.0)
+  for _ = 1, 2 do add(ex, ey, carry_z, 1.0) end            -- settle over the peg
   -- straight down, slowly, until the ring's centre is 6 cm below the peg's top
   local down = pz - 0.06 + grip_dz
-  for k = 1, 14 do add(ex, ey, carry_z + (down - carry_z) * k / 14, hold) end
+  for k = 1, 14 do add(ex, ey, carry_z + (down - carry_z) * k / 14, 1.0) end
   for _ = 1, 3 do add(ex, ey, down, 0.0, g) end            -- let go
   return w
 end

@@ -8,9 +8,7 @@
 -- them), and with the ball held it first backs away 6 cm low over the table before rising past
 -- the rim's height.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 6 cm ball at a closure of about 0.28, so while carrying
--- the program asks for 0.35: the fingers still squeeze at full force, and the engine sees the
--- gripper as settled and moves on without waiting at every waypoint.
+-- Closure 1 squeezes, from the grasp to the release; the pads stop on the 6 cm ball at about 0.28.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local bx, by, bz = init_obj[1], init_obj[2], init_obj[3]
   local gx, gy, gz = goal[1], goal[2], goal[3]
@@ -20,7 +18,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local near_rim = math.sqrt((bx - gx) ^ 2 + (by - gy) ^ 2) < 0.16
   local hy = near_rim and by - 0.008 or by  -- where the hand grips the ball
   local g = { gx, gy, gz }
-  local hold = 0.35
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x, y, z }, g, grip }
@@ -33,16 +30,16 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do  -- ease into the lift
     z = z + dz
-    add(bx, hy, z, hold)
+    add(bx, hy, z, 1.0)
   end
   if near_rim then                                      -- back away from the rim, low
-    add(bx, hy, low_z, hold)
+    add(bx, hy, low_z, 1.0)
     hy = hy - 0.06
-    add(bx, hy, low_z, hold)
+    add(bx, hy, low_z, 1.0)
   end
-  add(bx, hy, carry_z, hold)                            -- straight up
-  add(gx, gy, carry_z, hold)                            -- over the rim
-  for _ = 1, 4 do add(gx, gy, gz + 0.05, hold) end      -- the ball down into the rim
+  add(bx, hy, carry_z, 1.0)                             -- straight up
+  add(gx, gy, carry_z, 1.0)                             -- over the rim
+  for _ = 1, 4 do add(gx, gy, gz + 0.05, 1.0) end       -- the ball down into the rim
   for _ = 1, 3 do add(gx, gy, gz + 0.05, 0.0, g) end    -- let go
   return w
 end

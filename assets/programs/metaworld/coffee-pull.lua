@@ -20,8 +20,8 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(mx, gy, 0.08, 0.0, m0)
   add(mx, gy, grip_z, 0.0, m0)
   for _ = 1, 3 do add(mx, gy, grip_z, 1.0, m0) end        -- close, let the grip settle
-  add(mx, gy, grip_z + lift, 0.6, mug(mx, gy, lift))
-  add(ex, ey, grip_z + lift, 0.6, mug(ex, ey, lift))
-  for _ = 1, 3 do add(ex, ey, grip_z + lift, 0.6, mug(ex, ey, lift)) end
+  add(mx, gy, grip_z + lift, 1.0, mug(mx, gy, lift))
+  add(ex, ey, grip_z + lift, 1.0, mug(ex, ey, lift))
+  for _ = 1, 3 do add(ex, ey, grip_z + lift, 1.0, mug(ex, ey, lift)) end
   return w
 end

@@ -16,7 +16,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = oz
   while z < top do
     z = math.min(z + 0.005, top)
-    add(z, 0.6, z - oz)
+    add(z, 1.0, z - oz)
   end
   return w
 end

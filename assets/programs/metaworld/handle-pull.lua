@@ -17,7 +17,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = axis
   while z < top do
     z = math.min(z + 0.005, top)
-    add(z, 0.6, z - axis)
+    add(z, 1.0, z - axis)
   end
   return w
 end

@@ -8,7 +8,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local gx = ox - 0.01
   local gz = oz + 0.008
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj) w[#w + 1] = { { x, y, z }, obj, g, grip } end
   local o0 = { ox, oy, oz }
@@ -20,8 +19,8 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local n = math.ceil(pull / 0.005)
   for i = 1, n do
     local d = pull * i / n
-    add(gx + d, oy, gz, hold, { ox + d, oy, oz })
+    add(gx + d, oy, gz, 1.0, { ox + d, oy, oz })
   end
-  for _ = 1, 3 do add(gx + pull, oy, gz, hold, { goal[1], oy, oz }) end
+  for _ = 1, 3 do add(gx + pull, oy, gz, 1.0, { goal[1], oy, oz }) end
   return w
 end

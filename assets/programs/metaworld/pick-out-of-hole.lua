@@ -3,15 +3,13 @@
 -- settles, lift straight up (easing in) until the puck is well clear of the raised layer
 -- (0.054 m thick), carry it to the goal and hold it there.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm puck at a closure of about 0.5, so while carrying
--- the program asks for 0.6: still a full-force squeeze, and the engine sees the gripper settled.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm puck at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local px, py, pz = init_obj[1], init_obj[2], init_obj[3]
   local grasp_z = math.max(0.025, pz + 0.005)   -- pads around the puck's middle
   local clear_z = 0.054 + 0.08                  -- the puck's bottom 4 cm over the layer
   local carry_z = math.max(clear_z, goal[3] + 0.005)
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x, y, z - 0.005 }, g, grip }
@@ -24,11 +22,11 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(px, py, z, hold)
+    add(px, py, z, 1.0)
   end
-  add(px, py, carry_z, hold)
-  add(goal[1], goal[2], carry_z, hold)
+  add(px, py, carry_z, 1.0)
+  add(goal[1], goal[2], carry_z, 1.0)
   local gz = goal[3] + 0.005
-  for _ = 1, 5 do add(goal[1], goal[2], gz, hold) end    -- onto the goal and hold
+  for _ = 1, 5 do add(goal[1], goal[2], gz, 1.0) end     -- onto the goal and hold
   return w
 end

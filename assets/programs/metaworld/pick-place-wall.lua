@@ -2,9 +2,7 @@
 -- Grasp the puck as in pick-place, lift it straight up until it clears the 0.12 m wall, carry it
 -- over the wall at that height, then lower it onto the goal and hold it there.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm puck at a closure of about 0.5, so while carrying
--- the program asks for 0.6: the fingers still squeeze at full force, and the engine sees the
--- gripper as settled and moves on without waiting at every waypoint.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm puck at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local px, py, pz = init_obj[1], init_obj[2], init_obj[3]
   local grasp_z = math.max(0.025, pz + 0.005)   -- pads around the puck's middle
@@ -12,7 +10,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   -- the puck hangs 0.025 m below ee: keep its bottom 3 cm above the wall's top (0.12)
   local carry_z = math.max(0.175, goal[3])
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x, y, z - 0.005 }, g, grip }
@@ -25,11 +22,11 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(px, py, z, hold)
+    add(px, py, z, 1.0)
   end
-  add(px, py, carry_z, hold)                              -- clear the wall first
-  add(goal[1], goal[2], carry_z, hold)                    -- over it
+  add(px, py, carry_z, 1.0)                               -- clear the wall first
+  add(goal[1], goal[2], carry_z, 1.0)                     -- over it
   local gz = goal[3] + 0.005
-  for _ = 1, 5 do add(goal[1], goal[2], gz, hold) end    -- lower onto the goal and hold
+  for _ = 1, 5 do add(goal[1], goal[2], gz, 1.0) end     -- lower onto the goal and hold
   return w
 end

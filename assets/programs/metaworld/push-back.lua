@@ -3,9 +3,7 @@
 -- the heavy block's friction with the table does not twist it in the pads), bring it back
 -- towards the robot to the goal and hold it there.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closing asks for closure 1 for three waypoints, so the engine waits while the pads squeeze;
--- they stop on the 4 cm block at a closure of about 0.5. Sliding then asks for 0.6: still a
--- full-force squeeze, and the engine sees the gripper as settled and moves on.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm block at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local bx, by, bz = init_obj[1], init_obj[2], init_obj[3]
   local grip_z = math.max(0.025, bz + 0.005)   -- pads around the block's middle
@@ -18,9 +16,9 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(bx, by, bz + 0.10, 0.0, block)
   add(bx, by, grip_z, 0.0, block)
   for _ = 1, 3 do add(bx, by, grip_z, 1.0, block) end    -- close, let the grip settle
-  if lift > 0 then add(bx, by, grip_z + lift, 0.6, block) end
+  if lift > 0 then add(bx, by, grip_z + lift, 1.0, block) end
   local at_goal = { goal[1], goal[2], bz + lift }
-  add(goal[1], goal[2], grip_z + lift, 0.6, at_goal)
-  for _ = 1, 3 do add(goal[1], goal[2], grip_z + lift, 0.6, at_goal) end
+  add(goal[1], goal[2], grip_z + lift, 1.0, at_goal)
+  for _ = 1, 3 do add(goal[1], goal[2], grip_z + lift, 1.0, at_goal) end
   return w
 end

@@ -18,12 +18,12 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(init_ee[1], init_ee[2], init_ee[3], 0.0)
   add(px, py, hover_z, 0.0)
   add(px, py, grip_z, 0.0)
-  for _ = 1, 2 do add(px, py, grip_z, 0.6) end      -- close and let the grip settle
+  for _ = 1, 2 do add(px, py, grip_z, 1.0) end      -- close and let the grip settle
   -- Sideways the pads hold the puck only by friction across their faces: slide at 0.4 cm per
   -- step (one waypoint per step) so that the puck does not tip about the line between the pads.
   local n = math.max(1, math.ceil(math.abs(px - side_x) / 0.004))
-  for i = 1, n do add(px + (side_x - px) * i / n, py, grip_z, 0.6) end
-  add(side_x, past_y, grip_z, 0.6)
-  for _ = 1, 4 do add(goal[1], goal[2], grip_z, 0.6) end
+  for i = 1, n do add(px + (side_x - px) * i / n, py, grip_z, 1.0) end
+  add(side_x, past_y, grip_z, 1.0)
+  for _ = 1, 4 do add(goal[1], goal[2], grip_z, 1.0) end
   return w
 end

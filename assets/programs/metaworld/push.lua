@@ -2,9 +2,7 @@
 -- Hover over the puck, lower the open claws around it, close them, slide the puck along the
 -- table to the goal and hold it there.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closing asks for closure 1, so the engine waits (10 steps) while the pads squeeze; they stop on
--- the 4 cm puck at a closure of about 0.5. Sliding then asks for 0.6: still a full-force squeeze,
--- and the engine sees the gripper as settled and moves on without waiting.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm puck at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local px, py, pz = init_obj[1], init_obj[2], init_obj[3]
   local grip_z = math.max(0.025, pz + 0.005)  -- pads around the puck's middle, claws clear of the table
@@ -18,9 +16,8 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(init_ee[1], init_ee[2], init_ee[3], 0.0, puck)
   add(px, py, hover_z, 0.0, puck)
   add(px, py, grip_z, 0.0, puck)
-  add(px, py, grip_z, 1.0, puck)                          -- close: the engine waits 10 steps
-  add(px, py, grip_z, 0.6, puck)
-  add(goal[1], goal[2], grip_z, 0.6, { goal[1], goal[2], pz })
-  for _ = 1, 3 do add(goal[1], goal[2], grip_z, 0.6, { goal[1], goal[2], pz }) end
+  for _ = 1, 2 do add(px, py, grip_z, 1.0, puck) end      -- close, let the grip settle
+  add(goal[1], goal[2], grip_z, 1.0, { goal[1], goal[2], pz })
+  for _ = 1, 3 do add(goal[1], goal[2], grip_z, 1.0, { goal[1], goal[2], pz }) end
   return w
 end

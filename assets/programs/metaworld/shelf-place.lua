@@ -3,16 +3,13 @@
 -- straight up (easing in) to ee z 0.31, where its bottom clears the shelf's middle board (0.25),
 -- carry it in from the front to over the goal, lower it onto the board and hold it there.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm block at a closure of about 0.5, so while
--- carrying the program asks for 0.6: still a full-force squeeze, and the engine sees the gripper
--- settled.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm block at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local bx, by, bz = init_obj[1], init_obj[2], init_obj[3]
   local grasp_z = math.max(0.025, bz + 0.005)   -- pads around the block's middle
   local carry_z = 0.31
   local rest_z = goal[3] - 0.03 + 0.005         -- the block resting on the board
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x, y, z - 0.005 }, g, grip }
@@ -25,11 +22,11 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(bx, by, z, hold)
+    add(bx, by, z, 1.0)
   end
-  add(bx, by, z + 0.03, hold)
-  add(goal[1], goal[2] - 0.15, carry_z, hold)            -- up and forward at once
-  add(goal[1], goal[2], carry_z, hold)
-  for _ = 1, 5 do add(goal[1], goal[2], rest_z, hold) end
+  add(bx, by, z + 0.03, 1.0)
+  add(goal[1], goal[2] - 0.15, carry_z, 1.0)             -- up and forward at once
+  add(goal[1], goal[2], carry_z, 1.0)
+  for _ = 1, 5 do add(goal[1], goal[2], rest_z, 1.0) end
   return w
 end

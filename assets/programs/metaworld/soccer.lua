@@ -28,10 +28,10 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   add(bx, by, bz + 0.10, 0.0, ball)
   add(bx, by, grip_z, 0.0, ball)
   for _ = 1, 3 do add(bx, by, grip_z, 1.0, ball) end      -- close, let the grip settle
-  add(bx, by, grip_z + 0.01, 0.6, { bx, by, bz + 0.01 })
-  add(bx, by, grip_z + 0.02, 0.6, { bx, by, bz + 0.02 })
-  add(gx, drop_y, grip_z + 0.02, 0.6, { gx, drop_y, bz + 0.02 })
-  for _ = 1, 4 do add(gx, drop_y, SET_Z + bz, 0.6, put) end
+  add(bx, by, grip_z + 0.01, 1.0, { bx, by, bz + 0.01 })
+  add(bx, by, grip_z + 0.02, 1.0, { bx, by, bz + 0.02 })
+  add(gx, drop_y, grip_z + 0.02, 1.0, { gx, drop_y, bz + 0.02 })
+  for _ = 1, 4 do add(gx, drop_y, SET_Z + bz, 1.0, put) end
   for _ = 1, 2 do add(gx, drop_y, SET_Z + bz, 0.0, put) end   -- let go
   add(gx, drop_y, bz + 0.06, 0.0, put)                    -- rise out of the ball's way
   add(gx, drop_y - 0.045, bz + 0.06, 1.0, put)             -- close the claws behind it

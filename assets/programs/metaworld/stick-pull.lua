@@ -7,9 +7,7 @@
 -- is over the goal. The loop's middle starts at (0.2, 0.6, 0.132) and its lower bar's top is at
 -- z 0.074 (from the task text).
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm stick at a closure of about 0.5, so while
--- carrying the program asks for 0.6: still a full-force squeeze, and the engine sees the gripper
--- settled.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm stick at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local back = 0.01                           -- ee behind the stick's centre
   local sx, sy, sz = init_obj[1] - back, init_obj[2], init_obj[3]
@@ -21,7 +19,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local drag_z = bar_top + 0.02 + grip_dz - press
   local step = 0.003                          -- drag speed, m per step
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x + back, y, z - grip_dz }, g, grip }
@@ -35,17 +32,17 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(sx, sy, z, hold)
+    add(sx, sy, z, 1.0)
   end
   local in_z = lz + grip_dz                   -- the stick's centre at the loop's middle
-  add(sx, sy, in_z, hold)
+  add(sx, sy, in_z, 1.0)
   local out_x = lx - 0.04 - reach             -- the stick's end 4 cm short of the loop
-  add(out_x, ly, in_z, hold)
+  add(out_x, ly, in_z, 1.0)
   local in_x = lx + 0.015 - reach             -- its end 1.5 cm through
   local n = math.ceil((in_x - out_x) / 0.005)
-  for i = 1, n do add(out_x + (in_x - out_x) * i / n, ly, in_z, hold) end
-  add(in_x, ly, drag_z + press, hold)         -- onto the lower bar
-  add(in_x, ly, drag_z, hold)
+  for i = 1, n do add(out_x + (in_x - out_x) * i / n, ly, in_z, 1.0) end
+  add(in_x, ly, drag_z + press, 1.0)          -- onto the lower bar
+  add(in_x, ly, drag_z, 1.0)
   -- Drag along the straight line that brings the loop's middle over the goal.
   local dx, dy = goal[1] - lx, goal[2] - ly
   local dist = math.sqrt(dx * dx + dy * dy)
@@ -63,7 +60,7 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
     along[#along + 1] = s
   end
   along[#along + 1] = dist
-  for _, d in ipairs(along) do add(in_x + dx * d / dist, ly + dy * d / dist, drag_z, hold) end
-  for _ = 1, 3 do add(in_x + dx, ly + dy, drag_z, hold) end
+  for _, d in ipairs(along) do add(in_x + dx * d / dist, ly + dy * d / dist, drag_z, 1.0) end
+  for _ = 1, 3 do add(in_x + dx, ly + dy, drag_z, 1.0) end
   return w
 end

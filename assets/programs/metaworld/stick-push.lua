@@ -5,9 +5,7 @@
 -- starts at (0.2, 0.6), from the task text), and push along +x until the thermos's axis is level
 -- with the goal.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm stick at a closure of about 0.5, so while
--- carrying the program asks for 0.6: still a full-force squeeze, and the engine sees the gripper
--- settled.
+-- Closure 1 squeezes, from the grasp on; the pads stop on the 4 cm stick at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local ahead = 0.005                         -- ee ahead of the stick's centre
   local sx, sy, sz = init_obj[1] + ahead, init_obj[2], init_obj[3]
@@ -16,7 +14,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local thermos_x, thermos_y, thermos_r = 0.2, 0.6, 0.06
   local push_z = 0.1                          -- ee; the stick's centre 0.09 m up
   local g = { goal[1], goal[2], goal[3] }
-  local hold = 0.6
   local w = {}
   local function add(x, y, z, grip, obj)
     w[#w + 1] = { { x, y, z }, obj or { x - ahead, y, z - grip_dz }, g, grip }
@@ -30,14 +27,14 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(sx, sy, z, hold)
+    add(sx, sy, z, 1.0)
   end
-  add(sx, sy, push_z, hold)
+  add(sx, sy, push_z, 1.0)
   local start_x = thermos_x - thermos_r - reach - 0.02
-  add(start_x, thermos_y, push_z, hold)
+  add(start_x, thermos_y, push_z, 1.0)
   local stop_x = goal[1] - thermos_r - reach       -- the thermos's axis at the goal's x
   local n = math.ceil((stop_x - start_x) / 0.01)
-  for i = 1, n do add(start_x + (stop_x - start_x) * i / n, thermos_y, push_z, hold) end
-  for _ = 1, 3 do add(stop_x, thermos_y, push_z, hold) end
+  for i = 1, n do add(start_x + (stop_x - start_x) * i / n, thermos_y, push_z, 1.0) end
+  for _ = 1, 3 do add(stop_x, thermos_y, push_z, 1.0) end
   return w
 end

@@ -4,9 +4,8 @@
 -- carry it over the target quadrant's centre (goal), lower it to 1 cm above bin2's floor, open,
 -- and rise so that the gripper lets go of it.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- The pads stop on the bread (0.04 m across the fingers) at a closure of about 0.5; while carrying the
--- program asks for 0.53: the fingers still squeeze at full force, and the engine sees the gripper
--- as settled and moves on without waiting at every waypoint.
+-- Closure 1 squeezes, from the grasp to the release; the pads stop on the bread (0.04 m across the
+-- fingers) at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local floor = 0.8
   local ox, oy, oz = init_obj[1], init_obj[2], init_obj[3]
@@ -16,7 +15,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local carry_z = grasp_z + 0.11                    -- the object's bottom 0.11 m up, over the walls
   local hover_z = math.max(carry_z, top + 0.03)     -- finger tips clear of the object's top
   local place_z = grasp_z + 0.01
-  local hold = 0.53
   local g = { goal[1], goal[2], goal[3] }
   local w = {}
   local obj0 = { ox, oy, oz }
@@ -30,11 +28,11 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(ox, oy, z, hold)
+    add(ox, oy, z, 1.0)
   end
-  add(ox, oy, carry_z, hold)
-  add(goal[1], goal[2], carry_z, hold)
-  add(goal[1], goal[2], place_z, hold)
+  add(ox, oy, carry_z, 1.0)
+  add(goal[1], goal[2], carry_z, 1.0)
+  add(goal[1], goal[2], place_z, 1.0)
   for _ = 1, 2 do add(goal[1], goal[2], place_z, 0.0, g) end   -- open: let go
   add(goal[1], goal[2], place_z + 0.08, 0.0, g)                 -- rise away from it
   add(goal[1], goal[2], place_z + 0.08, 0.0, g)

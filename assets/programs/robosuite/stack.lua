@@ -4,9 +4,7 @@
 -- cube, lower it until its bottom is 4 mm above the green cube's top, open and wait while it
 -- settles, then rise clear of it.
 -- Each waypoint is { {ee x, y, z}, {object x, y, z}, {goal x, y, z}, gripper closure 0..1 }.
--- Closure 1 squeezes; the pads stop on the 4 cm cube at a closure of about 0.5, so while
--- carrying the program asks for 0.6: the fingers still squeeze at full force, and the engine sees
--- the gripper as settled and moves on without waiting at every waypoint.
+-- Closure 1 squeezes, from the grasp to the release; the pads stop on the 4 cm cube at about 0.5.
 function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local cx, cy, cz = init_obj[1], init_obj[2], init_obj[3]
   local gx, gy, gz = goal[1], goal[2], goal[3]   -- the red cube's centre when stacked
@@ -15,7 +13,6 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local carry_z = gz + grasp_dz + 0.04
   local place_z = gz + grasp_dz + 0.004
   local g = { gx, gy, gz }
-  local hold = 0.6
   -- The fingers open only part way on the descent: fully open they reach 2 cm past the red cube
   -- on either side (along y), and the green cube may stand that close.
   local ajar = 0.3
@@ -31,11 +28,11 @@ function generate_trajectory(init_obj, goal, init_ee, init_gripper)
   local z = grasp_z
   for _, dz in ipairs({ 0.002, 0.004, 0.006, 0.008 }) do   -- ease into the lift
     z = z + dz
-    add(cx, cy, z, hold)
+    add(cx, cy, z, 1.0)
   end
-  add(cx, cy, carry_z, hold)
-  add(gx, gy, carry_z, hold)
-  add(gx, gy, place_z, hold)
+  add(cx, cy, carry_z, 1.0)
+  add(gx, gy, carry_z, 1.0)
+  add(gx, gy, place_z, 1.0)
   local placed = { gx, gy, gz }
   for _ = 1, 3 do add(gx, gy, place_z, 0.0, placed) end   -- open: the cube settles on the green one
   add(gx, gy, place_z + 0.06, 0.0, placed)
