@@ -51,9 +51,10 @@ struct RunConfig {
   /// that stop on an object never reach a closure of 1)
   int gripper_steps = 10;
   /// a gripper pushed the way the sub-state before pushed it has also settled once its closure
-  /// moved less than this in a step (pads stopped on an object; 0: off; docs/learning.md,
-  /// "The planner's waits")
-  double gripper_still = 0.01;
+  /// moved less than this in a step (pads stopped on an object; 0: off). Pads squeezing an
+  /// object they carry chatter by about 0.03 a step, so 0.05 lets a program hold with closure 1
+  /// without a wait at every waypoint (docs/learning.md, "Programs hold with closure 1")
+  double gripper_still = 0.05;
   int max_replans = 3;               ///< replanner calls per episode at most (feedback pipelines)
 };
 
