@@ -1,4 +1,4 @@
-// assembly (sawyer_assembly_peg_v3; docs/metaworld.md, "Meta-World's definitions"), "nut on peg":
+// assembly (sawyer_assembly_peg_v3; docs/metaworld-definitions.md), "nut on peg":
 // pick the round nut up by its handle and put it over the peg, down around it.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

@@ -1,4 +1,4 @@
-// basketball (sawyer_basketball_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the ball
+// basketball (sawyer_basketball_v3; docs/metaworld-definitions.md): grasp the ball
 // and bring it into the hoop's rim; the hoop stands at a place drawn per episode.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

@@ -1,4 +1,4 @@
-// bin-picking (sawyer_bin_picking_v3; docs/metaworld.md, "Meta-World's definitions"): pick the cube
+// bin-picking (sawyer_bin_picking_v3; docs/metaworld-definitions.md): pick the cube
 // out of bin A and put it into bin B; the target is a fixed point on bin B's floor.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

@@ -1,4 +1,4 @@
-// box-close (sawyer_box_close_v3; docs/metaworld.md, "Meta-World's definitions"): pick the lid up
+// box-close (sawyer_box_close_v3; docs/metaworld-definitions.md): pick the lid up
 // by its handle and put it on the box; the box stands where the goal is drawn.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

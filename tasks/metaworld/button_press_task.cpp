@@ -1,5 +1,5 @@
 // The button tasks (sawyer_button_press_v3, _topdown_v3, _topdown_wall_v3, _wall_v3,
-// sawyer_coffee_button_v3; docs/metaworld.md, "Meta-World's definitions"): press a button into
+// sawyer_coffee_button_v3; docs/metaworld-definitions.md): press a button into
 // its box (a spring-loaded one, 0.06 m of travel) or into the coffee machine (0.03 m, no spring).
 // The task's object is the centre of the button's face, its goal the site "hole", where that face
 // sits when the button is fully pressed, and success is the face within a threshold of the hole

@@ -1,5 +1,5 @@
-// coffee-push, coffee-pull (sawyer_coffee_push_v3, sawyer_coffee_pull_v3; docs/metaworld.md,
-// "Meta-World's definitions"): slide the mug over the table to under the coffee machine's spout,
+// coffee-push, coffee-pull (sawyer_coffee_push_v3, sawyer_coffee_pull_v3;
+// docs/metaworld-definitions.md): slide the mug over the table to under the coffee machine's spout,
 // or out from under it to a goal in front of the machine. The object is the mug's centre of mass
 // (the scene's site "mug_com"); ranges, the machine's place and the radius: task_ranges.hpp; the
 // machine and the mug: assets/scenes/metaworld/coffee_machine.xml.

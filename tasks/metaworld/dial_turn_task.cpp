@@ -1,4 +1,4 @@
-// dial-turn (sawyer_dial_turn_v3; docs/metaworld.md, "Meta-World's definitions"): turn a dial's
+// dial-turn (sawyer_dial_turn_v3; docs/metaworld-definitions.md): turn a dial's
 // knob about its vertical axis until a point on its rim comes near a goal above the dial's far
 // side. The object is that rim point (the scene's site "dialStart"); ranges, goal and radius:
 // task_ranges.hpp; the dial: assets/scenes/metaworld/dial-turn.xml.

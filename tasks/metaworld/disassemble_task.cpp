@@ -1,4 +1,4 @@
-// disassemble (sawyer_disassemble_peg_v3; docs/metaworld.md, "Meta-World's definitions"): the round
+// disassemble (sawyer_disassemble_peg_v3; docs/metaworld-definitions.md): the round
 // nut sits around the peg; pick it up by its handle and lift it off the peg, above a goal height.
 // The object is the site "RoundNut-8" on the handle; ranges and the lift: task_ranges.hpp; the nut
 // and the peg: assets/scenes/metaworld/nut_and_peg.xml. The grasp holds by pad friction alone.

@@ -1,4 +1,4 @@
-// door-close (sawyer_door_close_v3; docs/metaworld.md, "Meta-World's definitions"): the safe's
+// door-close (sawyer_door_close_v3; docs/metaworld-definitions.md): the safe's
 // door starts open by a quarter turn; swing it shut until its handle is near the target in front
 // of the closed door (ranges, opening, goal and radius: task_ranges.hpp).
 #include "reward_shaping.hpp"

@@ -1,6 +1,6 @@
-// door-lock, door-unlock (sawyer_door_lock_v3, sawyer_door_unlock_v3; docs/metaworld.md,
-// "Meta-World's definitions"): turn the lock lever on a safe's door down until its tip is near the
-// target below the lever's pin, or, starting turned down, back up until it points +x again
+// door-lock, door-unlock (sawyer_door_lock_v3, sawyer_door_unlock_v3;
+// docs/metaworld-definitions.md): turn the lock lever on a safe's door down until its tip is near
+// the target below the lever's pin, or, starting turned down, back up until it points +x again
 // (ranges, pins, goals and thresholds: task_ranges.hpp; the safe: assets/scenes/metaworld/safe.xml).
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"
@@ -117,7 +117,7 @@ class DoorUnlockTask final : public SawyerFixtureTask {
     c.name = "door-unlock";
     c.scene = "scenes/metaworld/door-unlock.xml";
     // 0.07 m higher than Meta-World's start: the open claws would overlap the hanging lever's top
-    // for safes near x 0 (docs/metaworld.md).
+    // for safes near x 0 (docs/metaworld-tasks.md).
     c.hand_init = {0.0, 0.6, 0.27};
     c.hand_box = {{-0.5, 0.40, -0.15}, {0.5, 1.0, 0.5}};
     c.goal_space = kDoorUnlockGoalSpace;

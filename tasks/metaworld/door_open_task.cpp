@@ -1,4 +1,4 @@
-// door-open (sawyer_door_v3; docs/metaworld.md, "Meta-World's definitions"): swing a safe's door
+// door-open (sawyer_door_v3; docs/metaworld-definitions.md): swing a safe's door
 // open by its handle until the handle is near the target to the robot's left.
 #include "reward_shaping.hpp"
 #include "sawyer_fixture_task.hpp"

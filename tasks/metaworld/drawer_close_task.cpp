@@ -1,4 +1,4 @@
-// drawer-close (sawyer_drawer_close_v3; docs/metaworld.md, "Meta-World's definitions"): the drawer
+// drawer-close (sawyer_drawer_close_v3; docs/metaworld-definitions.md): the drawer
 // starts pulled out of its cabinet; push it shut until a point on its front is near where it is
 // with the drawer closed (ranges, travel and radius: task_ranges.hpp).
 #include "reward_shaping.hpp"

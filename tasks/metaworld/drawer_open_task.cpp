@@ -1,4 +1,4 @@
-// drawer-open (sawyer_drawer_open_v3; docs/metaworld.md, "Meta-World's definitions"): pull a drawer
+// drawer-open (sawyer_drawer_open_v3; docs/metaworld-definitions.md): pull a drawer
 // out of its cabinet by the handle until the handle is near the target in front of the cabinet
 // (ranges and radius: task_ranges.hpp).
 #include "reward_shaping.hpp"

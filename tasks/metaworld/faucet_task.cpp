@@ -1,5 +1,5 @@
-// faucet-open, faucet-close (sawyer_faucet_open_v3, sawyer_faucet_close_v3; docs/metaworld.md,
-// "Meta-World's definitions"): turn a faucet's handle, which starts pointing at the robot, a
+// faucet-open, faucet-close (sawyer_faucet_open_v3, sawyer_faucet_close_v3;
+// docs/metaworld-definitions.md): turn a faucet's handle, which starts pointing at the robot, a
 // quarter turn towards +x (open) or -x (close). The object is a site beside the handle's end on
 // the side the hand pushes from; success is it within a radius of the point the handle's end
 // reaches (ranges, goal and radius: task_ranges.hpp; the faucet: assets/scenes/metaworld/faucet.xml).

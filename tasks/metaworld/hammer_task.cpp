@@ -1,4 +1,4 @@
-// hammer (sawyer_hammer_v3; docs/metaworld.md, "Meta-World's definitions"): pick the hammer up by
+// hammer (sawyer_hammer_v3; docs/metaworld-definitions.md): pick the hammer up by
 // its handle and drive the nail into its box with the head.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

@@ -1,4 +1,4 @@
-// hand-insert (sawyer_hand_insert_v3; docs/metaworld.md, "Meta-World's definitions"): carry the box
+// hand-insert (sawyer_hand_insert_v3; docs/metaworld-definitions.md): carry the box
 // to a hole in the table and put it in; the goal lies below the table surface, on the floor of the
 // hole's pocket.
 #include "reward_shaping.hpp"

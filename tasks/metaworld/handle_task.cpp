@@ -1,5 +1,5 @@
 // handle-press, handle-press-side, handle-pull, handle-pull-side (sawyer_handle_press_v3,
-// _press_side_v3, _pull_v3, _pull_side_v3; docs/metaworld.md, "Meta-World's definitions"): a
+// _press_side_v3, _pull_v3, _pull_side_v3; docs/metaworld-definitions.md): a
 // handle that slides up and down out of a housing, pressed down from the top of its travel or
 // pulled up from the bottom; the housing faces the robot or, for the side variants, stands on the
 // -x side turned to face +x (assets/scenes/metaworld/handle.xml). The object is a site on the

@@ -1,4 +1,4 @@
-// lever-pull (sawyer_lever_pull_v3; docs/metaworld.md, "Meta-World's definitions"): a lever on a
+// lever-pull (sawyer_lever_pull_v3; docs/metaworld-definitions.md): a lever on a
 // stand points at the robot; pull it up until it points straight up. The object is the ball at
 // the lever's end; success is the lever within a tolerance of vertical (ranges, radius and
 // tolerance: task_ranges.hpp; the stand and the lever: assets/scenes/metaworld/lever-pull.xml).

@@ -1,4 +1,4 @@
-// peg-insert-side (sawyer_peg_insertion_side_v3; docs/metaworld.md, "Meta-World's definitions"):
+// peg-insert-side (sawyer_peg_insertion_side_v3; docs/metaworld-definitions.md):
 // pick up the square peg lying on the table and push its head end sideways into the tunnel of a
 // block (ranges, goal offset and radius: task_ranges.hpp). The grasp holds by pad friction alone.
 #include "reward_shaping.hpp"

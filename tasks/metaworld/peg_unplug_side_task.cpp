@@ -1,4 +1,4 @@
-// peg-unplug-side (sawyer_peg_unplug_side_v3; docs/metaworld.md, "Meta-World's definitions"): a
+// peg-unplug-side (sawyer_peg_unplug_side_v3; docs/metaworld-definitions.md): a
 // plug sits in a socket in a wall standing across x; grasp it and pull it out along +x to a goal.
 // The object is the site "pegEnd" on the plug; ranges, the plug's place, goal and radius:
 // task_ranges.hpp; the socket and the plug: assets/scenes/metaworld/peg-unplug-side.xml. The grasp

@@ -1,4 +1,4 @@
-// pick-out-of-hole (sawyer_pick_out_of_hole_v3; docs/metaworld.md, "Meta-World's definitions"):
+// pick-out-of-hole (sawyer_pick_out_of_hole_v3; docs/metaworld-definitions.md):
 // a light puck stands on the floor of a hole in a raised layer on the table; grasp it, lift it out
 // and bring it to a goal in the air (ranges and radius: task_ranges.hpp; the layer and the hole:
 // assets/scenes/metaworld/pick-out-of-hole.xml). The grasp holds by pad friction alone.

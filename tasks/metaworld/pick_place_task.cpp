@@ -1,4 +1,4 @@
-// pick-place (sawyer_pick_place_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the puck
+// pick-place (sawyer_pick_place_v3; docs/metaworld-definitions.md): grasp the puck
 // on the table and bring it near a goal point in the air (ranges and radius: task_ranges.hpp). The
 // grasp holds by pad friction alone.
 #include "reward_shaping.hpp"

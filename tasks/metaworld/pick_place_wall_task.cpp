@@ -1,4 +1,4 @@
-// pick-place-wall (sawyer_pick_place_wall_v3; docs/metaworld.md, "Meta-World's definitions"):
+// pick-place-wall (sawyer_pick_place_wall_v3; docs/metaworld-definitions.md):
 // pick-place with a wall between the puck and the goal; the puck has to be carried over it.
 #include "reward_shaping.hpp"
 #include "sawyer_grasp_task.hpp"

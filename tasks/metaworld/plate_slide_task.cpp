@@ -1,5 +1,5 @@
 // plate-slide, plate-slide-side, plate-slide-back, plate-slide-back-side (sawyer_plate_slide_v3,
-// _side_v3, _back_v3, _back_side_v3; docs/metaworld.md, "Meta-World's definitions"): a plate that
+// _side_v3, _back_v3, _back_side_v3; docs/metaworld-definitions.md): a plate that
 // slides on the table on two joints, pushed into a goal net (plate-slide: the net stands at the
 // goal, mouth towards the robot; -side: on the -x side, mouth towards +x) or dragged back out of
 // it. The object is the plate's centre; success is it within a radius of the goal. Ranges,

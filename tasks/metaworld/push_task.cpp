@@ -1,5 +1,5 @@
 // push and push-wall (sawyer_push_v3, sawyer_push_wall_v3;
-// docs/metaworld.md, "Meta-World's definitions"): move the puck over the table to a goal point on
+// docs/metaworld-definitions.md): move the puck over the table to a goal point on
 // the table, in push-wall around a wall that stands between them. Meta-World's scripted policies
 // close the claws on the puck (grip 0.6) and slide it; so does the reference program.
 #include "reward_shaping.hpp"

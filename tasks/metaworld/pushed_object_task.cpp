@@ -1,5 +1,5 @@
 // push-back, sweep-into, sweep, soccer (sawyer_push_back_v3, sawyer_sweep_into_goal_v3,
-// sawyer_sweep_v3, sawyer_soccer_v3; docs/metaworld.md, "Meta-World's definitions"): bring a block
+// sawyer_sweep_v3, sawyer_soccer_v3; docs/metaworld-definitions.md): bring a block
 // over the table to a goal on the table: back towards the robot, into the table's hole, or
 // sideways to near the table's +x edge; or get a ball into a soccer goal.
 // They share Meta-World's pushing caging term (SawyerGraspTask::pushing_caging_reward) and differ

@@ -1,5 +1,5 @@
 // reach and reach-wall (sawyer_reach_v3, sawyer_reach_wall_v3;
-// docs/metaworld.md, "Meta-World's definitions"): bring the tool centre point near a goal in the
+// docs/metaworld-definitions.md): bring the tool centre point near a goal in the
 // air (ranges and radius: task_ranges.hpp), in reach-wall behind a wall; the puck on the table is
 // only a distractor.
 #include "reward_shaping.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Meta-World's v2 reward building blocks (docs/metaworld.md, "Meta-World's definitions"), written
+// Meta-World's v2 reward building blocks (docs/metaworld-definitions.md), written
 // from their definitions.
 #include <lwm/state.hpp>
 

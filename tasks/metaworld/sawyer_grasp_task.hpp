@@ -1,7 +1,7 @@
 #pragma once
 // What the grasping tasks share (pick-place, basketball, bin-picking, ...): where the finger pads
 // are, whether both touch an object, Meta-World's gripper-caging reward
-// (docs/metaworld.md, "Meta-World's definitions"), and placing free bodies on reset. Grasps hold by
+// (docs/metaworld-definitions.md), and placing free bodies on reset. Grasps hold by
 // friction between the pads and the object.
 #include "sawyer_xyz_task.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The part every Meta-World task shares (docs/metaworld.md, "Meta-World's definitions"): the
+// The part every Meta-World task shares (docs/metaworld-definitions.md): the
 // Sawyer-like arm with its two-claw hand driven by end-effector deltas, the table, the 50-iteration
 // hand settling on reset, the 39-D observation, the horizon; the control step and state() are
 // ArmTask's (lwm/arm_task.hpp). A task adds its scene file, how it samples objects and goal, and

@@ -1,4 +1,4 @@
-// shelf-place (sawyer_shelf_place_v3; docs/metaworld.md, "Meta-World's definitions"): grasp the
+// shelf-place (sawyer_shelf_place_v3; docs/metaworld-definitions.md): grasp the
 // block on the table and put it on the shelf's middle board, near a goal there (ranges, the
 // shelf's place and the radius: task_ranges.hpp; the shelf: assets/scenes/metaworld/shelf-place.xml).
 // The grasp holds by pad friction alone.

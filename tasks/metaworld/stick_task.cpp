@@ -1,5 +1,5 @@
-// stick-push, stick-pull (sawyer_stick_push_v3, sawyer_stick_pull_v3; docs/metaworld.md,
-// "Meta-World's definitions"): grip the stick lying on the table and use it as a tool on the
+// stick-push, stick-pull (sawyer_stick_push_v3, sawyer_stick_pull_v3;
+// docs/metaworld-definitions.md): grip the stick lying on the table and use it as a tool on the
 // thermos, which slides on the table: push it along +x with the stick's end, or put the stick
 // through the loop on its side and drag it. The object is the stick; the thermos is the
 // observation's second object (11:18) and what the rule measures. Ranges, the thermos's start and

@@ -2,7 +2,7 @@
 // Where each Meta-World task's reset puts its object (or fixture) and goal, and the radius or
 // threshold of its success rule: the one definition that the task's reset, its success rule, its
 // texts for the world model and the tests (tests/tasks/metaworld_*_test.cpp) all read. The values
-// are Meta-World v3's (docs/metaworld.md, "Meta-World's definitions") unless a task's file says
+// are Meta-World v3's (docs/metaworld-definitions.md) unless a task's file says
 // otherwise. Boxes are drawn uniformly per axis; an axis with lo == hi is fixed. The geometry of
 // objects and fixtures is the scene files' (assets/scenes/metaworld/).
 #include <lwm/state.hpp>
@@ -297,7 +297,7 @@ inline const Vec3 kDisassembleLift{0.0, 0.0, 0.15};
 // not shut. stick-pull: the loop's middle (site "insertion") within `success` of the goal, with
 // the stick's end through the loop: at least level with it in x, within kStickInLoop of it in y
 // and z. The loop stands kLoopStandOff further out from the thermos than Meta-World's
-// (docs/metaworld.md), so stick-pull's y slide starts that much further out than Meta-World's
+// (docs/metaworld-tasks.md), so stick-pull's y slide starts that much further out than Meta-World's
 // 0.09 and the loop's middle starts where Meta-World's does.
 inline const DrawnRanges kStickPush{{{-0.08, 0.58, 0.02}, {-0.03, 0.62, 0.02}},
                                     {{0.399, 0.55, 0.132}, {0.401, 0.6, 0.132}}, 0.1, 0.12};

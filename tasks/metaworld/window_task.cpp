@@ -1,5 +1,5 @@
-// window-open and window-close (sawyer_window_open_v3, sawyer_window_close_v3; docs/metaworld.md,
-// "Meta-World's definitions"): slide a window's pane along x by its handle, open (+x) or shut
+// window-open and window-close (sawyer_window_open_v3, sawyer_window_close_v3;
+// docs/metaworld-definitions.md): slide a window's pane along x by its handle, open (+x) or shut
 // (-x). The object is a site beside the handle on the side the hand pushes from; success is that
 // site within a threshold of the goal in x (ranges, travel and threshold: task_ranges.hpp).
 #include "reward_shaping.hpp"

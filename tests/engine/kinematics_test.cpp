@@ -135,7 +135,7 @@ TEST(Kinematics, NullSpacePullDoesNotDisturbTheTask) {
 }
 
 TEST(RobotChoice, SawyerReachesEveryHandBoxCornerWithTheGripperDown) {
-  // Meta-World's hand box (docs/metaworld.md, "Meta-World's definitions"), for the arm as the
+  // Meta-World's hand box (docs/metaworld-definitions.md), for the arm as the
   // Meta-World scenes place it.
   const lwm::KinematicChain c = sawyer_in_reach_scene();
   const lwm::Vec3 lo(-0.5, 0.40, 0.05), hi(0.5, 1.0, 0.5);

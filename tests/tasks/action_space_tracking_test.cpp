@@ -23,7 +23,7 @@ using lwm::Vec3;
 using lwm_test::host;
 
 /// A task of each family, and its action space's dimension as the suite defines it:
-/// docs/metaworld.md, "Meta-World's definitions";
+/// docs/metaworld-definitions.md;
 /// docs/robosuite.md, "Robosuite's definitions";
 /// docs/kitchen.md, "Franka Kitchen's definitions".
 struct Row {

@@ -33,8 +33,8 @@ namespace mw = lwm::metaworld;
 std::unique_ptr<lwm::Task> make(const std::string& name) { return lwm_test::make_task("metaworld/" + name); }
 
 /// What a test knows of a task: its ranges and thresholds from the task's one definition of them
-/// (metaworld/task_ranges.hpp), the rest written from docs/metaworld.md, "Meta-World's
-/// definitions", and the scene files, not from the task's code.
+/// (metaworld/task_ranges.hpp), the rest written from docs/metaworld-definitions.md,
+/// and the scene files, not from the task's code.
 struct Case {
   std::string name;
   /// The randomised origin (puck or fixture) from the initial state, and its range.
@@ -458,7 +458,7 @@ TEST(MetaWorldArticulated, DialRuleHoldsPastItsAngleEitherWay) {
 
 TEST(MetaWorldArticulated, DoorLockLetsTheHandBelowTheTable) {
   // Meta-World's door-lock hand box reaches z = -0.15
-  // (docs/metaworld.md, "Meta-World's definitions"); the tcp box is it shifted by the hand -> tcp
+  // (docs/metaworld-definitions.md); the tcp box is it shifted by the hand -> tcp
   // offset. The others keep z = 0.05.
   EXPECT_NEAR(make("door-lock")->spec().workspace.lo.z(), -0.175, 1e-9);
   EXPECT_NEAR(make("drawer-open")->spec().workspace.lo.z(), 0.025, 1e-9);

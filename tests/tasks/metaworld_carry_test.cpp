@@ -4,7 +4,7 @@
 // states (the object teleported about the goal) and against the observation on every step of real
 // episodes, and the reference programs succeeding through the whole LWM pipeline with the object
 // held between the pads. Ranges and offsets are the tasks' own (metaworld/task_ranges.hpp); the
-// rest is written from docs/metaworld.md, "Meta-World's definitions", and the scene files.
+// rest is written from docs/metaworld-definitions.md, and the scene files.
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>

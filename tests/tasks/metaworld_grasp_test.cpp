@@ -207,7 +207,7 @@ INSTANTIATE_TEST_SUITE_P(Tasks, GraspSuccessRule,
                              Rule{"box-close", "top_link", mw::kBoxClose.success}),
                          lwm_test::ParamName());
 
-// Reset ranges (docs/metaworld.md, "Meta-World's definitions") over many seeds.
+// Reset ranges (docs/metaworld-definitions.md) over many seeds.
 struct Ranges {
   const char* task;
   lwm::Box obj, goal;

@@ -4,7 +4,7 @@
 // success rule on constructed states (the block teleported near the goal) and against the
 // observation on every step of real episodes, and the reference programs succeeding through the
 // whole LWM pipeline. Ranges and radii are the tasks' own (metaworld/task_ranges.hpp); the rest is
-// written from docs/metaworld.md, "Meta-World's definitions".
+// written from docs/metaworld-definitions.md.
 #include <lwm/episode_runner.hpp>
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>

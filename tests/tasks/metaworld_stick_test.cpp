@@ -4,8 +4,8 @@
 // success rules on constructed states (the thermos moved on its slides, the stick teleported) and
 // against the observation on every step of real episodes, and the reference programs succeeding
 // through the whole LWM pipeline with the stick held by pad friction. Ranges and offsets are the
-// tasks' own (metaworld/task_ranges.hpp); the rest is written from docs/metaworld.md, "Meta-World's
-// definitions", and assets/scenes/metaworld/stick_and_thermos.xml.
+// tasks' own (metaworld/task_ranges.hpp); the rest is written from docs/metaworld-definitions.md,
+// and assets/scenes/metaworld/stick_and_thermos.xml.
 #include <lwm/physics.hpp>
 #include <lwm/task.hpp>
 

@@ -1,4 +1,4 @@
-<!-- Meta-World basketball (docs/metaworld.md, "Meta-World's definitions"): the ball (a sphere of
+<!-- Meta-World basketball (docs/metaworld-definitions.md): the ball (a sphere of
      radius 0.03 m, 0.1 kg) on the table, and a hoop: a post and a backboard standing at the hoop
      body's origin (drawn on the table, tasks/metaworld/task_ranges.hpp), with a rim, a ring of
      radius 0.05 m (12 capsules of radius 0.005 m, so 0.09 m clear inside), 0.25 m above the table

@@ -1,4 +1,4 @@
-<!-- Meta-World bin-picking (docs/metaworld.md, "Meta-World's definitions"): two open bins side by
+<!-- Meta-World bin-picking (docs/metaworld-definitions.md): two open bins side by
      side on the table, bin A (source) centred at (-0.12, 0.7) and bin B (target) at (0.12, 0.7);
      each a thin floor with walls 0.06 m high and 0.005 m thick. Meta-World's bins have 0.2 x 0.2 m
      floors, but its cube range (tasks/metaworld/task_ranges.hpp), for a cube of half size 0.02,

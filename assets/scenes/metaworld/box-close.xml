@@ -1,4 +1,4 @@
-<!-- Meta-World box-close (docs/metaworld.md, "Meta-World's definitions"): an open box and its lid.
+<!-- Meta-World box-close (docs/metaworld-definitions.md): an open box and its lid.
      The lid (body "top_link", 0.2 kg) is a 0.14 x 0.14 x 0.02 m plate with a handle on top, a bar
      0.1 m long in x, 0.02 m thick in y and 0.04 m high, which the claws (closing along y) grip; the
      body's origin is the middle of the plate's top face, 0.02 m above the table when the lid lies

@@ -1,4 +1,4 @@
-<!-- Meta-World button-press-topdown-wall (docs/metaworld.md, "Meta-World's definitions"): the
+<!-- Meta-World button-press-topdown-wall (docs/metaworld-definitions.md): the
      upward button box of button-press-topdown (centre drawn as tasks/metaworld/task_ranges.hpp
      says) with a wall in front of it that
      spans x [0, 0.2], y [0.69, 0.71], z [0, 0.15]. The housing is 0.17 m deep so that it never

@@ -1,4 +1,4 @@
-<!-- Meta-World button-press-topdown (docs/metaworld.md, "Meta-World's definitions"): the button box
+<!-- Meta-World button-press-topdown (docs/metaworld-definitions.md): the button box
      turned to face up. Its centre is drawn as tasks/metaworld/task_ranges.hpp says; the
      housing's top is at z 0.175. The button slides down by up to 0.06 m (joint range -0.06..0 along
      +z, a weak spring towards springref 0.5 holds it up); its cap, a disc of radius 0.043 m, has

@@ -1,4 +1,4 @@
-<!-- Meta-World button-press-wall (docs/metaworld.md, "Meta-World's definitions"): the button box of
+<!-- Meta-World button-press-wall (docs/metaworld-definitions.md): the button box of
      button-press (centre drawn as tasks/metaworld/task_ranges.hpp says) behind a wall that
      spans x [0, 0.2], y [0.59, 0.61], z [0, 0.15], between the robot and the button. -->
 <scene name="metaworld/button-press-wall">

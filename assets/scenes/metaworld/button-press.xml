@@ -1,4 +1,4 @@
-<!-- Meta-World button-press (docs/metaworld.md, "Meta-World's definitions"): a button box on the
+<!-- Meta-World button-press (docs/metaworld-definitions.md): a button box on the
      table, the button facing the robot (-y). The box's centre is drawn
      as tasks/metaworld/task_ranges.hpp says. The button slides along +y into the box by up
      to 0.06 m (joint range -0.06..0 along -y, a weak spring towards springref 0.5 holds it out).

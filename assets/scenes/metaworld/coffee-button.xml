@@ -1,4 +1,4 @@
-<!-- Meta-World coffee-button (docs/metaworld.md, "Meta-World's definitions"): press the coffee
+<!-- Meta-World coffee-button (docs/metaworld-definitions.md): press the coffee
      machine's button (coffee_machine.xml); tasks/metaworld/task_ranges.hpp draws where the
      machine stands. -->
 <scene name="metaworld/coffee-button">

@@ -1,4 +1,4 @@
-<!-- Meta-World coffee-push (docs/metaworld.md, "Meta-World's definitions"): slide the mug over the
+<!-- Meta-World coffee-push (docs/metaworld-definitions.md): slide the mug over the
      table to under the coffee machine's spout (coffee_machine.xml); tasks/metaworld/task_ranges.hpp
      draws where the mug and the goal are, and the machine stands behind the goal. -->
 <scene name="metaworld/coffee-push">

@@ -1,4 +1,4 @@
-<!-- Meta-World's coffee machine and mug (docs/metaworld.md, "Meta-World's definitions"), for the
+<!-- Meta-World's coffee machine and mug (docs/metaworld-definitions.md), for the
      coffee tasks. Body "coffee_machine" (its origin on the table under the machine's centre) is
      re-placed per episode as tasks/metaworld/task_ranges.hpp says. The machine is Meta-World's
      collision boxes: a base 0.2 m wide (x) and 0.196 m deep up to z 0.23, the upper body on it

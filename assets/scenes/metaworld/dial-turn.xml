@@ -1,4 +1,4 @@
-<!-- Meta-World dial-turn (docs/metaworld.md, "Meta-World's definitions"): a dial on the table, its
+<!-- Meta-World dial-turn (docs/metaworld-definitions.md): a dial on the table, its
      knob turned about the vertical axis. Body "dial" (its origin on the table under the dial's
      axis) is drawn as tasks/metaworld/task_ranges.hpp says. Body "dial_knob" turns about that
      axis (joint "dial", -3.14..3.14 rad, damping 1): Meta-World's two colliders, a disc of radius

@@ -1,4 +1,4 @@
-<!-- Meta-World door-lock (docs/metaworld.md, "Meta-World's definitions"): a locked safe door
+<!-- Meta-World door-lock (docs/metaworld-definitions.md): a locked safe door
      (safe.xml) with a lock lever to turn down. The lever hangs on a pin 0.075 m in front of the
      door panel (so that the palm clears the panel), at the door body + (0, -0.185, -0.01)
      (Meta-World has it 0.07 m higher; here that would be inside the hand's start pose). It points

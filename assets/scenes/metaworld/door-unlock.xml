@@ -1,4 +1,4 @@
-<!-- Meta-World door-unlock (docs/metaworld.md, "Meta-World's definitions"): the locked safe door
+<!-- Meta-World door-unlock (docs/metaworld-definitions.md): the locked safe door
      (safe.xml) with its lock lever turned down; turn it back up to pointing +x. The lever is
      door-lock's, on a pin at Meta-World's height, the door body + (0, -0.185, 0.061), 0.075 m in
      front of the door panel (so that the palm clears the panel): 0.12 m long from the pin along

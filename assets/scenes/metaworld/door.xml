@@ -1,4 +1,4 @@
-<!-- Meta-World's safe with its door (docs/metaworld.md, "Meta-World's definitions"), shared by
+<!-- Meta-World's safe with its door (docs/metaworld-definitions.md), shared by
      door-open and door-close. The door body (the safe's centre) is drawn as
      tasks/metaworld/task_ranges.hpp says; the safe is 0.44 m wide, 0.3 m tall. The hinge is
      vertical, at the door body + (-0.185, -0.1, 0), range -2..0 rad (negative opens: the free edge

@@ -1,4 +1,4 @@
-<!-- Meta-World drawer-close (docs/metaworld.md, "Meta-World's definitions"): the drawer
+<!-- Meta-World drawer-close (docs/metaworld-definitions.md): the drawer
      (drawer.xml) on the table; the task pulls it out by 0.15 m on every reset, and
      tasks/metaworld/task_ranges.hpp draws where the cabinet stands. -->
 <scene name="metaworld/drawer-close">

@@ -1,4 +1,4 @@
-<!-- Meta-World drawer-open (docs/metaworld.md, "Meta-World's definitions"): the drawer
+<!-- Meta-World drawer-open (docs/metaworld-definitions.md): the drawer
      (drawer.xml) on the table, closed; tasks/metaworld/task_ranges.hpp draws where the cabinet
      stands. -->
 <scene name="metaworld/drawer-open">

@@ -1,4 +1,4 @@
-<!-- Meta-World's drawer (docs/metaworld.md, "Meta-World's definitions"), shared by drawer-open and
+<!-- Meta-World's drawer (docs/metaworld-definitions.md), shared by drawer-open and
      drawer-close. The cabinet (body "drawer", origin on the table under its centre) is
      0.236 m wide, 0.2 m deep, 0.168 m tall, open at the front (y = 0.8 when its centre is at
      y = 0.9). The drawer slides out along -y by up to 0.16 m (joint "drawer", range -0.16..0

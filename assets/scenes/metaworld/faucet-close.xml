@@ -1,4 +1,4 @@
-<!-- Meta-World faucet-close (docs/metaworld.md, "Meta-World's definitions"): the faucet
+<!-- Meta-World faucet-close (docs/metaworld-definitions.md): the faucet
      (faucet.xml) on the table; tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/faucet-close">
   <include file="sawyer_table.xml"/>

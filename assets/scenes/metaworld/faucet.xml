@@ -1,4 +1,4 @@
-<!-- Meta-World's faucet (docs/metaworld.md, "Meta-World's definitions"), shared by faucet-open and
+<!-- Meta-World's faucet (docs/metaworld-definitions.md), shared by faucet-open and
      faucet-close. Body "faucet_base" (its origin on the table under the faucet's axis) is
      re-placed per episode as tasks/metaworld/task_ranges.hpp says: a foot (a disc of radius
      0.046 m, 0.018 m thick) and a stem (radius 0.017 m) up to the head. The head turns about the

@@ -1,4 +1,4 @@
-<!-- Meta-World hammer (docs/metaworld.md, "Meta-World's definitions"): a hammer lying on the table
+<!-- Meta-World hammer (docs/metaworld-definitions.md): a hammer lying on the table
      and a nail sticking out of a box. The hammer (0.3 kg, uniform density) is a handle, a capsule
      of radius 0.02 m along x with a 0.28 m straight part, and a head 0.16 m along +x from the
      handle's middle (the body's origin), a block 0.05 (x) x 0.08 (y) x 0.04 m: its faces

@@ -1,4 +1,4 @@
-<!-- Meta-World hand-insert (docs/metaworld.md, "Meta-World's definitions"): the table with a
+<!-- Meta-World hand-insert (docs/metaworld-definitions.md): the table with a
      square hole (table_hole.xml); the goal, drawn as tasks/metaworld/task_ranges.hpp says, is
      where the box's centre rests on the pocket floor. The box (half size 0.02 m, 0.01 kg) stands
      on the table (tasks/metaworld/task_ranges.hpp). -->

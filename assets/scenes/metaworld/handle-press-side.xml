@@ -1,4 +1,4 @@
-<!-- Meta-World handle-press-side (docs/metaworld.md, "Meta-World's definitions"): the handle press
+<!-- Meta-World handle-press-side (docs/metaworld-definitions.md): the handle press
      (handle.xml) turned +90 degrees about z, on the table's -x side with its handle pointing +x;
      tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/handle-press-side">

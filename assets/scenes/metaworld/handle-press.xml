@@ -1,4 +1,4 @@
-<!-- Meta-World handle-press (docs/metaworld.md, "Meta-World's definitions"): the handle press
+<!-- Meta-World handle-press (docs/metaworld-definitions.md): the handle press
      (handle.xml) facing the robot; tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/handle-press">
   <include file="sawyer_table.xml"/>

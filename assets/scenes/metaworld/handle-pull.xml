@@ -1,4 +1,4 @@
-<!-- Meta-World handle-pull (docs/metaworld.md, "Meta-World's definitions"): the handle press
+<!-- Meta-World handle-pull (docs/metaworld-definitions.md): the handle press
      (handle.xml) facing the robot; tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/handle-pull">
   <include file="sawyer_table.xml"/>

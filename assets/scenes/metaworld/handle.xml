@@ -1,4 +1,4 @@
-<!-- Meta-World's handle press (docs/metaworld.md, "Meta-World's definitions"), shared by
+<!-- Meta-World's handle press (docs/metaworld-definitions.md), shared by
      handle-press, handle-press-side, handle-pull and handle-pull-side. It hangs from body "box",
      which the task's own scene declares first (upright, or turned +90 degrees about z for the
      side variants) and the task re-places per episode as tasks/metaworld/task_ranges.hpp says.
@@ -7,7 +7,7 @@
      its front, from y = -0.11 back to y = -0.055, whose floor is 0.028 m high. The handle
      (body "handle_link", 2 g) slides along z, joint "handle", range -0.1..0, damping 30, no
      spring, and dry friction 0.05 N (2.5 times its weight) so that it stays where it is left
-     (docs/metaworld.md says why): a lever (0.064 m wide, 0.022 m thick) runs from inside the slot out to a grip, a
+     (docs/metaworld-tasks.md says why): a lever (0.064 m wide, 0.022 m thick) runs from inside the slot out to a grip, a
      cylinder along x (radius 0.022 m, 0.14 m long) whose axis is 0.216 m in front of the box and
      0.15 m up at joint 0. Sites on the handle: "handleStart" on top of the grip's middle,
      "handleRight" 0.05 m along +x on the grip, 0.014 m above its axis, "handleCenter" on the

@@ -1,11 +1,11 @@
-<!-- Meta-World lever-pull (docs/metaworld.md, "Meta-World's definitions"): a lever on a stand,
+<!-- Meta-World lever-pull (docs/metaworld-definitions.md): a lever on a stand,
      pulled up from pointing at the robot to pointing straight up. Body "lever" (its origin on the
      table under the stand) is drawn as tasks/metaworld/task_ranges.hpp says. The stand (Meta-World's
      colliders): a foot 0.1 x 0.184 m, 0.026 m thick, a post 0.082 m wide (x) and 0.166 m deep up
      to 0.25 m, and a round top, a cylinder along x of radius 0.083 m centred 0.25 m up. The lever
      (body "lever_link", 4 g) turns about an axis along x 0.12 m to the +x side of the stand and
      0.25 m up, joint "lever", range 0..1.57 rad, damping 2: at 0 it points -y, and positive turns
-     it up (the opposite sense to Meta-World's joint, docs/metaworld.md says why). It is a hub
+     it up (the opposite sense to Meta-World's joint, docs/metaworld-tasks.md says why). It is a hub
      (radius 0.038 m), an axle into the stand, a rod (radius 0.012 m) and a ball of radius 0.03 m
      at its end, 0.2 m from the axis; site "leverStart" is the ball's centre. -->
 <scene name="metaworld/lever-pull">

@@ -1,5 +1,5 @@
-<!-- The round nut and the peg that assembly and disassemble share (docs/metaworld.md, "Meta-World's
-     definitions"); the tasks place both per episode (tasks/metaworld/task_ranges.hpp). The nut
+<!-- The round nut and the peg that assembly and disassemble share (docs/metaworld-definitions.md);
+     the tasks place both per episode (tasks/metaworld/task_ranges.hpp). The nut
      (body "RoundNut", 0.05 kg at uniform density) is a ring of 8 capsules of radius 0.019 m whose
      axes form an octagon 0.048 m from its centre (site "RoundNut") at the sides' middles, so its
      hole (0.029 m in radius) fits over the peg (radius 0.02 m); its handle is a bar along +x from

@@ -1,4 +1,4 @@
-<!-- Meta-World peg-insert-side (docs/metaworld.md, "Meta-World's definitions"): a square peg lying
+<!-- Meta-World peg-insert-side (docs/metaworld-definitions.md): a square peg lying
      on the table and a block with a square tunnel through it at the side. The peg (body "peg",
      0.1 kg) is 0.24 m long along x with a 0.03 x 0.03 m section; lying flat, its centre is
      0.015 m above the table. Sites: "pegHead" 0.1 m along -x from the centre (the end that goes

@@ -1,4 +1,4 @@
-<!-- Meta-World peg-unplug-side (docs/metaworld.md, "Meta-World's definitions"): pull the plug out of
+<!-- Meta-World peg-unplug-side (docs/metaworld-definitions.md): pull the plug out of
      its socket along +x. Body "socket" (its origin on the table under the socket wall's middle)
      is drawn as tasks/metaworld/task_ranges.hpp says; its colliders are Meta-World's boxes: a wall
      0.05 m thick (x), 0.2 m wide (y) and 0.2 m tall with a square hole 0.044 x 0.044 m through it

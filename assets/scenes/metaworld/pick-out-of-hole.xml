@@ -1,4 +1,4 @@
-<!-- Meta-World pick-out-of-hole (docs/metaworld.md, "Meta-World's definitions"): a raised layer,
+<!-- Meta-World pick-out-of-hole (docs/metaworld-definitions.md): a raised layer,
      0.054 m thick, lies on the table with a square hole 0.3 x 0.3 m centred at (0, 0.8) down to
      the table; the puck (a cylinder of radius 0.02 m and half height 0.02 m, 0.01 kg) stands on
      the hole's floor at its fixed start (tasks/metaworld/task_ranges.hpp) and is lifted out to a

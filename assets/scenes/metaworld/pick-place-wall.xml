@@ -1,4 +1,4 @@
-<!-- Meta-World pick-place-wall (docs/metaworld.md, "Meta-World's definitions"): the puck of
+<!-- Meta-World pick-place-wall (docs/metaworld-definitions.md): the puck of
      pick-place (radius 0.02 m, half height 0.02 m, 0.75 kg) on the near side of a wall; the goal is
      a point in the air beyond it. The wall spans x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12].
      Reset moves the puck (tasks/metaworld/task_ranges.hpp). -->

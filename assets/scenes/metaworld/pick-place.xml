@@ -1,4 +1,4 @@
-<!-- Meta-World pick-place (docs/metaworld.md, "Meta-World's definitions"): the puck (a cylinder of
+<!-- Meta-World pick-place (docs/metaworld-definitions.md): the puck (a cylinder of
      radius 0.02 m and half height 0.02 m, 0.75 kg) stands on the table; the goal is a point in the
      air, not a body. Reset moves the puck
      (tasks/metaworld/task_ranges.hpp). -->

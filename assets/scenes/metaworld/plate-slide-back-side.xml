@@ -1,4 +1,4 @@
-<!-- Meta-World plate-slide-back-side (docs/metaworld.md, "Meta-World's definitions"): the plate
+<!-- Meta-World plate-slide-back-side (docs/metaworld-definitions.md): the plate
      and the goal net (plate_slide.xml); the net stands on the -x side, its mouth towards +x; the
      plate starts half in it and slides out along +x. tasks/metaworld/task_ranges.hpp draws the
      goal. -->

@@ -1,4 +1,4 @@
-<!-- Meta-World plate-slide-back (docs/metaworld.md, "Meta-World's definitions"): the plate and the
+<!-- Meta-World plate-slide-back (docs/metaworld-definitions.md): the plate and the
      goal net (plate_slide.xml); the plate starts half in the net, which stays where it is, and
      slides back out along -y. tasks/metaworld/task_ranges.hpp draws the goal. -->
 <scene name="metaworld/plate-slide-back">

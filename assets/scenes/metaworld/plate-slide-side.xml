@@ -1,4 +1,4 @@
-<!-- Meta-World plate-slide-side (docs/metaworld.md, "Meta-World's definitions"): the plate and the
+<!-- Meta-World plate-slide-side (docs/metaworld-definitions.md): the plate and the
      goal net (plate_slide.xml); the net stands on the -x side, its mouth towards +x, and stays
      there; the plate slides -x into it. tasks/metaworld/task_ranges.hpp draws the goal. -->
 <scene name="metaworld/plate-slide-side">

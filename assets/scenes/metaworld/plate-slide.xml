@@ -1,4 +1,4 @@
-<!-- Meta-World plate-slide (docs/metaworld.md, "Meta-World's definitions"): the plate and the goal
+<!-- Meta-World plate-slide (docs/metaworld-definitions.md): the plate and the goal
      net (plate_slide.xml); the plate starts in front of the net and slides +y into it; the task
      puts the net at the goal on every reset. tasks/metaworld/task_ranges.hpp draws the goal. -->
 <scene name="metaworld/plate-slide">

@@ -1,8 +1,8 @@
-<!-- Meta-World's plate and goal net (docs/metaworld.md, "Meta-World's definitions"), shared by
+<!-- Meta-World's plate and goal net (docs/metaworld-definitions.md), shared by
      plate-slide, plate-slide-side, plate-slide-back and plate-slide-back-side. The plate (body
      "plate", a box 0.1 x 0.1 x 0.03 m, 50 g) slides on the table on two joints from its channel
      at (0, 0.6, 0.015): "plate_x" along x, range -0.3..0.2 (Meta-World's -0.2..0.2 widened, see
-     docs/metaworld.md), carried by a 1 g carriage, and "plate_y" along y, range 0..0.3; both
+     docs/metaworld-tasks.md), carried by a 1 g carriage, and "plate_y" along y, range 0..0.3; both
      damping 1. The goal net hangs from body "puck_goal", which the task's own scene declares
      first (upright, mouth towards -y, or turned +90 degrees about z, mouth towards +x). In its
      frame: the mouth is at y = -0.0685, between two posts at x = +-0.1 joined by a crossbar

@@ -1,4 +1,4 @@
-<!-- Meta-World push-back (docs/metaworld.md, "Meta-World's definitions"): bring the block from the
+<!-- Meta-World push-back (docs/metaworld-definitions.md): bring the block from the
      far side of the table back towards the robot, to a goal point on the table. The block is
      Meta-World's push-back block: a cube of half size 0.02 m, 0.75 kg, friction 2; reset moves
      it (tasks/metaworld/task_ranges.hpp). -->

@@ -1,4 +1,4 @@
-<!-- Meta-World push-wall (docs/metaworld.md, "Meta-World's definitions"): push with a wall between
+<!-- Meta-World push-wall (docs/metaworld-definitions.md): push with a wall between
      the puck and the goal. The wall spans x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]; the puck
      (radius 0.02 m, half height 0.02 m, 0.75 kg) starts where
      tasks/metaworld/task_ranges.hpp says. -->

@@ -1,4 +1,4 @@
-<!-- Meta-World push (docs/metaworld.md, "Meta-World's definitions"): slide the puck (a cylinder of
+<!-- Meta-World push (docs/metaworld-definitions.md): slide the puck (a cylinder of
      radius 0.02 m and half height 0.02 m, 0.75 kg) over the table to a goal point on the table; the
      goal is a point of the task, not a body. Reset moves the puck
      (tasks/metaworld/task_ranges.hpp). -->

@@ -1,4 +1,4 @@
-<!-- Meta-World reach-wall (docs/metaworld.md, "Meta-World's definitions"): reach a goal in the air
+<!-- Meta-World reach-wall (docs/metaworld-definitions.md): reach a goal in the air
      behind a wall that spans x [-0.02, 0.22], y [0.74, 0.76], z [0, 0.12]. The puck (radius 0.03 m,
      half height 0.015 m) is only a distractor, placed as
      tasks/metaworld/task_ranges.hpp says. -->

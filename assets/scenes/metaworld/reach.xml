@@ -1,4 +1,4 @@
-<!-- Meta-World reach (docs/metaworld.md, "Meta-World's definitions"): the puck stands on the table
+<!-- Meta-World reach (docs/metaworld-definitions.md): the puck stands on the table
      as a distractor; the goal is a point of the task, not a body. Reset moves the puck
      (tasks/metaworld/task_ranges.hpp). -->
 <scene name="metaworld/reach">

@@ -1,4 +1,4 @@
-<!-- What every Meta-World scene shares (docs/metaworld.md, "Meta-World's definitions"): the table,
+<!-- What every Meta-World scene shares (docs/metaworld-definitions.md): the table,
      whose surface is z = 0, with its retaining walls, and the Sawyer-like arm on its riser
      (sawyer_arm.xml). Task scenes
      <include> this file and add their objects. -->

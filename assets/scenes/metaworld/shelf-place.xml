@@ -1,4 +1,4 @@
-<!-- Meta-World shelf-place (docs/metaworld.md, "Meta-World's definitions"): put the block on the
+<!-- Meta-World shelf-place (docs/metaworld-definitions.md): put the block on the
      shelf's middle board. The block is Meta-World's: a cube of half size 0.02 m, 0.01 kg,
      friction 2. Body "shelf" (its origin on the table under the shelf's middle) is moved on every
      reset to under the goal (tasks/metaworld/task_ranges.hpp); its colliders are Meta-World's
@@ -8,7 +8,7 @@
      middle board and the shelf has no top (Meta-World's walls rise to 0.64 m under a top at
      0.65 m): this arm, standing 0.25 m nearer and 0.15 m higher than Meta-World's, reaches in
      with its forearm over the board, where it met Meta-World's walls and top in every episode
-     (docs/metaworld.md). -->
+     (docs/metaworld-tasks.md). -->
 <scene name="metaworld/shelf-place">
   <include file="sawyer_table.xml"/>
   <body name="block" pos="0 0.6 0.02" mass="0.01">

@@ -1,4 +1,4 @@
-<!-- Meta-World soccer (docs/metaworld.md, "Meta-World's definitions"): get the ball into the goal.
+<!-- Meta-World soccer (docs/metaworld-definitions.md): get the ball into the goal.
      The ball is Meta-World's: a sphere of radius 0.026 m, 0.04 kg. Body "soccer_goal" (its origin
      on the table in the middle of the goal, the goal's target point) is moved to the goal on every
      reset (tasks/metaworld/task_ranges.hpp); its colliders are Meta-World's four collision

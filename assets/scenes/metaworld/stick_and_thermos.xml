@@ -1,11 +1,11 @@
-<!-- Meta-World's stick and thermos (docs/metaworld.md, "Meta-World's definitions"), shared by
+<!-- Meta-World's stick and thermos (docs/metaworld-definitions.md), shared by
      stick-push and stick-pull, which place both per episode (tasks/metaworld/task_ranges.hpp).
      The stick (free body "stick") is a box 0.1 m long along x with a 0.04 x 0.04 m section, its
-     collider and its mesh alike, of 0.1 kg (Meta-World: 0.02 kg, see docs/metaworld.md); site
+     collider and its mesh alike, of 0.1 kg (Meta-World: 0.02 kg, see docs/metaworld-tasks.md); site
      "stick_end" is the middle of its +x face. The thermos (body "thermos", 3.285 kg: what
      MuJoCo's default density gives Meta-World's colliders) slides on the table on two joints
      from its rail at (0.2, 0.6, 0): "obj_slidex" along x, -0.2..0.3 (Meta-World's -0.2..0.2
-     widened, see docs/metaworld.md), carried by a 1 g carriage, and "obj_slidey" along y,
+     widened, see docs/metaworld-tasks.md), carried by a 1 g carriage, and "obj_slidey" along y,
      -0.2..0.2; damping 1 each; it does not turn. Its colliders, from its origin on the table
      under its axis: a foot (cylinder of radius 0.062 m up to z 0.04), the body (radius 0.06 m,
      z 0.04..0.24), the trim and the cap as cylinders of their meshes' extents (radius 0.0515 m
@@ -13,10 +13,10 @@
      y-z plane, 0.02 m thick in x: a post at y -0.18 (z 0.064..0.2) joined to the body by two bars
      at z 0.069 and 0.195, which leave an opening y -0.175..-0.06, z 0.074..0.19. The loop stands
      0.045 m further out than Meta-World's (its post at -0.135), for this hand's palm (see
-     docs/metaworld.md). Site "insertion" is 0.04 m from the post's inner face, as Meta-World's,
-     at (0, -0.135, 0.132); site "thermos_axis" the axis at the same height, (0, 0, 0.132);
-     site "thermos_com" the centre of mass of Meta-World's colliders (its trim and cap are
-     meshes), where Meta-World measures the thermos's start. -->
+     docs/metaworld-tasks.md). Site "insertion" is 0.04 m from the post's inner face, as
+     Meta-World's, at (0, -0.135, 0.132); site "thermos_axis" the axis at the same height,
+     (0, 0, 0.132); site "thermos_com" the centre of mass of Meta-World's colliders (its trim and
+     cap are meshes), where Meta-World measures the thermos's start. -->
 <scene name="metaworld/stick_and_thermos">
   <body name="stick" pos="-0.1 0.6 0.02" mass="0.1">
     <joint type="free"/>

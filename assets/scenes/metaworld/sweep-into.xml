@@ -1,4 +1,4 @@
-<!-- Meta-World sweep-into (docs/metaworld.md, "Meta-World's definitions"): slide the block into the
+<!-- Meta-World sweep-into (docs/metaworld-definitions.md): slide the block into the
      table's hole (table_hole.xml), whose centre (0, 0.84) is the goal. The block is Meta-World's
      sweep-into block: a cube of half size 0.02 m, 0.01 kg, friction 1; reset moves it
      (tasks/metaworld/task_ranges.hpp). -->

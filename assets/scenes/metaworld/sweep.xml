@@ -1,4 +1,4 @@
-<!-- Meta-World sweep (docs/metaworld.md, "Meta-World's definitions"): slide the block sideways along
+<!-- Meta-World sweep (docs/metaworld-definitions.md): slide the block sideways along
      the table to a goal point near its +x edge. The block is Meta-World's block: a cube of half
      size 0.02 m, 0.1 kg, friction 1; reset moves it (tasks/metaworld/task_ranges.hpp). -->
 <scene name="metaworld/sweep">

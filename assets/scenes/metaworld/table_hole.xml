@@ -1,8 +1,8 @@
-<!-- The table with a square hole that hand-insert and sweep-into share (docs/metaworld.md, "Meta-World's
-     definitions"): sawyer_table.xml's extent, surface (z = 0) and retaining walls, made of slabs
-     around a hole 0.2 x 0.2 m centred at (0, 0.84), over a pocket whose floor is 0.04 m below
-     the surface (x [-0.1, 0.1], y [0.74, 0.94], z [-0.04, 0]). Scenes include it with
-     sawyer_arm.xml in place of sawyer_table.xml. -->
+<!-- The table with a square hole that hand-insert and sweep-into share
+     (docs/metaworld-definitions.md): sawyer_table.xml's extent, surface (z = 0) and retaining
+     walls, made of slabs around a hole 0.2 x 0.2 m centred at (0, 0.84), over a pocket whose floor
+     is 0.04 m below the surface (x [-0.1, 0.1], y [0.74, 0.94], z [-0.04, 0]). Scenes include it
+     with sawyer_arm.xml in place of sawyer_table.xml. -->
 <scene name="metaworld/table_hole">
   <body name="table" pos="0 0.6 0">
     <geom name="top_left" type="box" size="0.3 0.4 0.027" pos="-0.4 0 -0.027"/>

@@ -1,4 +1,4 @@
-<!-- Meta-World window-close (docs/metaworld.md, "Meta-World's definitions"): the sliding window
+<!-- Meta-World window-close (docs/metaworld-definitions.md): the sliding window
      (window.xml) on the table; tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/window-close">
   <include file="sawyer_table.xml"/>

@@ -1,4 +1,4 @@
-<!-- Meta-World window-open (docs/metaworld.md, "Meta-World's definitions"): the sliding window
+<!-- Meta-World window-open (docs/metaworld-definitions.md): the sliding window
      (window.xml) on the table; tasks/metaworld/task_ranges.hpp draws where it stands. -->
 <scene name="metaworld/window-open">
   <include file="sawyer_table.xml"/>

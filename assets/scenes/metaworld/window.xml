@@ -1,4 +1,4 @@
-<!-- Meta-World's horizontal sliding window (docs/metaworld.md, "Meta-World's definitions"), shared
+<!-- Meta-World's horizontal sliding window (docs/metaworld-definitions.md), shared
      by window-open and window-close. Body "window" is the frame's centre, drawn per episode as
      tasks/metaworld/task_ranges.hpp says. The frame: two posts at x = +-0.216, rails along x at
      z = +-0.166 and a base 0.192 m below the centre, all 0.06 m deep. The fixed pane fills the
