@@ -48,9 +48,8 @@ PandaOscTask::PandaOscTask(const FamilyOptions& family, TaskConfig config)
   // Robosuite's OSC torques are bounded by the Panda's ratings; twice those lets the joint servos
   // keep the tcp within a few millimetres of a target moving 1 cm per step.
   arm.force_scale = 2.0;
-  // Grasps hold by pad friction alone; 40 N per finger (robosuite's actuators: 20 N, but
-  // MuJoCo's soft contacts squeeze deeper).
-  arm.finger_force = 40.0;
+  // Grasps hold by pad friction alone (TaskConfig::finger_force).
+  arm.finger_force = config_.finger_force;
   {
     // On this URDF robosuite's init_qpos tilts the tool 11 degrees forward; the start posture is
     // the nearest one (IK from init_qpos) with the tcp at the same point and the gripper pointing

@@ -35,6 +35,9 @@ struct TaskConfig {
   Box workspace;               ///< where the commanded tcp may go (TaskSpec::workspace)
   double object_floor_z = 0.8; ///< TaskSpec::object_floor_z
   std::string object;          ///< the body the gripper works (allowed contact)
+  /// N per finger. 40 by default: robosuite's actuators push with 20 N, but MuJoCo's soft
+  /// contacts squeeze deeper; the light nuts keep robosuite's 20 N (nut_assembly_task.cpp).
+  double finger_force = 40.0;
   int object_obs = 0;          ///< size of the task's object observation
   Eigen::VectorXd object_obs_low, object_obs_high;
 };
@@ -85,6 +88,9 @@ class PandaOscTask : public ArmTask {
   /// Sets the texts: the task's own sentence(s) and its geometry for the detailed variant.
   void describe(const std::string& task_text, const std::string& obj_text,
                 const std::string& goal_text, const std::string& geometry);
+  /// Adds a line to the state-space text after describe() (e.g. the elements of a task with
+  /// several parts).
+  void add_state_text(const std::string& line) { spec_.state_space += "\n" + line; }
 
   /// Uniform in [lo, hi), from 53 random bits (identical on every platform).
   static double uniform(std::mt19937_64& rng, double lo, double hi);
