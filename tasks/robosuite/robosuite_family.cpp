@@ -20,6 +20,9 @@ const std::pair<const char*, Factory> kTasks[] = {
     {"pick-place-cereal", &make_pick_place_cereal},
     {"pick-place-can", &make_pick_place_can},
     {"pick-place-milk", &make_pick_place_milk},
+    {"nut-assembly-square", &make_nut_assembly_square},
+    {"nut-assembly-round", &make_nut_assembly_round},
+    {"nut-assembly", &make_nut_assembly},
 };
 
 class RobosuiteFamily final : public TaskFamily {

@@ -77,4 +77,47 @@ inline const PickObject kCereal{"cereal", "a box 0.08 (x) x 0.04 (y) x 0.13 m (6
 inline const PickObject kCan{"can", "a cylinder of radius 0.03 m, 0.1 m tall (28 g)", 0.05, M_PI,
                              0.03, {0.1, 0.28, 0.8}, {0.295, 0.525, 0.9}};
 
+/// The nut-assembly tasks (nut_assembly_task.cpp): robosuite's two nuts, each with its own peg.
+/// Reset draws a nut's centre in x [x_lo, x_hi] and y [y_lo, y_hi], resting on the table, the
+/// round nut drawn again while its horizontal radius overlaps the square one's (robosuite's
+/// ensure_valid_placement; the single-nut tasks draw both and keep theirs). A nut is on its peg
+/// when its centre is within `on_peg_xy` of the peg's axis in x and in y, lower than `below` above
+/// the table top, and the tcp more than kReleased from its centre (robosuite's on_peg and its
+/// release test).
+struct NutSpec {
+  const char* name;           ///< body name (robosuite's), and the prefix of its sites
+  const char* shape;          ///< for the texts
+  const char* peg;            ///< its peg's body
+  Vec3 peg_pos;               ///< the peg body's centre (robosuite's body_xpos)
+  double y_lo, y_hi;          ///< the nut's centre at reset
+  double handle;              ///< robosuite's handle site, m from the centre along the handle
+  double grip;                ///< the grip point (State::obj), m from the centre along the handle
+  double radius;              ///< robosuite's horizontal radius (its horizontal_radius_site)
+};
+
+struct NutRanges {
+  double table_z;             ///< the table's top (robosuite's table offset)
+  double x_lo, x_hi;          ///< every nut's centre at reset
+  // The nut's yaw is pi (its handle towards the robot) + U[-yaw, yaw]; robosuite draws any yaw.
+  // The gripper cannot turn (programs speak positions only), its fingers close along y, and the
+  // far side of the pegs is out of the Panda's reach: the handle must lie along x, on the
+  // robot's side. 10 degrees leaves the closing fingers 4-7 mm clear of the ring
+  // (docs/robosuite.md).
+  double yaw;
+  double on_peg_xy;           ///< |dx|, |dy| from the peg's axis
+  double below;               ///< the nut's centre lower than table_z + below
+  double half_thickness;      ///< resting, a nut's centre is this above the table
+};
+inline constexpr NutRanges kNuts{0.82, -0.115, -0.11, M_PI / 18, 0.03, 0.05, 0.01};
+inline const NutSpec kSquareNut{"SquareNut",
+                                "a square ring of four walls, 0.0875 m across outside, round a "
+                                "square hole 0.0455 m across, 0.02 m thick, with a handle 0.05 m "
+                                "long and 0.032 m wide sticking out of one wall (15.8 g)",
+                                "peg1", {0.23, 0.1, 0.85}, 0.11, 0.225, 0.054, 0.066, 0.1253};
+inline const NutSpec kRoundNut{"RoundNut",
+                               "a ring of eight blocks, about 0.11 m across outside, round an "
+                               "octagonal hole 0.0624 m across, 0.02 m thick, with a handle "
+                               "0.05 m long and 0.032 m wide sticking out of it (19.4 g)",
+                               "peg2", {0.23, -0.1, 0.85}, -0.225, -0.11, 0.06, 0.072, 0.1208};
+
 }  // namespace lwm::robosuite

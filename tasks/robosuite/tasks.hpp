@@ -13,5 +13,8 @@ std::unique_ptr<Task> make_pick_place_bread(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_cereal(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_can(const FamilyOptions& family);
 std::unique_ptr<Task> make_pick_place_milk(const FamilyOptions& family);
+std::unique_ptr<Task> make_nut_assembly_square(const FamilyOptions& family);
+std::unique_ptr<Task> make_nut_assembly_round(const FamilyOptions& family);
+std::unique_ptr<Task> make_nut_assembly(const FamilyOptions& family);
 
 }  // namespace lwm::robosuite
