@@ -159,13 +159,12 @@ const std::pair<std::string, TaskSet>& find_task_set(
   }
   if (found != nullptr) return *found;
   // A bare name is compared with the sets' bare names; the hint is given in full.
-  const bool bare = selector.name.find('/') == std::string::npos;
-  std::vector<std::string> names;
-  for (const auto& fs : sets) names.push_back(bare ? fs.second.name : fs.first + "/" + fs.second.name);
+  std::vector<std::string> names = known;
+  if (selector.name.find('/') == std::string::npos)
+    for (std::size_t i = 0; i < sets.size(); ++i) names[i] = sets[i].second.name;
   const std::string closest = closest_name(selector.name, names);
-  std::string hint;
-  for (std::size_t i = 0; i < names.size() && hint.empty() && !closest.empty(); ++i)
-    if (names[i] == closest) hint = known[i];
+  const auto match = closest.empty() ? names.end() : std::find(names.begin(), names.end(), closest);
+  const std::string hint = match == names.end() ? "" : known[match - names.begin()];
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   throw ConfigError(e.file, selector.line, "task.set",
