@@ -223,13 +223,16 @@ class NutAssemblyTask final : public PandaOscTask {
     int placed = 0;
     double reach_d = 1e9, lift_dz = 1e9, peg_xy = 1e9;
     bool grasped = false;
-    for (const Nut& n : nuts_) {
+    std::size_t now_i = nuts_.size();  // as current(): the first nut not on its peg
+    for (std::size_t i = 0; i < nuts_.size(); ++i) {
+      const Nut& n = nuts_[i];
       const bool on = on_peg(n);
       r.info[std::string(n.spec->name) + "_on_peg"] = on ? 1.0 : 0.0;
       if (on) {
         ++placed;
         continue;
       }
+      now_i = std::min(now_i, i);
       const Vec3 c = world().body_pose(n.body).pos;
       reach_d = std::min(reach_d, (world().site_position(n.handle) - tcp()).norm());
       grasped = grasped || pads_touch(n.body);
@@ -243,7 +246,7 @@ class NutAssemblyTask final : public PandaOscTask {
     const double hover = active ? lift + 0.2 * (1.0 - std::tanh(10.0 * peg_xy)) : 0.0;
     r.success = !active;
     r.reward = (placed + std::max({reach, grasp, lift, hover})) / static_cast<double>(nuts_.size());
-    const Nut& now = nuts_[current()];
+    const Nut& now = nuts_[std::min(now_i, nuts_.size() - 1)];
     goal_ = now.goal;
     r.info["grasped"] = grasped ? 1.0 : 0.0;
     r.info["tcp_to_handle"] = (world().site_position(now.handle) - tcp()).norm();
